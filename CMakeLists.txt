@@ -1,0 +1,130 @@
+cmake_minimum_required(VERSION 3.18)
+project(visualservo VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------------------------
+# Options. Built by scikit-build-core (pip install .) only the Python module is installed; built
+# on its own, the C++ library, its CMake package, the Python module and the C++ tests.
+# ---------------------------------------------------------------------------------------------
+if(SKBUILD)
+  set(_vs_default_tests OFF)
+else()
+  set(_vs_default_tests ON)
+endif()
+option(VISUALSERVO_BUILD_PYTHON "Build the pybind11 module visualservo._core" ON)
+option(VISUALSERVO_BUILD_TESTS "Build the GoogleTest suite" ${_vs_default_tests})
+option(VISUALSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------------------------------------
+# Eigen: from the cmeel-eigen Python package (pip's build requirement) when it is there, else a
+# system Eigen (e.g. Debian's libeigen3-dev) or one given with -DEigen3_DIR / CMAKE_PREFIX_PATH.
+# ---------------------------------------------------------------------------------------------
+find_package(Python COMPONENTS Interpreter QUIET)
+if(Python_Interpreter_FOUND)
+  execute_process(
+    COMMAND "${Python_EXECUTABLE}" -m cmeel cmake
+    OUTPUT_VARIABLE _vs_cmeel_prefix
+    OUTPUT_STRIP_TRAILING_WHITESPACE
+    ERROR_QUIET
+    RESULT_VARIABLE _vs_cmeel_result)
+  if(_vs_cmeel_result EQUAL 0 AND EXISTS "${_vs_cmeel_prefix}")
+    list(APPEND CMAKE_PREFIX_PATH "${_vs_cmeel_prefix}")
+  endif()
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+message(STATUS "visualservo: Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
+
+# ---------------------------------------------------------------------------------------------
+# The C++ core library: one .cpp per concept under cpp/src/<area>/.
+# ---------------------------------------------------------------------------------------------
+file(GLOB_RECURSE VISUALSERVO_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/cpp/src/*.cpp")
+add_library(visualservo STATIC ${VISUALSERVO_SOURCES})
+add_library(visualservo::visualservo ALIAS visualservo)
+target_include_directories(visualservo PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>"
+  "$<INSTALL_INTERFACE:include>")
+target_link_libraries(visualservo PUBLIC Eigen3::Eigen)
+target_compile_features(visualservo PUBLIC cxx_std_17)
+find_package(Threads REQUIRED)
+target_link_libraries(visualservo PUBLIC Threads::Threads)
+
+set(VISUALSERVO_WARNINGS -Wall -Wextra)
+target_compile_options(visualservo PRIVATE ${VISUALSERVO_WARNINGS})
+if(VISUALSERVO_SANITIZE)
+  set(_vs_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(visualservo PUBLIC ${_vs_san})
+  target_link_options(visualservo PUBLIC ${_vs_san})
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Python module visualservo._core: one bind_<area>.cpp per area, called from module.cpp.
+# ---------------------------------------------------------------------------------------------
+if(VISUALSERVO_BUILD_PYTHON)
+  if(NOT SKBUILD AND Python_Interpreter_FOUND AND NOT pybind11_DIR)
+    execute_process(
+      COMMAND "${Python_EXECUTABLE}" -c "import pybind11; print(pybind11.get_cmake_dir())"
+      OUTPUT_VARIABLE _vs_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_vs_pybind11_dir)
+      set(pybind11_DIR "${_vs_pybind11_dir}")
+    endif()
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB VISUALSERVO_BINDINGS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/bindings/*.cpp")
+  pybind11_add_module(_core ${VISUALSERVO_BINDINGS})
+  target_link_libraries(_core PRIVATE visualservo)
+  target_compile_options(_core PRIVATE ${VISUALSERVO_WARNINGS})
+  if(SKBUILD)
+    install(TARGETS _core LIBRARY DESTINATION visualservo)
+  else()
+    # In a plain build, put the module next to the Python sources' copy in the build tree.
+    set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                           "${PROJECT_BINARY_DIR}/python/visualservo")
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# C++ tests: one file per concept under tests/cpp/, one GoogleTest binary.
+# ---------------------------------------------------------------------------------------------
+if(VISUALSERVO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB VISUALSERVO_TESTS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/cpp/*.cpp")
+  add_executable(visualservo_tests ${VISUALSERVO_TESTS})
+  target_link_libraries(visualservo_tests PRIVATE visualservo GTest::gtest GTest::gtest_main)
+  target_compile_options(visualservo_tests PRIVATE ${VISUALSERVO_WARNINGS})
+  include(GoogleTest)
+  gtest_discover_tests(visualservo_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Install the C++ library as a CMake package: find_package(visualservo) and
+# target_link_libraries(app visualservo::visualservo). Not part of the Python wheel.
+# ---------------------------------------------------------------------------------------------
+if(NOT SKBUILD)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS visualservo EXPORT visualservoTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/visualservo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT visualservoTargets NAMESPACE visualservo::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/visualservo)
+  configure_package_config_file(cmake/visualservoConfig.cmake.in
+    "${PROJECT_BINARY_DIR}/visualservoConfig.cmake"
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/visualservo)
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/visualservoConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion)
+  install(FILES "${PROJECT_BINARY_DIR}/visualservoConfig.cmake"
+                "${PROJECT_BINARY_DIR}/visualservoConfigVersion.cmake"
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/visualservo)
+endif()

@@ -1,0 +1,250 @@
+// Python bindings of cpp/include/visualservo/camera/*.hpp.
+
+#include <pybind11/stl.h>
+
+#include "array_conversions.hpp"
+#include "bind_areas.hpp"
+#include "visualservo/camera/camera.hpp"
+#include "visualservo/camera/pixel_noise.hpp"
+#include "visualservo/camera/stereo_rig.hpp"
+#include "visualservo/core/checks.hpp"
+
+namespace visualservo::bindings {
+namespace {
+
+NoiseKind noise_kind_from_name(const std::string& name) {
+  if (name == "none") return NoiseKind::kNone;
+  if (name == "uniform") return NoiseKind::kUniform;
+  if (name == "gaussian") return NoiseKind::kGaussian;
+  fail_argument("kind", "unknown noise kind '" + name + "'; valid: 'none', 'uniform', 'gaussian'");
+}
+
+const char* noise_kind_name(NoiseKind kind) {
+  switch (kind) {
+    case NoiseKind::kUniform:
+      return "uniform";
+    case NoiseKind::kGaussian:
+      return "gaussian";
+    case NoiseKind::kNone:
+      break;
+  }
+  return "none";
+}
+
+}  // namespace
+
+void bind_camera(py::module_& m) {
+  py::class_<Camera>(m, "Camera", R"doc(Pinhole camera without distortion.
+
+Pixels (u right, v down) from normalized coordinates x = X/Z, y = Y/Z:
+u = fx x + skew y + cx, v = fy y + cy. The image covers 0 <= u <= width, 0 <= v <= height.
+
+Parameters
+----------
+fx, fy : float
+    Focal lengths a_u, a_v in pixels (> 0).
+cx, cy : float
+    Principal point u0, v0 in pixels.
+skew : float, default 0
+    a_uv of the paper's A (eq. 3), pixels.
+width, height : int, keyword-only
+    Image size in pixels.
+)doc")
+      .def(py::init<double, double, double, double, double, int, int>(), py::arg("fx"),
+           py::arg("fy"), py::arg("cx"), py::arg("cy"), py::arg("skew") = 0.0, py::kw_only(),
+           py::arg("width"), py::arg("height"))
+      .def_static(
+          "from_matrix",
+          [](const py::object& K, int width, int height) {
+            return Camera::from_matrix(as_matrix3(K, "K"), width, height);
+          },
+          py::arg("K"), py::arg("width"), py::arg("height"),
+          "Camera from an OpenCV camera matrix K (3, 3) = [[fx, skew, cx], [0, fy, cy], [0, 0, 1]].")
+      .def_property_readonly("fx", &Camera::fx)
+      .def_property_readonly("fy", &Camera::fy)
+      .def_property_readonly("cx", &Camera::cx)
+      .def_property_readonly("cy", &Camera::cy)
+      .def_property_readonly("skew", &Camera::skew)
+      .def_property_readonly("width", &Camera::width)
+      .def_property_readonly("height", &Camera::height)
+      .def_property_readonly("K", &Camera::K, "Intrinsic matrix (3, 3), the paper's A (eq. 3).")
+      .def_property_readonly("K_inverse", &Camera::K_inverse, "K^-1 (3, 3).")
+      .def(
+          "project",
+          [](const Camera& c, const py::object& points) {
+            const auto view = as_points3(points, "points_c");
+            return c.project(view.rows);
+          },
+          py::arg("points_c"),
+          R"doc(Pixels of points given in the camera frame.
+
+Parameters
+----------
+points_c : array_like, shape (n, 3)
+    Metres, camera frame, Z > 0.
+
+Returns
+-------
+numpy.ndarray, shape (n, 2)
+    (u, v) pixels.
+
+Raises
+------
+ValueError
+    Wrong shape, NaN/inf, or a point at or behind the camera (Z <= 0).
+)doc")
+      .def(
+          "normalize",
+          [](const Camera& c, const py::object& pixels) {
+            const auto view = as_points2(pixels, "pixels");
+            return c.normalize(view.rows);
+          },
+          py::arg("pixels"), "Normalized coordinates (n, 2) of pixels (n, 2).")
+      .def(
+          "denormalize",
+          [](const Camera& c, const py::object& xy) {
+            const auto view = as_points2(xy, "normalized");
+            return c.denormalize(view.rows);
+          },
+          py::arg("normalized"), "Pixels (n, 2) of normalized coordinates (n, 2).")
+      .def(
+          "in_view",
+          [](const Camera& c, const py::object& pixels, double margin) {
+            const auto view = as_points2(pixels, "pixels");
+            return to_array(c.in_view(view.rows, margin));
+          },
+          py::arg("pixels"), py::arg("margin") = 0.0,
+          "Per pixel (n, 2): inside the image by at least `margin` pixels; bool (n,).")
+      .def(
+          "all_in_view",
+          [](const Camera& c, const py::object& pixels, double margin) {
+            const auto view = as_points2(pixels, "pixels");
+            return c.all_in_view(view.rows, margin);
+          },
+          py::arg("pixels"), py::arg("margin") = 0.0, "True if every pixel (n, 2) is in view.")
+      .def(
+          "border_distance",
+          [](const Camera& c, const py::object& pixels) {
+            const auto view = as_points2(pixels, "pixels");
+            return c.border_distance(view.rows);
+          },
+          py::arg("pixels"),
+          "Smallest signed distance (pixels) of the pixels (n, 2) to the image border; "
+          "negative outside.")
+      .def(
+          "sees",
+          [](const Camera& c, const py::object& points, double margin) {
+            const auto view = as_points3(points, "points_c");
+            return to_array(c.sees(view.rows, margin));
+          },
+          py::arg("points_c"), py::arg("margin") = 0.0,
+          "Per point (n, 3) in the camera frame: in front (Z > 0) and projected in view; bool (n,).")
+      .def_property_readonly("horizontal_fov", &Camera::horizontal_fov,
+                             "Full horizontal field of view, radians.")
+      .def_property_readonly("vertical_fov", &Camera::vertical_fov,
+                             "Full vertical field of view, radians.")
+      .def("__repr__", &Camera::repr);
+
+  py::class_<PixelNoise>(m, "PixelNoise", R"doc(Seeded noise on pixel coordinates.
+
+Parameters
+----------
+kind : {'none', 'uniform', 'gaussian'}
+amplitude_u, amplitude_v : float
+    Pixels (>= 0): half-width of the uniform noise, or standard deviation of the Gaussian.
+seed : int
+    Seed of the object's own generator: the same seed gives the same noise, bit for bit.
+)doc")
+      .def(py::init([](const std::string& kind, double au, double av, std::uint64_t seed) {
+             return PixelNoise(noise_kind_from_name(kind), au, av, seed);
+           }),
+           py::arg("kind"), py::arg("amplitude_u"), py::arg("amplitude_v"), py::arg("seed") = 0)
+      .def_static("uniform", &PixelNoise::uniform, py::arg("half_width_u"),
+                  py::arg("half_width_v"), py::arg("seed") = 0,
+                  "Uniform noise in [-half_width, half_width) on u and v (pixels).")
+      .def_static("gaussian", &PixelNoise::gaussian, py::arg("sigma_u"), py::arg("sigma_v"),
+                  py::arg("seed") = 0, "Gaussian noise with standard deviations (pixels).")
+      .def_static("none", &PixelNoise::none, "No noise.")
+      .def(
+          "apply",
+          [](PixelNoise& noise, const py::object& pixels) {
+            const auto view = as_points2(pixels, "pixels");
+            return noise.apply(view.rows);
+          },
+          py::arg("pixels"), "Noisy copy (n, 2) of pixels (n, 2); advances the generator.")
+      .def("reseed", &PixelNoise::reseed, py::arg("seed"), "Restart the generator from `seed`.")
+      .def_property_readonly("kind", [](const PixelNoise& n) { return noise_kind_name(n.kind()); })
+      .def_property_readonly("amplitude_u", &PixelNoise::amplitude_u)
+      .def_property_readonly("amplitude_v", &PixelNoise::amplitude_v)
+      .def_property_readonly("seed", &PixelNoise::seed)
+      .def("__repr__", &PixelNoise::repr);
+
+  m.def(
+      "quantize",
+      [](const py::object& pixels, double step) {
+        const auto view = as_points2(pixels, "pixels");
+        return quantize(view.rows, step);
+      },
+      py::arg("pixels"), py::arg("step") = 1.0,
+      R"doc(Pixels (n, 2) rounded to the nearest multiple of `step` pixels (> 0).)doc");
+
+  py::class_<StereoRig>(m, "StereoRig", R"doc(Rectified parallel stereo rig with a cyclopean frame.
+
+The left camera is at x = -b/2 and the right one at x = +b/2 of the cyclopean frame (midpoint
+of the baseline, axes parallel to both cameras); both have the intrinsics of `camera`.
+
+Parameters
+----------
+camera : Camera
+    Intrinsics and image size shared by both cameras.
+baseline : float
+    b, metres (> 0).
+)doc")
+      .def(py::init<const Camera&, double>(), py::arg("camera"), py::arg("baseline"))
+      .def_property_readonly("camera", &StereoRig::camera)
+      .def_property_readonly("baseline", &StereoRig::baseline)
+      .def_property_readonly("cTl", [](const StereoRig& r) { return to_array(r.cTl()); },
+                             "Pose (4, 4) of the left camera in the cyclopean frame.")
+      .def_property_readonly("cTr", [](const StereoRig& r) { return to_array(r.cTr()); },
+                             "Pose (4, 4) of the right camera in the cyclopean frame.")
+      .def(
+          "project",
+          [](const StereoRig& r, const py::object& points) {
+            const auto view = as_points3(points, "points_c");
+            return r.project(view.rows);
+          },
+          py::arg("points_c"),
+          R"doc(Left and right pixels of points in the cyclopean frame.
+
+Parameters
+----------
+points_c : array_like, shape (n, 3)
+
+Returns
+-------
+(left, right) : tuple of numpy.ndarray, each shape (n, 2)
+)doc")
+      .def(
+          "triangulate",
+          [](const StereoRig& r, const py::object& left, const py::object& right) {
+            const auto l = as_points2(left, "left");
+            const auto rr = as_points2(right, "right");
+            return r.triangulate(l.rows, rr.rows);
+          },
+          py::arg("left"), py::arg("right"),
+          "Points (n, 3) in the cyclopean frame from left and right pixels (each (n, 2)).")
+      .def_property_readonly("disparity_matrix", &StereoRig::disparity_matrix,
+                             "The matrix A (3, 3) of eq. (14): disparity features s_i = A p_i.")
+      .def(
+          "disparity_features",
+          [](const StereoRig& r, const py::object& left, const py::object& right) {
+            const auto l = as_points2(left, "left");
+            const auto rr = as_points2(right, "right");
+            return r.disparity_features(l.rows, rr.rows);
+          },
+          py::arg("left"), py::arg("right"),
+          "Disparity features of eq. (12), (n, 3): ((u_l+u_r)/d, (v_l+v_r)/d, 1/d), d = u_l-u_r.")
+      .def("__repr__", &StereoRig::repr);
+}
+
+}  // namespace visualservo::bindings

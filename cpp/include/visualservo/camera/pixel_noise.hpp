@@ -1,0 +1,55 @@
+#pragma once
+/// Seeded measurement noise on pixel coordinates, for simulated sensors.
+
+#include <string>
+
+#include "visualservo/core/random.hpp"
+#include "visualservo/core/types.hpp"
+
+namespace visualservo {
+
+/// Kind of noise: none, uniform in [-amplitude, amplitude), or Gaussian with standard deviation
+/// `amplitude`, independently on u and on v.
+enum class NoiseKind { kNone, kUniform, kGaussian };
+
+/// Adds independent noise to u and v of every pixel. The object owns its generator: the same
+/// seed and the same calls give the same noise, bit for bit.
+class PixelNoise {
+ public:
+  /// amplitude_u, amplitude_v in pixels (>= 0): half-width (uniform) or sigma (Gaussian).
+  PixelNoise(NoiseKind kind, double amplitude_u, double amplitude_v, std::uint64_t seed = 0);
+
+  static PixelNoise uniform(double half_width_u, double half_width_v, std::uint64_t seed = 0);
+  static PixelNoise gaussian(double sigma_u, double sigma_v, std::uint64_t seed = 0);
+  static PixelNoise none();
+
+  /// Noisy copy of `pixels` (n, 2).
+  Points2 apply(const Eigen::Ref<const Points2>& pixels);
+  /// Adds the noise to `pixels` in place (no allocation).
+  void apply_in_place(Eigen::Ref<Points2> pixels);
+
+  /// Restarts the generator from `seed`.
+  void reseed(std::uint64_t seed);
+
+  NoiseKind kind() const { return kind_; }
+  double amplitude_u() const { return amplitude_u_; }
+  double amplitude_v() const { return amplitude_v_; }
+  std::uint64_t seed() const { return random_.seed(); }
+  std::string repr() const;
+
+ private:
+  double sample(double amplitude);
+
+  NoiseKind kind_;
+  double amplitude_u_, amplitude_v_;
+  Random random_;
+};
+
+/// Pixels rounded to the nearest multiple of `step` (pixels, > 0): the quantisation of a sensor
+/// that reports integer pixel coordinates when step = 1.
+Points2 quantize(const Eigen::Ref<const Points2>& pixels, double step = 1.0);
+
+/// The same in place.
+void quantize_in_place(Eigen::Ref<Points2> pixels, double step = 1.0);
+
+}  // namespace visualservo

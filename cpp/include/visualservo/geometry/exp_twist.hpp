@@ -1,0 +1,13 @@
+#pragma once
+/// The SE(3) exponential: the simulation's integrator (see CONVENTIONS.md).
+
+#include "visualservo/core/types.hpp"
+
+namespace visualservo {
+
+/// The displacement cTc' produced by the twist (v, omega), expressed in the moving frame and held
+/// constant for `dt` seconds: exp(dt [v, omega]^). A frame then updates as wTc <- wTc * result.
+/// v in m/s, omega in rad/s. Throws std::invalid_argument for non-finite input.
+Pose exp_twist(const Twist& twist, double dt);
+
+}  // namespace visualservo

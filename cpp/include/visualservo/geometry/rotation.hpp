@@ -1,0 +1,28 @@
+#pragma once
+/// Rotations and their u-theta (rotation vector) parametrisation.
+
+#include <Eigen/Core>
+#include <string>
+
+namespace visualservo {
+
+/// R(u theta) = exp([u theta]x) by Rodrigues' formula, eq. (68). `theta_u` in radians (any
+/// norm); stable near theta = 0.
+Eigen::Matrix3d rotation(const Eigen::Vector3d& theta_u);
+
+/// The rotation vector u theta of a rotation matrix, theta in [0, pi]. Accurate near theta = 0
+/// (series) and near theta = pi (axis from the symmetric part of R, sign from its
+/// antisymmetric part). At theta = pi exactly, u and -u describe the same rotation; one is
+/// returned. Throws std::invalid_argument if R is not a rotation (see require_rotation).
+Eigen::Vector3d thetau(const Eigen::Matrix3d& R);
+
+/// The same without validation, for the per-iteration path where R is known to be a rotation.
+Eigen::Vector3d thetau_unchecked(const Eigen::Matrix3d& R);
+
+/// True if R is finite, R^t R = I within `tolerance` (max-abs) and det R > 0.
+bool is_rotation(const Eigen::Matrix3d& R, double tolerance = 1e-6);
+
+/// Throws std::invalid_argument naming `name` unless is_rotation(R).
+void require_rotation(const Eigen::Matrix3d& R, const std::string& name);
+
+}  // namespace visualservo

@@ -1,0 +1,15 @@
+#pragma once
+/// Skew-symmetric (cross-product) matrix [a]x, so that [a]x b = a x b.
+
+#include <Eigen/Core>
+
+namespace visualservo {
+
+/// [a]x of a 3-vector a (any unit): [[0, -a3, a2], [a3, 0, -a1], [-a2, a1, 0]].
+Eigen::Matrix3d skew(const Eigen::Vector3d& a);
+
+/// The vector a of a skew-symmetric matrix [a]x, read from the antisymmetric part of `m`:
+/// vee(m) = (m32 - m23, m13 - m31, m21 - m12) / 2.
+Eigen::Vector3d vee(const Eigen::Matrix3d& m);
+
+}  // namespace visualservo

@@ -1,0 +1,79 @@
+#include "visualservo/camera/pixel_noise.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "visualservo/core/checks.hpp"
+
+namespace visualservo {
+
+PixelNoise::PixelNoise(NoiseKind kind, double amplitude_u, double amplitude_v, std::uint64_t seed)
+    : kind_(kind), amplitude_u_(amplitude_u), amplitude_v_(amplitude_v), random_(seed) {
+  require_non_negative(amplitude_u, "amplitude_u");
+  require_non_negative(amplitude_v, "amplitude_v");
+}
+
+PixelNoise PixelNoise::uniform(double half_width_u, double half_width_v, std::uint64_t seed) {
+  return PixelNoise(NoiseKind::kUniform, half_width_u, half_width_v, seed);
+}
+
+PixelNoise PixelNoise::gaussian(double sigma_u, double sigma_v, std::uint64_t seed) {
+  return PixelNoise(NoiseKind::kGaussian, sigma_u, sigma_v, seed);
+}
+
+PixelNoise PixelNoise::none() { return PixelNoise(NoiseKind::kNone, 0.0, 0.0, 0); }
+
+double PixelNoise::sample(double amplitude) {
+  switch (kind_) {
+    case NoiseKind::kUniform:
+      return random_.uniform_symmetric(amplitude);
+    case NoiseKind::kGaussian:
+      return amplitude * random_.normal();
+    case NoiseKind::kNone:
+      break;
+  }
+  return 0.0;
+}
+
+void PixelNoise::apply_in_place(Eigen::Ref<Points2> pixels) {
+  if (kind_ == NoiseKind::kNone) return;
+  for (Eigen::Index i = 0; i < pixels.rows(); ++i) {
+    pixels(i, 0) += sample(amplitude_u_);
+    pixels(i, 1) += sample(amplitude_v_);
+  }
+}
+
+Points2 PixelNoise::apply(const Eigen::Ref<const Points2>& pixels) {
+  require_finite(pixels, "pixels");
+  Points2 noisy = pixels;
+  apply_in_place(noisy);
+  return noisy;
+}
+
+void PixelNoise::reseed(std::uint64_t seed) { random_ = Random(seed); }
+
+std::string PixelNoise::repr() const {
+  std::ostringstream os;
+  const char* name = kind_ == NoiseKind::kUniform    ? "uniform"
+                     : kind_ == NoiseKind::kGaussian ? "gaussian"
+                                                     : "none";
+  os << "PixelNoise(kind='" << name << "', amplitude_u=" << amplitude_u_
+     << ", amplitude_v=" << amplitude_v_ << ", seed=" << random_.seed() << ")";
+  return os.str();
+}
+
+void quantize_in_place(Eigen::Ref<Points2> pixels, double step) {
+  require_positive(step, "step");
+  for (Eigen::Index i = 0; i < pixels.rows(); ++i) {
+    for (Eigen::Index j = 0; j < 2; ++j) pixels(i, j) = step * std::round(pixels(i, j) / step);
+  }
+}
+
+Points2 quantize(const Eigen::Ref<const Points2>& pixels, double step) {
+  require_finite(pixels, "pixels");
+  Points2 q = pixels;
+  quantize_in_place(q, step);
+  return q;
+}
+
+}  // namespace visualservo

@@ -1,0 +1,63 @@
+#include "visualservo/geometry/rotation.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+#include "visualservo/core/checks.hpp"
+#include "visualservo/geometry/sinc.hpp"
+#include "visualservo/geometry/skew.hpp"
+
+namespace visualservo {
+
+Eigen::Matrix3d rotation(const Eigen::Vector3d& theta_u) {
+  const double theta = theta_u.norm();
+  const Eigen::Matrix3d W = skew(theta_u);
+  return Eigen::Matrix3d::Identity() + sinc(theta) * W + one_minus_cos_over_theta2(theta) * W * W;
+}
+
+Eigen::Vector3d thetau_unchecked(const Eigen::Matrix3d& R) {
+  const double cos_theta = 0.5 * (R.trace() - 1.0);
+  const Eigen::Vector3d w = vee(R);  // = sin(theta) u
+  const double sin_theta = w.norm();
+  const double theta = std::atan2(sin_theta, cos_theta);
+  if (cos_theta > -0.5) {
+    // theta < 120 deg: u theta = w theta / sin(theta), the ratio by its series near 0.
+    return w / sinc(theta);
+  }
+  // theta near pi: (R + R^t)/2 - cos(theta) I = (1 - cos(theta)) u u^t. Take the column with
+  // the largest diagonal entry, then the sign of u from w = sin(theta) u.
+  const Eigen::Matrix3d B =
+      0.5 * (R + R.transpose()) - cos_theta * Eigen::Matrix3d::Identity();
+  Eigen::Index i = 0;
+  B.diagonal().maxCoeff(&i);
+  Eigen::Vector3d u = B.col(i).normalized();
+  if (u.dot(w) < 0.0) u = -u;
+  return theta * u;
+}
+
+Eigen::Vector3d thetau(const Eigen::Matrix3d& R) {
+  require_rotation(R, "R");
+  return thetau_unchecked(R);
+}
+
+bool is_rotation(const Eigen::Matrix3d& R, double tolerance) {
+  if (!R.allFinite()) return false;
+  const double orthogonality =
+      (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  return orthogonality <= tolerance && R.determinant() > 0.0;
+}
+
+void require_rotation(const Eigen::Matrix3d& R, const std::string& name) {
+  require_finite(R, name);
+  const double orthogonality =
+      (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orthogonality > 1e-6) {
+    std::ostringstream os;
+    os << "is not a rotation matrix: max |R^t R - I| = " << orthogonality << " > 1e-6";
+    fail_argument(name, os.str());
+  }
+  if (R.determinant() <= 0.0) fail_argument(name, "is not a rotation matrix: det(R) <= 0");
+}
+
+}  // namespace visualservo

@@ -11,6 +11,7 @@
 namespace visualservo {
 
 Eigen::Matrix3d rotation(const Eigen::Vector3d& theta_u) {
+  require_finite(theta_u, "thetau");
   const double theta = theta_u.norm();
   const Eigen::Matrix3d W = skew(theta_u);
   return Eigen::Matrix3d::Identity() + sinc(theta) * W + one_minus_cos_over_theta2(theta) * W * W;

@@ -7,7 +7,7 @@
 namespace visualservo {
 
 /// R(u theta) = exp([u theta]x) by Rodrigues' formula, eq. (68). `theta_u` in radians (any
-/// norm); stable near theta = 0.
+/// norm); stable near theta = 0. Throws std::invalid_argument for NaN/inf.
 Eigen::Matrix3d rotation(const Eigen::Vector3d& theta_u);
 
 /// The rotation vector u theta of a rotation matrix, theta in [0, pi]. Accurate near theta = 0

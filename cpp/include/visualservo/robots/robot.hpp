@@ -1,0 +1,184 @@
+#pragma once
+/// The abstract 6-DOF robot of the simulation: joint state and limits, forward kinematics bTe(q),
+/// the end-effector Jacobian, the damped least-squares inversion of a twist into joint
+/// velocities, velocity-limit scaling and the integration of the joint state.
+///
+/// Conventions (CONVENTIONS.md): frames b (robot base) and e (end-effector); SI units (m for
+/// prismatic joints, rad for revolute ones); a twist (v, omega) is translation first and is the
+/// twist of frame e expressed in e, so that for a joint velocity qdot held over a short dt
+///   bTe(q + qdot dt) ~= bTe(q) * exp_twist(J(q) qdot, dt).
+/// All per-iteration methods (forward_kinematics, bTe, jacobian, joint_velocities,
+/// velocity_scale, step, joint_limit_distance) use fixed-size matrices only: no heap allocation.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "visualservo/core/types.hpp"
+
+namespace visualservo {
+
+/// A joint-space vector of a 6-DOF robot: joint positions (m or rad), velocities (m/s or
+/// rad/s) or limits, one entry per joint in the robot's joint order.
+using JointVector = Vector6d;
+
+/// Joint position and velocity limits of a robot. A bound may be infinite (an unlimited joint)
+/// but never NaN.
+struct JointLimits {
+  /// Lower joint positions (m or rad); lower < upper for every joint.
+  JointVector lower;
+  /// Upper joint positions (m or rad).
+  JointVector upper;
+  /// Largest joint speeds |qdot_i| (m/s or rad/s), > 0 (may be +inf).
+  JointVector velocity;
+
+  /// No joint limit and no velocity limit: every bound infinite.
+  static JointLimits unlimited();
+};
+
+/// Throws std::invalid_argument naming the offending bound unless every lower < upper (no NaN)
+/// and every velocity limit > 0 (no NaN).
+void validate_joint_limits(const JointLimits& limits);
+
+/// Parameters of the damped least-squares inverse of the Jacobian (units of the Jacobian's
+/// singular values: they mix m and rad, so thresholds are in those units).
+struct DampingOptions {
+  /// Singular value below which damping is applied and the configuration reported as singular
+  /// (>= 0; 0 disables damping, singular values of exactly 0 are then truncated).
+  double singular_threshold = 0.05;
+  /// Damping factor lambda applied when the smallest singular value reaches 0 (>= 0). The damping
+  /// grows smoothly as lambda^2 = (1 - (s_min / singular_threshold)^2) max_damping^2, so every
+  /// inverted singular value gain s / (s^2 + lambda^2) stays below 1 / (2 lambda).
+  double max_damping = 0.05;
+};
+
+/// Throws std::invalid_argument unless both options are finite and >= 0.
+void validate_damping_options(const DampingOptions& options);
+
+/// The joint velocities that realise a desired end-effector twist, with the diagnostics of the
+/// inversion. Fixed size: returned by value without heap allocation.
+struct JointVelocities {
+  /// Joint velocities (m/s or rad/s) after damping and uniform velocity-limit scaling.
+  JointVector qdot = JointVector::Zero();
+  /// The twist J qdot actually produced (frame e, translation first, m/s and rad/s); equals the
+  /// requested twist away from singularities when no velocity limit is active.
+  Twist achieved_twist = Twist::Zero();
+  /// Manipulability |det J| = product of the singular values of J.
+  double manipulability = 0.0;
+  /// Smallest singular value of J.
+  double min_singular_value = 0.0;
+  /// Condition number s_max / s_min of J (+inf if s_min = 0).
+  double condition_number = 0.0;
+  /// Damping factor lambda used (0 away from singularities).
+  double damping = 0.0;
+  /// True if min_singular_value < DampingOptions::singular_threshold (damping active).
+  bool singular = false;
+  /// Uniform factor in (0, 1] applied to the whole joint velocity vector so that every
+  /// |qdot_i| <= velocity limit i; the direction of qdot is kept.
+  double velocity_scale = 1.0;
+  /// True if velocity_scale < 1.
+  bool velocity_limited = false;
+};
+
+/// The outcome of Robot::step.
+struct StepResult {
+  /// True if a joint would have passed one of its position limits and was clamped to it.
+  bool limit_reached = false;
+  /// Index (0-based) of the first clamped joint, -1 if none.
+  int joint = -1;
+  /// Per joint: clamped to a limit during this step.
+  Eigen::Array<bool, 6, 1> clamped = Eigen::Array<bool, 6, 1>::Constant(false);
+  /// Uniform velocity-limit scaling applied to qdot before integrating (see JointVelocities).
+  double velocity_scale = 1.0;
+};
+
+/// Abstract 6-DOF robot. Concrete models: FreeFlyingCamera, CartesianGantry, Pa10Arm.
+class Robot {
+ public:
+  /// Number of degrees of freedom of every robot of the library.
+  static constexpr int kDof = 6;
+
+  virtual ~Robot() = default;
+
+  /// The model's name, e.g. "Pa10Arm".
+  virtual std::string name() const = 0;
+  /// A readable summary (name, joint positions, limits).
+  virtual std::string repr() const;
+
+  /// Number of joints, 6.
+  int dof() const { return kDof; }
+
+  /// Current joint positions (m or rad).
+  const JointVector& q() const { return q_; }
+  /// Sets the joint positions. Throws std::invalid_argument if q is not finite or outside the
+  /// joint limits.
+  virtual void set_q(const JointVector& q);
+
+  /// Joint position and velocity limits.
+  const JointLimits& limits() const { return limits_; }
+  const JointVector& lower_limits() const { return limits_.lower; }
+  const JointVector& upper_limits() const { return limits_.upper; }
+  const JointVector& velocity_limits() const { return limits_.velocity; }
+  /// Replaces the joint position limits. Throws std::invalid_argument if a lower limit is not
+  /// below its upper limit, a bound is NaN, or the current q lies outside the new limits.
+  virtual void set_joint_limits(const JointVector& lower, const JointVector& upper);
+  /// Replaces the joint velocity limits (each > 0, may be +inf).
+  void set_velocity_limits(const JointVector& velocity);
+  /// True if lower <= q <= upper for every joint.
+  bool within_limits(const JointVector& q) const;
+
+  /// Forward kinematics bTe(q): pose of the end-effector (flange) frame in the base frame.
+  /// Throws std::invalid_argument if q is not finite.
+  virtual Pose forward_kinematics(const JointVector& q) const = 0;
+  /// bTe at the current joint positions.
+  virtual Pose bTe() const { return forward_kinematics(q_); }
+
+  /// Geometric Jacobian eJ(q) (6 x 6): the twist of frame e expressed in frame e (translation
+  /// first) produced by the joint velocities, e_v = J qdot. Throws std::invalid_argument if q is
+  /// not finite.
+  virtual Matrix6d jacobian(const JointVector& q) const = 0;
+  /// eJ at the current joint positions.
+  Matrix6d jacobian() const { return jacobian(q_); }
+
+  /// Joint velocities realising the end-effector twist `e_twist` (frame e, m/s and rad/s) at the
+  /// current q: damped least-squares inverse of J (see DampingOptions), then uniform scaling to
+  /// the velocity limits. Throws std::invalid_argument for a non-finite twist or bad options.
+  virtual JointVelocities joint_velocities(const Twist& e_twist,
+                                           const DampingOptions& options = DampingOptions()) const;
+
+  /// The uniform factor s in (0, 1] such that s |qdot_i| <= velocity limit i for every joint
+  /// (1 if qdot already respects the limits).
+  double velocity_scale(const JointVector& qdot) const;
+
+  /// Holds `qdot` (m/s or rad/s) for `dt` seconds (> 0): qdot is first scaled uniformly to the
+  /// velocity limits, then q <- q + qdot dt, each joint clamped to its position limits. Reports
+  /// which joint reached a limit. Throws std::invalid_argument for non-finite qdot or dt <= 0.
+  StepResult step(const JointVector& qdot, double dt);
+
+  /// Distance of q to the nearest joint position limit, normalised by the joint's range:
+  /// min_i min(q_i - lower_i, upper_i - q_i) / (upper_i - lower_i), in [0, 0.5] inside the
+  /// limits (negative outside). Joints with an infinite range are ignored; +inf if no joint has
+  /// a finite range (e.g. FreeFlyingCamera).
+  double joint_limit_distance(const JointVector& q) const;
+  /// The same at the current q.
+  double joint_limit_distance() const { return joint_limit_distance(q_); }
+
+ protected:
+  /// Validates and stores limits and the initial q (within the limits).
+  Robot(const JointLimits& limits, const JointVector& q);
+
+  /// Integrates an already scaled, finite qdot over dt > 0 and fills the clamping fields of
+  /// `result`. The default adds qdot dt to q and clamps to the limits.
+  virtual void integrate(const JointVector& qdot, double dt, StepResult& result);
+
+  /// Throws std::invalid_argument naming `name` if q is not finite.
+  static void require_finite_q(const JointVector& q, const char* name);
+
+  /// The damped least-squares inversion of a given Jacobian (shared by the models).
+  JointVelocities damped_inverse(const Matrix6d& J, const Twist& e_twist,
+                                 const DampingOptions& options) const;
+
+  JointVector q_;
+  JointLimits limits_;
+};
+
+}  // namespace visualservo

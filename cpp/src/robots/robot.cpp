@@ -1,0 +1,209 @@
+#include "visualservo/robots/robot.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "visualservo/core/checks.hpp"
+
+namespace visualservo {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void write_vector(std::ostream& os, const JointVector& v) {
+  os << "[";
+  for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v(i);
+  os << "]";
+}
+
+}  // namespace
+
+JointLimits JointLimits::unlimited() {
+  return JointLimits{JointVector::Constant(-kInf), JointVector::Constant(kInf),
+                     JointVector::Constant(kInf)};
+}
+
+void validate_joint_limits(const JointLimits& limits) {
+  for (int i = 0; i < Robot::kDof; ++i) {
+    const double lo = limits.lower(i);
+    const double hi = limits.upper(i);
+    const double v = limits.velocity(i);
+    if (std::isnan(lo)) fail_argument("lower_limits", "joint " + std::to_string(i) + " is NaN");
+    if (std::isnan(hi)) fail_argument("upper_limits", "joint " + std::to_string(i) + " is NaN");
+    if (!(lo < hi)) {
+      std::ostringstream os;
+      os << "joint " << i << ": lower limit " << lo << " must be < upper limit " << hi;
+      fail_argument("lower_limits", os.str());
+    }
+    if (std::isnan(v) || !(v > 0.0)) {
+      std::ostringstream os;
+      os << "joint " << i << ": must be > 0, got " << v;
+      fail_argument("velocity_limits", os.str());
+    }
+  }
+}
+
+void validate_damping_options(const DampingOptions& options) {
+  require_non_negative(options.singular_threshold, "singular_threshold");
+  require_non_negative(options.max_damping, "max_damping");
+}
+
+Robot::Robot(const JointLimits& limits, const JointVector& q) : q_(q), limits_(limits) {
+  validate_joint_limits(limits_);
+  require_finite_q(q, "q");
+  if (!within_limits(q)) {
+    std::ostringstream os;
+    os << "initial configuration ";
+    write_vector(os, q);
+    os << " is outside the joint limits";
+    fail_argument("q", os.str());
+  }
+}
+
+std::string Robot::repr() const {
+  std::ostringstream os;
+  os << name() << "(q=";
+  write_vector(os, q_);
+  os << ", lower_limits=";
+  write_vector(os, limits_.lower);
+  os << ", upper_limits=";
+  write_vector(os, limits_.upper);
+  os << ", velocity_limits=";
+  write_vector(os, limits_.velocity);
+  os << ")";
+  return os.str();
+}
+
+void Robot::require_finite_q(const JointVector& q, const char* name) {
+  if (!q.allFinite()) fail_argument(name, "contains NaN or inf");
+}
+
+void Robot::set_q(const JointVector& q) {
+  require_finite_q(q, "q");
+  for (int i = 0; i < kDof; ++i) {
+    if (q(i) < limits_.lower(i) || q(i) > limits_.upper(i)) {
+      std::ostringstream os;
+      os << "joint " << i << " = " << q(i) << " is outside its limits [" << limits_.lower(i)
+         << ", " << limits_.upper(i) << "]";
+      fail_argument("q", os.str());
+    }
+  }
+  q_ = q;
+}
+
+void Robot::set_joint_limits(const JointVector& lower, const JointVector& upper) {
+  JointLimits next{lower, upper, limits_.velocity};
+  validate_joint_limits(next);
+  for (int i = 0; i < kDof; ++i) {
+    if (q_(i) < lower(i) || q_(i) > upper(i)) {
+      std::ostringstream os;
+      os << "the current joint " << i << " = " << q_(i) << " is outside the new limits ["
+         << lower(i) << ", " << upper(i) << "]; set q first";
+      fail_argument("lower_limits", os.str());
+    }
+  }
+  limits_ = next;
+}
+
+void Robot::set_velocity_limits(const JointVector& velocity) {
+  JointLimits next{limits_.lower, limits_.upper, velocity};
+  validate_joint_limits(next);
+  limits_ = next;
+}
+
+bool Robot::within_limits(const JointVector& q) const {
+  return (q.array() >= limits_.lower.array()).all() && (q.array() <= limits_.upper.array()).all();
+}
+
+JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
+                                      const DampingOptions& options) const {
+  validate_damping_options(options);
+  if (!e_twist.allFinite()) fail_argument("e_twist", "contains NaN or inf");
+  JointVelocities out;
+  const Eigen::JacobiSVD<Matrix6d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vector6d s = svd.singularValues();  // non-negative, in decreasing order
+  const double s_max = s(0);
+  const double s_min = s(kDof - 1);
+  out.min_singular_value = s_min;
+  out.manipulability = s.prod();
+  out.condition_number = s_min > 0.0 ? s_max / s_min : kInf;
+  double lambda2 = 0.0;
+  const double eps = options.singular_threshold;
+  if (s_min < eps) {
+    const double r = s_min / eps;
+    lambda2 = (1.0 - r * r) * options.max_damping * options.max_damping;
+    out.singular = true;
+  }
+  out.damping = std::sqrt(lambda2);
+  Vector6d projected = svd.matrixU().transpose() * e_twist;
+  for (int i = 0; i < kDof; ++i) {
+    const double denominator = s(i) * s(i) + lambda2;
+    projected(i) = denominator > 0.0 ? projected(i) * s(i) / denominator : 0.0;
+  }
+  out.qdot = svd.matrixV() * projected;
+  out.velocity_scale = velocity_scale(out.qdot);
+  if (out.velocity_scale < 1.0) {
+    out.qdot *= out.velocity_scale;
+    out.velocity_limited = true;
+  }
+  out.achieved_twist = J * out.qdot;
+  return out;
+}
+
+JointVelocities Robot::joint_velocities(const Twist& e_twist,
+                                        const DampingOptions& options) const {
+  return damped_inverse(jacobian(q_), e_twist, options);
+}
+
+double Robot::velocity_scale(const JointVector& qdot) const {
+  double scale = 1.0;
+  for (int i = 0; i < kDof; ++i) {
+    const double speed = std::abs(qdot(i));
+    // A relative margin keeps an already scaled vector unscaled (the scaling is idempotent).
+    if (speed > limits_.velocity(i) * (1.0 + 1e-12)) {
+      scale = std::min(scale, limits_.velocity(i) / speed);
+    }
+  }
+  return scale;
+}
+
+StepResult Robot::step(const JointVector& qdot, double dt) {
+  require_finite_q(qdot, "qdot");
+  if (!(std::isfinite(dt) && dt > 0.0)) require_positive(dt, "dt");
+  StepResult result;
+  result.velocity_scale = velocity_scale(qdot);
+  integrate(result.velocity_scale * qdot, dt, result);
+  return result;
+}
+
+void Robot::integrate(const JointVector& qdot, double dt, StepResult& result) {
+  for (int i = 0; i < kDof; ++i) {
+    double next = q_(i) + qdot(i) * dt;
+    if (next < limits_.lower(i)) {
+      next = limits_.lower(i);
+      result.clamped(i) = true;
+    } else if (next > limits_.upper(i)) {
+      next = limits_.upper(i);
+      result.clamped(i) = true;
+    }
+    if (result.clamped(i) && result.joint < 0) result.joint = i;
+    q_(i) = next;
+  }
+  result.limit_reached = result.joint >= 0;
+}
+
+double Robot::joint_limit_distance(const JointVector& q) const {
+  require_finite_q(q, "q");
+  double distance = kInf;
+  for (int i = 0; i < kDof; ++i) {
+    const double range = limits_.upper(i) - limits_.lower(i);
+    if (!std::isfinite(range)) continue;
+    const double d = std::min(q(i) - limits_.lower(i), limits_.upper(i) - q(i)) / range;
+    distance = std::min(distance, d);
+  }
+  return distance;
+}
+
+}  // namespace visualservo

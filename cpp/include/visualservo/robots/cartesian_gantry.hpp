@@ -42,12 +42,14 @@ class CartesianGantry : public Robot {
   explicit CartesianGantry(const JointLimits& limits = default_limits(),
                            const JointVector& q = home());
 
+  std::unique_ptr<Robot> clone() const override { return std::make_unique<CartesianGantry>(*this); }
   std::string name() const override { return "CartesianGantry"; }
 
   /// bTe(q) = Trans(q0, q1, q2) Rz(q3) Ry(q4) Rx(q5).
   Pose forward_kinematics(const JointVector& q) const override;
   /// eJ(q): columns (bRe^t x, bRe^t y, bRe^t z, 0) for the prismatic joints and
   /// (0, bRe^t z), (0, Rx(q5)^t y), (0, x) for yaw, pitch and roll (frame e, translation first).
+  using Robot::jacobian;
   Matrix6d jacobian(const JointVector& q) const override;
 
   /// Closed-form inverse kinematics: the joint positions giving `bTe`, with pitch in

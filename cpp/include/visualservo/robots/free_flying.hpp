@@ -27,6 +27,7 @@ class FreeFlyingCamera : public Robot {
   explicit FreeFlyingCamera(const Pose& bTe = Pose::Identity(),
                             const JointVector& velocity_limits = JointLimits::unlimited().velocity);
 
+  std::unique_ptr<Robot> clone() const override { return std::make_unique<FreeFlyingCamera>(*this); }
   std::string name() const override { return "FreeFlyingCamera"; }
   std::string repr() const override;
 
@@ -44,6 +45,7 @@ class FreeFlyingCamera : public Robot {
   /// pose(q.head(3), q.tail(3)).
   Pose forward_kinematics(const JointVector& q) const override;
   /// The identity: the generalised velocity is the twist of e in e.
+  using Robot::jacobian;
   Matrix6d jacobian(const JointVector& q) const override;
   /// qdot = e_twist (no inversion needed, never singular: singular values 1), then uniform
   /// scaling to the velocity limits.

@@ -80,12 +80,14 @@ class Pa10Arm : public Robot {
   /// A PA-10 with `limits` (validated) at joint positions `q` (within the limits).
   explicit Pa10Arm(const JointLimits& limits = default_limits(), const JointVector& q = home());
 
+  std::unique_ptr<Robot> clone() const override { return std::make_unique<Pa10Arm>(*this); }
   std::string name() const override { return "Pa10Arm"; }
 
   /// bTe(q) = A_1 ... A_6 of the DH table.
   Pose forward_kinematics(const JointVector& q) const override;
   /// eJ(q): column i = (z_{i-1} x (o_6 - o_{i-1}), z_{i-1}) in the base frame, rotated into e
   /// by bRe^t (frame e, translation first).
+  using Robot::jacobian;
   Matrix6d jacobian(const JointVector& q) const override;
 };
 

@@ -11,6 +11,7 @@
 /// velocity_scale, step, joint_limit_distance) use fixed-size matrices only: no heap allocation.
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "visualservo/core/types.hpp"
@@ -98,6 +99,10 @@ class Robot {
   static constexpr int kDof = 6;
 
   virtual ~Robot() = default;
+
+  /// An independent copy of the robot (same model, limits and state), e.g. one per simulation
+  /// run or thread.
+  virtual std::unique_ptr<Robot> clone() const = 0;
 
   /// The model's name, e.g. "Pa10Arm".
   virtual std::string name() const = 0;

@@ -1,0 +1,98 @@
+#pragma once
+/// The task-function control law v = -lambda L^+ (s - s*), eqs. (36)/(44), with a robust
+/// pseudo-inverse, an optional twist saturation and the camera-to-end-effector twist.
+
+#include <string>
+
+#include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/pseudo_inverse.hpp"
+#include "visualservo/core/types.hpp"
+#include "visualservo/features/feature_base.hpp"
+
+namespace visualservo {
+
+/// Numerical state of the inversion of L in the last compute.
+/// kOk: full rank, condition number below the limit. kIllConditioned: full rank but
+/// condition number above the limit (the twist is computed, but take care). kSingular: some
+/// singular values fell below the relative threshold and were dropped (truncated SVD): the
+/// twist is the minimum-norm solution of the remaining part, finite but not the full law.
+enum class ControlStatus { kOk, kIllConditioned, kSingular };
+
+/// "ok", "ill_conditioned", "singular".
+const char* control_status_name(ControlStatus status);
+
+/// The result of one control step.
+struct ControlOutput {
+  /// Camera twist (v, omega) in the camera frame (m/s, rad/s), after saturation.
+  Twist twist = Twist::Zero();
+  /// The same motion as the end-effector twist: twist_transform(eTc) * twist.
+  Twist twist_e = Twist::Zero();
+  ControlStatus status = ControlStatus::kOk;
+  /// sigma_max / sigma_min of L (+inf if singular).
+  double condition_number = 0.0;
+  /// Numerical rank of L (singular values above the threshold), at most 6.
+  int rank = 0;
+  /// The gain lambda used (1/s).
+  double gain = 0.0;
+  /// ||e|| (Euclidean norm of the error vector).
+  double error_norm = 0.0;
+  /// Factor in (0, 1] applied by the saturation (1: not saturated).
+  double saturation_scale = 1.0;
+};
+
+/// v = -lambda(||e||) L^+ e, eq. (44), for any stacked L (m x 6) and e (m); or
+/// v = -lambda L^-1 e, eq. (72), with a closed-form inverse (pose features). The twist is then
+/// scaled as a whole, if needed, so that ||v|| <= max_linear_speed and ||omega|| <=
+/// max_angular_speed (direction kept), and moved to the end effector through eTc.
+///
+/// Per iteration: law.compute(f.interaction_matrix(), f.error()) or
+/// law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()); no heap allocation
+/// once the law has seen the size of L. Throws std::invalid_argument for mismatched sizes or
+/// non-finite input; never returns NaN.
+class ControlLaw {
+ public:
+  /// `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
+  /// `condition_limit`: condition number above which the status is kIllConditioned (> 1).
+  explicit ControlLaw(const AdaptiveGain& gain = AdaptiveGain(0.5), double singular_threshold = 1e-6,
+                      double condition_limit = 1e6);
+
+  /// Twist from L (m x 6) and e (m,).
+  const ControlOutput& compute(const Eigen::Ref<const InteractionMatrix>& L,
+                               const Eigen::Ref<const Eigen::VectorXd>& e);
+  /// Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
+  /// (equal to that of L).
+  const ControlOutput& compute_with_inverse(const Matrix6d& L_inverse,
+                                            const Eigen::Ref<const Eigen::VectorXd>& e);
+
+  /// Saturation limits (m/s, rad/s; > 0, +inf = none).
+  void set_saturation(double max_linear_speed, double max_angular_speed);
+  /// Pose of the camera in the end-effector frame (default identity).
+  void set_eTc(const Pose& eTc);
+  void set_gain(const AdaptiveGain& gain) { gain_ = gain; }
+
+  const AdaptiveGain& gain() const { return gain_; }
+  double max_linear_speed() const { return max_linear_; }
+  double max_angular_speed() const { return max_angular_; }
+  double singular_threshold() const { return pinv_.relative_threshold(); }
+  double condition_limit() const { return condition_limit_; }
+  const Pose& eTc() const { return eTc_; }
+  /// The output of the last compute.
+  const ControlOutput& last() const { return out_; }
+  /// The pseudo-inverse of the last compute (singular values, rank).
+  const PseudoInverse& pseudo_inverse() const { return pinv_; }
+  std::string repr() const;
+
+ private:
+  void finish(const Vector6d& raw_twist, double lambda);
+
+  AdaptiveGain gain_;
+  double condition_limit_;
+  double max_linear_, max_angular_;
+  Pose eTc_;
+  Matrix6d V_ec_;
+  PseudoInverse pinv_;
+  Eigen::JacobiSVD<Matrix6d> svd_;
+  ControlOutput out_;
+};
+
+}  // namespace visualservo

@@ -1,0 +1,95 @@
+#pragma once
+/// The common state of every visual feature family: value s, desired value s*, error
+/// e = s - s* (eq. 25) and the stacked interaction matrix L with s_dot = L v (eq. 1).
+///
+/// Per-iteration use (e.g. in a simulation loop), with no heap allocation once the sizes are
+/// set (the first update after set_desired sizes the workspaces; later updates reuse them):
+///
+///     ImagePointFeatures f(camera);           // once
+///     f.set_desired(pixels_star, depths_star);// once
+///     ControlLaw law(AdaptiveGain(0.5));      // once
+///     loop:
+///       f.update(pixels, depths);             // s, e and L
+///       const ControlOutput& out = law.compute(f.interaction_matrix(), f.error());
+///       // out.twist: camera twist (v, omega), out.status: ok / ill_conditioned / singular
+///
+/// L always relates s_dot to the twist (v, omega) of the controlled camera expressed in the
+/// camera frame (for a stereo rig: the cyclopean frame), translation first (CONVENTIONS.md).
+
+#include <Eigen/Core>
+#include <string>
+
+#include "visualservo/core/types.hpp"
+
+namespace visualservo {
+
+/// A stacked interaction matrix: one row per feature coordinate, 6 columns (v, omega).
+using InteractionMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+
+/// Where an image-point interaction matrix is evaluated (Chaumette 1998): at the current
+/// features and depths, at the desired ones (constant L*), or the mean (L + L*) / 2.
+enum class InteractionChoice { kCurrent, kDesired, kMean };
+
+/// Base of the feature families: owns s, s*, e and L and their accessors. Not polymorphic:
+/// each family adds its own update(...) taking what its sensor measures.
+class FeatureBase {
+ public:
+  /// Number of feature coordinates (rows of L); 0 until the desired value is set.
+  Eigen::Index dimension() const { return s_star_.size(); }
+  /// True once the desired value s* is set.
+  bool has_desired() const { return has_desired_; }
+  /// True once update(...) has computed s, e and L.
+  bool has_value() const { return has_value_; }
+  /// Current feature vector s (dimension()).
+  const Eigen::VectorXd& value() const { return s_; }
+  /// Desired feature vector s*.
+  const Eigen::VectorXd& desired() const { return s_star_; }
+  /// Error e = s - s*, eq. (25).
+  const Eigen::VectorXd& error() const { return e_; }
+  /// Interaction matrix L (dimension() x 6) of the last update, camera-frame twist.
+  const InteractionMatrix& interaction_matrix() const { return L_; }
+
+ protected:
+  FeatureBase() = default;
+  /// Throws std::invalid_argument naming `function` unless set_desired was called.
+  void require_desired(const char* function) const;
+  /// e = s - s*, marks the value as set.
+  void finish_update();
+
+  Eigen::VectorXd s_, s_star_, e_;
+  InteractionMatrix L_;
+  bool has_desired_ = false;
+  bool has_value_ = false;
+};
+
+/// Throws std::invalid_argument naming `name` if `count` < `minimum` points.
+void require_point_count(Eigen::Index count, Eigen::Index minimum, const char* name);
+
+/// Throws std::invalid_argument naming `name` if `count` differs from `expected` (the number
+/// of points of the desired features).
+void require_same_count(Eigen::Index count, Eigen::Index expected, const char* name);
+
+/// Throws std::invalid_argument naming `name` unless every depth is finite and > 0.
+void require_positive_depths(const Eigen::Ref<const Eigen::VectorXd>& depths, const char* name);
+
+/// Throws std::invalid_argument naming `name` unless every point is finite with Z > 0.
+void require_points_in_front(const Eigen::Ref<const Points3>& points, const char* name);
+
+/// Throws std::invalid_argument naming `name` unless every coefficient is finite. Builds no
+/// string unless it throws (safe on the per-iteration path).
+template <typename Derived>
+void require_all_finite(const Eigen::DenseBase<Derived>& m, const char* name);
+
+/// Name of an InteractionChoice: "current", "desired", "mean".
+const char* interaction_choice_name(InteractionChoice choice);
+/// The InteractionChoice of a name; throws std::invalid_argument for an unknown name.
+InteractionChoice interaction_choice_from_name(const std::string& name);
+
+[[noreturn]] void fail_not_finite(const char* name);
+
+template <typename Derived>
+void require_all_finite(const Eigen::DenseBase<Derived>& m, const char* name) {
+  if (!m.allFinite()) fail_not_finite(name);
+}
+
+}  // namespace visualservo

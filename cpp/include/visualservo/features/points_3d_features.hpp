@@ -1,0 +1,34 @@
+#pragma once
+/// 3D point coordinates in the camera frame, s_i = p_i, with the interaction matrix of eq. (16).
+
+#include <string>
+
+#include "visualservo/camera/camera.hpp"
+#include "visualservo/features/linear_point_features.hpp"
+
+namespace visualservo {
+
+/// s = (p_1, ..., p_n) in metres, camera frame; L_i = [-I, [p_i]x], eq. (16). At least 3
+/// points. The points come from a reconstruction (stereo triangulation, pose estimation:
+/// update_from_points) or from pixels and depth estimates (update).
+class Points3DFeatures : public LinearPointFeatures {
+ public:
+  /// `camera` is used only to back-project pixels in update / set_desired.
+  explicit Points3DFeatures(const Camera& camera);
+
+  /// Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).
+  void set_desired(const Eigen::Ref<const Points2>& pixels, const Eigen::Ref<const Eigen::VectorXd>& depths);
+  /// Measured pixels (n, 2) and depth estimates (n,): p_i = Z_i K^-1 (u_i, v_i, 1).
+  void update(const Eigen::Ref<const Points2>& pixels, const Eigen::Ref<const Eigen::VectorXd>& depths);
+
+  const Camera& camera() const { return camera_; }
+  std::string repr() const;
+
+ private:
+  void fill(const Eigen::Ref<const Points2>& pixels, const Eigen::Ref<const Eigen::VectorXd>& depths,
+            Eigen::VectorXd& s) const;
+  Camera camera_;
+  Eigen::Matrix3d K_inverse_;
+};
+
+}  // namespace visualservo

@@ -1,0 +1,32 @@
+#pragma once
+/// Pixels combined with depth, s_i = (u_i Z_i, v_i Z_i, Z_i) = K p_i, eq. (4), with the
+/// interaction matrix of eqs. (5)/(6).
+
+#include <string>
+
+#include "visualservo/camera/camera.hpp"
+#include "visualservo/features/linear_point_features.hpp"
+
+namespace visualservo {
+
+/// s = (u_1 Z_1, v_1 Z_1, Z_1, ...) (pixel-metres and metres); L_i = [-K, K [K^-1 s_i]x],
+/// eq. (6). At least 3 points.
+class PointsWithDepthFeatures : public LinearPointFeatures {
+ public:
+  explicit PointsWithDepthFeatures(const Camera& camera);
+
+  /// Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).
+  void set_desired(const Eigen::Ref<const Points2>& pixels, const Eigen::Ref<const Eigen::VectorXd>& depths);
+  /// Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0), eq. (4).
+  void update(const Eigen::Ref<const Points2>& pixels, const Eigen::Ref<const Eigen::VectorXd>& depths);
+
+  const Camera& camera() const { return camera_; }
+  std::string repr() const;
+
+ private:
+  void fill(const Eigen::Ref<const Points2>& pixels, const Eigen::Ref<const Eigen::VectorXd>& depths,
+            Eigen::VectorXd& s) const;
+  Camera camera_;
+};
+
+}  // namespace visualservo

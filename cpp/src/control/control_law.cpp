@@ -1,0 +1,124 @@
+#include "visualservo/control/control_law.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "visualservo/core/checks.hpp"
+#include "visualservo/geometry/twist_transform.hpp"
+
+namespace visualservo {
+
+const char* control_status_name(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::kIllConditioned:
+      return "ill_conditioned";
+    case ControlStatus::kSingular:
+      return "singular";
+    case ControlStatus::kOk:
+      break;
+  }
+  return "ok";
+}
+
+ControlLaw::ControlLaw(const AdaptiveGain& gain, double singular_threshold, double condition_limit)
+    : gain_(gain),
+      condition_limit_(condition_limit),
+      max_linear_(std::numeric_limits<double>::infinity()),
+      max_angular_(std::numeric_limits<double>::infinity()),
+      eTc_(Pose::Identity()),
+      V_ec_(Matrix6d::Identity()),
+      pinv_(singular_threshold) {
+  if (!(condition_limit > 1.0)) fail_argument("condition_limit", "must be > 1");
+}
+
+void ControlLaw::set_saturation(double max_linear_speed, double max_angular_speed) {
+  if (!(max_linear_speed > 0.0)) fail_argument("max_linear_speed", "must be > 0 (inf: none)");
+  if (!(max_angular_speed > 0.0)) fail_argument("max_angular_speed", "must be > 0 (inf: none)");
+  max_linear_ = max_linear_speed;
+  max_angular_ = max_angular_speed;
+}
+
+void ControlLaw::set_eTc(const Pose& eTc) {
+  if (!eTc.matrix().allFinite()) fail_argument("eTc", "contains NaN or inf");
+  eTc_ = eTc;
+  V_ec_ = twist_transform(eTc);
+}
+
+const ControlOutput& ControlLaw::compute(const Eigen::Ref<const InteractionMatrix>& L,
+                                         const Eigen::Ref<const Eigen::VectorXd>& e) {
+  if (e.size() != L.rows()) {
+    std::ostringstream os;
+    os << "has size " << e.size() << " but L has " << L.rows() << " rows";
+    fail_argument("e", os.str());
+  }
+  if (!e.allFinite()) fail_argument("e", "contains NaN or inf");
+  pinv_.compute(L);
+  Vector6d x;
+  pinv_.solve(e, x);
+  out_.error_norm = e.norm();
+  out_.rank = pinv_.rank();
+  out_.condition_number = pinv_.condition_number();
+  if (out_.rank < 6) {
+    out_.status = ControlStatus::kSingular;
+  } else if (out_.condition_number > condition_limit_) {
+    out_.status = ControlStatus::kIllConditioned;
+  } else {
+    out_.status = ControlStatus::kOk;
+  }
+  finish(x, gain_.value(out_.error_norm));
+  return out_;
+}
+
+const ControlOutput& ControlLaw::compute_with_inverse(const Matrix6d& L_inverse,
+                                                      const Eigen::Ref<const Eigen::VectorXd>& e) {
+  if (e.size() != 6) {
+    std::ostringstream os;
+    os << "has size " << e.size() << " but L^-1 is 6 x 6";
+    fail_argument("e", os.str());
+  }
+  if (!e.allFinite()) fail_argument("e", "contains NaN or inf");
+  if (!L_inverse.allFinite()) fail_argument("L_inverse", "contains NaN or inf");
+  svd_.compute(L_inverse);
+  const Vector6d& sigma = svd_.singularValues();
+  out_.error_norm = e.norm();
+  out_.condition_number =
+      sigma(5) > 0.0 ? sigma(0) / sigma(5) : std::numeric_limits<double>::infinity();
+  out_.rank = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (sigma(i) > singular_threshold() * sigma(0) && sigma(i) > 0.0) ++out_.rank;
+  }
+  if (out_.rank < 6) {
+    out_.status = ControlStatus::kSingular;
+  } else if (out_.condition_number > condition_limit_) {
+    out_.status = ControlStatus::kIllConditioned;
+  } else {
+    out_.status = ControlStatus::kOk;
+  }
+  const Vector6d x = L_inverse * e;
+  finish(x, gain_.value(out_.error_norm));
+  return out_;
+}
+
+void ControlLaw::finish(const Vector6d& raw, double lambda) {
+  out_.gain = lambda;
+  out_.twist = -lambda * raw;
+  double scale = 1.0;
+  const double v = out_.twist.head<3>().norm();
+  const double w = out_.twist.tail<3>().norm();
+  if (v > max_linear_) scale = std::min(scale, max_linear_ / v);
+  if (w > max_angular_) scale = std::min(scale, max_angular_ / w);
+  out_.saturation_scale = scale;
+  if (scale < 1.0) out_.twist *= scale;
+  out_.twist_e.noalias() = V_ec_ * out_.twist;
+}
+
+std::string ControlLaw::repr() const {
+  std::ostringstream os;
+  os << "ControlLaw(gain=" << gain_.repr() << ", singular_threshold=" << singular_threshold()
+     << ", condition_limit=" << condition_limit_ << ", max_linear_speed=" << max_linear_
+     << ", max_angular_speed=" << max_angular_ << ")";
+  return os.str();
+}
+
+}  // namespace visualservo

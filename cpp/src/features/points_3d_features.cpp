@@ -1,0 +1,48 @@
+#include "visualservo/features/points_3d_features.hpp"
+
+#include <sstream>
+
+namespace visualservo {
+
+Points3DFeatures::Points3DFeatures(const Camera& camera)
+    : LinearPointFeatures(Eigen::Matrix3d::Identity()),
+      camera_(camera),
+      K_inverse_(camera.K_inverse()) {}
+
+void Points3DFeatures::fill(const Eigen::Ref<const Points2>& pixels,
+                            const Eigen::Ref<const Eigen::VectorXd>& depths,
+                            Eigen::VectorXd& s) const {
+  for (Eigen::Index i = 0; i < pixels.rows(); ++i) {
+    s.segment<3>(3 * i) = depths(i) * (K_inverse_ * Eigen::Vector3d(pixels(i, 0), pixels(i, 1), 1.0));
+  }
+}
+
+void Points3DFeatures::set_desired(const Eigen::Ref<const Points2>& pixels,
+                                   const Eigen::Ref<const Eigen::VectorXd>& depths) {
+  require_point_count(pixels.rows(), 3, "pixels");
+  require_same_count(depths.size(), pixels.rows(), "depths");
+  require_all_finite(pixels, "pixels");
+  require_positive_depths(depths, "depths");
+  s_star_.resize(3 * pixels.rows());
+  fill(pixels, depths, s_star_);
+  resize_for(pixels.rows());
+}
+
+void Points3DFeatures::update(const Eigen::Ref<const Points2>& pixels,
+                              const Eigen::Ref<const Eigen::VectorXd>& depths) {
+  require_desired("update");
+  require_same_count(pixels.rows(), point_count(), "pixels");
+  require_same_count(depths.size(), point_count(), "depths");
+  require_all_finite(pixels, "pixels");
+  require_positive_depths(depths, "depths");
+  fill(pixels, depths, s_);
+  finish_linear_update();
+}
+
+std::string Points3DFeatures::repr() const {
+  std::ostringstream os;
+  os << "Points3DFeatures(points=" << point_count() << ")";
+  return os.str();
+}
+
+}  // namespace visualservo

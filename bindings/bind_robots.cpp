@@ -1,10 +1,460 @@
 // Python bindings of cpp/include/visualservo/robots/*.hpp.
 
+#include <sstream>
+
 #include "array_conversions.hpp"
 #include "bind_areas.hpp"
+#include "visualservo/core/checks.hpp"
+#include "visualservo/robots/cartesian_gantry.hpp"
+#include "visualservo/robots/eye_in_hand.hpp"
+#include "visualservo/robots/free_flying.hpp"
+#include "visualservo/robots/pa10_arm.hpp"
+#include "visualservo/robots/robot.hpp"
 
 namespace visualservo::bindings {
+namespace {
 
-void bind_robots(py::module_& m) { (void)m; }
+JointVector as_joints(const py::handle& obj, const std::string& name) {
+  return as_fixed<6, 1>(obj, name);
+}
+
+/// `defaults` with every limit given (not None) replaced.
+JointLimits limits_from(const JointLimits& defaults, const py::object& lower,
+                        const py::object& upper, const py::object& velocity) {
+  JointLimits limits = defaults;
+  if (!lower.is_none()) limits.lower = as_joints(lower, "lower_limits");
+  if (!upper.is_none()) limits.upper = as_joints(upper, "upper_limits");
+  if (!velocity.is_none()) limits.velocity = as_joints(velocity, "velocity_limits");
+  return limits;
+}
+
+DampingOptions damping(double singular_threshold, double max_damping) {
+  DampingOptions options;
+  options.singular_threshold = singular_threshold;
+  options.max_damping = max_damping;
+  validate_damping_options(options);
+  return options;
+}
+
+py::array_t<bool> clamped_array(const StepResult& r) {
+  py::array_t<bool> out(6);
+  for (int i = 0; i < 6; ++i) out.mutable_data()[i] = r.clamped(i);
+  return out;
+}
+
+std::string vector_text(const JointVector& v) {
+  std::ostringstream os;
+  os << "[";
+  for (int i = 0; i < 6; ++i) os << (i ? ", " : "") << v(i);
+  os << "]";
+  return os.str();
+}
+
+constexpr const char* kDampingDoc = R"doc(
+singular_threshold : float, default 0.05
+    Smallest singular value of J below which damping applies and the configuration is
+    reported singular (>= 0; units of J, which mix m and rad).
+max_damping : float, default 0.05
+    Damping lambda at a zero singular value (>= 0); lambda^2 = (1 - (s_min / threshold)^2)
+    max_damping^2, so |qdot| <= |twist| / (2 max_damping).)doc";
+
+}  // namespace
+
+void bind_robots(py::module_& m) {
+  py::class_<JointLimits>(m, "JointLimits", R"doc(Joint position and speed limits of a 6-DOF robot.
+
+Parameters
+----------
+lower, upper : array_like, shape (6,)
+    Joint position limits (m or rad), lower < upper; may be infinite, never NaN.
+velocity : array_like, shape (6,)
+    Joint speed limits (m/s or rad/s), > 0; may be inf.
+)doc")
+      .def(py::init([](const py::object& lower, const py::object& upper,
+                       const py::object& velocity) {
+             JointLimits limits{as_joints(lower, "lower"), as_joints(upper, "upper"),
+                                as_joints(velocity, "velocity")};
+             validate_joint_limits(limits);
+             return limits;
+           }),
+           py::arg("lower"), py::arg("upper"), py::arg("velocity"))
+      .def_static("unlimited", &JointLimits::unlimited, "Every bound infinite.")
+      .def_property_readonly("lower", [](const JointLimits& l) -> JointVector { return l.lower; })
+      .def_property_readonly("upper", [](const JointLimits& l) -> JointVector { return l.upper; })
+      .def_property_readonly("velocity",
+                             [](const JointLimits& l) -> JointVector { return l.velocity; })
+      .def("__repr__", [](const JointLimits& l) {
+        return "JointLimits(lower=" + vector_text(l.lower) + ", upper=" + vector_text(l.upper) +
+               ", velocity=" + vector_text(l.velocity) + ")";
+      });
+
+  py::class_<JointVelocities>(m, "JointVelocities", R"doc(Joint velocities realising a twist.
+
+Attributes
+----------
+qdot : numpy.ndarray, shape (6,)
+    Joint velocities (m/s or rad/s) after damping and uniform velocity-limit scaling.
+achieved_twist : numpy.ndarray, shape (6,)
+    J qdot, the end-effector twist actually produced (frame e, translation first).
+manipulability : float
+    |det J|, the product of the singular values.
+min_singular_value, condition_number : float
+damping : float
+    Damping lambda used (0 away from singularities).
+singular : bool
+    min_singular_value < singular_threshold.
+velocity_scale : float
+    Uniform factor in (0, 1] applied to keep every joint under its speed limit.
+velocity_limited : bool
+)doc")
+      .def_property_readonly("qdot", [](const JointVelocities& r) -> JointVector { return r.qdot; })
+      .def_property_readonly("achieved_twist",
+                             [](const JointVelocities& r) -> Twist { return r.achieved_twist; })
+      .def_readonly("manipulability", &JointVelocities::manipulability)
+      .def_readonly("min_singular_value", &JointVelocities::min_singular_value)
+      .def_readonly("condition_number", &JointVelocities::condition_number)
+      .def_readonly("damping", &JointVelocities::damping)
+      .def_readonly("singular", &JointVelocities::singular)
+      .def_readonly("velocity_scale", &JointVelocities::velocity_scale)
+      .def_readonly("velocity_limited", &JointVelocities::velocity_limited)
+      .def("__repr__", [](const JointVelocities& r) {
+        std::ostringstream os;
+        os << "JointVelocities(qdot=" << vector_text(r.qdot) << ", singular="
+           << (r.singular ? "True" : "False") << ", min_singular_value=" << r.min_singular_value
+           << ", damping=" << r.damping << ", velocity_scale=" << r.velocity_scale << ")";
+        return os.str();
+      });
+
+  py::class_<StepResult>(m, "StepResult", R"doc(Outcome of Robot.step.
+
+Attributes
+----------
+limit_reached : bool
+    A joint would have passed a position limit and was clamped to it.
+joint : int
+    First clamped joint (0-based), -1 if none.
+clamped : numpy.ndarray of bool, shape (6,)
+velocity_scale : float
+    Uniform velocity-limit scaling applied to qdot before integrating.
+)doc")
+      .def_readonly("limit_reached", &StepResult::limit_reached)
+      .def_readonly("joint", &StepResult::joint)
+      .def_property_readonly("clamped", &clamped_array)
+      .def_readonly("velocity_scale", &StepResult::velocity_scale)
+      .def("__repr__", [](const StepResult& r) {
+        std::ostringstream os;
+        os << "StepResult(limit_reached=" << (r.limit_reached ? "True" : "False")
+           << ", joint=" << r.joint << ", velocity_scale=" << r.velocity_scale << ")";
+        return os.str();
+      });
+
+  py::class_<Robot>(m, "Robot", R"doc(Abstract 6-DOF robot (base of FreeFlyingCamera, CartesianGantry, Pa10Arm).
+
+Frames b (base) and e (end-effector); joint values in m (prismatic) or rad (revolute). The
+Jacobian maps joint velocities to the twist (v, omega) of frame e expressed in e, translation
+first, so that bTe(q + qdot dt) ~= bTe(q) @ exp_twist(J qdot, dt).
+)doc")
+      .def_property_readonly("name", &Robot::name)
+      .def_property_readonly("dof", &Robot::dof, "Number of joints, 6.")
+      .def_property(
+          "q", [](const Robot& r) -> JointVector { return r.q(); },
+          [](Robot& r, const py::object& q) { r.set_q(as_joints(q, "q")); },
+          "Joint positions (6,), m or rad. Setting checks finiteness and the joint limits.")
+      .def_property_readonly("limits", [](const Robot& r) { return r.limits(); })
+      .def_property_readonly("lower_limits",
+                             [](const Robot& r) -> JointVector { return r.lower_limits(); })
+      .def_property_readonly("upper_limits",
+                             [](const Robot& r) -> JointVector { return r.upper_limits(); })
+      .def_property_readonly("velocity_limits",
+                             [](const Robot& r) -> JointVector { return r.velocity_limits(); })
+      .def(
+          "set_joint_limits",
+          [](Robot& r, const py::object& lower, const py::object& upper) {
+            r.set_joint_limits(as_joints(lower, "lower_limits"), as_joints(upper, "upper_limits"));
+          },
+          py::arg("lower_limits"), py::arg("upper_limits"),
+          "Replace the joint position limits (6,) each; ValueError if lower >= upper, NaN, or the "
+          "current q lies outside them.")
+      .def(
+          "set_velocity_limits",
+          [](Robot& r, const py::object& v) { r.set_velocity_limits(as_joints(v, "velocity_limits")); },
+          py::arg("velocity_limits"), "Replace the joint speed limits (6,), each > 0 (inf allowed).")
+      .def(
+          "within_limits",
+          [](const Robot& r, const py::object& q) { return r.within_limits(as_joints(q, "q")); },
+          py::arg("q"), "True if lower <= q <= upper for every joint.")
+      .def_property_readonly(
+          "bTe", [](const Robot& r) { return to_array(r.bTe()); },
+          "Current end-effector pose in the base frame, (4, 4).")
+      .def(
+          "forward_kinematics",
+          [](const Robot& r, const py::object& q) {
+            return to_array(r.forward_kinematics(as_joints(q, "q")));
+          },
+          py::arg("q"), R"doc(End-effector pose bTe(q).
+
+Parameters
+----------
+q : array_like, shape (6,)
+
+Returns
+-------
+numpy.ndarray, shape (4, 4)
+)doc")
+      .def(
+          "jacobian",
+          [](const Robot& r, const py::object& q) -> Matrix6d {
+            return q.is_none() ? r.jacobian() : r.jacobian(as_joints(q, "q"));
+          },
+          py::arg("q") = py::none(), R"doc(End-effector Jacobian eJ(q).
+
+Parameters
+----------
+q : array_like, shape (6,), optional
+    Joint positions; the current ones if omitted.
+
+Returns
+-------
+numpy.ndarray, shape (6, 6)
+    e_v = J @ qdot, the twist of e expressed in e, translation first.
+)doc")
+      .def(
+          "joint_velocities",
+          [](const Robot& r, const py::object& twist, double threshold, double max_damping) {
+            return r.joint_velocities(as_twist(twist, "e_twist"), damping(threshold, max_damping));
+          },
+          py::arg("e_twist"), py::kw_only(), py::arg("singular_threshold") = 0.05,
+          py::arg("max_damping") = 0.05,
+          (std::string(R"doc(Joint velocities realising an end-effector twist at the current q.
+
+Damped least-squares inverse of J near singularities, then uniform scaling of the whole vector
+to the speed limits (the direction is kept).
+
+Parameters
+----------
+e_twist : array_like, shape (6,)
+    (v, omega) of frame e in e, m/s and rad/s.)doc") +
+           kDampingDoc + R"doc(
+
+Returns
+-------
+JointVelocities
+)doc")
+              .c_str())
+      .def(
+          "velocity_scale",
+          [](const Robot& r, const py::object& qdot) {
+            return r.velocity_scale(as_joints(qdot, "qdot"));
+          },
+          py::arg("qdot"), "Uniform factor in (0, 1] bringing qdot (6,) under the speed limits.")
+      .def(
+          "step",
+          [](Robot& r, const py::object& qdot, double dt) {
+            return r.step(as_joints(qdot, "qdot"), dt);
+          },
+          py::arg("qdot"), py::arg("dt"), R"doc(Hold qdot for dt seconds and update the state.
+
+qdot is first scaled uniformly to the speed limits; then q <- q + qdot dt with each joint
+clamped to its position limits (a FreeFlyingCamera applies bTe <- bTe @ exp_twist(qdot, dt)).
+
+Parameters
+----------
+qdot : array_like, shape (6,)
+    Joint velocities, m/s or rad/s.
+dt : float
+    Seconds, > 0.
+
+Returns
+-------
+StepResult
+)doc")
+      .def(
+          "joint_limit_distance",
+          [](const Robot& r, const py::object& q) {
+            return q.is_none() ? r.joint_limit_distance()
+                               : r.joint_limit_distance(as_joints(q, "q"));
+          },
+          py::arg("q") = py::none(),
+          "Distance to the nearest joint limit normalised by the joint's range, in [0, 0.5] inside "
+          "the limits; joints with an infinite range are ignored (inf if none is finite). At the "
+          "current q if q is omitted.")
+      .def("clone", [](const Robot& r) { return r.clone(); }, "An independent copy.")
+      .def("__copy__", [](const Robot& r) { return r.clone(); })
+      .def("__deepcopy__", [](const Robot& r, const py::object&) { return r.clone(); },
+           py::arg("memo"))
+      .def("__repr__", &Robot::repr);
+
+  py::class_<FreeFlyingCamera, Robot>(m, "FreeFlyingCamera",
+                                      R"doc(A free-flying camera: the ideal 6-DOF robot.
+
+The state is the pose bTe; the generalised velocity is the twist of e in e, applied exactly:
+bTe <- bTe @ exp_twist(twist, dt). ``q`` reads and writes the pose as (t, u theta), but the
+Jacobian is the identity in the twist sense. No joint limits; optional speed limits.
+
+Parameters
+----------
+bTe : array_like, shape (4, 4), optional
+    Initial pose (identity by default).
+velocity_limits : array_like, shape (6,), keyword-only, optional
+    Per twist component (m/s, rad/s), > 0; unlimited by default.
+)doc")
+      .def(py::init([](const py::object& bTe, const py::object& velocity) {
+             const Pose T = bTe.is_none() ? Pose::Identity() : as_pose(bTe, "bTe");
+             const JointVector v = velocity.is_none() ? JointLimits::unlimited().velocity
+                                                      : as_joints(velocity, "velocity_limits");
+             return FreeFlyingCamera(T, v);
+           }),
+           py::arg("bTe") = py::none(), py::kw_only(), py::arg("velocity_limits") = py::none())
+      .def_property(
+          "bTe", [](const FreeFlyingCamera& r) { return to_array(r.bTe()); },
+          [](FreeFlyingCamera& r, const py::object& T) { r.set_bTe(as_pose(T, "bTe")); },
+          "Current pose (4, 4); settable.");
+
+  py::class_<CartesianGantry, Robot>(m, "CartesianGantry",
+                                     R"doc(6-DOF Cartesian manipulator: three prismatic joints and a Z-Y-X wrist.
+
+q = (x, y, z, yaw, pitch, roll): bTe = Trans(x, y, z) Rz(yaw) Ry(pitch) Rx(roll); q = 0 is the
+base frame. Singular at pitch = +-90 deg.
+Default limits: x, y, z in [-1, 1] m; yaw, pitch, roll in [-170, 170] deg; speeds 0.5 m/s and
+90 deg/s.
+
+Parameters
+----------
+q : array_like, shape (6,), optional
+    Initial joint positions (home = 0 by default), within the limits.
+lower_limits, upper_limits, velocity_limits : array_like, shape (6,), keyword-only, optional
+    Replace the defaults (m, rad, m/s, rad/s).
+)doc")
+      .def(py::init([](const py::object& q, const py::object& lower, const py::object& upper,
+                       const py::object& velocity) {
+             const JointLimits limits =
+                 limits_from(CartesianGantry::default_limits(), lower, upper, velocity);
+             return CartesianGantry(limits,
+                                    q.is_none() ? CartesianGantry::home() : as_joints(q, "q"));
+           }),
+           py::arg("q") = py::none(), py::kw_only(), py::arg("lower_limits") = py::none(),
+           py::arg("upper_limits") = py::none(), py::arg("velocity_limits") = py::none())
+      .def_static("default_limits", &CartesianGantry::default_limits,
+                  "The documented default JointLimits.")
+      .def_static("home", &CartesianGantry::home, "Home configuration (6,): zeros.")
+      .def(
+          "inverse_kinematics",
+          [](const CartesianGantry& g, const py::object& T) -> JointVector {
+            return g.inverse_kinematics(as_pose(T, "bTe"));
+          },
+          py::arg("bTe"),
+          "Joint positions (6,) giving the pose bTe (4, 4), pitch in [-90, 90] deg (limits not "
+          "checked).");
+
+  py::class_<Pa10Arm, Robot>(m, "Pa10Arm", R"doc(Mitsubishi PA-10 arm, 6-DOF version (PA-10-6C).
+
+Joints S1, S2, E1, E2, W1, W2 (rad); q = 0 is the arm stretched straight up. Standard DH
+(A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), theta = q + offset), see ``dh_table``: d1 = 0.317 m,
+a2 = 0.450 m, d4 = 0.480 m, d6 = 0.070 m. Default limits S1 +-177, S2 +-91, E1 +-137,
+E2 +-255, W1 +-165, W2 +-360 deg; speeds 1 rad/s (57 deg/s) for S1, S2 and 2 rad/s
+(114 deg/s) for the others. Home (0, 30, 90, 0, 60, 0) deg: flange pointing down at
+(0.6407, 0, 0.3967) m. Singular when E1 = 0, W1 = 0, or the wrist centre is on the S1 axis.
+
+Parameters
+----------
+q : array_like, shape (6,), optional
+    Initial joint positions (home by default), within the limits.
+lower_limits, upper_limits, velocity_limits : array_like, shape (6,), keyword-only, optional
+    Replace the defaults (rad, rad/s).
+)doc")
+      .def(py::init([](const py::object& q, const py::object& lower, const py::object& upper,
+                       const py::object& velocity) {
+             const JointLimits limits =
+                 limits_from(Pa10Arm::default_limits(), lower, upper, velocity);
+             return Pa10Arm(limits, q.is_none() ? Pa10Arm::home() : as_joints(q, "q"));
+           }),
+           py::arg("q") = py::none(), py::kw_only(), py::arg("lower_limits") = py::none(),
+           py::arg("upper_limits") = py::none(), py::arg("velocity_limits") = py::none())
+      .def_static("default_limits", &Pa10Arm::default_limits,
+                  "The documented default JointLimits.")
+      .def_static("home", &Pa10Arm::home, "Home configuration (6,), radians.")
+      .def_static(
+          "dh_table",
+          []() {
+            Eigen::Matrix<double, 6, 4> table;
+            for (int i = 0; i < 6; ++i) {
+              const DhParameters& p = Pa10Arm::dh_table()[i];
+              table.row(i) << p.d, p.a, p.alpha, p.theta_offset;
+            }
+            return table;
+          },
+          "Standard DH table (6, 4): columns d (m), a (m), alpha (rad), theta offset (rad).")
+      .def_property_readonly_static("d1", [](const py::object&) { return Pa10Arm::kD1; })
+      .def_property_readonly_static("a2", [](const py::object&) { return Pa10Arm::kA2; })
+      .def_property_readonly_static("d4", [](const py::object&) { return Pa10Arm::kD4; })
+      .def_property_readonly_static("d6", [](const py::object&) { return Pa10Arm::kD6; });
+
+  py::class_<EyeInHand>(m, "EyeInHand", R"doc(A camera mounted on the end-effector at eTc.
+
+Parameters
+----------
+eTc : array_like, shape (4, 4), optional
+    Camera pose in the end-effector frame (identity by default).
+)doc")
+      .def(py::init([](const py::object& eTc) {
+             return EyeInHand(eTc.is_none() ? Pose::Identity() : as_pose(eTc, "eTc"));
+           }),
+           py::arg("eTc") = py::none())
+      .def_property_readonly("eTc", [](const EyeInHand& e) { return to_array(e.eTc()); })
+      .def_property_readonly("eVc", [](const EyeInHand& e) -> Matrix6d { return e.eVc(); },
+                             "Twist transform (6, 6): e_v = eVc @ c_v.")
+      .def_property_readonly("cVe", [](const EyeInHand& e) -> Matrix6d { return e.cVe(); },
+                             "Twist transform (6, 6): c_v = cVe @ e_v.")
+      .def(
+          "bTc",
+          [](const EyeInHand& e, const py::object& robot_or_bTe) {
+            if (py::isinstance<Robot>(robot_or_bTe)) {
+              return to_array(e.bTc(robot_or_bTe.cast<const Robot&>()));
+            }
+            return to_array(e.bTc(as_pose(robot_or_bTe, "bTe")));
+          },
+          py::arg("robot"),
+          "Camera pose bTc = bTe @ eTc (4, 4), from a Robot (its current q) or a pose bTe (4, 4).")
+      .def(
+          "end_effector_twist",
+          [](const EyeInHand& e, const py::object& c) -> Twist {
+            return e.end_effector_twist(as_twist(c, "c_twist"));
+          },
+          py::arg("c_twist"), "End-effector twist (6,) = eVc @ c_twist (camera twist in c).")
+      .def(
+          "camera_twist",
+          [](const EyeInHand& e, const py::object& v) -> Twist {
+            return e.camera_twist(as_twist(v, "e_twist"));
+          },
+          py::arg("e_twist"), "Camera twist (6,) = cVe @ e_twist.")
+      .def(
+          "camera_jacobian",
+          [](const EyeInHand& e, const Robot& r) -> Matrix6d { return e.camera_jacobian(r); },
+          py::arg("robot"), "cJ = cVe @ eJ (6, 6) at the robot's current q: c_v = cJ @ qdot.")
+      .def(
+          "joint_velocities",
+          [](const EyeInHand& e, const Robot& r, const py::object& c, double threshold,
+             double max_damping) {
+            return e.joint_velocities(r, as_twist(c, "c_twist"), damping(threshold, max_damping));
+          },
+          py::arg("robot"), py::arg("c_twist"), py::kw_only(), py::arg("singular_threshold") = 0.05,
+          py::arg("max_damping") = 0.05,
+          (std::string(R"doc(Joint velocities realising a camera twist on `robot` at its current q.
+
+Parameters
+----------
+robot : Robot
+c_twist : array_like, shape (6,)
+    (v, omega) of the camera in its own frame, m/s and rad/s.)doc") +
+           kDampingDoc + R"doc(
+
+Returns
+-------
+JointVelocities
+    achieved_twist is the end-effector twist; camera_twist(achieved_twist) is the camera's.
+)doc")
+              .c_str())
+      .def("__repr__", &EyeInHand::repr);
+}
 
 }  // namespace visualservo::bindings

@@ -44,6 +44,7 @@ void PseudoInverse::compute(const Eigen::Ref<const InteractionMatrix>& L) {
   }
   svd_.compute(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   sigma_ = svd_.singularValues();
+  if (m < 6) sigma_.tail(6 - m).setZero();  // exactly zero: L has only m rows
   const double cutoff = threshold_ * sigma_(0);
   rank_ = 0;
   for (int i = 0; i < 6; ++i) {

@@ -1,0 +1,87 @@
+#include "visualservo/control/pseudo_inverse.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cmath>
+
+#include "visualservo/core/random.hpp"
+
+namespace vs = visualservo;
+
+namespace {
+vs::InteractionMatrix random_matrix(vs::Random& r, Eigen::Index m) {
+  vs::InteractionMatrix L(m, 6);
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (int j = 0; j < 6; ++j) L(i, j) = r.uniform_symmetric(100.0);
+  return L;
+}
+// Reference pseudo-inverse from Eigen's complete orthogonal decomposition.
+Eigen::MatrixXd reference(const Eigen::MatrixXd& L) {
+  return L.completeOrthogonalDecomposition().pseudoInverse();
+}
+}  // namespace
+
+TEST(PseudoInverse, MatchesReferenceForAllShapes) {
+  vs::Random r(10);
+  for (Eigen::Index m : {1, 3, 5, 6, 7, 8, 12, 40, 80}) {
+    const vs::InteractionMatrix L = random_matrix(r, m);
+    vs::PseudoInverse p;
+    p.compute(L);
+    const Eigen::MatrixXd P = p.matrix();
+    EXPECT_LT((P - reference(L)).cwiseAbs().maxCoeff(), 1e-12) << m;
+    EXPECT_EQ(p.rank(), std::min<int>(6, static_cast<int>(m)));
+    Eigen::VectorXd b(m);
+    for (Eigen::Index i = 0; i < m; ++i) b(i) = r.uniform_symmetric(1.0);
+    vs::Vector6d x;
+    p.solve(b, x);
+    EXPECT_LT((x - P * b).cwiseAbs().maxCoeff(), 1e-14) << m;
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues();
+    for (Eigen::Index i = 0; i < sv.size(); ++i) EXPECT_NEAR(p.singular_values()(i), sv(i), 1e-10 * sv(0));
+    if (m >= 6) {
+      EXPECT_NEAR(p.condition_number(), sv(0) / sv(5), 1e-8 * sv(0) / sv(5));
+    } else {
+      EXPECT_TRUE(std::isinf(p.condition_number()));
+    }
+  }
+}
+
+TEST(PseudoInverse, TruncatesSingularDirectionsInsteadOfBlowingUp) {
+  vs::Random r(11);
+  vs::InteractionMatrix L = random_matrix(r, 8);
+  L.col(5) = 2.0 * L.col(1) - L.col(3);  // rank 5
+  vs::PseudoInverse p(1e-6);
+  p.compute(L);
+  EXPECT_EQ(p.rank(), 5);
+  const Eigen::MatrixXd P = p.matrix();
+  EXPECT_TRUE(P.allFinite());
+  EXPECT_LT((P - reference(L)).cwiseAbs().maxCoeff(), 1e-10);
+  // A nearly singular L: the tiny singular value is dropped, the solution stays bounded.
+  L(0, 5) += 1e-9;
+  p.compute(L);
+  EXPECT_EQ(p.rank(), 5);
+  EXPECT_LT(p.matrix().cwiseAbs().maxCoeff(), 1.0);
+  vs::PseudoInverse exact(0.0);
+  exact.compute(L);
+  EXPECT_EQ(exact.rank(), 6);
+  EXPECT_GT(exact.matrix().cwiseAbs().maxCoeff(), 1e3);
+  const vs::InteractionMatrix Z = vs::InteractionMatrix::Zero(8, 6);
+  p.compute(Z);
+  EXPECT_EQ(p.rank(), 0);
+  EXPECT_EQ(p.matrix().cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(PseudoInverse, RejectsBadInput) {
+  vs::PseudoInverse p;
+  vs::Vector6d x;
+  EXPECT_THROW(p.solve(Eigen::VectorXd::Zero(8), x), std::invalid_argument);
+  vs::InteractionMatrix L = vs::InteractionMatrix::Identity(8, 6);
+  L(2, 3) = std::nan("");
+  EXPECT_THROW(p.compute(L), std::invalid_argument);
+  EXPECT_THROW(p.compute(vs::InteractionMatrix(0, 6)), std::invalid_argument);
+  p.compute(vs::InteractionMatrix::Identity(8, 6));
+  EXPECT_THROW(p.solve(Eigen::VectorXd::Zero(7), x), std::invalid_argument);
+  EXPECT_THROW(vs::PseudoInverse(-1.0), std::invalid_argument);
+  EXPECT_THROW(vs::PseudoInverse(1.0), std::invalid_argument);
+}

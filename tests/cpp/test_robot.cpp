@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 
@@ -57,6 +58,35 @@ TEST(Robot, DampedInverseReproducesTheTwistAwayFromSingularities) {
     ++checked;
   }
   EXPECT_GT(checked, 15);
+}
+
+TEST(Robot, ReportedSingularValuesMatchAnSvd) {
+  vs::Pa10Arm arm;
+  vs::Random rng(23);
+  for (int k = 0; k < 50; ++k) {
+    arm.set_q(robot_test::random_q(arm, rng));
+    const Eigen::JacobiSVD<vs::Matrix6d> svd(arm.jacobian());
+    const vs::JointVelocities jv = arm.joint_velocities(some_twist(1.0));
+    const double s_max = svd.singularValues()(0);
+    EXPECT_NEAR(jv.min_singular_value, svd.singularValues()(5), 1e-7 * svd.singularValues()(5) + 1e-15);
+    EXPECT_NEAR(jv.manipulability, svd.singularValues().prod(), 1e-12);
+    if (svd.singularValues()(5) > 1e-3) {
+      EXPECT_NEAR(jv.condition_number, s_max / svd.singularValues()(5),
+                  1e-6 * jv.condition_number);
+    }
+    // The damped solution equals the SVD form V diag(s / (s^2 + lambda^2)) U^t v.
+    const Eigen::JacobiSVD<vs::Matrix6d> full(arm.jacobian(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const double l2 = jv.damping * jv.damping;
+    vs::Vector6d gains;
+    for (int i = 0; i < 6; ++i) {
+      const double si = full.singularValues()(i);
+      gains(i) = si / (si * si + l2);
+    }
+    const vs::JointVector reference =
+        jv.velocity_scale * (full.matrixV() * gains.asDiagonal() * full.matrixU().transpose() *
+                             some_twist(1.0));
+    EXPECT_LT(max_abs(jv.qdot - reference), 1e-9 * std::max(1.0, reference.norm()));
+  }
 }
 
 TEST(Robot, DampedInverseStaysBoundedAtSingularities) {

@@ -1,6 +1,7 @@
 #include "visualservo/robots/robot.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -122,12 +123,22 @@ JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
   validate_damping_options(options);
   if (!e_twist.allFinite()) fail_argument("e_twist", "contains NaN or inf");
   JointVelocities out;
-  const Eigen::JacobiSVD<Matrix6d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector6d s = svd.singularValues();  // non-negative, in decreasing order
-  const double s_max = s(0);
-  const double s_min = s(kDof - 1);
+  // J^t J = V diag(s^2) V^t (fixed-size symmetric eigensolver, about twice as fast as a 6 x 6
+  // Jacobi SVD). Then qdot = (J^t J + lambda^2 I)^-1 J^t v = V diag(1 / (s^2 + lambda^2)) V^t J^t v,
+  // which is V diag(s / (s^2 + lambda^2)) U^t v. Singular values are accurate to about
+  // 1e-8 * s_max, far below any useful singular_threshold.
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(J.transpose() * J);
+  const Vector6d s2 = eigen.eigenvalues().cwiseMax(0.0);  // s_i^2, increasing
+  Vector6d s = s2.cwiseSqrt();
+  const double s_max = s(kDof - 1);
+  // |det J| (LU) is the product of the singular values, accurate even when J is nearly
+  // singular; it refines the smallest singular value, whose square root of an eigenvalue of
+  // J^t J only has about 8 correct digits relative to s_max.
+  out.manipulability = std::abs(J.determinant());
+  const double others = s.tail<kDof - 1>().prod();
+  if (s(0) < 1e-4 * s_max && others > 0.0) s(0) = std::min(out.manipulability / others, s(1));
+  const double s_min = s(0);
   out.min_singular_value = s_min;
-  out.manipulability = s.prod();
   out.condition_number = s_min > 0.0 ? s_max / s_min : kInf;
   double lambda2 = 0.0;
   const double eps = options.singular_threshold;
@@ -137,12 +148,13 @@ JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
     out.singular = true;
   }
   out.damping = std::sqrt(lambda2);
-  Vector6d projected = svd.matrixU().transpose() * e_twist;
+  const Matrix6d& V = eigen.eigenvectors();
+  Vector6d projected = V.transpose() * (J.transpose() * e_twist);
   for (int i = 0; i < kDof; ++i) {
-    const double denominator = s(i) * s(i) + lambda2;
-    projected(i) = denominator > 0.0 ? projected(i) * s(i) / denominator : 0.0;
+    const double denominator = s2(i) + lambda2;
+    projected(i) = denominator > 0.0 ? projected(i) / denominator : 0.0;
   }
-  out.qdot = svd.matrixV() * projected;
+  out.qdot = V * projected;
   out.velocity_scale = velocity_scale(out.qdot);
   if (out.velocity_scale < 1.0) {
     out.qdot *= out.velocity_scale;

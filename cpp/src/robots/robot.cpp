@@ -47,8 +47,12 @@ void validate_joint_limits(const JointLimits& limits) {
 }
 
 void validate_damping_options(const DampingOptions& options) {
-  require_non_negative(options.singular_threshold, "singular_threshold");
-  require_non_negative(options.max_damping, "max_damping");
+  // Checked before naming the argument: building the name string would allocate on every call.
+  const auto ok = [](double x) { return std::isfinite(x) && x >= 0.0; };
+  if (!ok(options.singular_threshold)) {
+    require_non_negative(options.singular_threshold, "singular_threshold");
+  }
+  if (!ok(options.max_damping)) require_non_negative(options.max_damping, "max_damping");
 }
 
 Robot::Robot(const JointLimits& limits, const JointVector& q) : q_(q), limits_(limits) {

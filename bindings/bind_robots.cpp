@@ -148,6 +148,34 @@ velocity_scale : float
         return os.str();
       });
 
+  py::class_<InverseKinematicsResult>(m, "InverseKinematicsResult", R"doc(Outcome of Robot.solve_inverse_kinematics.
+
+Attributes
+----------
+q : numpy.ndarray, shape (6,)
+    Joint positions found (within the limits).
+converged : bool
+iterations : int
+position_error : float
+    Remaining translation error, metres.
+rotation_error : float
+    Remaining rotation error, radians.
+)doc")
+      .def_property_readonly("q",
+                             [](const InverseKinematicsResult& r) -> JointVector { return r.q; })
+      .def_readonly("converged", &InverseKinematicsResult::converged)
+      .def_readonly("iterations", &InverseKinematicsResult::iterations)
+      .def_readonly("position_error", &InverseKinematicsResult::position_error)
+      .def_readonly("rotation_error", &InverseKinematicsResult::rotation_error)
+      .def("__repr__", [](const InverseKinematicsResult& r) {
+        std::ostringstream os;
+        os << "InverseKinematicsResult(q=" << vector_text(r.q)
+           << ", converged=" << (r.converged ? "True" : "False") << ", iterations=" << r.iterations
+           << ", position_error=" << r.position_error << ", rotation_error=" << r.rotation_error
+           << ")";
+        return os.str();
+      });
+
   py::class_<Robot>(m, "Robot", R"doc(Abstract 6-DOF robot (base of FreeFlyingCamera, CartesianGantry, Pa10Arm).
 
 Frames b (base) and e (end-effector); joint values in m (prismatic) or rad (revolute). The
@@ -278,6 +306,32 @@ StepResult
           "Distance to the nearest joint limit normalised by the joint's range, in [0, 0.5] inside "
           "the limits; joints with an infinite range are ignored (inf if none is finite). At the "
           "current q if q is omitted.")
+      .def(
+          "solve_inverse_kinematics",
+          [](const Robot& r, const py::object& T, const py::object& q_start, double tolerance,
+             int max_iterations) {
+            const JointVector q0 = q_start.is_none() ? r.q() : as_joints(q_start, "q_start");
+            return r.solve_inverse_kinematics(as_pose(T, "bTe"), q0, tolerance, max_iterations);
+          },
+          py::arg("bTe"), py::arg("q_start") = py::none(), py::kw_only(),
+          py::arg("tolerance") = 1e-10, py::arg("max_iterations") = 100,
+          R"doc(Numerical inverse kinematics by damped Newton iterations.
+
+Parameters
+----------
+bTe : array_like, shape (4, 4)
+    Target end-effector pose in the base frame.
+q_start : array_like, shape (6,), optional
+    Starting joint positions (the current q by default); selects the solution branch.
+tolerance : float, default 1e-10
+    On the translation (m) and rotation (rad) errors, > 0.
+max_iterations : int, default 100
+
+Returns
+-------
+InverseKinematicsResult
+    Does not change the robot's state: assign ``robot.q = result.q`` to move it.
+)doc")
       .def("clone", [](const Robot& r) { return r.clone(); }, "An independent copy.")
       .def("__copy__", [](const Robot& r) { return r.clone(); })
       .def("__deepcopy__", [](const Robot& r, const py::object&) { return r.clone(); },

@@ -96,6 +96,20 @@ TEST(CartesianGantry, InverseKinematicsRoundTrip) {
             1e-9);
 }
 
+TEST(CartesianGantry, NumericalInverseKinematicsAgreesWithTheClosedForm) {
+  const vs::CartesianGantry gantry;
+  vs::Random rng(19);
+  for (int k = 0; k < 30; ++k) {
+    vs::JointVector q = robot_test::random_q(gantry, rng, 0.1);
+    q(4) = (2.0 * rng.uniform() - 1.0) * 80 * kDeg;
+    const vs::Pose target = gantry.forward_kinematics(q);
+    const vs::InverseKinematicsResult r =
+        gantry.solve_inverse_kinematics(target, vs::JointVector::Zero());
+    ASSERT_TRUE(r.converged) << q.transpose();
+    EXPECT_LT(max_abs(gantry.forward_kinematics(r.q).matrix() - target.matrix()), 1e-9);
+  }
+}
+
 TEST(CartesianGantry, DefaultLimitsAreTheDocumentedOnes) {
   const vs::JointLimits limits = vs::CartesianGantry::default_limits();
   for (int i = 0; i < 3; ++i) {

@@ -81,6 +81,14 @@ TEST(FreeFlyingCamera, OptionalSpeedLimitsKeepTheDirection) {
             1e-15);
 }
 
+TEST(FreeFlyingCamera, InverseKinematicsIsThePoseVector) {
+  const vs::FreeFlyingCamera camera;
+  const vs::InverseKinematicsResult r =
+      camera.solve_inverse_kinematics(start(), vs::JointVector::Zero());
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(max_abs(camera.forward_kinematics(r.q).matrix() - start().matrix()), 1e-15);
+}
+
 TEST(FreeFlyingCamera, RejectsBadInput) {
   vs::Pose scaled = start();
   scaled.linear() *= 1.1;

@@ -149,3 +149,38 @@ TEST(Pa10Arm, RejectsBadInput) {
   outside(1) = 95 * kDeg;  // S2 beyond +-91 deg
   EXPECT_THROW(vs::Pa10Arm(vs::Pa10Arm::default_limits(), outside), std::invalid_argument);
 }
+
+TEST(Pa10Arm, NumericalInverseKinematicsRecoversReachablePoses) {
+  const vs::Pa10Arm arm;
+  vs::Random rng(29);
+  int converged = 0;
+  for (int k = 0; k < 50; ++k) {
+    const vs::JointVector q = robot_test::random_q(arm, rng, 0.1);
+    const vs::Pose target = arm.forward_kinematics(q);
+    // Start 0.2 rad away on every joint: the same solution branch.
+    vs::JointVector start = q;
+    for (int i = 0; i < 6; ++i) start(i) += 0.4 * (rng.uniform() - 0.5);
+    const vs::InverseKinematicsResult r = arm.solve_inverse_kinematics(target, start);
+    if (!r.converged) continue;
+    ++converged;
+    EXPECT_LT(max_abs(arm.forward_kinematics(r.q).matrix() - target.matrix()), 1e-9);
+    EXPECT_TRUE(arm.within_limits(r.q));
+    EXPECT_LT(r.position_error, 1e-10);
+    EXPECT_LT(r.rotation_error, 1e-10);
+  }
+  EXPECT_GE(converged, 45);
+}
+
+TEST(Pa10Arm, InverseKinematicsOfAnUnreachablePoseDoesNotConverge) {
+  const vs::Pa10Arm arm;
+  vs::Pose far = arm.bTe();
+  far.translation() = Eigen::Vector3d(2.0, 0.0, 0.5);  // beyond the 1 m reach of the arm
+  const vs::InverseKinematicsResult r = arm.solve_inverse_kinematics(far, arm.q(), 1e-10, 50);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.iterations, 50);
+  EXPECT_GT(r.position_error, 0.9);
+  EXPECT_TRUE(r.q.allFinite());
+  EXPECT_TRUE(arm.within_limits(r.q));
+  EXPECT_THROW(arm.solve_inverse_kinematics(far, arm.q(), 0.0), std::invalid_argument);
+  EXPECT_THROW(arm.solve_inverse_kinematics(far, arm.q(), 1e-9, 0), std::invalid_argument);
+}

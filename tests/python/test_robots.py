@@ -162,6 +162,23 @@ def test_step_follows_the_jacobian():
     np.testing.assert_allclose(arm.bTe, T0 @ vs.exp_twist(J @ qdot, dt), atol=1e-7)
 
 
+def test_numerical_inverse_kinematics():
+    arm = vs.Pa10Arm()
+    q = np.array([0.3, 0.4, 1.2, -0.5, 0.8, 0.2])
+    target = arm.forward_kinematics(q)
+    r = arm.solve_inverse_kinematics(target, q + 0.1)
+    assert r.converged and r.position_error < 1e-10 and r.rotation_error < 1e-10
+    np.testing.assert_allclose(arm.forward_kinematics(r.q), target, atol=1e-9)
+    np.testing.assert_array_equal(arm.q, vs.Pa10Arm.home())  # the state is not changed
+    far = target.copy()
+    far[:3, 3] = [2.0, 0.0, 0.5]
+    miss = arm.solve_inverse_kinematics(far, max_iterations=20)
+    assert not miss.converged and miss.iterations == 20 and np.all(np.isfinite(miss.q))
+    assert "InverseKinematicsResult(" in repr(miss)
+    with pytest.raises(ValueError, match="tolerance"):
+        arm.solve_inverse_kinematics(target, tolerance=-1.0)
+
+
 # ------------------------------------------------------------------------------------------
 # Damped inverse and limits
 # ------------------------------------------------------------------------------------------

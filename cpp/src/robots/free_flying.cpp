@@ -88,6 +88,20 @@ JointVelocities FreeFlyingCamera::joint_velocities(const Twist& e_twist,
   return out;
 }
 
+InverseKinematicsResult FreeFlyingCamera::solve_inverse_kinematics(const Pose& bTe_target,
+                                                                   const JointVector& q_start,
+                                                                   double tolerance,
+                                                                   int max_iterations) const {
+  validated(bTe_target);
+  require_finite_q(q_start, "q_start");
+  require_positive(tolerance, "tolerance");
+  if (max_iterations < 1) fail_argument("max_iterations", "must be >= 1");
+  InverseKinematicsResult result;
+  result.q = pose_vector(bTe_target);
+  result.converged = true;
+  return result;
+}
+
 void FreeFlyingCamera::integrate(const JointVector& qdot, double dt, StepResult& result) {
   bTe_ = bTe_ * exp_twist(qdot, dt);
   q_ = pose_vector(bTe_);

@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "visualservo/core/checks.hpp"
+#include "visualservo/geometry/l_omega.hpp"
+#include "visualservo/geometry/pose.hpp"
+#include "visualservo/geometry/rotation.hpp"
 
 namespace visualservo {
 namespace {
@@ -123,7 +126,8 @@ bool Robot::within_limits(const JointVector& q) const {
 }
 
 JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
-                                      const DampingOptions& options) const {
+                                      const DampingOptions& options,
+                                      bool scale_to_velocity_limits) const {
   validate_damping_options(options);
   if (!e_twist.allFinite()) fail_argument("e_twist", "contains NaN or inf");
   JointVelocities out;
@@ -159,7 +163,7 @@ JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
     projected(i) = denominator > 0.0 ? projected(i) / denominator : 0.0;
   }
   out.qdot = V * projected;
-  out.velocity_scale = velocity_scale(out.qdot);
+  out.velocity_scale = scale_to_velocity_limits ? velocity_scale(out.qdot) : 1.0;
   if (out.velocity_scale < 1.0) {
     out.qdot *= out.velocity_scale;
     out.velocity_limited = true;
@@ -171,6 +175,43 @@ JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
 JointVelocities Robot::joint_velocities(const Twist& e_twist,
                                         const DampingOptions& options) const {
   return damped_inverse(jacobian(q_), e_twist, options);
+}
+
+InverseKinematicsResult Robot::solve_inverse_kinematics(const Pose& bTe_target,
+                                                        const JointVector& q_start,
+                                                        double tolerance,
+                                                        int max_iterations) const {
+  require_finite(bTe_target.matrix(), "bTe");
+  require_rotation(bTe_target.linear(), "bTe (rotation block)");
+  require_finite_q(q_start, "q_start");
+  require_positive(tolerance, "tolerance");
+  if (max_iterations < 1) fail_argument("max_iterations", "must be >= 1");
+  DampingOptions options;
+  options.singular_threshold = 1e-3;
+  options.max_damping = 1e-2;
+  InverseKinematicsResult result;
+  result.q = q_start.cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+  for (int iteration = 0;; ++iteration) {
+    // The error twist: log of the remaining displacement, rho = L_omega(phi) t (the inverse of
+    // the SO(3) left Jacobian is L_omega of eq. (76) with w = u theta).
+    const Pose error = inverse(forward_kinematics(result.q)) * bTe_target;
+    const Eigen::Vector3d phi = thetau_unchecked(error.linear());
+    result.position_error = error.translation().norm();
+    result.rotation_error = phi.norm();
+    result.iterations = iteration;
+    if (result.position_error < tolerance && result.rotation_error < tolerance) {
+      result.converged = true;
+      break;
+    }
+    if (iteration == max_iterations) break;
+    Twist xi;
+    xi << l_omega(phi) * error.translation(), phi;
+    JointVector dq = damped_inverse(jacobian(result.q), xi, options, false).qdot;
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > 0.5) dq *= 0.5 / largest;
+    result.q = (result.q + dq).cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+  }
+  return result;
 }
 
 double Robot::velocity_scale(const JointVector& qdot) const {

@@ -51,6 +51,11 @@ class FreeFlyingCamera : public Robot {
   /// scaling to the velocity limits.
   JointVelocities joint_velocities(const Twist& e_twist,
                                    const DampingOptions& options = DampingOptions()) const override;
+  /// Exact: q = pose_vector(bTe_target), converged in 0 iterations (q_start is only checked).
+  InverseKinematicsResult solve_inverse_kinematics(const Pose& bTe_target,
+                                                   const JointVector& q_start,
+                                                   double tolerance = 1e-10,
+                                                   int max_iterations = 100) const override;
 
  protected:
   /// bTe <- bTe * exp_twist(qdot, dt); never clamps.

@@ -92,6 +92,20 @@ struct StepResult {
   double velocity_scale = 1.0;
 };
 
+/// The outcome of Robot::solve_inverse_kinematics.
+struct InverseKinematicsResult {
+  /// The joint positions found (within the joint limits).
+  JointVector q = JointVector::Zero();
+  /// True if both errors fell below the tolerance.
+  bool converged = false;
+  /// Newton iterations used.
+  int iterations = 0;
+  /// Remaining translation error |t| of bTe(q)^-1 bTe_target, metres.
+  double position_error = 0.0;
+  /// Remaining rotation error theta of bTe(q)^-1 bTe_target, radians.
+  double rotation_error = 0.0;
+};
+
 /// Abstract 6-DOF robot. Concrete models: FreeFlyingCamera, CartesianGantry, Pa10Arm.
 class Robot {
  public:
@@ -150,6 +164,17 @@ class Robot {
   virtual JointVelocities joint_velocities(const Twist& e_twist,
                                            const DampingOptions& options = DampingOptions()) const;
 
+  /// Numerical inverse kinematics: joint positions q with bTe(q) = `bTe_target`, by damped
+  /// Newton iterations from `q_start` (each step q += J^+ log(bTe(q)^-1 bTe_target), at most
+  /// 0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
+  /// errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
+  /// solutions is found depends on q_start. Throws std::invalid_argument for a non-rigid target,
+  /// a non-finite q_start, tolerance <= 0 or max_iterations < 1.
+  virtual InverseKinematicsResult solve_inverse_kinematics(const Pose& bTe_target,
+                                                           const JointVector& q_start,
+                                                           double tolerance = 1e-10,
+                                                           int max_iterations = 100) const;
+
   /// The uniform factor s in (0, 1] such that s |qdot_i| <= velocity limit i for every joint
   /// (1 if qdot already respects the limits).
   double velocity_scale(const JointVector& qdot) const;
@@ -180,7 +205,8 @@ class Robot {
 
   /// The damped least-squares inversion of a given Jacobian (shared by the models).
   JointVelocities damped_inverse(const Matrix6d& J, const Twist& e_twist,
-                                 const DampingOptions& options) const;
+                                 const DampingOptions& options,
+                                 bool scale_to_velocity_limits = true) const;
 
   JointVector q_;
   JointLimits limits_;

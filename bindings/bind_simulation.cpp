@@ -1,0 +1,479 @@
+// Python bindings of cpp/include/visualservo/simulation/*.hpp: simulate, simulate_many,
+// ServoSimulation (step by step) and SimulationResult (numpy views of the history).
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <set>
+
+#include "array_conversions.hpp"
+#include "bind_areas.hpp"
+#include "visualservo/core/checks.hpp"
+#include "visualservo/simulation/servo_simulation.hpp"
+
+namespace visualservo::bindings {
+namespace {
+
+const char* kKeywords[] = {"camera",
+                           "rig",
+                           "gain",
+                           "dt",
+                           "max_time",
+                           "interaction",
+                           "robot",
+                           "eTc",
+                           "noise",
+                           "quantization",
+                           "rate_2d",
+                           "rate_3d",
+                           "delay",
+                           "three_d",
+                           "refine_pose",
+                           "controller_camera",
+                           "controller_rig",
+                           "controller_eTc",
+                           "tolerance_translation",
+                           "tolerance_rotation",
+                           "max_linear_speed",
+                           "max_angular_speed",
+                           "divergence_factor",
+                           "singular_threshold",
+                           "condition_limit",
+                           "robot_singular_threshold",
+                           "seed",
+                           "record_history"};
+
+std::string keyword_list() {
+  std::string out;
+  for (const char* k : kKeywords) out += (out.empty() ? "" : ", ") + std::string(k);
+  return out;
+}
+
+struct Task {
+  SimulationSetup setup;
+  SimulationOptions options;
+};
+
+AdaptiveGain gain_from(const py::handle& obj) {
+  if (py::isinstance<AdaptiveGain>(obj)) return obj.cast<AdaptiveGain>();
+  if (py::isinstance<py::tuple>(obj) || py::isinstance<py::list>(obj)) {
+    const auto values = obj.cast<std::vector<double>>();
+    if (values.size() != 3) {
+      fail_argument("gain", "an adaptive gain is (gain_at_zero, gain_at_infinity, slope_at_zero)");
+    }
+    return AdaptiveGain(values[0], values[1], values[2]);
+  }
+  const double lambda = obj.cast<double>();
+  if (!(lambda > 0.0) || !std::isfinite(lambda)) fail_argument("gain", "must be a finite value > 0");
+  return AdaptiveGain(lambda);
+}
+
+/// Builds a task from the positional arguments and the keywords of simulate().
+Task make_task(const std::string& scheme, const py::handle& target, const py::handle& cTo,
+               const py::handle& cdTo, const py::kwargs& kwargs) {
+  static const std::set<std::string> known(std::begin(kKeywords), std::end(kKeywords));
+  for (const auto& item : kwargs) {
+    const std::string key = py::str(item.first);
+    if (!known.count(key)) {
+      fail_argument(key, "unknown keyword argument; valid: " + keyword_list());
+    }
+  }
+  auto get = [&](const char* key) -> py::object {
+    if (kwargs.contains(key) && !kwargs[key].is_none()) return kwargs[key];
+    return py::none();
+  };
+  Task task;
+  SimulationOptions& o = task.options;
+  SimulationSetup& s = task.setup;
+  o.scheme = scheme_from_name(scheme);
+  s.target = as_points3(target, "target").rows;
+  s.cTo = as_pose(cTo, "cTo");
+  s.cdTo = as_pose(cdTo, "cdTo");
+  if (auto v = get("camera"); !v.is_none()) s.camera = v.cast<Camera>();
+  if (auto v = get("rig"); !v.is_none()) s.rig = v.cast<StereoRig>();
+  if (auto v = get("controller_camera"); !v.is_none()) s.controller_camera = v.cast<Camera>();
+  if (auto v = get("controller_rig"); !v.is_none()) s.controller_rig = v.cast<StereoRig>();
+  if (auto v = get("eTc"); !v.is_none()) s.eTc = as_pose(v, "eTc");
+  if (auto v = get("controller_eTc"); !v.is_none()) s.controller_eTc = as_pose(v, "controller_eTc");
+  if (auto v = get("robot"); !v.is_none()) {
+    if (!py::isinstance<Robot>(v)) {
+      fail_argument("robot", "must be a FreeFlyingCamera, CartesianGantry or Pa10Arm");
+    }
+    s.robot = std::shared_ptr<const Robot>(v.cast<const Robot&>().clone());
+  }
+  if (auto v = get("gain"); !v.is_none()) o.gain = gain_from(v);
+  auto number = [&](const char* key, double& field) {
+    if (auto v = get(key); !v.is_none()) field = v.cast<double>();
+  };
+  number("dt", o.dt);
+  number("max_time", o.max_time);
+  number("tolerance_translation", o.tolerance_translation);
+  number("tolerance_rotation", o.tolerance_rotation);
+  number("max_linear_speed", o.max_linear_speed);
+  number("max_angular_speed", o.max_angular_speed);
+  number("divergence_factor", o.divergence_factor);
+  number("singular_threshold", o.singular_threshold);
+  number("condition_limit", o.condition_limit);
+  number("robot_singular_threshold", o.robot_singular_threshold);
+  number("quantization", o.sensor.quantization);
+  number("rate_2d", o.sensor.rate_2d);
+  number("rate_3d", o.sensor.rate_3d);
+  if (auto v = get("interaction"); !v.is_none()) {
+    o.interaction = interaction_choice_from_name(v.cast<std::string>());
+  }
+  if (auto v = get("noise"); !v.is_none()) {
+    const auto& noise = v.cast<const PixelNoise&>();
+    o.sensor.noise = noise.kind();
+    o.sensor.noise_u = noise.amplitude_u();
+    o.sensor.noise_v = noise.amplitude_v();
+    o.seed = noise.seed();
+  }
+  if (auto v = get("delay"); !v.is_none()) o.sensor.delay = v.cast<bool>();
+  if (auto v = get("refine_pose"); !v.is_none()) o.sensor.refine_pose = v.cast<bool>();
+  if (auto v = get("three_d"); !v.is_none()) {
+    const auto name = v.cast<std::string>();
+    if (name == "true") {
+      o.sensor.three_d = ThreeDSource::kTrue;
+    } else if (name == "estimated") {
+      o.sensor.three_d = ThreeDSource::kEstimated;
+    } else {
+      fail_argument("three_d", "unknown source '" + name + "'; valid: 'true', 'estimated'");
+    }
+  }
+  if (auto v = get("seed"); !v.is_none()) o.seed = v.cast<std::uint64_t>();
+  if (auto v = get("record_history"); !v.is_none()) o.record_history = v.cast<bool>();
+  validate_options(o);
+  validate_setup(s, o);
+  return task;
+}
+
+/// A read-only numpy view of `data` with `shape`, kept alive by `owner`.
+py::object view(const py::object& owner, const std::vector<double>& data,
+                std::vector<py::ssize_t> shape) {
+  py::ssize_t size = 1;
+  for (auto n : shape) size *= n;
+  if (static_cast<py::ssize_t>(data.size()) != size) return py::none();
+  py::array a(py::dtype::of<double>(), shape, data.data(), owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return std::move(a);
+}
+
+py::dict metrics_dict(const SimulationMetrics& m) {
+  py::dict d;
+  d["path_length"] = m.path_length;
+  d["straight_distance"] = m.straight_distance;
+  d["path_ratio"] = m.path_ratio;
+  d["max_pixel_excursion"] = m.max_pixel_excursion;
+  d["min_border_distance"] = m.min_border_distance;
+  d["min_joint_limit_distance"] = m.min_joint_limit_distance;
+  d["time_to_converge"] = m.time_to_converge;
+  d["final_translation_error"] = m.final_translation_error;
+  d["final_rotation_error"] = m.final_rotation_error;
+  return d;
+}
+
+const char* kSimulateDoc = R"doc(Run one servo task to its end in C++ and return its result.
+
+Parameters
+----------
+scheme : str
+    'ibvs' (image points; see `interaction`), 'ibvs_depth' (points with depth, eq. 4),
+    'points3d' (3D points, eq. 16), 'stereo_ibvs' (left and right image points),
+    'stereo_disparity' (eq. 12), 'pose_fp' (object pose in F_p, eqs. 21-32), 'pbvs' (classic
+    camera-pose PBVS, straight camera path), 'pbvs_object' (object pose in the camera frame,
+    eq. 29).
+target : array_like, shape (n, 3)
+    Target points in the object frame, metres.
+cTo, cdTo : array_like, shape (4, 4)
+    Initial and desired poses of the object in the controlled frame (camera, or the rig's
+    cyclopean frame for stereo).
+
+Other Parameters
+----------------
+camera : Camera
+    The true monocular camera (required by 'ibvs', 'ibvs_depth').
+rig : StereoRig
+    The true stereo rig (required by the stereo schemes; 'points3d' and the pose schemes use it
+    when no camera is given).
+gain : float, tuple or AdaptiveGain, default 0.5
+    lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain.
+dt : float, default 0.04
+    Control period (s); the twist is held over dt with the exact SE(3) exponential.
+max_time : float, default 60
+    Time limit (s).
+interaction : {'current', 'desired', 'mean'}, default 'current'
+    Where image-point interaction matrices are evaluated.
+robot : FreeFlyingCamera, CartesianGantry or Pa10Arm, optional
+    Robot carrying the camera, in its initial configuration (copied). Default: a free-flying
+    camera moved exactly by the twist, the world frame being the object frame.
+eTc : array_like (4, 4), default identity
+    Pose of the controlled frame in the end-effector frame.
+noise : PixelNoise, optional
+    Pixel noise of the sensor (its kind, amplitudes and seed).
+quantization : float, default 0
+    Pixel quantization step (pixels); 0: none.
+rate_2d, rate_3d : float, default 0
+    Rates (Hz) of the image measurements and of the 3D data; 0: every control step / the 2D
+    rate. The 3D period must be a multiple of the 2D one (e.g. 25 and 12.5 Hz with dt = 0.04).
+delay : bool, default False
+    One sample of measurement delay.
+three_d : {'true', 'estimated'}, default 'true'
+    3D data (depths, 3D points, pose) from ground truth, or estimated from the noisy pixels
+    (POSIT for a camera, triangulation and a rigid fit for a rig).
+refine_pose : bool, default False
+    Refine POSIT poses by Levenberg-Marquardt.
+controller_camera, controller_rig, controller_eTc : optional
+    The models the controller uses (calibration error); default: the true ones.
+tolerance_translation, tolerance_rotation : float, default 1e-4 m, 0.01 deg
+    Convergence tolerances on the true camera pose error.
+max_linear_speed, max_angular_speed : float, default inf
+    Twist saturation (m/s, rad/s).
+divergence_factor : float, default 10
+    The run diverges when the target is farther than this times its initial/desired distance.
+singular_threshold, condition_limit : float, default 1e-6, 1e8
+    Pseudo-inverse threshold; condition number above which L counts as singular.
+robot_singular_threshold : float, default 1e-3
+    Smallest robot-Jacobian singular value that ends the run (robot_singular); 0 disables.
+seed : int, default 0
+    Seed of the pixel noise.
+record_history : bool, default True
+    Keep the per-sample history.
+
+Returns
+-------
+SimulationResult
+
+Raises
+------
+ValueError
+    Unknown scheme or keyword, a stereo scheme without a rig, wrong pose shapes, dt <= 0, a
+    non-positive gain, a target not visible at the desired pose...
+)doc";
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  py::class_<SimulationResult, std::shared_ptr<SimulationResult>>(m, "SimulationResult",
+                                                                  R"doc(The outcome of a servo run.
+
+History arrays are read-only numpy views (no copies) over the N samples, each taken before the
+twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``pixels`` and
+``pixels_right`` (N, n, 2), ``features``/``error`` (N, m), ``velocity`` (N, 6), ``q`` (N, 6),
+``condition`` (N,). ``wTe`` and ``q`` are None without a robot, ``pixels_right`` without a rig.
+)doc")
+      .def_property_readonly("scheme",
+                             [](const SimulationResult& r) { return scheme_name(r.scheme); })
+      .def_property_readonly("status",
+                             [](const SimulationResult& r) { return status_name(r.status); })
+      .def_property_readonly("converged", &SimulationResult::converged)
+      .def_readonly("iterations", &SimulationResult::iterations)
+      .def_readonly("samples", &SimulationResult::samples)
+      .def_property_readonly("n_points", [](const SimulationResult& r) { return r.points; })
+      .def_readonly("stereo", &SimulationResult::stereo)
+      .def_property_readonly("image_size",
+                             [](const SimulationResult& r) {
+                               return py::make_tuple(r.image_width, r.image_height);
+                             },
+                             "(width, height) of the true camera's images, pixels.")
+      .def_property_readonly("joint_limits",
+                             [](const SimulationResult& r) -> py::object {
+                               if (!r.has_robot) return py::none();
+                               return py::make_tuple(py::cast(r.joint_lower), py::cast(r.joint_upper));
+                             },
+                             "(lower, upper) joint limits of the robot (6 each), or None.")
+      .def_property_readonly("t", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.t, {r.samples});
+      })
+      .def_property_readonly("cTo", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.cTo, {r.samples, 4, 4});
+      })
+      .def_property_readonly("wTc", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.wTc, {r.samples, 4, 4});
+      })
+      .def_property_readonly("wTe", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return r.has_robot ? view(self, r.wTe, {r.samples, 4, 4}) : py::none();
+      })
+      .def_property_readonly("pixels", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.pixels, {r.samples, r.points, 2});
+      })
+      .def_property_readonly("pixels_right", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return r.stereo ? view(self, r.pixels_right, {r.samples, r.points, 2}) : py::none();
+      })
+      .def_property_readonly("features", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.features, {r.samples, r.feature_dimension});
+      })
+      .def_property_readonly("error", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.error, {r.samples, r.feature_dimension});
+      })
+      .def_property_readonly("velocity", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.velocity, {r.samples, 6});
+      })
+      .def_property_readonly("q", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return r.has_robot ? view(self, r.q, {r.samples, 6}) : py::none();
+      })
+      .def_property_readonly("condition", [](py::object self) {
+        const auto& r = self.cast<const SimulationResult&>();
+        return view(self, r.condition, {r.samples});
+      })
+      .def_property_readonly("metrics",
+                             [](const SimulationResult& r) { return metrics_dict(r.metrics); },
+                             "Summary metrics (dict, SI units; +inf where a metric does not apply).")
+      .def("__getattr__",
+           [](const SimulationResult& r, const std::string& name) -> py::object {
+             py::dict d = metrics_dict(r.metrics);
+             if (d.contains(name)) return d[name.c_str()];
+             throw py::attribute_error("SimulationResult has no attribute '" + name + "'");
+           })
+      .def("__repr__", [](const SimulationResult& r) {
+        return "SimulationResult(scheme='" + std::string(scheme_name(r.scheme)) + "', status='" +
+               status_name(r.status) + "', iterations=" + std::to_string(r.iterations) +
+               ", samples=" + std::to_string(r.samples) + ")";
+      });
+
+  m.def(
+      "simulate",
+      [](const std::string& scheme, const py::object& target, const py::object& cTo,
+         const py::object& cdTo, const py::kwargs& kwargs) {
+        Task task = make_task(scheme, target, cTo, cdTo, kwargs);
+        auto result = std::make_shared<SimulationResult>();
+        {
+          py::gil_scoped_release release;
+          *result = simulate(task.setup, task.options);
+        }
+        return result;
+      },
+      py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"), kSimulateDoc);
+
+  m.def(
+      "simulate_many",
+      [](const std::string& scheme, const py::object& target, const py::sequence& cTo_list,
+         const py::sequence& cdTo_list, const py::object& seeds, int threads,
+         const py::kwargs& kwargs) {
+        const std::size_t count = py::len(cTo_list);
+        if (py::len(cdTo_list) != count && py::len(cdTo_list) != 1) {
+          fail_argument("cdTo", "must hold one pose or as many as cTo (" + std::to_string(count) +
+                                    ")");
+        }
+        std::vector<std::uint64_t> seed_values;
+        if (!seeds.is_none()) {
+          seed_values = seeds.cast<std::vector<std::uint64_t>>();
+          if (seed_values.size() != count) {
+            fail_argument("seeds", "must hold as many seeds as cTo (" + std::to_string(count) + ")");
+          }
+        }
+        std::vector<SimulationSetup> setups;
+        std::vector<SimulationOptions> options;
+        for (std::size_t i = 0; i < count; ++i) {
+          py::kwargs local = kwargs;
+          if (!seed_values.empty()) local["seed"] = seed_values[i];
+          if (!kwargs.contains("record_history")) local["record_history"] = false;
+          Task task = make_task(scheme, target, cTo_list[i],
+                                cdTo_list[py::len(cdTo_list) == 1 ? 0 : i], local);
+          setups.push_back(std::move(task.setup));
+          options.push_back(task.options);
+        }
+        std::vector<SimulationResult> results;
+        {
+          py::gil_scoped_release release;
+          results = simulate_many(setups, options, threads);
+        }
+        py::dict out;
+        py::list statuses;
+        py::array_t<bool> converged(count);
+        py::array_t<int> iterations(count);
+        const char* names[] = {"path_length", "straight_distance", "path_ratio",
+                               "max_pixel_excursion", "min_border_distance",
+                               "min_joint_limit_distance", "time_to_converge",
+                               "final_translation_error", "final_rotation_error"};
+        std::vector<py::array_t<double>> columns;
+        for (std::size_t k = 0; k < std::size(names); ++k) columns.emplace_back(count);
+        for (std::size_t i = 0; i < count; ++i) {
+          const SimulationResult& r = results[i];
+          statuses.append(status_name(r.status));
+          converged.mutable_at(i) = r.converged();
+          iterations.mutable_at(i) = r.iterations;
+          const SimulationMetrics& mt = r.metrics;
+          const double values[] = {mt.path_length, mt.straight_distance, mt.path_ratio,
+                                   mt.max_pixel_excursion, mt.min_border_distance,
+                                   mt.min_joint_limit_distance, mt.time_to_converge,
+                                   mt.final_translation_error, mt.final_rotation_error};
+          for (std::size_t k = 0; k < std::size(names); ++k) columns[k].mutable_at(i) = values[k];
+        }
+        out["status"] = statuses;
+        out["converged"] = converged;
+        out["iterations"] = iterations;
+        for (std::size_t k = 0; k < std::size(names); ++k) out[names[k]] = columns[k];
+        return out;
+      },
+      py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
+      py::arg("seeds") = py::none(), py::arg("threads") = 0,
+      R"doc(Run many servo tasks on several C++ threads (the GIL released) and stack their metrics.
+
+Parameters
+----------
+scheme, target : as in `simulate`
+cTo : sequence of array_like (4, 4)
+    Initial poses, one per task.
+cdTo : sequence of array_like (4, 4)
+    Desired poses: one per task, or a single one for all.
+seeds : sequence of int, optional
+    Noise seed per task (default: the `seed` keyword for all).
+threads : int, default 0
+    Worker threads (0: one per core). Results do not depend on it.
+**kwargs
+    The keywords of `simulate` (record_history defaults to False here).
+
+Returns
+-------
+dict
+    'status' (list of str), 'converged' (bool (N,)), 'iterations' (int (N,)) and every metric
+    of SimulationResult.metrics as a float array (N,).
+)doc");
+
+  py::class_<ServoSimulation>(m, "ServoSimulation", R"doc(A servo run stepped from Python.
+
+``ServoSimulation(scheme, target, cTo, cdTo, **kwargs)`` takes the arguments of `simulate`;
+``step()`` runs one control step and returns the status ('running' while it goes on);
+``run()`` runs to the end. ``result`` is the SimulationResult so far.
+)doc")
+      .def(py::init([](const std::string& scheme, const py::object& target, const py::object& cTo,
+                       const py::object& cdTo, const py::kwargs& kwargs) {
+             Task task = make_task(scheme, target, cTo, cdTo, kwargs);
+             return std::make_unique<ServoSimulation>(task.setup, task.options);
+           }),
+           py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"))
+      .def("step", [](ServoSimulation& s) { return status_name(s.step()); })
+      .def("run",
+           [](ServoSimulation& s) {
+             {
+               py::gil_scoped_release release;
+               s.run();
+             }
+             return std::make_shared<SimulationResult>(s.result());
+           })
+      .def_property_readonly("status", [](const ServoSimulation& s) { return status_name(s.status()); })
+      .def_property_readonly("time", &ServoSimulation::time)
+      .def_property_readonly("cTo", [](const ServoSimulation& s) { return to_array(s.cTo()); })
+      .def_property_readonly("wTc", [](const ServoSimulation& s) { return to_array(s.wTc()); })
+      .def_property_readonly("twist", [](const ServoSimulation& s) { return Vector6d(s.twist()); })
+      .def_property_readonly("pixels",
+                             [](const ServoSimulation& s) { return Points2(s.measurement().pixels); })
+      .def_property_readonly(
+          "result", [](const ServoSimulation& s) { return std::make_shared<SimulationResult>(s.result()); })
+      .def("__repr__", [](const ServoSimulation& s) {
+        return "ServoSimulation(scheme='" + std::string(scheme_name(s.options().scheme)) +
+               "', status='" + status_name(s.status()) + "', time=" + std::to_string(s.time()) + ")";
+      });
+}
+
+}  // namespace visualservo::bindings

@@ -1,0 +1,39 @@
+#pragma once
+/// The servo schemes a simulation can run: the paper's and the classic ones it is compared with.
+
+#include <string>
+
+namespace visualservo {
+
+/// kIbvs: image points, eq. (2). kIbvsDepth: points with depth, eq. (4). kPoints3d: 3D points,
+/// eq. (16). kStereoIbvs: left and right image points. kStereoDisparity: eq. (12).
+/// kPoseFp: object pose in the frame F_p, eqs. (21)-(32). kPbvs: classic camera-pose PBVS
+/// (straight camera path). kPbvsObject: object pose in the camera frame, eq. (29).
+enum class Scheme {
+  kIbvs,
+  kIbvsDepth,
+  kPoints3d,
+  kStereoIbvs,
+  kStereoDisparity,
+  kPoseFp,
+  kPbvs,
+  kPbvsObject
+};
+
+/// "ibvs", "ibvs_depth", "points3d", "stereo_ibvs", "stereo_disparity", "pose_fp", "pbvs",
+/// "pbvs_object".
+const char* scheme_name(Scheme scheme);
+
+/// The scheme of a name; throws std::invalid_argument listing the valid names otherwise.
+Scheme scheme_from_name(const std::string& name);
+
+/// The valid names, comma separated, for messages.
+const char* scheme_names();
+
+/// True for the schemes that need a stereo rig.
+bool is_stereo(Scheme scheme);
+
+/// True for the schemes whose feature is a pose (they need a pose estimate, not only pixels).
+bool is_pose_scheme(Scheme scheme);
+
+}  // namespace visualservo

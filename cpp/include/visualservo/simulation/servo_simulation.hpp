@@ -1,0 +1,115 @@
+#pragma once
+/// The closed servo loop in simulation: sensing, features, control law, robot, history.
+
+#include <memory>
+#include <vector>
+
+#include "visualservo/camera/pixel_noise.hpp"
+#include "visualservo/control/control_law.hpp"
+#include "visualservo/simulation/simulation_options.hpp"
+#include "visualservo/simulation/simulation_result.hpp"
+#include "visualservo/simulation/simulation_setup.hpp"
+
+namespace visualservo {
+
+/// What the sensor delivered to the controller at one sample: pixels (left image for stereo),
+/// right pixels (stereo), and the 3D data (depths, points in the controlled frame, cTo) from
+/// the chosen ThreeDSource.
+struct Measurement {
+  Points2 pixels;
+  Points2 right;
+  Eigen::VectorXd depths;
+  Points3 points;
+  Pose cTo = Pose::Identity();
+};
+
+/// One servo run, stepped by step() or run to its end by run(). Each control step k:
+///  1. the true points are projected (a point behind the camera or outside the image ends the
+///     run with kLeftFieldOfView); at the 2D rate the pixels are measured (noise, then
+///     quantization), at the 3D rate the 3D data is refreshed (true, or estimated by POSIT /
+///     stereo from the noisy pixels); with delay the previous sample is used;
+///  2. the true pose error is checked against the tolerances (kConverged);
+///  3. the scheme's features and interaction matrix give the twist v = -lambda L^+ e (a
+///     singular L ends the run with kSingular);
+///  4. the sample is recorded, then the twist is held over dt: exactly for a free-flying
+///     camera (wTc <- wTc exp(dt v)); for a robot, v goes to the end effector through the
+///     controller's eTc, to joint velocities through the damped inverse Jacobian, and the
+///     joints are integrated (a limit ends the run with kJointLimit);
+///  5. divergence (camera too far from the target) and the time limit end the run.
+/// Per step there is no heap allocation once the first step has sized the workspaces (with
+/// ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).
+class ServoSimulation {
+ public:
+  /// Validates the setup and options (std::invalid_argument naming the field) and prepares the
+  /// desired features from the desired pose.
+  ServoSimulation(const SimulationSetup& setup, const SimulationOptions& options);
+  ~ServoSimulation();
+  ServoSimulation(const ServoSimulation&) = delete;
+  ServoSimulation& operator=(const ServoSimulation&) = delete;
+
+  /// One control step; returns the status (kRunning while the run goes on).
+  SimulationStatus step();
+  /// Steps until the run ends; computes the metrics.
+  const SimulationResult& run();
+
+  SimulationStatus status() const { return result_.status; }
+  /// Simulated time (s) of the next sample.
+  double time() const { return time_; }
+  /// True current poses.
+  const Pose& cTo() const { return cTo_; }
+  const Pose& wTc() const { return wTc_; }
+  /// The last commanded twist of the controlled frame (zero before the first step).
+  const Twist& twist() const { return twist_; }
+  /// The measurement used by the last step.
+  const Measurement& measurement() const { return *used_; }
+  /// The result so far (metrics are filled when the run ends).
+  const SimulationResult& result() const { return result_; }
+  const SimulationOptions& options() const { return options_; }
+
+ private:
+  class Controller;
+  bool sense();
+  bool measure_3d(Measurement& m);
+  void record(const Twist& twist);
+  void apply(const Twist& twist);
+  void finish(SimulationStatus status);
+
+  SimulationSetup setup_;
+  SimulationOptions options_;
+  Camera controller_camera_;
+  std::optional<StereoRig> controller_rig_;
+  Pose controller_eTc_;
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<Controller> controller_;
+  ControlLaw law_;
+  PixelNoise noise_;
+  class Estimator;
+  std::unique_ptr<Estimator> estimator_;
+
+  Pose wTo_, wTc_, cTo_, wTc_start_, wTc_goal_;
+  Twist twist_ = Twist::Zero();
+  double time_ = 0.0;
+  long step_index_ = 0;
+  long max_steps_ = 0;
+  int period_2d_ = 1, period_3d_ = 1;
+  double reference_distance_ = 0.0;
+  SimulationStatus pending_ = SimulationStatus::kRunning;
+  Points3 points_c_;
+  Points2 true_pixels_, true_right_;
+  Measurement current_, previous_;
+  const Measurement* used_ = &current_;
+  Points2 start_pixels_, goal_pixels_;
+  SimulationResult result_;
+};
+
+/// Runs one task to its end (ServoSimulation(setup, options).run()).
+SimulationResult simulate(const SimulationSetup& setup, const SimulationOptions& options);
+
+/// Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i
+/// whatever the number of threads. setups and options must have the same size, or options one
+/// element shared by all. Exceptions of a task are rethrown after all threads stop.
+std::vector<SimulationResult> simulate_many(const std::vector<SimulationSetup>& setups,
+                                            const std::vector<SimulationOptions>& options,
+                                            int threads = 0);
+
+}  // namespace visualservo

@@ -1,0 +1,81 @@
+#pragma once
+/// Everything that parametrises one simulated servo run, apart from the world it runs in.
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "visualservo/camera/pixel_noise.hpp"
+#include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/features/feature_base.hpp"
+#include "visualservo/simulation/scheme.hpp"
+
+namespace visualservo {
+
+/// Where the 3D data of a scheme (depths, 3D points, the object pose) comes from.
+/// kTrue: the simulator's ground truth. kEstimated: from the noisy pixels, as on a real robot:
+/// POSIT (with the controller's camera) for a monocular camera, triangulation and a rigid fit
+/// (with the controller's rig) for a stereo rig.
+enum class ThreeDSource { kTrue, kEstimated };
+
+/// "true", "estimated".
+const char* three_d_source_name(ThreeDSource source);
+
+/// How the simulated sensor measures.
+struct SensorOptions {
+  /// Pixel noise on u and v (pixels): half-width for uniform noise, sigma for Gaussian noise.
+  NoiseKind noise = NoiseKind::kNone;
+  double noise_u = 0.0;
+  double noise_v = 0.0;
+  /// Pixel quantization step (pixels); 0 means none, 1 integer pixels.
+  double quantization = 0.0;
+  /// Rate of the image measurements (Hz); 0 means every control step (1 / dt).
+  double rate_2d = 0.0;
+  /// Rate of the 3D data (Hz), e.g. 12.5 Hz for POSIT in the paper; 0 means the 2D rate.
+  double rate_3d = 0.0;
+  /// Use the measurement of the previous sample (one sample of delay).
+  bool delay = false;
+  /// Source of the 3D data.
+  ThreeDSource three_d = ThreeDSource::kTrue;
+  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).
+  bool refine_pose = false;
+};
+
+/// Options of one run. Every field has a documented default.
+struct SimulationOptions {
+  Scheme scheme = Scheme::kIbvs;
+  /// Where image-point interaction matrices are evaluated (kIbvs and kStereoIbvs).
+  InteractionChoice interaction = InteractionChoice::kCurrent;
+  /// lambda (1/s), constant or adaptive.
+  AdaptiveGain gain = AdaptiveGain(0.5);
+  /// Control period (s), > 0: the twist is held over dt (CONVENTIONS.md).
+  double dt = 0.04;
+  /// Time limit (s), > 0.
+  double max_time = 60.0;
+  /// Convergence: true translation error (m) and rotation error (rad) of cTo against cdTo.
+  double tolerance_translation = 1e-4;
+  double tolerance_rotation = 0.01 * M_PI / 180.0;
+  /// Twist saturation (m/s, rad/s); +inf: none.
+  double max_linear_speed = std::numeric_limits<double>::infinity();
+  double max_angular_speed = std::numeric_limits<double>::infinity();
+  /// The run has diverged when the camera-target distance exceeds this factor times the larger
+  /// of its initial and desired values (> 1).
+  double divergence_factor = 10.0;
+  /// Relative singular-value threshold of the pseudo-inverse and the condition number above
+  /// which an interaction matrix counts as singular for the run's status.
+  double singular_threshold = 1e-6;
+  double condition_limit = 1e8;
+  /// End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
+  /// below this (units of the Jacobian's singular values); 0 disables the check.
+  double robot_singular_threshold = 1e-3;
+  SensorOptions sensor;
+  /// Seed of the pixel noise.
+  std::uint64_t seed = 0;
+  /// Keep the per-sample history (off for batch runs that need only the metrics).
+  bool record_history = true;
+};
+
+/// Throws std::invalid_argument, naming the field, for non-finite or out-of-range options.
+void validate_options(const SimulationOptions& options);
+
+}  // namespace visualservo

@@ -1,0 +1,500 @@
+#include "visualservo/simulation/servo_simulation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "scheme_controller.hpp"
+#include "visualservo/core/checks.hpp"
+#include "visualservo/estimation/posit.hpp"
+#include "visualservo/estimation/rigid_pose.hpp"
+#include "visualservo/geometry/exp_twist.hpp"
+#include "visualservo/geometry/pose.hpp"
+#include "visualservo/geometry/rotation.hpp"
+#include "visualservo/geometry/targets.hpp"
+#include "visualservo/robots/free_flying.hpp"
+
+namespace visualservo {
+
+/// The scheme's features and law (see scheme_controller.hpp).
+class ServoSimulation::Controller {
+ public:
+  std::unique_ptr<SchemeController> scheme;
+};
+
+/// The 3D-data estimator of ThreeDSource::kEstimated: POSIT for a monocular camera.
+class ServoSimulation::Estimator {
+ public:
+  explicit Estimator(const Points3& target) : posit(target) {}
+  Posit posit;
+  PositOptions options;
+};
+
+namespace {
+
+int period_in_steps(double rate, double dt, const char* name) {
+  if (rate == 0.0) return 1;
+  const double steps = 1.0 / (rate * dt);
+  const double whole = std::round(steps);
+  if (whole < 1.0 || std::abs(steps - whole) > 1e-6 * steps) {
+    fail_argument(name, "must make 1 / (rate dt) a whole number of control steps >= 1 (dt = " +
+                            std::to_string(dt) + " s gives " + std::to_string(steps) + ")");
+  }
+  return static_cast<int>(whole);
+}
+
+// Camera pose error of cTo against cdTo: translation (m) and rotation angle (rad) of c*Tc.
+std::pair<double, double> pose_error(const Pose& cTo, const Pose& cdTo) {
+  const Pose dTc = cdTo * inverse(cTo);
+  return {dTc.translation().norm(), thetau_unchecked(dTc.linear()).norm()};
+}
+
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+void append_pose(std::vector<double>& out, const Pose& T) {
+  const Eigen::Matrix4d M = T.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out.push_back(M(r, c));
+}
+
+template <class Matrix>
+void append_rows(std::vector<double>& out, const Matrix& m) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) out.push_back(m(r, c));
+}
+
+void require_in_front(const Points3& points, const char* name) {
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (!(points(i, 2) > 0.0)) {
+      fail_argument(name, "target point " + std::to_string(i) +
+                              " is at or behind the camera (Z <= 0) at this pose");
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+bool uses_rig(const SimulationSetup& s, const SimulationOptions& o) {
+  return is_stereo(o.scheme) || !s.camera;
+}
+}  // namespace
+
+void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
+  require_finite(s.target, "target");
+  const Eigen::Index minimum =
+      (is_pose_scheme(o.scheme) || o.sensor.three_d == ThreeDSource::kEstimated) ? 4 : 3;
+  if (s.target.rows() < minimum) {
+    fail_argument("target", "scheme '" + std::string(scheme_name(o.scheme)) + "' needs at least " +
+                                std::to_string(minimum) + " points, got " +
+                                std::to_string(s.target.rows()));
+  }
+  if (is_stereo(o.scheme) && !s.rig) {
+    fail_argument("rig", "scheme '" + std::string(scheme_name(o.scheme)) +
+                             "' needs a stereo rig (rig=StereoRig(...))");
+  }
+  if ((o.scheme == Scheme::kIbvs || o.scheme == Scheme::kIbvsDepth) && !s.camera) {
+    fail_argument("camera", "scheme '" + std::string(scheme_name(o.scheme)) +
+                                "' is monocular: it needs camera=Camera(...)");
+  }
+  if (!s.camera && !s.rig) fail_argument("camera", "a camera or a stereo rig is required");
+  if (s.controller_rig && !s.rig) fail_argument("controller_rig", "given without a rig");
+  require_finite(s.cTo.matrix(), "cTo");
+  require_finite(s.cdTo.matrix(), "cdTo");
+  require_rotation(s.cTo.linear(), "cTo");
+  require_rotation(s.cdTo.linear(), "cdTo");
+  require_finite(s.eTc.matrix(), "eTc");
+  require_rotation(s.eTc.linear(), "eTc");
+  if (s.controller_eTc) require_rotation(s.controller_eTc->linear(), "controller_eTc");
+  const Points3 initial = transform_points(s.cTo, s.target);
+  const Points3 desired = transform_points(s.cdTo, s.target);
+  require_in_front(initial, "cTo");
+  require_in_front(desired, "cdTo");
+  const bool rig = uses_rig(s, o);
+  const Camera& camera = rig ? s.rig->camera() : *s.camera;
+  Points2 left, right;
+  bool visible;
+  if (rig) {
+    s.rig->try_project(desired, left, right);
+    visible = camera.all_in_view(left) && camera.all_in_view(right);
+  } else {
+    camera.try_project(desired, left);
+    visible = camera.all_in_view(left);
+  }
+  if (!visible) {
+    fail_argument("cdTo", "the target is not entirely in the image at the desired pose, so the "
+                          "desired features cannot be measured");
+  }
+}
+
+ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationOptions& options)
+    : setup_(setup),
+      options_(options),
+      controller_camera_(setup.camera ? (setup.controller_camera ? *setup.controller_camera
+                                                                 : *setup.camera)
+                                      : setup.rig->camera()),
+      controller_eTc_(setup.controller_eTc ? *setup.controller_eTc : setup.eTc),
+      law_(options.gain, options.singular_threshold, options.condition_limit),
+      noise_(options.sensor.noise, options.sensor.noise_u, options.sensor.noise_v, options.seed) {
+  validate_options(options_);
+  validate_setup(setup_, options_);
+  const bool rig = uses_rig(setup_, options_);
+  if (rig) {
+    controller_rig_ = setup_.controller_rig ? *setup_.controller_rig : *setup_.rig;
+    if (!setup_.camera) controller_camera_ = controller_rig_->camera();
+  }
+  period_2d_ = period_in_steps(options_.sensor.rate_2d, options_.dt, "rate_2d");
+  const double rate_3d = options_.sensor.rate_3d > 0.0 ? options_.sensor.rate_3d
+                         : options_.sensor.rate_2d > 0.0 ? options_.sensor.rate_2d
+                                                         : 0.0;
+  period_3d_ = period_in_steps(rate_3d, options_.dt, "rate_3d");
+  if (period_3d_ % period_2d_ != 0) {
+    fail_argument("rate_3d", "must divide the 2D rate (3D data comes from the images)");
+  }
+  max_steps_ = static_cast<long>(std::ceil(options_.max_time / options_.dt - 1e-9));
+
+  controller_ = std::make_unique<Controller>();
+  controller_->scheme = make_scheme_controller(options_.scheme, options_.interaction,
+                                               controller_camera_, controller_rig_);
+  if (options_.sensor.three_d == ThreeDSource::kEstimated && !rig) {
+    estimator_ = std::make_unique<Estimator>(setup_.target);
+    estimator_->options.refine = options_.sensor.refine_pose;
+  }
+  law_.set_saturation(options_.max_linear_speed, options_.max_angular_speed);
+  law_.set_eTc(controller_eTc_);
+
+  // The world: the object frame for a free-flying camera, the robot base otherwise.
+  if (setup_.robot) {
+    robot_ = setup_.robot->clone();
+    const Pose wTc0 = robot_->bTe() * setup_.eTc;
+    wTo_ = wTc0 * setup_.cTo;
+  } else {
+    wTo_ = Pose::Identity();
+  }
+  cTo_ = setup_.cTo;
+  wTc_ = wTo_ * inverse(cTo_);
+  wTc_start_ = wTc_;
+  wTc_goal_ = wTo_ * inverse(setup_.cdTo);
+  reference_distance_ = std::max(setup_.cTo.translation().norm(), setup_.cdTo.translation().norm());
+
+  // Desired features from the desired pose, measured without noise (teaching by showing).
+  Measurement desired;
+  points_c_ = transform_points(setup_.cdTo, setup_.target);
+  if (rig) {
+    setup_.rig->try_project(points_c_, desired.pixels, desired.right);
+  } else {
+    setup_.camera->try_project(points_c_, desired.pixels);
+  }
+  const Pose true_cTo = cTo_;
+  cTo_ = setup_.cdTo;  // measure_3d reads the true pose and points of the current state
+  if (!measure_3d(desired)) {
+    fail_argument("cdTo", "the pose estimate at the desired pose failed");
+  }
+  cTo_ = true_cTo;
+  controller_->scheme->set_desired(desired);
+  goal_pixels_ = desired.pixels;
+
+  // History storage, reserved once.
+  const int n = static_cast<int>(setup_.target.rows());
+  result_.scheme = options_.scheme;
+  result_.points = n;
+  result_.stereo = rig;
+  result_.has_robot = robot_ != nullptr;
+  result_.feature_dimension = static_cast<int>(controller_->scheme->value().size());
+  if (options_.record_history) {
+    const std::size_t N = static_cast<std::size_t>(max_steps_) + 2;
+    const std::size_t m = static_cast<std::size_t>(std::max(result_.feature_dimension, 1));
+    result_.t.reserve(N);
+    result_.cTo.reserve(16 * N);
+    result_.wTc.reserve(16 * N);
+    if (robot_) result_.wTe.reserve(16 * N), result_.q.reserve(6 * N);
+    result_.pixels.reserve(2 * n * N);
+    if (rig) result_.pixels_right.reserve(2 * n * N);
+    result_.features.reserve(m * N);
+    result_.error.reserve(m * N);
+    result_.velocity.reserve(6 * N);
+    result_.condition.reserve(N);
+  }
+  const Camera& true_camera = rig ? setup_.rig->camera() : *setup_.camera;
+  result_.image_width = true_camera.width();
+  result_.image_height = true_camera.height();
+  if (robot_) {
+    result_.metrics.min_joint_limit_distance = robot_->joint_limit_distance();
+    result_.joint_lower.assign(robot_->lower_limits().data(), robot_->lower_limits().data() + 6);
+    result_.joint_upper.assign(robot_->upper_limits().data(), robot_->upper_limits().data() + 6);
+  }
+  result_.metrics.straight_distance = (wTc_goal_.translation() - wTc_start_.translation()).norm();
+}
+
+ServoSimulation::~ServoSimulation() = default;
+
+bool ServoSimulation::measure_3d(Measurement& m) {
+  if (options_.sensor.three_d == ThreeDSource::kTrue) {
+    m.points = points_c_;
+    m.depths = points_c_.col(2);
+    m.cTo = cTo_;
+    return true;
+  }
+  try {
+    if (estimator_) {
+      const PoseEstimate estimate =
+          estimator_->posit.estimate(m.pixels, controller_camera_, estimator_->options);
+      if (estimate.status != PoseStatus::kConverged &&
+          estimate.status != PoseStatus::kMaxIterations) {
+        return false;
+      }
+      m.cTo = estimate.cTo;
+      m.points.resize(setup_.target.rows(), 3);
+      m.points.noalias() = (setup_.target * m.cTo.linear().transpose()).rowwise() +
+                           m.cTo.translation().transpose();
+    } else {
+      m.points = controller_rig_->triangulate(m.pixels, m.right);
+      m.cTo = fit_rigid_pose(setup_.target, m.points);
+    }
+  } catch (const std::invalid_argument&) {
+    return false;  // e.g. a non-positive disparity or a degenerate image
+  }
+  m.depths = m.points.col(2);
+  return m.depths.minCoeff() > 0.0;
+}
+
+bool ServoSimulation::sense() {
+  points_c_.resize(setup_.target.rows(), 3);
+  points_c_.noalias() =
+      (setup_.target * cTo_.linear().transpose()).rowwise() + cTo_.translation().transpose();
+  const Camera& camera = result_.stereo ? setup_.rig->camera() : *setup_.camera;
+  bool projected;
+  double border;
+  if (result_.stereo) {
+    projected = setup_.rig->try_project(points_c_, true_pixels_, true_right_);
+    border = projected ? std::min(camera.border_distance(true_pixels_),
+                                  camera.border_distance(true_right_))
+                       : -std::numeric_limits<double>::infinity();
+  } else {
+    projected = camera.try_project(points_c_, true_pixels_);
+    border = projected ? camera.border_distance(true_pixels_)
+                       : -std::numeric_limits<double>::infinity();
+  }
+  SimulationMetrics& metrics = result_.metrics;
+  metrics.min_border_distance = std::min(metrics.min_border_distance, border);
+  if (projected) {
+    if (step_index_ == 0) start_pixels_ = true_pixels_;
+    for (Eigen::Index i = 0; i < true_pixels_.rows(); ++i) {
+      metrics.max_pixel_excursion =
+          std::max(metrics.max_pixel_excursion,
+                   distance_to_segment(true_pixels_.row(i).transpose(),
+                                       start_pixels_.row(i).transpose(),
+                                       goal_pixels_.row(i).transpose()));
+    }
+  }
+  if (!projected || border < 0.0) return false;
+
+  if (step_index_ % period_2d_ == 0) {
+    if (step_index_ > 0) previous_ = current_;
+    current_.pixels = true_pixels_;
+    noise_.apply_in_place(current_.pixels);
+    if (options_.sensor.quantization > 0.0) {
+      quantize_in_place(current_.pixels, options_.sensor.quantization);
+    }
+    if (result_.stereo) {
+      current_.right = true_right_;
+      noise_.apply_in_place(current_.right);
+      if (options_.sensor.quantization > 0.0) {
+        quantize_in_place(current_.right, options_.sensor.quantization);
+      }
+    }
+    if (step_index_ % period_3d_ == 0 && !measure_3d(current_)) return false;
+    used_ = (options_.sensor.delay && step_index_ > 0) ? &previous_ : &current_;
+  }
+  return true;
+}
+
+void ServoSimulation::record(const Twist& twist) {
+  if (!options_.record_history) {
+    ++result_.samples;
+    return;
+  }
+  result_.t.push_back(time_);
+  append_pose(result_.cTo, cTo_);
+  append_pose(result_.wTc, wTc_);
+  if (robot_) {
+    append_pose(result_.wTe, wTc_ * inverse(setup_.eTc));
+    append_rows(result_.q, robot_->q().transpose());
+  }
+  append_rows(result_.pixels, used_->pixels.rows() ? used_->pixels : true_pixels_);
+  if (result_.stereo) append_rows(result_.pixels_right, used_->right.rows() ? used_->right : true_right_);
+  const Eigen::VectorXd& s = controller_->scheme->value();
+  const Eigen::VectorXd& e = controller_->scheme->error();
+  const Eigen::Index m = result_.feature_dimension;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    result_.features.push_back(s.size() == m ? s(i) : 0.0);
+    result_.error.push_back(e.size() == m ? e(i) : 0.0);
+  }
+  append_rows(result_.velocity, twist.transpose());
+  result_.condition.push_back(law_.last().condition_number);
+  ++result_.samples;
+}
+
+void ServoSimulation::apply(const Twist& twist) {
+  const Eigen::Vector3d position_before = wTc_.translation();
+  if (!robot_) {
+    wTc_ = wTc_ * exp_twist(twist, options_.dt);
+  } else {
+    const JointVelocities jv = robot_->joint_velocities(law_.last().twist_e);
+    if (options_.robot_singular_threshold > 0.0 &&
+        jv.min_singular_value < options_.robot_singular_threshold) {
+      pending_ = SimulationStatus::kRobotSingular;
+      return;
+    }
+    const StepResult stepped = robot_->step(jv.qdot, options_.dt);
+    wTc_ = robot_->bTe() * setup_.eTc;
+    result_.metrics.min_joint_limit_distance =
+        std::min(result_.metrics.min_joint_limit_distance, robot_->joint_limit_distance());
+    if (stepped.limit_reached) pending_ = SimulationStatus::kJointLimit;
+  }
+  cTo_ = inverse(wTc_) * wTo_;
+  result_.metrics.path_length += (wTc_.translation() - position_before).norm();
+}
+
+void ServoSimulation::finish(SimulationStatus status) {
+  result_.status = status;
+  SimulationMetrics& metrics = result_.metrics;
+  const auto [translation_error, rotation_error] = pose_error(cTo_, setup_.cdTo);
+  metrics.final_translation_error = translation_error;
+  metrics.final_rotation_error = rotation_error;
+  if (status == SimulationStatus::kConverged) metrics.time_to_converge = time_;
+  if (metrics.straight_distance > 0.0) {
+    metrics.path_ratio = metrics.path_length / metrics.straight_distance;
+  } else {
+    metrics.path_ratio = metrics.path_length > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
+  }
+}
+
+SimulationStatus ServoSimulation::step() {
+  if (result_.status != SimulationStatus::kRunning) return result_.status;
+  const Twist zero = Twist::Zero();
+  if (!sense()) {
+    record(zero);
+    const bool estimated = options_.sensor.three_d == ThreeDSource::kEstimated;
+    const bool in_view = result_.metrics.min_border_distance >= 0.0;
+    finish(in_view && estimated ? SimulationStatus::kEstimationFailed
+                                : SimulationStatus::kLeftFieldOfView);
+    return result_.status;
+  }
+  const auto [translation_error, rotation_error] = pose_error(cTo_, setup_.cdTo);
+  if (translation_error < options_.tolerance_translation &&
+      rotation_error < options_.tolerance_rotation) {
+    record(zero);
+    finish(SimulationStatus::kConverged);
+    return result_.status;
+  }
+  if (pending_ != SimulationStatus::kRunning) {
+    record(zero);
+    finish(pending_);
+    return result_.status;
+  }
+  if (step_index_ >= max_steps_) {
+    record(zero);
+    finish(SimulationStatus::kMaxTime);
+    return result_.status;
+  }
+  const ControlOutput* out = nullptr;
+  try {
+    out = &controller_->scheme->control(*used_, law_);
+  } catch (const std::invalid_argument&) {
+    out = nullptr;
+  }
+  if (out == nullptr) {
+    record(zero);
+    finish(options_.sensor.three_d == ThreeDSource::kEstimated ? SimulationStatus::kEstimationFailed
+                                                               : SimulationStatus::kDiverged);
+    return result_.status;
+  }
+  if (out->status == ControlStatus::kSingular || out->condition_number > options_.condition_limit) {
+    record(zero);
+    finish(SimulationStatus::kSingular);
+    return result_.status;
+  }
+  if (!out->twist.allFinite()) {
+    record(zero);
+    finish(SimulationStatus::kDiverged);
+    return result_.status;
+  }
+  twist_ = out->twist;
+  record(twist_);
+  apply(twist_);
+  ++step_index_;
+  ++result_.iterations;
+  time_ = options_.dt * static_cast<double>(step_index_);
+  if (!(cTo_.translation().norm() <= options_.divergence_factor * reference_distance_)) {
+    pending_ = SimulationStatus::kDiverged;
+  }
+  return result_.status;
+}
+
+const SimulationResult& ServoSimulation::run() {
+  while (step() == SimulationStatus::kRunning) {
+  }
+  return result_;
+}
+
+SimulationResult simulate(const SimulationSetup& setup, const SimulationOptions& options) {
+  ServoSimulation simulation(setup, options);
+  simulation.run();
+  return simulation.result();
+}
+
+std::vector<SimulationResult> simulate_many(const std::vector<SimulationSetup>& setups,
+                                            const std::vector<SimulationOptions>& options,
+                                            int threads) {
+  if (options.size() != setups.size() && options.size() != 1) {
+    fail_argument("options", "must have one element or as many as the setups (" +
+                                 std::to_string(setups.size()) + "), got " +
+                                 std::to_string(options.size()));
+  }
+  if (threads < 0) fail_argument("threads", "must be >= 0");
+  // Validate everything first, so that bad input raises before any thread starts.
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    const SimulationOptions& o = options.size() == 1 ? options[0] : options[i];
+    validate_options(o);
+    validate_setup(setups[i], o);
+  }
+  std::vector<SimulationResult> results(setups.size());
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers =
+      std::min<std::size_t>(setups.size(), threads == 0 ? hardware : static_cast<unsigned>(threads));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&]() {
+    for (std::size_t i = next++; i < setups.size(); i = next++) {
+      try {
+        results[i] = simulate(setups[i], options.size() == 1 ? options[0] : options[i]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(workers);
+    for (std::size_t k = 0; k < workers; ++k) pool.emplace_back(work);
+    for (auto& thread : pool) thread.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace visualservo

@@ -1,0 +1,127 @@
+"""``visualservo bench`` (or ``python -m visualservo.bench``): speed figures, printed.
+
+In one run: microseconds per iteration of each scheme's whole simulated loop (sensing, features,
+interaction matrix, pseudo-inverse, twist, integration) with 4 and 20 points; the control path
+alone (features, L, pseudo-inverse, twist) timed in C++; microseconds per whole 500-iteration
+4-point IBVS run through ``simulate``; runs per second of ``simulate_many`` with 1 and 2 threads;
+and the pose-estimation figures. Each figure is the best of several repetitions, to keep the
+noise of a shared machine out. Reference (ViSP 3.5 on this kind of machine): 7-9 us per 4-point
+IBVS iteration, about 5 us per PBVS iteration.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+from . import _core as core
+from . import paper
+
+SCHEMES = ("ibvs", "ibvs_depth", "points3d", "pose_fp", "pbvs", "pbvs_object",
+           "stereo_ibvs", "stereo_disparity")
+
+
+def _target(n_points: int) -> np.ndarray:
+    if n_points == 4:
+        return core.targets.tetrahedron(0.1)
+    rng = np.random.default_rng(n_points)
+    points = rng.uniform(-0.05, 0.05, size=(n_points, 3))
+    return points - points.mean(axis=0)
+
+
+def _best(fn, repeats: int) -> float:
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def _task(scheme: str, n_points: int, iterations: int) -> tuple:
+    stereo = scheme.startswith("stereo")
+    dt = 0.04
+    kwargs = dict(dt=dt, max_time=iterations * dt, tolerance_translation=1e-12,
+                  tolerance_rotation=1e-12, record_history=False)
+    if stereo:
+        kwargs["rig"] = paper.stereo_rig()
+    else:
+        kwargs["camera"] = paper.monocular_camera()
+    cTo = core.pose([0.01, -0.01, 0.62], [0.05, -0.05, 0.1])
+    cdTo = core.pose([-0.01, 0.01, 0.55], [-0.03, 0.04, -0.05])
+    return (scheme, _target(n_points), cTo, cdTo), kwargs
+
+
+def loop_iteration_us(scheme: str, n_points: int, iterations: int = 2000,
+                      repeats: int = 5) -> float:
+    """Microseconds per iteration of a whole simulated loop of `scheme` (no history)."""
+    args, kwargs = _task(scheme, n_points, iterations)
+    result = core.simulate(*args, **kwargs)
+    if result.iterations != iterations:
+        raise RuntimeError(f"{scheme}: ran {result.iterations} iterations ({result.status})")
+    return 1e6 * _best(lambda: core.simulate(*args, **kwargs), repeats) / iterations
+
+
+def ibvs_run_us(repeats: int = 10) -> float:
+    """Microseconds per whole 500-iteration 4-point IBVS run via simulate (with history)."""
+    args, kwargs = _task("ibvs", 4, 500)
+    kwargs["record_history"] = True
+    assert core.simulate(*args, **kwargs).iterations == 500
+    return 1e6 * _best(lambda: core.simulate(*args, **kwargs), repeats)
+
+
+def simulate_many_rate(threads: int, tasks: int = 64, repeats: int = 3) -> float:
+    """Runs per second of simulate_many (500-iteration 4-point IBVS tasks) on `threads`."""
+    rng = np.random.default_rng(0)
+    (scheme, target, _, cdTo), kwargs = _task("ibvs", 4, 500)
+    starts = [core.pose(rng.uniform(-0.02, 0.02, 3) + [0.0, 0.0, 0.6],
+                        rng.uniform(-0.1, 0.1, 3)) for _ in range(tasks)]
+    seconds = _best(lambda: core.simulate_many(scheme, target, starts, [cdTo], threads=threads,
+                                               **kwargs), repeats)
+    return tasks / seconds
+
+
+def run(print_fn=print) -> dict:
+    """Run every benchmark, print the figures and return them as a dict."""
+    figures: dict = {}
+    print_fn("visualservo benchmark (best of several repetitions; lower is better)")
+    print_fn("\nWhole simulated loop, microseconds per iteration")
+    print_fn(f"  {'scheme':<18}{'4 points':>10}{'20 points':>11}")
+    for scheme in SCHEMES:
+        row = [loop_iteration_us(scheme, n) for n in (4, 20)]
+        figures[f"loop_us/{scheme}"] = row
+        print_fn(f"  {scheme:<18}{row[0]:>10.2f}{row[1]:>11.2f}")
+    print_fn("\nControl path only (features, L, pseudo-inverse, twist), microseconds per iteration")
+    for name in core.benchmark_schemes():
+        row = [core.benchmark_control_iteration(name, n, 20000) for n in (4, 20)]
+        figures[f"control_us/{name}"] = row
+        print_fn(f"  {name:<20}{row[0]:>8.2f}{row[1]:>9.2f}")
+    print_fn("  reference: ViSP 3.5, 4-point IBVS 7-9 us, PBVS about 5 us per iteration")
+    run_us = ibvs_run_us()
+    figures["ibvs_500_iterations_us"] = run_us
+    print_fn(f"\n500-iteration 4-point IBVS run via simulate: {run_us:.0f} us "
+             f"({run_us / 500:.2f} us per iteration, history recorded)")
+    for threads in (1, 2):
+        rate = simulate_many_rate(threads)
+        figures[f"simulate_many_runs_per_s/{threads}"] = rate
+        print_fn(f"simulate_many, {threads} thread{'s' if threads > 1 else ''}: "
+                 f"{rate:.0f} runs/s (500-iteration 4-point IBVS)")
+    try:
+        from . import bench_pose
+    except ImportError:  # pragma: no cover - the pose benchmark ships with the package
+        bench_pose = None
+    if bench_pose is not None:
+        print_fn("\nPose estimation")
+        figures["pose"] = bench_pose.run(print_fn=print_fn)
+    return figures
+
+
+def main() -> int:
+    run()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

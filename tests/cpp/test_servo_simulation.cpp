@@ -1,0 +1,129 @@
+#include "visualservo/simulation/servo_simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "visualservo/geometry/pose.hpp"
+#include "visualservo/geometry/targets.hpp"
+#include "visualservo/robots/cartesian_gantry.hpp"
+
+namespace vs = visualservo;
+
+namespace {
+
+vs::SimulationSetup monocular_setup() {
+  vs::SimulationSetup s;
+  s.target = vs::tetrahedron(0.1);
+  s.cTo = vs::pose(Eigen::Vector3d(0.02, -0.01, 0.55), Eigen::Vector3d(0.1, -0.15, 0.3));
+  s.cdTo = vs::pose(Eigen::Vector3d(-0.03, 0.02, 0.45), Eigen::Vector3d(-0.05, 0.1, -0.1));
+  s.camera = vs::Camera(500, 500, 320, 240, 0, 640, 480);
+  return s;
+}
+
+vs::SimulationSetup stereo_setup() {
+  vs::SimulationSetup s;
+  s.target = vs::square(0.11, true);
+  s.cTo = vs::pose(Eigen::Vector3d(0.0, 0.0, 0.6), Eigen::Vector3d::Zero());
+  s.cdTo = vs::pose(Eigen::Vector3d(0.01, -0.01, 0.5), Eigen::Vector3d(0.15, -0.1, 0.3));
+  s.rig = vs::StereoRig(vs::Camera(300, 450, 100, 100, 0, 200, 200), 0.118);
+  return s;
+}
+
+}  // namespace
+
+TEST(ServoSimulation, EverySchemeConvergesFromAModerateDisplacement) {
+  for (vs::Scheme scheme : {vs::Scheme::kIbvs, vs::Scheme::kIbvsDepth, vs::Scheme::kPoints3d,
+                            vs::Scheme::kPoseFp, vs::Scheme::kPbvs, vs::Scheme::kPbvsObject,
+                            vs::Scheme::kStereoIbvs, vs::Scheme::kStereoDisparity}) {
+    vs::SimulationOptions o;
+    o.scheme = scheme;
+    const vs::SimulationSetup s = vs::is_stereo(scheme) ? stereo_setup() : monocular_setup();
+    o.dt = vs::is_stereo(scheme) ? 1.0 / 30.0 : 0.04;
+    const vs::SimulationResult r = vs::simulate(s, o);
+    EXPECT_EQ(r.status, vs::SimulationStatus::kConverged) << vs::scheme_name(scheme);
+    EXPECT_LT(r.metrics.final_translation_error, 1e-4);
+    EXPECT_EQ(r.samples, r.iterations + 1);
+    EXPECT_EQ(r.t.size(), static_cast<std::size_t>(r.samples));
+    EXPECT_EQ(r.cTo.size(), 16u * r.samples);
+    EXPECT_EQ(r.error.size(), static_cast<std::size_t>(r.feature_dimension) * r.samples);
+    EXPECT_TRUE(std::isfinite(r.metrics.path_ratio));
+    // Stopped within the tolerance of the goal: at most that short of the straight line.
+    EXPECT_GE(r.metrics.path_length, r.metrics.straight_distance - 2e-4);
+  }
+}
+
+TEST(ServoSimulation, SteppingEqualsRunning) {
+  vs::SimulationOptions o;
+  o.scheme = vs::Scheme::kIbvs;
+  o.sensor.noise = vs::NoiseKind::kUniform;
+  o.sensor.noise_u = o.sensor.noise_v = 0.5;
+  o.max_time = 4.0;
+  vs::ServoSimulation stepped(monocular_setup(), o);
+  while (stepped.step() == vs::SimulationStatus::kRunning) {
+  }
+  const vs::SimulationResult whole = vs::simulate(monocular_setup(), o);
+  EXPECT_EQ(stepped.result().status, whole.status);
+  EXPECT_EQ(stepped.result().cTo, whole.cTo);
+  EXPECT_EQ(stepped.result().velocity, whole.velocity);
+}
+
+TEST(ServoSimulation, SimulateManyDoesNotDependOnThreads) {
+  std::vector<vs::SimulationSetup> setups;
+  std::vector<vs::SimulationOptions> options;
+  for (int i = 0; i < 6; ++i) {
+    vs::SimulationSetup s = monocular_setup();
+    s.cTo = vs::pose(Eigen::Vector3d(0.01 * i, -0.005 * i, 0.5 + 0.01 * i),
+                     Eigen::Vector3d(0.05 * i, -0.03, 0.02 * i));
+    setups.push_back(s);
+    vs::SimulationOptions o;
+    o.sensor.noise = vs::NoiseKind::kGaussian;
+    o.sensor.noise_u = o.sensor.noise_v = 0.3;
+    o.seed = 100 + i;
+    o.max_time = 5.0;
+    options.push_back(o);
+  }
+  const auto one = vs::simulate_many(setups, options, 1);
+  const auto two = vs::simulate_many(setups, options, 2);
+  ASSERT_EQ(one.size(), setups.size());
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    const vs::SimulationResult alone = vs::simulate(setups[i], options[i]);
+    EXPECT_EQ(one[i].cTo, alone.cTo);
+    EXPECT_EQ(two[i].cTo, alone.cTo);
+    EXPECT_EQ(two[i].metrics.path_length, alone.metrics.path_length);
+  }
+  std::vector<vs::SimulationOptions> wrong(2);
+  EXPECT_THROW(vs::simulate_many(setups, wrong, 1), std::invalid_argument);
+}
+
+TEST(ServoSimulation, ShortGantryTravelEndsAtAJointLimit) {
+  vs::SimulationSetup s = monocular_setup();
+  vs::JointLimits limits = vs::CartesianGantry::default_limits();
+  for (int j = 0; j < 3; ++j) {
+    limits.lower(j) = -0.01;
+    limits.upper(j) = 0.01;
+  }
+  s.robot = std::make_shared<vs::CartesianGantry>(limits, vs::JointVector::Zero());
+  vs::SimulationOptions o;
+  o.scheme = vs::Scheme::kIbvs;
+  const vs::SimulationResult r = vs::simulate(s, o);
+  EXPECT_EQ(r.status, vs::SimulationStatus::kJointLimit);
+  EXPECT_TRUE(r.has_robot);
+  EXPECT_EQ(r.q.size(), 6u * r.samples);
+  EXPECT_LE(r.metrics.min_joint_limit_distance, 1e-12);
+}
+
+TEST(ServoSimulation, RejectsBadSetups) {
+  vs::SimulationOptions o;
+  o.scheme = vs::Scheme::kStereoIbvs;
+  EXPECT_THROW(vs::ServoSimulation(monocular_setup(), o), std::invalid_argument);
+  o.scheme = vs::Scheme::kIbvs;
+  o.dt = -1.0;
+  EXPECT_THROW(vs::ServoSimulation(monocular_setup(), o), std::invalid_argument);
+  o.dt = 0.04;
+  vs::SimulationSetup behind = monocular_setup();
+  behind.cTo.translation().z() = -0.5;
+  EXPECT_THROW(vs::ServoSimulation(behind, o), std::invalid_argument);
+  EXPECT_THROW(vs::scheme_from_name("ibvs2"), std::invalid_argument);
+}

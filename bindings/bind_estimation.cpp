@@ -1,10 +1,462 @@
 // Python bindings of cpp/include/visualservo/estimation/*.hpp.
 
+#include <pybind11/stl.h>
+
+#include <sstream>
+#include <string>
+
 #include "array_conversions.hpp"
 #include "bind_areas.hpp"
+#include "visualservo/core/checks.hpp"
+#include "visualservo/estimation/estimation_benchmark.hpp"
+#include "visualservo/estimation/point_depths.hpp"
+#include "visualservo/estimation/pose_estimate.hpp"
+#include "visualservo/estimation/posit.hpp"
+#include "visualservo/estimation/refine_pose.hpp"
+#include "visualservo/estimation/reprojection_error.hpp"
+#include "visualservo/estimation/rigid_pose.hpp"
+#include "visualservo/estimation/rvec_tvec.hpp"
+#include "visualservo/estimation/stereo_pose.hpp"
+#include "visualservo/geometry/rotation.hpp"
 
 namespace visualservo::bindings {
+namespace {
 
-void bind_estimation(py::module_& m) { (void)m; }
+PositMethod method_from_name(const std::string& name) {
+  if (name == "auto") return PositMethod::kAuto;
+  if (name == "non_coplanar") return PositMethod::kNonCoplanar;
+  if (name == "coplanar") return PositMethod::kCoplanar;
+  fail_argument("method", "unknown method '" + name +
+                              "'; valid: 'auto', 'non_coplanar', 'coplanar'");
+}
+
+/// A 3-vector from an array of any shape with 3 elements ((3,), (3, 1), (1, 3)), as OpenCV
+/// returns rvec and tvec with shape (3, 1).
+Eigen::Vector3d as_any_vector3(const py::handle& obj, const std::string& name) {
+  const DoubleArray a = as_array(obj, name);
+  if (a.size() != 3 || a.ndim() > 2) {
+    throw std::invalid_argument(name + ": expected 3 elements, shape (3,) or (3, 1), got shape " +
+                                shape_of(a));
+  }
+  return Eigen::Map<const Eigen::Vector3d>(a.data());
+}
+
+PositOptions make_options(int max_iterations, double tolerance, bool refine,
+                          int refine_max_iterations, double refine_tolerance) {
+  PositOptions o;
+  o.max_iterations = max_iterations;
+  o.tolerance = tolerance;
+  o.refine = refine;
+  o.refine_options.max_iterations = refine_max_iterations;
+  o.refine_options.tolerance = refine_tolerance;
+  return o;
+}
+
+const Camera& as_camera(const py::object& obj) {
+  if (!py::isinstance<Camera>(obj)) throw std::invalid_argument("camera: must be a Camera");
+  return obj.cast<const Camera&>();
+}
+
+constexpr const char* kPositDefaultsDoc = R"doc(
+max_iterations : int, default 100
+    Cap on the POSIT iterations (>= 1).
+tolerance : float, default 1e-6
+    Pixels (> 0): stop when no corrected image point x_i (1 + eps_i) moves by more than this
+    between two iterations. Noise-free data then give the exact perspective pose to about
+    this accuracy.
+refine : bool, default False
+    Refine the POSIT pose by Levenberg-Marquardt on the reprojection error (see refine_pose).
+refine_max_iterations : int, default 20
+refine_tolerance : float, default 1e-10
+    Step size |omega| + |v| / mean depth below which the refinement stops.
+)doc";
+
+}  // namespace
+
+void bind_estimation(py::module_& m) {
+  py::class_<PoseCandidate>(m, "PoseCandidate", "A candidate pose cTo and its reprojection RMS.")
+      .def_property_readonly("cTo", [](const PoseCandidate& c) { return to_array(c.cTo); },
+                             "Pose (4, 4) of the object in the camera frame.")
+      .def_readonly("reprojection_rms", &PoseCandidate::reprojection_rms,
+                    "RMS reprojection error, pixels (inf if a point is behind the camera).")
+      .def("__repr__", [](const PoseCandidate& c) {
+        const Eigen::Vector3d t = c.cTo.translation();
+        const Eigen::Vector3d tu = thetau_unchecked(c.cTo.linear());
+        std::ostringstream os;
+        os << "PoseCandidate(t=[" << t.x() << ", " << t.y() << ", " << t.z() << "], thetau=["
+           << tu.x() << ", " << tu.y() << ", " << tu.z()
+           << "], reprojection_rms=" << c.reprojection_rms << ")";
+        return os.str();
+      });
+
+  py::class_<PoseEstimate>(m, "PoseEstimate", R"doc(Result of posit, Posit.estimate or refine_pose.
+
+Attributes
+----------
+cTo : numpy.ndarray, shape (4, 4)
+    Pose of the object in the camera frame (x_c = cRo x_o + c_t_o), always finite.
+iterations : int
+    POSIT iterations (refine_pose: Levenberg-Marquardt iterations).
+refinement_iterations : int
+    Levenberg-Marquardt iterations of the optional refinement.
+reprojection_rms : float
+    sqrt(mean_i |projected_i - measured_i|^2), pixels.
+status : str
+    'converged', 'max_iterations', 'behind_camera', 'degenerate' or 'diverged'.
+converged : bool
+    status == 'converged'.
+coplanar : bool
+    True if coplanar POSIT produced the pose.
+candidates : list of PoseCandidate
+    Best first; coplanar POSIT gives up to two (both branches, in front of the camera).
+)doc")
+      .def_property_readonly("cTo", [](const PoseEstimate& e) { return to_array(e.cTo); })
+      .def_readonly("iterations", &PoseEstimate::iterations)
+      .def_readonly("refinement_iterations", &PoseEstimate::refinement_iterations)
+      .def_readonly("reprojection_rms", &PoseEstimate::reprojection_rms)
+      .def_property_readonly("status", [](const PoseEstimate& e) { return to_string(e.status); })
+      .def_property_readonly("converged", &PoseEstimate::converged)
+      .def_readonly("coplanar", &PoseEstimate::coplanar)
+      .def_property_readonly("candidates",
+                             [](const PoseEstimate& e) {
+                               py::list out;
+                               for (int c = 0; c < e.candidate_count; ++c) {
+                                 out.append(py::cast(e.candidates[c]));
+                               }
+                               return out;
+                             })
+      .def("__repr__", &PoseEstimate::repr);
+
+  py::class_<Posit>(m, "Posit", R"doc(POSIT solver for one point model, built once, reused per image.
+
+POSIT (DeMenthon and Davis 1995) for non-coplanar models, coplanar POSIT (Oberkampf, DeMenthon
+and Davis 1996) for planar ones. The object matrix pseudo-inverse is computed here once; each
+estimate() is allocation-free.
+
+Parameters
+----------
+object_points : array_like, shape (n, 3)
+    Model points in the object frame, metres, n >= 4, not collinear.
+method : {'auto', 'non_coplanar', 'coplanar'}, default 'auto'
+    'auto' picks coplanar POSIT when the thinnest principal extent of the model is at most
+    planarity_tolerance times its largest.
+planarity_tolerance : float, default 1e-3
+
+Raises
+------
+ValueError
+    Fewer than 4 points, NaN/inf, collinear model, coplanar model with 'non_coplanar',
+    non-coplanar model with 'coplanar'.
+)doc")
+      .def(py::init([](const py::object& object_points, const std::string& method,
+                       double planarity_tolerance) {
+             const auto view = as_points3(object_points, "object_points");
+             return Posit(view.rows, method_from_name(method), planarity_tolerance);
+           }),
+           py::arg("object_points"), py::arg("method") = "auto",
+           py::arg("planarity_tolerance") = 1e-3)
+      .def(
+          "estimate",
+          [](const Posit& solver, const py::object& image_points, const py::object& camera,
+             int max_iterations, double tolerance, bool refine, int refine_max_iterations,
+             double refine_tolerance) {
+            const auto view = as_points2(image_points, "image_points");
+            return solver.estimate(view.rows, as_camera(camera),
+                                   make_options(max_iterations, tolerance, refine,
+                                                refine_max_iterations, refine_tolerance));
+          },
+          py::arg("image_points"), py::arg("camera"), py::kw_only(),
+          py::arg("max_iterations") = 100, py::arg("tolerance") = 1e-6,
+          py::arg("refine") = false, py::arg("refine_max_iterations") = 20,
+          py::arg("refine_tolerance") = 1e-10,
+          (std::string(R"doc(Pose cTo of the model from its pixels.
+
+Parameters
+----------
+image_points : array_like, shape (n, 2)
+    Pixels (u, v) of the model points, in the model's order.
+camera : Camera)doc") +
+           kPositDefaultsDoc + R"doc(
+Returns
+-------
+PoseEstimate
+
+Raises
+------
+ValueError
+    Wrong shape or count, NaN/inf, bad options. Other failures are a status.
+)doc")
+              .c_str())
+      .def_property_readonly("kind", [](const Posit& p) { return to_string(p.kind()); },
+                             "'coplanar' or 'non_coplanar': the algorithm estimate() runs.")
+      .def_property_readonly("size", &Posit::size, "Number of model points.")
+      .def_property_readonly("object_points", &Posit::object_points, "The model (n, 3).")
+      .def_property_readonly("extents", &Posit::extents,
+                             "Principal RMS extents (3,) of the centred model, metres, largest "
+                             "first.")
+      .def("__repr__", &Posit::repr);
+
+  m.def(
+      "posit",
+      [](const py::object& object_points, const py::object& image_points,
+         const py::object& camera, int max_iterations, double tolerance, bool refine,
+         const std::string& method, int refine_max_iterations, double refine_tolerance) {
+        const auto obj = as_points3(object_points, "object_points");
+        const auto img = as_points2(image_points, "image_points");
+        return posit(obj.rows, img.rows, as_camera(camera),
+                     make_options(max_iterations, tolerance, refine, refine_max_iterations,
+                                  refine_tolerance),
+                     method_from_name(method));
+      },
+      py::arg("object_points"), py::arg("image_points"), py::arg("camera"), py::kw_only(),
+      py::arg("max_iterations") = 100, py::arg("tolerance") = 1e-6, py::arg("refine") = false,
+      py::arg("method") = "auto", py::arg("refine_max_iterations") = 20,
+      py::arg("refine_tolerance") = 1e-10,
+      (std::string(R"doc(Pose cTo of a point model from one image, by POSIT.
+
+Argument order of cv2.solvePnP. Coplanar models (thinnest extent <= 1e-3 of the largest) go to
+coplanar POSIT with method='auto'. For many images of one model build a Posit once.
+
+Parameters
+----------
+object_points : array_like, shape (n, 3)
+    Model points in the object frame, metres, n >= 4.
+image_points : array_like, shape (n, 2)
+    Their pixels (u, v).
+camera : Camera)doc") +
+       kPositDefaultsDoc + R"doc(method : {'auto', 'non_coplanar', 'coplanar'}, default 'auto'
+
+Returns
+-------
+PoseEstimate
+
+Raises
+------
+ValueError
+    Fewer than 4 points, mismatched counts, NaN/inf, collinear model, coplanar model with
+    method='non_coplanar', bad options.
+)doc")
+          .c_str());
+
+  m.def(
+      "refine_pose",
+      [](const py::object& object_points, const py::object& image_points,
+         const py::object& camera, const py::object& cTo_initial, int max_iterations,
+         double tolerance) {
+        const auto obj = as_points3(object_points, "object_points");
+        const auto img = as_points2(image_points, "image_points");
+        RefineOptions o;
+        o.max_iterations = max_iterations;
+        o.tolerance = tolerance;
+        return refine_pose(obj.rows, img.rows, as_camera(camera),
+                           as_pose(cTo_initial, "cTo_initial"), o);
+      },
+      py::arg("object_points"), py::arg("image_points"), py::arg("camera"),
+      py::arg("cTo_initial"), py::kw_only(), py::arg("max_iterations") = 20,
+      py::arg("tolerance") = 1e-10,
+      R"doc(Refine a pose by Levenberg-Marquardt on the reprojection error in pixels.
+
+Minimises sum_i |pi(K, cTo P_i) - m_i|^2 with updates cTo <- exp([delta]^) cTo, delta a twist
+(v, omega) in the camera frame (virtual visual servoing).
+
+Parameters
+----------
+object_points : array_like, shape (n, 3)
+    Object frame, metres, n >= 3.
+image_points : array_like, shape (n, 2)
+    Pixels.
+camera : Camera
+cTo_initial : array_like, shape (4, 4)
+    Starting pose; all points must be in front of the camera.
+max_iterations : int, default 20
+tolerance : float, default 1e-10
+    Stop when |omega| (rad) + |v| / mean depth of a step is below this.
+
+Returns
+-------
+PoseEstimate
+    status 'converged', 'max_iterations' or 'behind_camera' (cTo_initial returned).
+)doc");
+
+  m.def(
+      "reprojection_rms",
+      [](const py::object& object_points, const py::object& image_points,
+         const py::object& camera, const py::object& cTo) {
+        const auto obj = as_points3(object_points, "object_points");
+        const auto img = as_points2(image_points, "image_points");
+        return reprojection_rms(obj.rows, img.rows, as_camera(camera), as_pose(cTo, "cTo"));
+      },
+      py::arg("object_points"), py::arg("image_points"), py::arg("camera"), py::arg("cTo"),
+      R"doc(RMS reprojection error (pixels) of cTo (4, 4): sqrt(mean_i |pi(K, cTo P_i) - m_i|^2).
+
+object_points (n, 3) object frame, metres; image_points (n, 2) pixels. inf if a point is at or
+behind the camera.
+)doc");
+
+  m.def(
+      "pose_to_rvec_tvec",
+      [](const py::object& cTo) {
+        const auto rt = pose_to_rvec_tvec(as_pose(cTo, "cTo"));
+        return py::make_tuple(py::cast(rt.first), py::cast(rt.second));
+      },
+      py::arg("cTo"),
+      R"doc(OpenCV's (rvec, tvec) of a pose cTo (4, 4).
+
+Returns
+-------
+rvec : numpy.ndarray, shape (3,)
+    Rodrigues axis-angle u * theta of cRo, radians, theta in [0, pi].
+tvec : numpy.ndarray, shape (3,)
+    c_t_o, metres.
+)doc");
+  m.def(
+      "pose_from_rvec_tvec",
+      [](const py::object& rvec, const py::object& tvec) {
+        return to_array(
+            pose_from_rvec_tvec(as_any_vector3(rvec, "rvec"), as_any_vector3(tvec, "tvec")));
+      },
+      py::arg("rvec"), py::arg("tvec"),
+      R"doc(The pose cTo (4, 4) of OpenCV's rvec and tvec (shape (3,) or (3, 1), as cv2.solvePnP
+returns them): cRo = R(rvec) (Rodrigues), c_t_o = tvec.
+)doc");
+
+  m.def(
+      "fit_rigid_pose",
+      [](const py::object& model, const py::object& measured) {
+        const auto a = as_points3(model, "model_points_o");
+        const auto b = as_points3(measured, "measured_points_c");
+        return to_array(fit_rigid_pose(a.rows, b.rows));
+      },
+      py::arg("model_points_o"), py::arg("measured_points_c"),
+      R"doc(Least-squares rigid pose cTo (Horn / Kabsch-Umeyama, SVD with det correction).
+
+Minimises sum_i |cTo P_i - p_i|^2.
+
+Parameters
+----------
+model_points_o : array_like, shape (n, 3)
+    Model in the object frame, metres, n >= 3, not collinear.
+measured_points_c : array_like, shape (n, 3)
+    The same points measured in the camera frame.
+
+Returns
+-------
+numpy.ndarray, shape (4, 4)
+    cTo, a proper rigid transform (never a reflection).
+)doc");
+
+  py::class_<StereoPoseEstimate>(m, "StereoPoseEstimate", R"doc(Result of stereo_pose.
+
+Attributes
+----------
+cTo : numpy.ndarray, shape (4, 4)
+    Pose of the object in the cyclopean frame.
+points_c : numpy.ndarray, shape (n, 3)
+    Triangulated points, cyclopean frame, metres.
+residual_rms : float
+    RMS distance between cTo P_i and the triangulated points, metres.
+reprojection_rms : float
+    RMS reprojection error over both images, pixels.
+status : str
+refinement_iterations : int
+)doc")
+      .def_property_readonly("cTo", [](const StereoPoseEstimate& e) { return to_array(e.cTo); })
+      .def_readonly("points_c", &StereoPoseEstimate::points_c)
+      .def_readonly("residual_rms", &StereoPoseEstimate::residual_rms)
+      .def_readonly("reprojection_rms", &StereoPoseEstimate::reprojection_rms)
+      .def_property_readonly("status",
+                             [](const StereoPoseEstimate& e) { return to_string(e.status); })
+      .def_readonly("refinement_iterations", &StereoPoseEstimate::refinement_iterations)
+      .def("__repr__", &StereoPoseEstimate::repr);
+
+  m.def(
+      "stereo_pose",
+      [](const py::object& model, const py::object& left, const py::object& right,
+         const StereoRig& rig, bool refine, int max_iterations, double tolerance) {
+        const auto a = as_points3(model, "model_points_o");
+        const auto l = as_points2(left, "left");
+        const auto r = as_points2(right, "right");
+        RefineOptions o;
+        o.max_iterations = max_iterations;
+        o.tolerance = tolerance;
+        return stereo_pose(a.rows, l.rows, r.rows, rig, refine, o);
+      },
+      py::arg("model_points_o"), py::arg("left"), py::arg("right"), py::arg("rig"),
+      py::kw_only(), py::arg("refine") = false, py::arg("max_iterations") = 20,
+      py::arg("tolerance") = 1e-10,
+      R"doc(Pose of a known model in a stereo rig's cyclopean frame.
+
+Triangulates the left/right pixels (StereoRig.triangulate) and fits the model to the points
+(fit_rigid_pose). With refine=True, then minimises the reprojection error in both images
+(Levenberg-Marquardt), which weighs the poorly measured depth correctly.
+
+Parameters
+----------
+model_points_o : array_like, shape (n, 3)
+    Object frame, metres, n >= 3, not collinear.
+left, right : array_like, shape (n, 2)
+    Pixels in the left and right images (disparity u_l - u_r > 0).
+rig : StereoRig
+refine : bool, default False
+max_iterations : int, default 20
+tolerance : float, default 1e-10
+    Of the refinement.
+
+Returns
+-------
+StereoPoseEstimate
+)doc");
+
+  m.def(
+      "point_depths",
+      [](const py::object& object_points, const py::object& cTo) {
+        const auto obj = as_points3(object_points, "object_points");
+        return Eigen::VectorXd(point_depths(obj.rows, as_pose(cTo, "cTo")));
+      },
+      py::arg("object_points"), py::arg("cTo"),
+      R"doc(Depth Z_i (metres) in the camera of each model point, as the pixel-and-depth features
+(eq. 4) need it.
+
+Parameters
+----------
+object_points : array_like, shape (n, 3)
+    Object frame, metres.
+cTo : array_like, shape (4, 4)
+
+Returns
+-------
+numpy.ndarray, shape (n,)
+)doc");
+
+  m.def(
+      "estimation_benchmark",
+      [](const py::object& object_points, const py::object& image_points,
+         const py::object& camera, bool refine, int repeat, int max_iterations,
+         double tolerance, const std::string& method) {
+        const auto obj = as_points3(object_points, "object_points");
+        const auto img = as_points2(image_points, "image_points");
+        const Posit solver(obj.rows, method_from_name(method));
+        PositOptions o;
+        o.max_iterations = max_iterations;
+        o.tolerance = tolerance;
+        o.refine = refine;
+        const Camera& cam = as_camera(camera);
+        py::gil_scoped_release release;
+        return estimation_benchmark(solver, img.rows, cam, o, repeat);
+      },
+      py::arg("object_points"), py::arg("image_points"), py::arg("camera"), py::kw_only(),
+      py::arg("refine") = false, py::arg("repeat") = 1000, py::arg("max_iterations") = 100,
+      py::arg("tolerance") = 1e-6, py::arg("method") = "auto",
+      R"doc(Mean microseconds of one Posit.estimate call, timed inside C++ (no binding overhead).
+
+Builds a Posit for object_points (n, 3) once, then times `repeat` calls of estimate on
+image_points (n, 2) after one warm-up call.
+
+Returns
+-------
+float
+    Microseconds per pose.
+)doc");
+}
 
 }  // namespace visualservo::bindings

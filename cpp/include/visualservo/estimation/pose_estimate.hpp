@@ -1,0 +1,56 @@
+#pragma once
+/// The result of a pose estimator: the pose cTo of the object in the camera frame, how it was
+/// obtained and how well it explains the image.
+
+#include <array>
+#include <string>
+
+#include "visualservo/core/types.hpp"
+
+namespace visualservo {
+
+/// Outcome of a pose estimation. Whatever the status, the returned pose is finite.
+enum class PoseStatus {
+  kConverged,      ///< the iteration met its tolerance
+  kMaxIterations,  ///< the iteration cap was reached first: the pose is the last iterate
+  kBehindCamera,   ///< the best pose puts some model point at or behind the camera (Z <= 0)
+  kDegenerate,     ///< the image points cannot determine a pose (e.g. all at one pixel)
+  kDiverged,       ///< the iteration left the finite numbers: the pose is the last finite one
+};
+
+/// "converged", "max_iterations", "behind_camera", "degenerate", "diverged".
+const char* to_string(PoseStatus status);
+
+/// One candidate pose with its reprojection error.
+struct PoseCandidate {
+  /// Pose of the object in the camera frame (x_c = cRo x_o + c_t_o), metres.
+  Pose cTo = Pose::Identity();
+  /// sqrt(mean over points of |projected - measured|^2), pixels; +inf if a point has Z <= 0.
+  double reprojection_rms = 0.0;
+};
+
+/// Result of POSIT, coplanar POSIT or a refinement.
+struct PoseEstimate {
+  /// The best pose found, object frame to camera frame.
+  Pose cTo = Pose::Identity();
+  /// POSIT iterations (for coplanar POSIT, those of the branch that gave cTo); for refine_pose,
+  /// the Levenberg-Marquardt iterations.
+  int iterations = 0;
+  /// Levenberg-Marquardt iterations of the optional refinement (0 without refinement).
+  int refinement_iterations = 0;
+  /// Reprojection RMS of cTo, pixels: sqrt(mean_i |pi(K, cTo P_i) - m_i|^2).
+  double reprojection_rms = 0.0;
+  PoseStatus status = PoseStatus::kConverged;
+  /// True if the coplanar variant (Oberkampf, DeMenthon and Davis 1996) produced the pose.
+  bool coplanar = false;
+  /// The candidate poses, best (smallest reprojection RMS) first; candidates[0] is cTo. Coplanar
+  /// POSIT gives up to two (the two branches, after removing those with points behind the
+  /// camera and duplicates); the other estimators give one.
+  std::array<PoseCandidate, 2> candidates{};
+  int candidate_count = 0;
+
+  bool converged() const { return status == PoseStatus::kConverged; }
+  std::string repr() const;
+};
+
+}  // namespace visualservo

@@ -1,0 +1,99 @@
+#pragma once
+/// POSIT (DeMenthon and Davis 1995, "Model-based object pose in 25 lines of code") and its
+/// coplanar variant (Oberkampf, DeMenthon and Davis 1996): the pose cTo of a known point model
+/// from one image, as the paper's 3D features need it (Section 4: "pose estimation by DeMenthon
+/// and Davis' POSIT").
+
+#include <string>
+
+#include "visualservo/camera/camera.hpp"
+#include "visualservo/core/types.hpp"
+#include "visualservo/estimation/pose_estimate.hpp"
+#include "visualservo/estimation/refine_pose.hpp"
+
+namespace visualservo {
+
+/// Which algorithm a Posit object runs.
+enum class PositMethod {
+  kAuto,         ///< coplanar POSIT for (near-)coplanar models, POSIT otherwise
+  kNonCoplanar,  ///< POSIT; the model must not be coplanar
+  kCoplanar,     ///< coplanar POSIT; the model must be coplanar within the planarity tolerance
+};
+
+/// Shape of a model as a Posit object sees it.
+enum class ModelKind { kNonCoplanar, kCoplanar };
+
+/// "non_coplanar" or "coplanar".
+const char* to_string(ModelKind kind);
+
+/// Parameters of one estimation.
+struct PositOptions {
+  /// Cap on the POSIT iterations (>= 1).
+  int max_iterations = 100;
+  /// Stop when no corrected image point x_i (1 + eps_i), y_i (1 + eps_i) moves by more than this
+  /// between two iterations, in pixels (> 0). POSIT converges linearly to the exact perspective
+  /// pose of noise-free data, so the pose error at the end is of the order of this tolerance.
+  double tolerance = 1e-6;
+  /// Refine the POSIT pose by Levenberg-Marquardt on the reprojection error (refine_pose).
+  bool refine = false;
+  RefineOptions refine_options;
+};
+
+/// POSIT solver for one fixed point model, built once and reused for every image.
+///
+/// The model is centred on its centroid and expressed in its principal axes, so that the
+/// pseudo-inverse of the homogeneous object matrix [P_i - centroid, 1] is diagonal and computed
+/// once here. Each iteration solves, for the scaled rotation rows I = i / Tz, J = j / Tz,
+///   (P_i - centroid) . I + x_0 = x_i (1 + eps_i),  (P_i - centroid) . J + y_0 = y_i (1 + eps_i),
+/// with eps_i = k . (P_i - centroid) / Tz from the previous iteration (eps = 0 at the start:
+/// scaled orthographic projection), until the image correction stops changing. estimate() does
+/// not allocate, is const and may be called from several threads at once.
+class Posit {
+ public:
+  /// `object_points` (n >= 4, object frame, metres). The model is coplanar if its smallest
+  /// principal extent is below `planarity_tolerance` times its largest (sqrt of the scatter
+  /// matrix eigenvalues). Throws std::invalid_argument for fewer than 4 or non-finite points, a
+  /// collinear or coincident model, a coplanar model with kNonCoplanar, a non-coplanar one with
+  /// kCoplanar, or a planarity_tolerance outside [0, 1).
+  explicit Posit(const Eigen::Ref<const Points3>& object_points,
+                 PositMethod method = PositMethod::kAuto, double planarity_tolerance = 1e-3);
+
+  /// The pose cTo from the pixels (n, 2) of the model points, in order, seen by `camera`.
+  /// Throws std::invalid_argument for a wrong number of image points, non-finite ones or bad
+  /// options; every other failure is a status (see PoseStatus) with a finite pose.
+  PoseEstimate estimate(const Eigen::Ref<const Points2>& image_points, const Camera& camera,
+                        const PositOptions& options = {}) const;
+
+  ModelKind kind() const { return kind_; }
+  Eigen::Index size() const { return object_points_.rows(); }
+  /// The model as given (n, 3), object frame.
+  const Points3& object_points() const { return object_points_; }
+  /// Principal extents of the centred model, largest first (metres, RMS over the points).
+  Eigen::Vector3d extents() const { return extents_; }
+  std::string repr() const;
+
+ private:
+  PoseEstimate estimate_non_coplanar(const Eigen::Ref<const Points2>& image_points,
+                                     const Camera& camera, const PositOptions& options) const;
+  PoseEstimate estimate_coplanar(const Eigen::Ref<const Points2>& image_points,
+                                 const Camera& camera, const PositOptions& options) const;
+
+  Points3 object_points_;
+  /// Centred model in its principal axes q (columns orthogonal): q_i = qRo (P_i - centroid).
+  Points3 q_;
+  /// 1 / sum_i q_ij^2 per axis j: the diagonal pseudo-inverse of the object matrix.
+  Eigen::Vector3d inverse_scatter_;
+  Eigen::Vector3d extents_;
+  /// Pose of the object frame in the principal frame q.
+  Pose qTo_;
+  ModelKind kind_;
+};
+
+/// One-shot POSIT: builds a Posit for `object_points` (n >= 4, object frame) with `method` and
+/// estimates cTo from `image_points` (n, 2) pixels. Argument order of cv2.solvePnP. For
+/// repeated images of one model, build a Posit once instead.
+PoseEstimate posit(const Eigen::Ref<const Points3>& object_points,
+                   const Eigen::Ref<const Points2>& image_points, const Camera& camera,
+                   const PositOptions& options = {}, PositMethod method = PositMethod::kAuto);
+
+}  // namespace visualservo

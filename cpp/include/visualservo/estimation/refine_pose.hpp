@@ -1,0 +1,49 @@
+#pragma once
+/// Refinement of a pose by Levenberg-Marquardt on the reprojection error in pixels (what ViSP
+/// calls virtual visual servoing): the maximum-likelihood pose under isotropic Gaussian pixel
+/// noise, from a starting pose close enough to it.
+
+#include "visualservo/camera/camera.hpp"
+#include "visualservo/camera/stereo_rig.hpp"
+#include "visualservo/core/types.hpp"
+#include "visualservo/estimation/pose_estimate.hpp"
+
+namespace visualservo {
+
+/// Parameters of the Levenberg-Marquardt refinement.
+struct RefineOptions {
+  /// Cap on the iterations (>= 1), each one a linearisation and a trial step.
+  int max_iterations = 20;
+  /// Stop when a step moves the pose by less than this: |omega| (rad) + |v| / mean depth.
+  double tolerance = 1e-10;
+};
+
+/// Minimises sum_i |pi(K, cTo P_i) - m_i|^2 (pixels^2) over cTo, starting at `cTo_initial`.
+/// The pose is updated as cTo <- exp([delta]^) cTo, delta = (v, omega) a twist in the camera
+/// frame, with the damped Gauss-Newton step (H + mu diag H) delta = -g, H = J^t J. Object
+/// points (n >= 3, object frame, metres), image points (n, 2) pixels. Status kConverged when a
+/// step falls below the tolerance or no step reduces the error any more, kMaxIterations at the
+/// cap, kBehindCamera (pose returned unchanged) if cTo_initial puts a point at Z <= 0. A trial
+/// step that would put a point behind the camera is rejected. Throws std::invalid_argument for
+/// bad input. Does not allocate.
+PoseEstimate refine_pose(const Eigen::Ref<const Points3>& object_points,
+                         const Eigen::Ref<const Points2>& image_points, const Camera& camera,
+                         const Pose& cTo_initial, const RefineOptions& options = {});
+
+/// The same without validating the points (the caller guarantees n >= 3 finite
+/// correspondences); validates the options.
+PoseEstimate refine_pose_unchecked(const Eigen::Ref<const Points3>& object_points,
+                                   const Eigen::Ref<const Points2>& image_points,
+                                   const Camera& camera, const Pose& cTo_initial,
+                                   const RefineOptions& options);
+
+/// Stereo refinement: minimises the reprojection error in both images of `rig` over cTo, the
+/// pose of the object in the cyclopean frame c (see StereoRig). Left and right pixels (n, 2)
+/// each, n >= 3. reprojection_rms is over the 2n image points. Same steps and statuses as
+/// refine_pose.
+PoseEstimate refine_stereo_pose(const Eigen::Ref<const Points3>& object_points,
+                                const Eigen::Ref<const Points2>& left,
+                                const Eigen::Ref<const Points2>& right, const StereoRig& rig,
+                                const Pose& cTo_initial, const RefineOptions& options = {});
+
+}  // namespace visualservo

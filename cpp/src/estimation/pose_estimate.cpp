@@ -1,0 +1,38 @@
+#include "visualservo/estimation/pose_estimate.hpp"
+
+#include <sstream>
+
+#include "visualservo/geometry/rotation.hpp"
+
+namespace visualservo {
+
+const char* to_string(PoseStatus status) {
+  switch (status) {
+    case PoseStatus::kConverged:
+      return "converged";
+    case PoseStatus::kMaxIterations:
+      return "max_iterations";
+    case PoseStatus::kBehindCamera:
+      return "behind_camera";
+    case PoseStatus::kDegenerate:
+      return "degenerate";
+    case PoseStatus::kDiverged:
+      return "diverged";
+  }
+  return "unknown";
+}
+
+std::string PoseEstimate::repr() const {
+  std::ostringstream os;
+  const Eigen::Vector3d t = cTo.translation();
+  const Eigen::Vector3d tu = thetau_unchecked(cTo.linear());
+  os << "PoseEstimate(status='" << to_string(status) << "', t=[" << t.x() << ", " << t.y()
+     << ", " << t.z() << "], thetau=[" << tu.x() << ", " << tu.y() << ", " << tu.z()
+     << "], reprojection_rms=" << reprojection_rms << ", iterations=" << iterations
+     << ", refinement_iterations=" << refinement_iterations
+     << ", coplanar=" << (coplanar ? "True" : "False") << ", candidates=" << candidate_count
+     << ")";
+  return os.str();
+}
+
+}  // namespace visualservo

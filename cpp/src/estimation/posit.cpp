@@ -1,0 +1,452 @@
+#include "visualservo/estimation/posit.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <sstream>
+
+#include "visualservo/core/checks.hpp"
+#include "visualservo/estimation/reprojection_error.hpp"
+#include "visualservo/geometry/rotation.hpp"
+
+namespace visualservo {
+namespace {
+
+/// Normalized coordinates of the pixels seen by a virtual camera v rotated from the real one
+/// so that its optical axis goes through the mean image point (a pure rotation of the camera
+/// maps normalized coordinates by a homography). POSIT's first, scaled orthographic, step is
+/// then centred, which removes the off-axis part of the perspective distortion and widens the
+/// region from which the iteration reaches the exact pose. Computed on the fly (no buffer).
+struct Normalizer {
+  double fx, fy, cx, cy, skew;
+  Eigen::Matrix3d vRc;
+  bool valid;
+  Normalizer(const Camera& c, const Eigen::Ref<const Points2>& m)
+      : fx(c.fx()), fy(c.fy()), cx(c.cx()), cy(c.cy()), skew(c.skew()) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      const double y = (m(i, 1) - cy) / fy;
+      d += Eigen::Vector3d((m(i, 0) - cx - skew * y) / fx, y, 1.0).normalized();
+    }
+    d.normalize();
+    const Eigen::Vector3d axis = d.cross(Eigen::Vector3d::UnitZ());
+    const double sin_angle = axis.norm();
+    vRc = sin_angle > 1e-15
+              ? rotation(axis * (std::atan2(sin_angle, d.z()) / sin_angle))
+              : Eigen::Matrix3d::Identity();
+    valid = d.allFinite();
+    for (Eigen::Index i = 0; i < m.rows() && valid; ++i) {
+      double x, y;
+      valid = (*this)(m, i, x, y);
+    }
+  }
+  /// Normalized coordinates of pixel i in the virtual camera; false if behind it.
+  bool operator()(const Eigen::Ref<const Points2>& m, Eigen::Index i, double& x, double& y) const {
+    const double yc = (m(i, 1) - cy) / fy;
+    const double xc = (m(i, 0) - cx - skew * yc) / fx;
+    const Eigen::Vector3d h = vRc.col(0) * xc + vRc.col(1) * yc + vRc.col(2);
+    x = h.x() / h.z();
+    y = h.y() / h.z();
+    return h.z() > 0.0;
+  }
+};
+
+/// The sums of one POSIT iteration: for eps_i = q_i . w (w = k / Tz of the previous iteration),
+/// sum_i q_i x_i (1 + eps_i), sum_i q_i y_i (1 + eps_i), the means of the corrected image
+/// points, and the largest move (pixels) of a corrected image point since w_previous.
+struct IterationSums {
+  Eigen::Vector3d sx_q, sy_q;
+  double mean_x, mean_y;
+  double largest_move;
+};
+
+IterationSums iteration_sums(const Points3& q, const Eigen::Ref<const Points2>& pixels,
+                             const Normalizer& norm, const Eigen::Vector3d& w,
+                             const Eigen::Vector3d& w_previous) {
+  IterationSums s{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0, 0.0, 0.0};
+  const Eigen::Vector3d dw = w - w_previous;
+  const double pixel_scale = std::max(norm.fx, norm.fy) + std::abs(norm.skew);
+  double sum_x = 0.0, sum_y = 0.0, move = 0.0;
+  const Eigen::Index n = q.rows();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector3d qi = q.row(i).transpose();
+    double x, y;
+    norm(pixels, i, x, y);
+    const double scale = 1.0 + qi.dot(w);
+    move = std::max(move, std::max(std::abs(x), std::abs(y)) * std::abs(qi.dot(dw)));
+    const double xc = x * scale, yc = y * scale;
+    s.sx_q.noalias() += xc * qi;
+    s.sy_q.noalias() += yc * qi;
+    sum_x += xc;
+    sum_y += yc;
+  }
+  s.mean_x = sum_x / static_cast<double>(n);
+  s.mean_y = sum_y / static_cast<double>(n);
+  s.largest_move = move * pixel_scale;
+  return s;
+}
+
+/// A pose in the principal frame q of the model: rows i, j, k of cRq and Tz, with the
+/// translation c_t_q = Tz (mean_x, mean_y, 1).
+struct FramePose {
+  Eigen::Vector3d i, j, k;
+  double Tz;
+  double mean_x, mean_y;
+};
+
+/// The pose cTo of a FramePose, with i and j made orthonormal symmetrically (the closest
+/// orthonormal pair, both rotated by the same angle in their plane).
+Pose to_pose(const FramePose& f, const Pose& qTo, const Eigen::Matrix3d& vRc) {
+  const Eigen::Vector3d a = (f.i + f.j).normalized();
+  const Eigen::Vector3d b = (f.i - f.j).normalized();
+  const double h = std::sqrt(0.5);
+  const Eigen::Vector3d i = h * (a + b);
+  const Eigen::Vector3d j = h * (a - b);
+  Pose cTq = Pose::Identity();
+  cTq.linear().row(0) = i.transpose();
+  cTq.linear().row(1) = j.transpose();
+  cTq.linear().row(2) = i.cross(j).transpose();
+  cTq.translation() = f.Tz * Eigen::Vector3d(f.mean_x, f.mean_y, 1.0);
+  Pose cTv = Pose::Identity();
+  cTv.linear() = vRc.transpose();
+  return cTv * cTq * qTo;
+}
+
+/// Sum of squared normalized-image residuals of a coplanar candidate; +inf if a point is at or
+/// behind the camera.
+double normalized_cost(const Points3& q, const Eigen::Ref<const Points2>& pixels,
+                       const Normalizer& norm, const FramePose& f) {
+  double cost = 0.0;
+  for (Eigen::Index r = 0; r < q.rows(); ++r) {
+    const Eigen::Vector3d qi = q.row(r).transpose();
+    const double Z = f.Tz + f.k.dot(qi);
+    if (!(Z > 0.0)) return std::numeric_limits<double>::infinity();
+    double x, y;
+    norm(pixels, r, x, y);
+    const double dx = (f.i.dot(qi) + f.Tz * f.mean_x) / Z - x;
+    const double dy = (f.j.dot(qi) + f.Tz * f.mean_y) / Z - y;
+    cost += dx * dx + dy * dy;
+  }
+  return cost;
+}
+
+void require_options(const PositOptions& options) {
+  if (options.max_iterations < 1) {
+    fail_argument("max_iterations",
+                  "must be >= 1, got " + std::to_string(options.max_iterations));
+  }
+  require_positive(options.tolerance, "tolerance");
+  if (options.refine) {
+    if (options.refine_options.max_iterations < 1) {
+      fail_argument("refine_options.max_iterations", "must be >= 1");
+    }
+    require_positive(options.refine_options.tolerance, "refine_options.tolerance");
+  }
+}
+
+/// Fills result.cTo, reprojection_rms, candidates[0] from one pose, with the behind-camera
+/// check.
+void set_single(PoseEstimate& result, const Pose& cTo, double rms) {
+  result.cTo = cTo;
+  result.reprojection_rms = rms;
+  result.candidates[0] = {cTo, rms};
+  result.candidate_count = 1;
+}
+
+bool same_pose(const Pose& a, const Pose& b) {
+  const double dr = (a.linear() - b.linear()).cwiseAbs().maxCoeff();
+  const double dt = (a.translation() - b.translation()).norm();
+  return dr < 1e-9 && dt < 1e-9 * std::max(1.0, a.translation().norm());
+}
+
+}  // namespace
+
+const char* to_string(ModelKind kind) {
+  return kind == ModelKind::kCoplanar ? "coplanar" : "non_coplanar";
+}
+
+Posit::Posit(const Eigen::Ref<const Points3>& object_points, PositMethod method,
+             double planarity_tolerance)
+    : object_points_(object_points) {
+  const Eigen::Index n = object_points.rows();
+  if (n < 4) fail_argument("object_points", "needs at least 4 points, got " + std::to_string(n));
+  require_finite(object_points, "object_points");
+  require_finite(planarity_tolerance, "planarity_tolerance");
+  if (planarity_tolerance < 0.0 || planarity_tolerance >= 1.0) {
+    fail_argument("planarity_tolerance", "must be in [0, 1)");
+  }
+  const Eigen::RowVector3d centroid = object_points.colwise().mean();
+  const Points3 centred = object_points.rowwise() - centroid;
+  const Eigen::Matrix3d scatter = centred.transpose() * centred;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+  // Principal axes, largest extent first; a right-handed frame.
+  Eigen::Matrix3d V;
+  V << eig.eigenvectors().col(2), eig.eigenvectors().col(1), eig.eigenvectors().col(0);
+  if (V.determinant() < 0.0) V.col(2) = -V.col(2);
+  const Eigen::Vector3d lambda(std::max(eig.eigenvalues()(2), 0.0),
+                               std::max(eig.eigenvalues()(1), 0.0),
+                               std::max(eig.eigenvalues()(0), 0.0));
+  extents_ = (lambda / static_cast<double>(n)).cwiseSqrt();
+  if (!(extents_(0) > 0.0) || !(extents_(1) > 1e-9 * extents_(0))) {
+    fail_argument("object_points",
+                  "is collinear or coincident: POSIT needs 4 or more points not all on a line");
+  }
+  const bool coplanar = extents_(2) <= planarity_tolerance * extents_(0);
+  const bool exactly_coplanar = extents_(2) <= 1e-9 * extents_(0);
+  switch (method) {
+    case PositMethod::kAuto:
+      kind_ = coplanar ? ModelKind::kCoplanar : ModelKind::kNonCoplanar;
+      break;
+    case PositMethod::kNonCoplanar:
+      if (exactly_coplanar) {
+        fail_argument("object_points",
+                      "is coplanar: the non-coplanar POSIT needs points off a common plane; use "
+                      "the coplanar method or automatic dispatch");
+      }
+      kind_ = ModelKind::kNonCoplanar;
+      break;
+    case PositMethod::kCoplanar:
+      if (!coplanar) {
+        std::ostringstream os;
+        os << "is not coplanar: its thinnest principal extent is " << extents_(2) / extents_(0)
+           << " of its largest, above planarity_tolerance = " << planarity_tolerance;
+        fail_argument("object_points", os.str());
+      }
+      kind_ = ModelKind::kCoplanar;
+      break;
+  }
+  q_ = centred * V;
+  if (kind_ == ModelKind::kCoplanar) q_.col(2).setZero();  // the model flattened on its plane
+  inverse_scatter_ = lambda.cwiseInverse();
+  if (kind_ == ModelKind::kCoplanar) inverse_scatter_(2) = 0.0;
+  qTo_ = Pose::Identity();
+  qTo_.linear() = V.transpose();
+  qTo_.translation() = -(V.transpose() * centroid.transpose());
+}
+
+PoseEstimate Posit::estimate(const Eigen::Ref<const Points2>& image_points, const Camera& camera,
+                             const PositOptions& options) const {
+  if (image_points.rows() != object_points_.rows()) {
+    fail_argument("image_points", "has " + std::to_string(image_points.rows()) +
+                                      " points but the model has " +
+                                      std::to_string(object_points_.rows()));
+  }
+  require_finite(image_points, "image_points");
+  require_options(options);
+  PoseEstimate result = kind_ == ModelKind::kCoplanar
+                            ? estimate_coplanar(image_points, camera, options)
+                            : estimate_non_coplanar(image_points, camera, options);
+  return result;
+}
+
+PoseEstimate Posit::estimate_non_coplanar(const Eigen::Ref<const Points2>& image_points,
+                                          const Camera& camera,
+                                          const PositOptions& options) const {
+  const Normalizer norm(camera, image_points);
+  PoseEstimate result;
+  result.coplanar = false;
+  if (!norm.valid) {
+    result.status = PoseStatus::kDegenerate;
+    set_single(result, Pose::Identity(), std::numeric_limits<double>::infinity());
+    return result;
+  }
+  result.status = PoseStatus::kMaxIterations;
+  FramePose f{};
+  bool have_pose = false;
+  Eigen::Vector3d w = Eigen::Vector3d::Zero(), w_previous = Eigen::Vector3d::Zero();
+  int iteration = 0;
+  while (iteration < options.max_iterations) {
+    ++iteration;
+    const IterationSums s = iteration_sums(q_, image_points, norm, w, w_previous);
+    const Eigen::Vector3d I = s.sx_q.cwiseProduct(inverse_scatter_);
+    const Eigen::Vector3d J = s.sy_q.cwiseProduct(inverse_scatter_);
+    const double nI = I.norm(), nJ = J.norm();
+    Eigen::Vector3d k = I.cross(J);
+    const double nk = k.norm();
+    if (!std::isfinite(nI) || !std::isfinite(nJ) || !(nk > 1e-12 * nI * nJ) ||
+        !std::isfinite(s.mean_x) || !std::isfinite(s.mean_y)) {
+      result.status = have_pose ? PoseStatus::kDiverged : PoseStatus::kDegenerate;
+      break;
+    }
+    k /= nk;
+    const double scale = 0.5 * (nI + nJ);
+    f = FramePose{I / nI, J / nJ, k, 1.0 / scale, s.mean_x, s.mean_y};
+    have_pose = true;
+    w_previous = w;
+    w = k * scale;
+    if (iteration > 1 && s.largest_move < options.tolerance) {
+      result.status = PoseStatus::kConverged;
+      break;
+    }
+  }
+  result.iterations = iteration;
+  if (!have_pose) {
+    set_single(result, Pose::Identity(), std::numeric_limits<double>::infinity());
+    return result;
+  }
+  const Pose cTo = to_pose(f, qTo_, norm.vRc);
+  set_single(result, cTo, reprojection_rms_unchecked(object_points_, image_points, camera, cTo));
+  if (!std::isfinite(result.reprojection_rms)) {
+    result.status = PoseStatus::kBehindCamera;
+    return result;
+  }
+  if (options.refine) {
+    const PoseEstimate refined = refine_pose_unchecked(object_points_, image_points, camera, cTo,
+                                                       options.refine_options);
+    set_single(result, refined.cTo, refined.reprojection_rms);
+    result.refinement_iterations = refined.iterations;
+    result.status = refined.status;
+  }
+  return result;
+}
+
+PoseEstimate Posit::estimate_coplanar(const Eigen::Ref<const Points2>& image_points,
+                                      const Camera& camera, const PositOptions& options) const {
+  const Normalizer norm(camera, image_points);
+  PoseEstimate result;
+  result.coplanar = true;
+  if (!norm.valid) {
+    result.status = PoseStatus::kDegenerate;
+    set_single(result, Pose::Identity(), std::numeric_limits<double>::infinity());
+    return result;
+  }
+
+  // The two solutions of I = I0 + lambda e3, J = J0 + mu e3 with |I| = |J| and I . J = 0, e3
+  // the plane normal: (lambda + i mu)^2 = |J0|^2 - |I0|^2 - 2 i I0 . J0.
+  const auto solve_pair = [&](const IterationSums& s, FramePose out[2]) -> bool {
+    const Eigen::Vector2d I0(s.sx_q(0) * inverse_scatter_(0), s.sx_q(1) * inverse_scatter_(1));
+    const Eigen::Vector2d J0(s.sy_q(0) * inverse_scatter_(0), s.sy_q(1) * inverse_scatter_(1));
+    const std::complex<double> root =
+        std::sqrt(std::complex<double>(J0.squaredNorm() - I0.squaredNorm(), -2.0 * I0.dot(J0)));
+    for (int c = 0; c < 2; ++c) {
+      const double sign = c == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d I(I0(0), I0(1), sign * root.real());
+      const Eigen::Vector3d J(J0(0), J0(1), sign * root.imag());
+      const double nI = I.norm(), nJ = J.norm();
+      if (!std::isfinite(nI) || !std::isfinite(nJ) || !(nI > 0.0) || !(nJ > 0.0)) return false;
+      const Eigen::Vector3d i = I / nI, j = J / nJ;
+      Eigen::Vector3d k = i.cross(j);
+      const double nk = k.norm();
+      if (!(nk > 1e-12)) return false;
+      out[c] = FramePose{i, j, k / nk, 2.0 / (nI + nJ), s.mean_x, s.mean_y};
+    }
+    return std::isfinite(s.mean_x) && std::isfinite(s.mean_y);
+  };
+
+  // First iteration (eps = 0) gives the two branches; each then keeps, at every iteration,
+  // the better of its two solutions (smaller image error, points in front).
+  struct Branch {
+    FramePose pose;
+    Eigen::Vector3d w, w_previous;
+    int iterations;
+    PoseStatus status;
+    bool active;
+  };
+  Branch branches[2];
+  {
+    const IterationSums s = iteration_sums(q_, image_points, norm, Eigen::Vector3d::Zero(),
+                                           Eigen::Vector3d::Zero());
+    FramePose first[2];
+    if (!solve_pair(s, first)) {
+      result.status = PoseStatus::kDegenerate;
+      result.iterations = 1;
+      set_single(result, Pose::Identity(), std::numeric_limits<double>::infinity());
+      return result;
+    }
+    for (int b = 0; b < 2; ++b) {
+      branches[b] = Branch{first[b], first[b].k / first[b].Tz, Eigen::Vector3d::Zero(), 1,
+                           PoseStatus::kMaxIterations, true};
+    }
+  }
+  for (int b = 0; b < 2; ++b) {
+    Branch& br = branches[b];
+    while (br.active && br.iterations < options.max_iterations) {
+      ++br.iterations;
+      const IterationSums s = iteration_sums(q_, image_points, norm, br.w, br.w_previous);
+      FramePose pair[2];
+      if (!solve_pair(s, pair)) {
+        br.status = PoseStatus::kDiverged;
+        break;
+      }
+      const double c0 = normalized_cost(q_, image_points, norm, pair[0]);
+      const double c1 = normalized_cost(q_, image_points, norm, pair[1]);
+      // Keep the better; when both have points behind, the one closer to the branch's normal.
+      int pick = c0 <= c1 ? 0 : 1;
+      if (!std::isfinite(c0) && !std::isfinite(c1)) {
+        pick = pair[0].k.dot(br.pose.k) >= pair[1].k.dot(br.pose.k) ? 0 : 1;
+      }
+      br.pose = pair[pick];
+      br.w_previous = br.w;
+      br.w = br.pose.k / br.pose.Tz;
+      if (s.largest_move < options.tolerance) {
+        br.status = PoseStatus::kConverged;
+        break;
+      }
+    }
+  }
+
+  // Candidates: in front of the camera first, then by reprojection error; duplicates removed.
+  struct Scored {
+    PoseCandidate candidate;
+    bool in_front;
+    int branch;
+    int refinement_iterations;
+  };
+  Scored scored[2];
+  for (int b = 0; b < 2; ++b) {
+    const Pose cTo = to_pose(branches[b].pose, qTo_, norm.vRc);
+    double rms = reprojection_rms_unchecked(object_points_, image_points, camera, cTo);
+    scored[b] = Scored{{cTo, rms}, std::isfinite(rms), b, 0};
+  }
+  if (options.refine) {
+    for (int b = 0; b < 2; ++b) {
+      if (!scored[b].in_front) continue;
+      const PoseEstimate refined = refine_pose_unchecked(
+          object_points_, image_points, camera, scored[b].candidate.cTo, options.refine_options);
+      scored[b].candidate = {refined.cTo, refined.reprojection_rms};
+      branches[b].status = refined.status;
+      scored[b].refinement_iterations = refined.iterations;
+    }
+  }
+  const auto better = [](const Scored& a, const Scored& b) {
+    if (a.in_front != b.in_front) return a.in_front;
+    return a.candidate.reprojection_rms < b.candidate.reprojection_rms;
+  };
+  if (better(scored[1], scored[0])) std::swap(scored[0], scored[1]);
+  const Scored& best = scored[0];
+  result.cTo = best.candidate.cTo;
+  result.reprojection_rms = best.candidate.reprojection_rms;
+  result.iterations = branches[best.branch].iterations;
+  result.refinement_iterations = best.refinement_iterations;
+  result.status = best.in_front ? branches[best.branch].status : PoseStatus::kBehindCamera;
+  result.candidates[0] = best.candidate;
+  result.candidate_count = 1;
+  if (scored[1].in_front && !same_pose(scored[1].candidate.cTo, best.candidate.cTo)) {
+    result.candidates[1] = scored[1].candidate;
+    result.candidate_count = 2;
+  }
+  return result;
+}
+
+std::string Posit::repr() const {
+  std::ostringstream os;
+  os << "Posit(points=" << size() << ", kind='" << to_string(kind_) << "', extents=["
+     << extents_(0) << ", " << extents_(1) << ", " << extents_(2) << "])";
+  return os.str();
+}
+
+PoseEstimate posit(const Eigen::Ref<const Points3>& object_points,
+                   const Eigen::Ref<const Points2>& image_points, const Camera& camera,
+                   const PositOptions& options, PositMethod method) {
+  if (object_points.rows() >= 4 && image_points.rows() != object_points.rows()) {
+    fail_argument("image_points", "has " + std::to_string(image_points.rows()) +
+                                      " points but object_points has " +
+                                      std::to_string(object_points.rows()));
+  }
+  const Posit solver(object_points, method);
+  return solver.estimate(image_points, camera, options);
+}
+
+}  // namespace visualservo

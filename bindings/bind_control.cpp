@@ -1,10 +1,336 @@
 // Python bindings of cpp/include/visualservo/control/*.hpp.
 
+#include <pybind11/stl.h>
+
+#include <sstream>
+
 #include "array_conversions.hpp"
 #include "bind_areas.hpp"
+#include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/analytic_pseudo_inverse.hpp"
+#include "visualservo/control/analytic_screw.hpp"
+#include "visualservo/control/benchmark_control_iteration.hpp"
+#include "visualservo/control/control_law.hpp"
+#include "visualservo/control/predicted_trajectory.hpp"
+#include "visualservo/control/pseudo_inverse.hpp"
+#include "visualservo/core/checks.hpp"
 
 namespace visualservo::bindings {
+namespace {
 
-void bind_control(py::module_& m) { (void)m; }
+/// An (m, 6) array as an interaction matrix; ValueError naming `name` otherwise.
+InteractionMatrix as_interaction(const py::handle& obj, const std::string& name) {
+  const auto view = as_rows<6>(obj, name);
+  return view.rows;
+}
+
+Eigen::VectorXd as_vector(const py::handle& obj, const std::string& name) {
+  const DoubleArray a = as_array(obj, name);
+  if (a.ndim() != 1) throw std::invalid_argument(name + ": expected shape (n,), got " + shape_of(a));
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+}
+
+py::array_t<double> matrices_to_array(const std::vector<Eigen::Matrix3d>& Rs) {
+  py::array_t<double> out({static_cast<py::ssize_t>(Rs.size()), py::ssize_t(3), py::ssize_t(3)});
+  double* d = out.mutable_data();
+  for (std::size_t k = 0; k < Rs.size(); ++k)
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d + 9 * k) = Rs[k];
+  return out;
+}
+
+py::array_t<double> poses_to_array(const std::vector<Pose>& Ts) {
+  py::array_t<double> out({static_cast<py::ssize_t>(Ts.size()), py::ssize_t(4), py::ssize_t(4)});
+  double* d = out.mutable_data();
+  for (std::size_t k = 0; k < Ts.size(); ++k)
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(d + 16 * k) = Ts[k].matrix();
+  return out;
+}
+
+py::array_t<double> points_to_array(const std::vector<Points3>& Ps, Eigen::Index n) {
+  py::array_t<double> out({static_cast<py::ssize_t>(Ps.size()), static_cast<py::ssize_t>(n), py::ssize_t(3)});
+  double* d = out.mutable_data();
+  for (std::size_t k = 0; k < Ps.size(); ++k)
+    Eigen::Map<Points3>(d + 3 * n * static_cast<Eigen::Index>(k), n, 3) = Ps[k];
+  return out;
+}
+
+std::string output_repr(const ControlOutput& o) {
+  std::ostringstream os;
+  os << "ControlOutput(status='" << control_status_name(o.status) << "', twist=[" << o.twist(0);
+  for (int i = 1; i < 6; ++i) os << ", " << o.twist(i);
+  os << "], condition_number=" << o.condition_number << ", rank=" << o.rank << ", gain=" << o.gain
+     << ", saturation_scale=" << o.saturation_scale << ")";
+  return os.str();
+}
+
+constexpr const char* kTrajectoryArgs = R"doc(
+Parameters
+----------
+cTo0 : array_like, shape (4, 4)
+    Initial pose of the object in the camera frame.
+dTo : array_like, shape (4, 4)
+    Desired pose of the object in the camera frame.
+gain : float
+    Constant lambda, 1/s (> 0).
+times : array_like, shape (N,)
+    Seconds, >= 0.
+)doc";
+
+}  // namespace
+
+void bind_control(py::module_& m) {
+  py::class_<AdaptiveGain>(m, "AdaptiveGain", R"doc(Gain lambda of the task-function law (1/s).
+
+lambda(x) = (l0 - l_inf) exp(-l0' x / (l0 - l_inf)) + l_inf of the error norm x = ||e||.
+``AdaptiveGain(0.5)`` is constant; ``AdaptiveGain.adaptive(l0, l_inf, l0')`` adaptive.
+)doc")
+      .def(py::init<double>(), py::arg("lambda_") = 0.5)
+      .def_static(
+          "adaptive",
+          [](double g0, double ginf, double slope) { return AdaptiveGain(g0, ginf, slope); },
+          py::arg("gain_at_zero"), py::arg("gain_at_infinity"), py::arg("slope_at_zero"),
+          "Adaptive gain: gain_at_zero >= gain_at_infinity > 0, slope_at_zero > 0.")
+      .def("__call__", &AdaptiveGain::value, py::arg("error_norm"), "lambda(||e||).")
+      .def_property_readonly("is_constant", &AdaptiveGain::is_constant)
+      .def_property_readonly("gain_at_zero", &AdaptiveGain::gain_at_zero)
+      .def_property_readonly("gain_at_infinity", &AdaptiveGain::gain_at_infinity)
+      .def_property_readonly("slope_at_zero", &AdaptiveGain::slope_at_zero)
+      .def("__repr__", &AdaptiveGain::repr);
+
+  py::class_<ControlOutput>(m, "ControlOutput", R"doc(Result of one control step.
+
+Attributes
+----------
+twist : numpy.ndarray, shape (6,)
+    Camera twist (v, omega) in the camera frame, m/s and rad/s, after saturation.
+twist_e : numpy.ndarray, shape (6,)
+    The same motion as the end-effector twist, twist_transform(eTc) @ twist.
+status : {'ok', 'ill_conditioned', 'singular'}
+condition_number : float
+    sigma_max / sigma_min of L (inf when singular).
+rank : int
+gain : float
+error_norm : float
+saturation_scale : float
+    Factor in (0, 1] applied by the saturation.
+)doc")
+      .def_property_readonly("twist", [](const ControlOutput& o) { return Twist(o.twist); })
+      .def_property_readonly("twist_e", [](const ControlOutput& o) { return Twist(o.twist_e); })
+      .def_property_readonly("status", [](const ControlOutput& o) { return control_status_name(o.status); })
+      .def_readonly("condition_number", &ControlOutput::condition_number)
+      .def_readonly("rank", &ControlOutput::rank)
+      .def_readonly("used_svd", &ControlOutput::used_svd)
+      .def_readonly("gain", &ControlOutput::gain)
+      .def_readonly("error_norm", &ControlOutput::error_norm)
+      .def_readonly("saturation_scale", &ControlOutput::saturation_scale)
+      .def("__repr__", &output_repr);
+
+  py::class_<ControlLaw>(m, "ControlLaw", R"doc(Task-function law v = -lambda L^+ (s - s*), eqs. (36)/(44).
+
+Pseudo-inverse by QR + SVD with a relative singular-value threshold: singular directions are
+dropped and reported (status 'singular'), never inverted into huge or NaN velocities.
+
+Parameters
+----------
+gain : AdaptiveGain or float, default 0.5
+singular_threshold : float, default 1e-6
+    Singular values <= singular_threshold * sigma_max are treated as zero.
+condition_limit : float, default 1e6
+    Condition number above which the status is 'ill_conditioned'.
+)doc")
+      .def(py::init<const AdaptiveGain&, double, double>(), py::arg("gain") = AdaptiveGain(0.5),
+           py::arg("singular_threshold") = 1e-6, py::arg("condition_limit") = 1e6)
+      .def(py::init([](double gain, double threshold, double limit) {
+             return ControlLaw(AdaptiveGain(gain), threshold, limit);
+           }),
+           py::arg("gain"), py::arg("singular_threshold") = 1e-6, py::arg("condition_limit") = 1e6)
+      .def(
+          "compute",
+          [](ControlLaw& law, const py::object& L, const py::object& e) {
+            return law.compute(as_interaction(L, "L"), as_vector(e, "e"));
+          },
+          py::arg("L"), py::arg("e"),
+          R"doc(Twist -lambda(||e||) L^+ e.
+
+Parameters
+----------
+L : array_like, shape (m, 6)
+e : array_like, shape (m,)
+
+Returns
+-------
+ControlOutput
+
+Raises
+------
+ValueError
+    Mismatched sizes or NaN/inf.
+)doc")
+      .def(
+          "compute_with_inverse",
+          [](ControlLaw& law, const py::object& L_inverse, const py::object& e) {
+            return law.compute_with_inverse(as_fixed<6, 6>(L_inverse, "L_inverse"), as_vector(e, "e"));
+          },
+          py::arg("L_inverse"), py::arg("e"),
+          "Twist -lambda L^-1 e (eq. 72) from a closed-form inverse (6, 6) and e (6,); ControlOutput.")
+      .def("set_saturation", &ControlLaw::set_saturation, py::arg("max_linear_speed"),
+           py::arg("max_angular_speed"),
+           "Scale the whole twist so that ||v|| <= max_linear_speed (m/s) and ||omega|| <= "
+           "max_angular_speed (rad/s); float('inf') for none.")
+      .def_property(
+          "eTc", [](const ControlLaw& law) { return to_array(law.eTc()); },
+          [](ControlLaw& law, const py::object& eTc) { law.set_eTc(as_pose(eTc, "eTc")); },
+          "Pose (4, 4) of the camera in the end-effector frame (default identity).")
+      .def_property("gain", &ControlLaw::gain, &ControlLaw::set_gain)
+      .def_property_readonly("max_linear_speed", &ControlLaw::max_linear_speed)
+      .def_property_readonly("max_angular_speed", &ControlLaw::max_angular_speed)
+      .def_property_readonly("singular_threshold", &ControlLaw::singular_threshold)
+      .def_property_readonly("condition_limit", &ControlLaw::condition_limit)
+      .def_property_readonly(
+          "singular_values",
+          [](const ControlLaw& law) { return Vector6d(law.pseudo_inverse().singular_values()); },
+          "Singular values (6,) of L in the last compute().")
+      .def("__repr__", &ControlLaw::repr);
+
+  m.def(
+      "pseudo_inverse",
+      [](const py::object& L, double threshold) {
+        return Eigen::MatrixXd(pseudo_inverse(as_interaction(L, "L"), threshold));
+      },
+      py::arg("L"), py::arg("relative_threshold") = 1e-6,
+      "Pseudo-inverse (6, m) of L (m, 6) by QR + SVD; singular values <= relative_threshold * "
+      "sigma_max are treated as zero.");
+
+  m.def(
+      "target_moment_matrix",
+      [](const py::object& points_o) { return target_moment_matrix(as_points3(points_o, "points_o").rows); },
+      py::arg("points_o"),
+      "M = sum [b_i]x^2 (3, 3), eq. (19), of the model points (n, 3) relative to their centroid.");
+  m.def(
+      "depth_moment_matrix",
+      [](const py::object& points_o, const py::object& cRo, const py::object& K) {
+        return depth_moment_matrix(as_points3(points_o, "points_o").rows, as_matrix3(cRo, "cRo"),
+                                   as_matrix3(K, "K"));
+      },
+      py::arg("points_o"), py::arg("cRo"), py::arg("K"),
+      "M = sum [b_i]x R^t K^t K R [b_i]x (3, 3), eq. (39).");
+  m.def(
+      "is_isotropic_target",
+      [](const py::object& points_o, double tol) {
+        return is_isotropic_target(as_points3(points_o, "points_o").rows, tol);
+      },
+      py::arg("points_o"), py::arg("tolerance") = 1e-9,
+      "True if sum b_i b_i^t = alpha I (centred model): the condition under which eq. (20) is exact "
+      "(tetrahedron, cube; not the square).");
+  m.def(
+      "points_with_depth_pseudo_inverse",
+      [](const py::object& K, const py::object& cTo, const py::object& points_o) {
+        return Eigen::MatrixXd(points_with_depth_pseudo_inverse(
+            as_matrix3(K, "K"), as_pose(cTo, "cTo"), as_points3(points_o, "points_o").rows));
+      },
+      py::arg("K"), py::arg("cTo"), py::arg("points_o"),
+      "Closed-form L^+ (6, 3n) of the points-with-depth L, eqs. (8)-(9)/(41)-(42).");
+  m.def(
+      "points_3d_pseudo_inverse",
+      [](const py::object& cTo, const py::object& points_o) {
+        return Eigen::MatrixXd(
+            points_3d_pseudo_inverse(as_pose(cTo, "cTo"), as_points3(points_o, "points_o").rows));
+      },
+      py::arg("cTo"), py::arg("points_o"),
+      "Closed-form L^+ (6, 3n) of the 3D-point L, eqs. (17)-(19).");
+
+  m.def(
+      "small_rotation_screw",
+      [](const py::object& cTo, const py::object& dTo, double gain) {
+        return small_rotation_screw(as_pose(cTo, "cTo"), as_pose(dTo, "dTo"), gain);
+      },
+      py::arg("cTo"), py::arg("dTo"), py::arg("gain"),
+      "Eq. (10): approximate camera twist (6,) of -lambda L^+ e for small rotations (object origin "
+      "= centroid).");
+  m.def(
+      "exact_screw",
+      [](const py::object& cTo, const py::object& dTo, double gain) {
+        return exact_screw(as_pose(cTo, "cTo"), as_pose(dTo, "dTo"), gain);
+      },
+      py::arg("cTo"), py::arg("dTo"), py::arg("gain"),
+      "Eq. (20): camera twist (6,) of the 3D-point law, exact for isotropic targets.");
+  m.def(
+      "centroid_velocity",
+      [](const py::object& points_c, const py::object& twist) {
+        return centroid_velocity(as_points3(points_c, "points_c").rows, as_twist(twist, "twist"));
+      },
+      py::arg("points_c"), py::arg("twist"),
+      "Velocity (3,) of the centroid of points (n, 3) in the camera frame under the camera twist (6,).");
+  m.def(
+      "predicted_centroid_velocity",
+      [](const py::object& points_c, const py::object& points_d, double gain) {
+        return predicted_centroid_velocity(as_points3(points_c, "points_c").rows,
+                                           as_points3(points_d, "points_d").rows, gain);
+      },
+      py::arg("points_c"), py::arg("points_d"), py::arg("gain"),
+      "Eq. (11): lambda (p* - p) (3,) for the centroids of points_c and points_d.");
+  m.def(
+      "pose_fp_screw",
+      [](const py::object& cTo, const py::object& dTo, double gain) {
+        return pose_fp_screw(as_pose(cTo, "cTo"), as_pose(dTo, "dTo"), gain);
+      },
+      py::arg("cTo"), py::arg("dTo"), py::arg("gain"),
+      "Eqs. (31)-(32): camera twist (6,) of the pose-in-F_p law.");
+
+  m.def(
+      "predict_object_position",
+      [](const py::object& cTo0, const py::object& dTo, double gain, const py::object& times) {
+        return predict_object_position(as_pose(cTo0, "cTo0"), as_pose(dTo, "dTo"), gain,
+                                       as_vector(times, "times"));
+      },
+      py::arg("cTo0"), py::arg("dTo"), py::arg("gain"), py::arg("times"),
+      (std::string("Eq. (26): c_p_o(t), shape (N, 3), of the pose-in-F_p scheme.") + kTrajectoryArgs).c_str());
+  m.def(
+      "predict_object_orientation",
+      [](const py::object& cTo0, const py::object& dTo, double gain, const py::object& times) {
+        return matrices_to_array(predict_object_orientation(as_pose(cTo0, "cTo0"), as_pose(dTo, "dTo"),
+                                                            gain, as_vector(times, "times")));
+      },
+      py::arg("cTo0"), py::arg("dTo"), py::arg("gain"), py::arg("times"),
+      (std::string("Eq. (27): cRo(t), shape (N, 3, 3).") + kTrajectoryArgs).c_str());
+  m.def(
+      "predict_object_points",
+      [](const py::object& cTo0, const py::object& dTo, const py::object& points_o, double gain,
+         const py::object& times) {
+        const auto p = as_points3(points_o, "points_o");
+        return points_to_array(predict_object_points(as_pose(cTo0, "cTo0"), as_pose(dTo, "dTo"), p.rows,
+                                                     gain, as_vector(times, "times")),
+                               p.rows.rows());
+      },
+      py::arg("cTo0"), py::arg("dTo"), py::arg("points_o"), py::arg("gain"), py::arg("times"),
+      "Eq. (67), exact: model points (n, 3) in the camera frame over time, shape (N, n, 3).");
+  m.def(
+      "predict_image_points",
+      [](const py::object& cTo0, const py::object& dTo, const py::object& points_o, double gain,
+         const py::object& times) {
+        const auto p = as_points3(points_o, "points_o");
+        return points_to_array(predict_image_points(as_pose(cTo0, "cTo0"), as_pose(dTo, "dTo"), p.rows,
+                                                    gain, as_vector(times, "times")),
+                               p.rows.rows());
+      },
+      py::arg("cTo0"), py::arg("dTo"), py::arg("points_o"), py::arg("gain"), py::arg("times"),
+      "Eq. (28), small rotations: the points' straight 3D lines in the camera frame, shape (N, n, 3) "
+      "(project with Camera.project for the straight image lines).");
+  m.def(
+      "predict_camera_pose",
+      [](const py::object& wTo, const py::object& cTo0, const py::object& dTo, double gain,
+         const py::object& times) {
+        return poses_to_array(predict_camera_pose(as_pose(wTo, "wTo"), as_pose(cTo0, "cTo0"),
+                                                  as_pose(dTo, "dTo"), gain, as_vector(times, "times")));
+      },
+      py::arg("wTo"), py::arg("cTo0"), py::arg("dTo"), py::arg("gain"), py::arg("times"),
+      "Eq. (35): camera poses wTc(t), shape (N, 4, 4), for the object at wTo (4, 4).");
+
+  m.def("benchmark_schemes", &benchmark_schemes, "Scheme names of benchmark_control_iteration.");
+  m.def("benchmark_control_iteration", &benchmark_control_iteration, py::arg("scheme"),
+        py::arg("n_points") = 4, py::arg("repeats") = 10000,
+        "Mean microseconds of one iteration (features from measurements + L + (pseudo-)inverse + "
+        "twist + end-effector twist) of `scheme` (see benchmark_schemes()) with n_points points.");
+}
 
 }  // namespace visualservo::bindings

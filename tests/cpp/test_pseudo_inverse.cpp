@@ -27,22 +27,34 @@ TEST(PseudoInverse, MatchesReferenceForAllShapes) {
   vs::Random r(10);
   for (Eigen::Index m : {1, 3, 5, 6, 7, 8, 12, 40, 80}) {
     const vs::InteractionMatrix L = random_matrix(r, m);
-    vs::PseudoInverse p;
-    p.compute(L);
-    const Eigen::MatrixXd P = p.matrix();
-    EXPECT_LT((P - reference(L)).cwiseAbs().maxCoeff(), 1e-12) << m;
-    EXPECT_EQ(p.rank(), std::min<int>(6, static_cast<int>(m)));
+    const Eigen::MatrixXd ref = reference(L);
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues();
     Eigen::VectorXd b(m);
     for (Eigen::Index i = 0; i < m; ++i) b(i) = r.uniform_symmetric(1.0);
-    vs::Vector6d x;
-    p.solve(b, x);
-    EXPECT_LT((x - P * b).cwiseAbs().maxCoeff(), 1e-14) << m;
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues();
-    for (Eigen::Index i = 0; i < sv.size(); ++i) EXPECT_NEAR(p.singular_values()(i), sv(i), 1e-10 * sv(0));
-    if (m >= 6) {
-      EXPECT_NEAR(p.condition_number(), sv(0) / sv(5), 1e-8 * sv(0) / sv(5));
-    } else {
-      EXPECT_TRUE(std::isinf(p.condition_number()));
+    for (bool exact : {true, false}) {
+      vs::PseudoInverse p;
+      p.compute(L, exact);
+      EXPECT_EQ(p.used_svd(), exact || m < 6 || sv(0) / sv(5) > 1e4) << m;
+      const Eigen::MatrixXd P = p.matrix();
+      EXPECT_LT((P - ref).cwiseAbs().maxCoeff(), 1e-11 * ref.cwiseAbs().maxCoeff()) << m << exact;
+      EXPECT_EQ(p.rank(), std::min<int>(6, static_cast<int>(m)));
+      vs::Vector6d x;
+      p.solve(b, x);
+      EXPECT_LT((x - P * b).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + x.cwiseAbs().maxCoeff())) << m;
+      if (m < 6) {
+        EXPECT_TRUE(std::isinf(p.condition_number()));
+        continue;
+      }
+      const double kappa = sv(0) / sv(5);
+      if (p.used_svd()) {
+        for (Eigen::Index i = 0; i < sv.size(); ++i) {
+          EXPECT_NEAR(p.singular_values()(i), sv(i), 1e-10 * sv(0));
+        }
+        EXPECT_NEAR(p.condition_number(), kappa, 1e-8 * kappa);
+      } else {  // Frobenius bound: kappa_2 <= kappa_F <= 6 kappa_2
+        EXPECT_GE(p.condition_number(), kappa * (1 - 1e-9));
+        EXPECT_LE(p.condition_number(), 6.0 * kappa);
+      }
     }
   }
 }

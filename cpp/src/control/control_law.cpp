@@ -1,5 +1,6 @@
 #include "visualservo/control/control_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -30,6 +31,8 @@ ControlLaw::ControlLaw(const AdaptiveGain& gain, double singular_threshold, doub
       V_ec_(Matrix6d::Identity()),
       pinv_(singular_threshold) {
   if (!(condition_limit > 1.0)) fail_argument("condition_limit", "must be > 1");
+  // The fast path only vouches for matrices below both limits; the rest get the exact SVD.
+  pinv_.set_fast_condition_limit(std::min(1e4, condition_limit));
 }
 
 void ControlLaw::set_saturation(double max_linear_speed, double max_angular_speed) {
@@ -59,6 +62,7 @@ const ControlOutput& ControlLaw::compute(const Eigen::Ref<const InteractionMatri
   out_.error_norm = e.norm();
   out_.rank = pinv_.rank();
   out_.condition_number = pinv_.condition_number();
+  out_.used_svd = pinv_.used_svd();
   if (out_.rank < 6) {
     out_.status = ControlStatus::kSingular;
   } else if (out_.condition_number > condition_limit_) {
@@ -79,14 +83,25 @@ const ControlOutput& ControlLaw::compute_with_inverse(const Matrix6d& L_inverse,
   }
   if (!e.allFinite()) fail_argument("e", "contains NaN or inf");
   if (!L_inverse.allFinite()) fail_argument("L_inverse", "contains NaN or inf");
-  svd_.compute(L_inverse);
-  const Vector6d& sigma = svd_.singularValues();
   out_.error_norm = e.norm();
-  out_.condition_number =
-      sigma(5) > 0.0 ? sigma(0) / sigma(5) : std::numeric_limits<double>::infinity();
-  out_.rank = 0;
-  for (int i = 0; i < 6; ++i) {
-    if (sigma(i) > singular_threshold() * sigma(0) && sigma(i) > 0.0) ++out_.rank;
+  // Fast: kappa_F = ||L^-1||_F ||L||_F >= kappa_2; exact SVD only when it exceeds the limit.
+  lu_.compute(L_inverse);
+  const Matrix6d L = lu_.inverse();
+  const double kappa = L.allFinite() ? L.norm() * L_inverse.norm() : std::numeric_limits<double>::infinity();
+  if (std::isfinite(kappa) && kappa <= pinv_.fast_condition_limit()) {
+    out_.used_svd = false;
+    out_.condition_number = kappa;
+    out_.rank = 6;
+  } else {
+    out_.used_svd = true;
+    svd_.compute(L_inverse);
+    const Vector6d& sigma = svd_.singularValues();
+    out_.condition_number =
+        sigma(5) > 0.0 ? sigma(0) / sigma(5) : std::numeric_limits<double>::infinity();
+    out_.rank = 0;
+    for (int i = 0; i < 6; ++i) {
+      if (sigma(i) > singular_threshold() * sigma(0) && sigma(i) > 0.0) ++out_.rank;
+    }
   }
   if (out_.rank < 6) {
     out_.status = ControlStatus::kSingular;

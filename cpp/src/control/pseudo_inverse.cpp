@@ -9,20 +9,54 @@
 
 namespace visualservo {
 
-PseudoInverse::PseudoInverse(double relative_threshold) : threshold_(relative_threshold) {
+PseudoInverse::PseudoInverse(double relative_threshold, double fast_condition_limit)
+    : threshold_(relative_threshold), fast_limit_(fast_condition_limit) {
   if (!(relative_threshold >= 0.0 && relative_threshold < 1.0)) {
     fail_argument("relative_threshold", "must be in [0, 1)");
   }
+  set_fast_condition_limit(fast_condition_limit);
+  U_inverse_.setZero();
   tau_.setZero();
   sigma_.setZero();
   sigma_inverse_.setZero();
 }
 
-void PseudoInverse::compute(const Eigen::Ref<const InteractionMatrix>& L) {
+void PseudoInverse::set_fast_condition_limit(double limit) {
+  if (!(limit >= 1.0)) fail_argument("fast_condition_limit", "must be >= 1");
+  fast_limit_ = limit;
+}
+
+void PseudoInverse::compute(const Eigen::Ref<const InteractionMatrix>& L, bool exact) {
   const Eigen::Index m = L.rows();
   if (m < 1) fail_argument("L", "has no rows");
   if (!L.allFinite()) fail_argument("L", "contains NaN or inf");
   rows_ = m;
+  if (!exact && m >= 6 && fast_limit_ > 1.0) {
+    Matrix6d N;
+    N.noalias() = L.transpose() * L;
+    llt_.compute(N);
+    if (llt_.info() == Eigen::Success) {
+      const Matrix6d U = llt_.matrixU();
+      U_inverse_.setIdentity();
+      U.triangularView<Eigen::Upper>().solveInPlace(U_inverse_);
+      const double kappa = U.norm() * U_inverse_.norm();
+      if (std::isfinite(kappa) && kappa <= fast_limit_) {
+        if (Lt_.cols() != m) Lt_.resize(6, m);
+        Lt_ = L.transpose();
+        used_svd_ = false;
+        rank_ = 6;
+        condition_ = kappa;
+        sigma_.setZero();
+        return;
+      }
+    }
+  }
+  compute_svd(L);
+}
+
+void PseudoInverse::compute_svd(const Eigen::Ref<const InteractionMatrix>& L) {
+  const Eigen::Index m = L.rows();
+  used_svd_ = true;
   Matrix6d R;
   if (m > 6) {
     if (qr_.rows() != m) qr_.resize(m, 6);
@@ -55,6 +89,7 @@ void PseudoInverse::compute(const Eigen::Ref<const InteractionMatrix>& L) {
       sigma_inverse_(i) = 0.0;
     }
   }
+  condition_ = sigma_(5) > 0.0 ? sigma_(0) / sigma_(5) : std::numeric_limits<double>::infinity();
 }
 
 void PseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& x) {
@@ -63,6 +98,11 @@ void PseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& 
     std::ostringstream os;
     os << "has size " << b.size() << " but L has " << rows_ << " rows";
     fail_argument("e", os.str());
+  }
+  if (!used_svd_) {
+    const Vector6d g = Lt_ * b;
+    x.noalias() = U_inverse_ * (U_inverse_.transpose() * g);
+    return;
   }
   Vector6d c = Vector6d::Zero();
   if (rows_ > 6) {
@@ -97,14 +137,13 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> PseudoInverse::matrix() {
 
 double PseudoInverse::condition_number() const {
   if (rows_ == 0) return std::numeric_limits<double>::quiet_NaN();
-  if (!(sigma_(5) > 0.0)) return std::numeric_limits<double>::infinity();
-  return sigma_(0) / sigma_(5);
+  return condition_;
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> pseudo_inverse(const Eigen::Ref<const InteractionMatrix>& L,
                                                         double relative_threshold) {
   PseudoInverse p(relative_threshold);
-  p.compute(L);
+  p.compute(L, true);
   return p.matrix();
 }
 

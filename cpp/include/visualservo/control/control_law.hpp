@@ -2,6 +2,7 @@
 /// The task-function control law v = -lambda L^+ (s - s*), eqs. (36)/(44), with a robust
 /// pseudo-inverse, an optional twist saturation and the camera-to-end-effector twist.
 
+#include <Eigen/LU>
 #include <string>
 
 #include "visualservo/control/adaptive_gain.hpp"
@@ -28,8 +29,12 @@ struct ControlOutput {
   /// The same motion as the end-effector twist: twist_transform(eTc) * twist.
   Twist twist_e = Twist::Zero();
   ControlStatus status = ControlStatus::kOk;
-  /// sigma_max / sigma_min of L (+inf if singular).
+  /// Condition number of L: the exact sigma_max / sigma_min (+inf if singular) when the SVD
+  /// ran, else the Frobenius-norm one ||L||_F ||L^+||_F, an upper bound at most 6 times the
+  /// 2-norm value, used only when below min(1e4, condition_limit) (see PseudoInverse).
   double condition_number = 0.0;
+  /// True if the exact SVD was used (ill-conditioned or singular L, or m < 6).
+  bool used_svd = false;
   /// Numerical rank of L (singular values above the threshold), at most 6.
   int rank = 0;
   /// The gain lambda used (1/s).
@@ -60,7 +65,7 @@ class ControlLaw {
   const ControlOutput& compute(const Eigen::Ref<const InteractionMatrix>& L,
                                const Eigen::Ref<const Eigen::VectorXd>& e);
   /// Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
-  /// (equal to that of L).
+  /// (equal to that of L): Frobenius-norm bound, or exact SVD above the fast limit.
   const ControlOutput& compute_with_inverse(const Matrix6d& L_inverse,
                                             const Eigen::Ref<const Eigen::VectorXd>& e);
 
@@ -92,6 +97,7 @@ class ControlLaw {
   Matrix6d V_ec_;
   PseudoInverse pinv_;
   Eigen::JacobiSVD<Matrix6d> svd_;
+  Eigen::PartialPivLU<Matrix6d> lu_;
   ControlOutput out_;
 };
 

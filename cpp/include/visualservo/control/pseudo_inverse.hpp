@@ -2,6 +2,7 @@
 /// A numerically robust, allocation-free pseudo-inverse of m x 6 interaction matrices.
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 #include "visualservo/core/types.hpp"
@@ -9,28 +10,45 @@
 
 namespace visualservo {
 
-/// Moore-Penrose pseudo-inverse of an m x 6 matrix L by a Householder QR (m > 6) followed by a
-/// Jacobi SVD of the 6x6 triangular factor (or of L padded with zero rows, m <= 6). Singular
-/// values sigma_i <= relative_threshold * sigma_max are treated as zero (truncated SVD), so a
-/// singular L gives the minimum-norm least-squares solution of its well-conditioned part
-/// instead of huge or NaN values; rank() and condition_number() report it.
+/// Moore-Penrose pseudo-inverse of an m x 6 matrix L, in two stages:
+/// - fast path: Cholesky factor U of L^t L (U^t U = L^t L) and the Frobenius-norm condition
+///   number kappa_F = ||U||_F ||U^-1||_F, which bounds the 2-norm one from above
+///   (kappa_2 <= kappa_F <= 6 kappa_2). If kappa_F <= fast_condition_limit (default 1e4) the
+///   solution is x = U^-1 U^-t L^t b (relative error below kappa_2^2 eps ~ 1e-8 at the limit);
+/// - robust path, used whenever the fast one cannot vouch for L (kappa_F above the limit,
+///   Cholesky failure, m < 6) or when `exact` is requested: Householder QR of L (m > 6)
+///   followed by a Jacobi SVD of the 6x6 triangular factor (or of L padded with zero rows,
+///   m <= 6). Singular values sigma_i <= relative_threshold * sigma_max are treated as zero
+///   (truncated SVD), so a singular L gives the minimum-norm least-squares solution of its
+///   well-conditioned part instead of huge or NaN values.
+/// rank(), condition_number() and used_svd() report what happened: condition_number() is the
+/// exact 2-norm condition number after the SVD path and kappa_F (an upper bound, at most 6
+/// times too large) after the fast path. The fast path exists because a 6x6 Jacobi SVD costs
+/// ~10 us on a slow core, several times the rest of a servo iteration.
 ///
 /// Per iteration: compute(L) then solve(b, x). The object owns its workspace; no heap
 /// allocation once it has seen a matrix with the same number of rows.
 class PseudoInverse {
  public:
   /// `relative_threshold` in [0, 1).
-  explicit PseudoInverse(double relative_threshold = 1e-6);
+  /// `relative_threshold` in [0, 1); `fast_condition_limit` >= 1 (1: always the SVD path).
+  explicit PseudoInverse(double relative_threshold = 1e-6, double fast_condition_limit = 1e4);
 
-  /// Factorises L (m x 6, m >= 1, finite). Throws std::invalid_argument otherwise.
-  void compute(const Eigen::Ref<const InteractionMatrix>& L);
+  /// Factorises L (m x 6, m >= 1, finite); `exact` forces the SVD path. Throws
+  /// std::invalid_argument otherwise.
+  void compute(const Eigen::Ref<const InteractionMatrix>& L, bool exact = false);
   /// x = L^+ b for b of size m (the rows of the last compute). Throws on a size mismatch.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& x);
   /// The 6 x m matrix L^+ (allocates; not for the per-iteration path).
   Eigen::Matrix<double, 6, Eigen::Dynamic> matrix();
 
-  /// The 6 singular values of L (zero-padded when m < 6), decreasing.
+  /// The 6 singular values of L (zero-padded when m < 6), decreasing; valid after the SVD
+  /// path only (see used_svd), else zero.
   const Vector6d& singular_values() const { return sigma_; }
+  /// True if the last compute used the SVD path.
+  bool used_svd() const { return used_svd_; }
+  double fast_condition_limit() const { return fast_limit_; }
+  void set_fast_condition_limit(double limit);
   /// Number of singular values above the threshold.
   int rank() const { return rank_; }
   /// sigma_max / sigma_min over all 6 singular values (+inf if sigma_min = 0).
@@ -39,9 +57,16 @@ class PseudoInverse {
   Eigen::Index rows() const { return rows_; }
 
  private:
-  double threshold_;
+  void compute_svd(const Eigen::Ref<const InteractionMatrix>& L);
+
+  double threshold_, fast_limit_;
   Eigen::Index rows_ = 0;
   int rank_ = 0;
+  bool used_svd_ = false;
+  double condition_ = 0.0;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Lt_;  // L^t (fast path)
+  Matrix6d U_inverse_;        // inverse Cholesky factor (fast path)
+  Eigen::LLT<Matrix6d> llt_;
   InteractionMatrix qr_;      // Householder vectors below the diagonal, R above
   Vector6d tau_;              // Householder coefficients
   Eigen::VectorXd b_ws_;      // Q^t b

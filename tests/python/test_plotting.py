@@ -67,3 +67,18 @@ def test_plot_errors(runs):
     with pytest.raises(ValueError, match="robot"):
         plotting.plot_joint_positions(mono[0])
     plt.close("all")
+
+
+def test_joint_plot(tmp_path):
+    cTo = vs.inverse(paper.TABLE1_INITIAL_oTc)
+    cdTo = vs.inverse(paper.TABLE1_DESIRED_oTc)
+    r = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=paper.monocular_camera(),
+                    robot=vs.CartesianGantry())
+    fig, ax = plt.subplots()
+    assert plotting.plot_joint_positions(r, ax=ax) is ax
+    assert len(ax.get_lines()) == 6 + 2
+    save(fig, tmp_path / "joints.png")
+    fig = plt.figure()
+    ax = fig.add_subplot(111, projection="3d")
+    plotting.plot_camera_trajectories(r, ax=ax, end_effector=True)
+    save(fig, tmp_path / "ee.png")

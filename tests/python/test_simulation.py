@@ -268,3 +268,49 @@ def test_bad_input():
         vs.simulate("ibvs", TETRA, vs.pose([0, 0, -0.5], [0, 0, 0]), cdTo, camera=camera)
     with pytest.raises(ValueError, match="target"):
         vs.simulate("pose_fp", TETRA[:3], cTo, cdTo, camera=camera)
+
+
+def test_gantry_with_short_travel_stops_at_a_joint_limit():
+    cTo = vs.inverse(paper.TABLE1_INITIAL_oTc)
+    cdTo = vs.inverse(paper.TABLE1_DESIRED_oTc)
+    lower = np.r_[-0.05, -0.05, -0.05, np.radians([-170.0] * 3)]
+    gantry = vs.CartesianGantry(lower_limits=lower, upper_limits=-lower)
+    r = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=mono_camera(), robot=gantry)
+    assert r.status == "joint_limit"
+    assert r.q.shape == (r.samples, 6) and r.wTe.shape == (r.samples, 4, 4)
+    assert np.all(np.abs(r.q[:, :3]) <= 0.05 + 1e-12)
+    assert r.min_joint_limit_distance <= 1e-12
+    # The same task on the default 2 m strokes converges, and the camera is the end effector.
+    free = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=mono_camera(), robot=vs.CartesianGantry())
+    assert free.status == "converged"
+    np.testing.assert_allclose(free.wTe, free.wTc, atol=1e-12)
+    # The robot given to simulate is copied, not moved.
+    np.testing.assert_array_equal(gantry.q, np.zeros(6))
+
+
+def test_pa10_eye_in_hand_converges_and_a_wrist_singularity_is_a_status():
+    eTc = vs.pose([0.0, 0.0, 0.05], [0.0, 0.0, 0.0])
+    cTo, cdTo = moderate_task()
+    arm = vs.Pa10Arm()
+    r = vs.simulate("pose_fp", TETRA, cTo, cdTo, camera=mono_camera(), robot=arm, eTc=eTc)
+    assert r.status == "converged", r
+    # wTc = wTe eTc along the whole run.
+    np.testing.assert_allclose(r.wTc, r.wTe @ eTc, atol=1e-12)
+    lower, upper = r.joint_limits
+    assert np.all(r.q >= np.asarray(lower) - 1e-12) and np.all(r.q <= np.asarray(upper) + 1e-12)
+    q = np.array(arm.q)
+    q[4] = 1e-5  # W1 = 0: the E2 and W2 axes aligned
+    singular = vs.simulate("pose_fp", TETRA, cTo, cdTo, camera=mono_camera(),
+                           robot=vs.Pa10Arm(q), eTc=eTc)
+    assert singular.status == "robot_singular"
+    assert np.all(np.isfinite(singular.velocity))
+
+
+def test_calibration_error_changes_the_run_but_ibvs_still_converges():
+    cTo, cdTo = moderate_task()
+    camera = mono_camera()
+    wrong = vs.Camera(550.0, 450.0, 330.0, 230.0, width=640, height=480)
+    exact = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera)
+    biased = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera, controller_camera=wrong)
+    assert biased.status == "converged"
+    assert biased.iterations != exact.iterations

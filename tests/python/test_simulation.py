@@ -314,3 +314,28 @@ def test_calibration_error_changes_the_run_but_ibvs_still_converges():
     biased = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera, controller_camera=wrong)
     assert biased.status == "converged"
     assert biased.iterations != exact.iterations
+
+
+def test_a_hand_written_python_loop_reproduces_simulate_exactly():
+    """The building blocks (features, law, camera, exp_twist) make the same run as simulate."""
+    camera = mono_camera()
+    cTo, cdTo = moderate_task()
+    dt, steps = 0.04, 150
+    features = vs.ImagePointFeatures(camera, "current")
+    features.set_desired_from_points(vs.transform_points(cdTo, TETRA))
+    law = vs.ControlLaw(0.5, 1e-6, 1e8)
+    wTc = vs.inverse(cTo)  # a free-flying camera: the world frame is the object frame
+    cTo_k = cTo
+    poses, twists = [], []
+    for _ in range(steps):
+        points_c = vs.transform_points(cTo_k, TETRA)
+        features.update(camera.project(points_c), points_c[:, 2])
+        out = law.compute(features.interaction_matrix, features.error)
+        poses.append(cTo_k)
+        twists.append(out.twist)
+        wTc = vs.compose(wTc, vs.exp_twist(out.twist, dt))
+        cTo_k = vs.inverse(wTc)
+    r = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera, dt=dt, max_time=steps * dt)
+    assert r.status == "max_time" and r.iterations == steps
+    np.testing.assert_array_equal(r.cTo[:steps], np.array(poses))
+    np.testing.assert_array_equal(r.velocity[:steps], np.array(twists))

@@ -114,24 +114,6 @@ Pose to_pose(const FramePose& f, const Pose& qTo, const Eigen::Matrix3d& vRc) {
   return cTv * cTq * qTo;
 }
 
-/// Sum of squared normalized-image residuals of a coplanar candidate; +inf if a point is at or
-/// behind the camera.
-double normalized_cost(const Points3& q, const Eigen::Ref<const Points2>& pixels,
-                       const Normalizer& norm, const FramePose& f) {
-  double cost = 0.0;
-  for (Eigen::Index r = 0; r < q.rows(); ++r) {
-    const Eigen::Vector3d qi = q.row(r).transpose();
-    const double Z = f.Tz + f.k.dot(qi);
-    if (!(Z > 0.0)) return std::numeric_limits<double>::infinity();
-    double x, y;
-    norm(pixels, r, x, y);
-    const double dx = (f.i.dot(qi) + f.Tz * f.mean_x) / Z - x;
-    const double dy = (f.j.dot(qi) + f.Tz * f.mean_y) / Z - y;
-    cost += dx * dx + dy * dy;
-  }
-  return cost;
-}
-
 void require_options(const PositOptions& options) {
   if (options.max_iterations < 1) {
     fail_argument("max_iterations",
@@ -189,12 +171,12 @@ Posit::Posit(const Eigen::Ref<const Points3>& object_points, PositMethod method,
                                std::max(eig.eigenvalues()(1), 0.0),
                                std::max(eig.eigenvalues()(0), 0.0));
   extents_ = (lambda / static_cast<double>(n)).cwiseSqrt();
-  if (!(extents_(0) > 0.0) || !(extents_(1) > 1e-9 * extents_(0))) {
+  if (!(extents_(0) > 0.0) || !(extents_(1) > 1e-6 * extents_(0))) {
     fail_argument("object_points",
                   "is collinear or coincident: POSIT needs 4 or more points not all on a line");
   }
   const bool coplanar = extents_(2) <= planarity_tolerance * extents_(0);
-  const bool exactly_coplanar = extents_(2) <= 1e-9 * extents_(0);
+  const bool exactly_coplanar = extents_(2) <= 1e-6 * extents_(0);
   switch (method) {
     case PositMethod::kAuto:
       kind_ = coplanar ? ModelKind::kCoplanar : ModelKind::kNonCoplanar;
@@ -336,7 +318,7 @@ PoseEstimate Posit::estimate_coplanar(const Eigen::Ref<const Points2>& image_poi
   };
 
   // First iteration (eps = 0) gives the two branches; each then keeps, at every iteration,
-  // the better of its two solutions (smaller image error, points in front).
+  // the solution that continues it.
   struct Branch {
     FramePose pose;
     Eigen::Vector3d w, w_previous;
@@ -370,13 +352,10 @@ PoseEstimate Posit::estimate_coplanar(const Eigen::Ref<const Points2>& image_poi
         br.status = PoseStatus::kDiverged;
         break;
       }
-      const double c0 = normalized_cost(q_, image_points, norm, pair[0]);
-      const double c1 = normalized_cost(q_, image_points, norm, pair[1]);
-      // Keep the better; when both have points behind, the one closer to the branch's normal.
-      int pick = c0 <= c1 ? 0 : 1;
-      if (!std::isfinite(c0) && !std::isfinite(c1)) {
-        pick = pair[0].k.dot(br.pose.k) >= pair[1].k.dot(br.pose.k) ? 0 : 1;
-      }
+      // Each branch follows its own family of solutions: the one whose plane normal is
+      // closer to the branch's previous one. The two branches then end at the two poses of
+      // coplanar POSIT (the image and its mirrored interpretation) instead of merging.
+      const int pick = pair[0].k.dot(br.pose.k) >= pair[1].k.dot(br.pose.k) ? 0 : 1;
       br.pose = pair[pick];
       br.w_previous = br.w;
       br.w = br.pose.k / br.pose.Tz;

@@ -1,0 +1,274 @@
+// POSIT and coplanar POSIT: exact recovery of noise-free poses, candidates, statuses, bad input.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "visualservo/core/random.hpp"
+#include "visualservo/estimation/posit.hpp"
+#include "visualservo/estimation/reprojection_error.hpp"
+#include "visualservo/geometry/pose.hpp"
+#include "visualservo/geometry/rotation.hpp"
+#include "visualservo/geometry/targets.hpp"
+
+namespace visualservo {
+namespace {
+
+const Camera kCamera(800.0, 780.0, 320.0, 240.0, 0.5, 640, 480);
+
+Pose random_pose(Random& rng, double min_tilt_deg = 0.0) {
+  for (;;) {
+    Eigen::Vector3d axis(rng.normal(), rng.normal(), rng.normal());
+    const Eigen::Vector3d tu = axis.normalized() * (M_PI * rng.uniform());
+    const Eigen::Vector3d t(rng.uniform_symmetric(0.1), rng.uniform_symmetric(0.1),
+                            0.6 + 0.9 * rng.uniform());
+    const Pose T = pose(t, tu);
+    if (std::abs(T.linear()(2, 2)) <= std::cos(min_tilt_deg * M_PI / 180.0)) return T;
+  }
+}
+
+Points3 random_points(Random& rng, int n, bool planar) {
+  Points3 P(n, 3);
+  for (int i = 0; i < n; ++i) {
+    P.row(i) << rng.uniform_symmetric(0.1), rng.uniform_symmetric(0.1),
+        planar ? 0.0 : rng.uniform_symmetric(0.1);
+  }
+  return P;
+}
+
+double rotation_error(const Pose& a, const Pose& b) {
+  return thetau_unchecked(a.linear().transpose() * b.linear()).norm();
+}
+double translation_error(const Pose& a, const Pose& b) {
+  return (a.translation() - b.translation()).norm();
+}
+
+PositOptions tight() {
+  PositOptions o;
+  o.tolerance = 1e-12;
+  o.max_iterations = 1000;
+  return o;
+}
+
+TEST(Posit, RecoversRandomNonCoplanarPosesExactly) {
+  Random rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 6 + static_cast<int>(rng.uniform() * 15);
+    const Points3 P = random_points(rng, n, false);
+    const Pose cTo = random_pose(rng);
+    const Points2 m = kCamera.project(transform_points(cTo, P));
+    const PoseEstimate r = posit(P, m, kCamera, tight());
+    ASSERT_EQ(r.status, PoseStatus::kConverged) << "trial " << trial;
+    EXPECT_FALSE(r.coplanar);
+    EXPECT_LT(rotation_error(r.cTo, cTo), 1e-9) << "trial " << trial;
+    EXPECT_LT(translation_error(r.cTo, cTo), 1e-9) << "trial " << trial;
+    EXPECT_LT(r.reprojection_rms, 1e-6);
+    EXPECT_EQ(r.candidate_count, 1);
+    // The reported RMS is the independent reprojection error of the pose.
+    EXPECT_NEAR(r.reprojection_rms, reprojection_rms(P, m, kCamera, r.cTo), 1e-12);
+  }
+}
+
+TEST(Posit, RecoversTetrahedronAndCube) {
+  Random rng(5);
+  for (const Points3& P : {tetrahedron(0.15), cube(0.1)}) {
+    const Posit solver(P);
+    EXPECT_EQ(solver.kind(), ModelKind::kNonCoplanar);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Pose cTo = random_pose(rng);
+      const PoseEstimate r = solver.estimate(kCamera.project(transform_points(cTo, P)), kCamera,
+                                             tight());
+      ASSERT_EQ(r.status, PoseStatus::kConverged);
+      EXPECT_LT(rotation_error(r.cTo, cTo), 1e-9);
+      EXPECT_LT(translation_error(r.cTo, cTo), 1e-9);
+    }
+  }
+}
+
+TEST(Posit, CoplanarRecoversSquaresAndRandomPlanarTargets) {
+  Random rng(21);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Points3 P = trial % 2 == 0 ? square(0.2, trial % 4 == 0)
+                                     : random_points(rng, 4 + static_cast<int>(rng.uniform() * 16),
+                                                     true);
+    // Coplanar POSIT reaches the exact pose from its first step when the plane is tilted; near
+    // fronto-parallel views, see CoplanarNearFrontoParallelNeedsRefinement.
+    const Pose cTo = random_pose(rng, 20.0);
+    const Points2 m = kCamera.project(transform_points(cTo, P));
+    const PoseEstimate r = posit(P, m, kCamera, tight());
+    ASSERT_TRUE(r.coplanar);
+    ASSERT_EQ(r.status, PoseStatus::kConverged) << "trial " << trial;
+    EXPECT_LT(rotation_error(r.cTo, cTo), 1e-9) << "trial " << trial;
+    EXPECT_LT(translation_error(r.cTo, cTo), 1e-9) << "trial " << trial;
+    ASSERT_GE(r.candidate_count, 1);
+    EXPECT_TRUE(r.candidates[0].cTo.isApprox(r.cTo, 0.0));
+    if (r.candidate_count == 2) {
+      // Ranked: the second branch explains the image worse, and is a different pose.
+      EXPECT_GE(r.candidates[1].reprojection_rms, r.candidates[0].reprojection_rms);
+      EXPECT_GT(rotation_error(r.candidates[1].cTo, r.cTo), 1e-6);
+      EXPECT_GT(r.candidates[1].reprojection_rms, 1e-6);
+    }
+  }
+}
+
+TEST(Posit, CoplanarNearFrontoParallelNeedsRefinement) {
+  // With refinement the exact pose comes back for any orientation, fronto-parallel included.
+  Random rng(23);
+  PositOptions o = tight();
+  o.refine = true;
+  int exact = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Points3 P = square(0.2, true);
+    const Eigen::Vector3d tu(rng.uniform_symmetric(0.2), rng.uniform_symmetric(0.2),
+                             rng.uniform_symmetric(3.0));
+    const Pose cTo = pose(Eigen::Vector3d(rng.uniform_symmetric(0.1), rng.uniform_symmetric(0.1),
+                                          0.8 + 0.5 * rng.uniform()),
+                          tu);
+    const PoseEstimate r = posit(P, kCamera.project(transform_points(cTo, P)), kCamera, o);
+    EXPECT_GT(r.refinement_iterations, 0);
+    if (rotation_error(r.cTo, cTo) < 1e-9 && translation_error(r.cTo, cTo) < 1e-9) ++exact;
+  }
+  EXPECT_GE(exact, 98);
+}
+
+TEST(Posit, CoplanarOffersBothBranches) {
+  // A tilted square seen from 2 m: the mirrored pose is a second, worse candidate in front.
+  const Points3 P = square(0.2);
+  const Pose cTo = pose(Eigen::Vector3d(0.02, -0.01, 2.0), Eigen::Vector3d(0.5, 0.2, 0.3));
+  const PoseEstimate r = posit(P, kCamera.project(transform_points(cTo, P)), kCamera, tight());
+  ASSERT_EQ(r.candidate_count, 2);
+  EXPECT_LT(rotation_error(r.cTo, cTo), 1e-9);
+  const Pose& other = r.candidates[1].cTo;
+  EXPECT_GT(rotation_error(other, cTo), 0.1);
+  for (int i = 0; i < 4; ++i) EXPECT_GT((other * P.row(i).transpose().eval()).z(), 0.0);
+  EXPECT_NEAR(r.candidates[1].reprojection_rms, reprojection_rms(P, kCamera.project(
+      transform_points(cTo, P)), kCamera, other), 1e-9);
+}
+
+TEST(Posit, DispatchesOnModelShape) {
+  EXPECT_EQ(Posit(cube(0.1)).kind(), ModelKind::kNonCoplanar);
+  EXPECT_EQ(Posit(square(0.1)).kind(), ModelKind::kCoplanar);
+  // A model thinner than the planarity tolerance is treated as planar.
+  Points3 thin = square(0.1, true);
+  thin(4, 2) = 1e-6;
+  EXPECT_EQ(Posit(thin).kind(), ModelKind::kCoplanar);
+  EXPECT_EQ(Posit(thin, PositMethod::kNonCoplanar).kind(), ModelKind::kNonCoplanar);
+  const Eigen::Vector3d e = Posit(cube(0.1)).extents();
+  EXPECT_NEAR(e(0), 0.05, 1e-12);
+  EXPECT_NEAR(e(2), 0.05, 1e-12);
+}
+
+TEST(Posit, RejectsBadInput) {
+  EXPECT_THROW(Posit(Points3(square(0.1).topRows(3))), std::invalid_argument);
+  Points3 line(5, 3);
+  for (int i = 0; i < 5; ++i) line.row(i) << 0.1 * i, 0.2 * i, -0.05 * i;
+  EXPECT_THROW(Posit{line}, std::invalid_argument);
+  EXPECT_THROW(Posit(Points3::Zero(4, 3)), std::invalid_argument);
+  Points3 nan = cube(0.1);
+  nan(3, 1) = NAN;
+  EXPECT_THROW(Posit{nan}, std::invalid_argument);
+  EXPECT_THROW(Posit(square(0.1), PositMethod::kNonCoplanar), std::invalid_argument);
+  EXPECT_THROW(Posit(cube(0.1), PositMethod::kCoplanar), std::invalid_argument);
+  EXPECT_THROW(Posit(cube(0.1), PositMethod::kAuto, 1.5), std::invalid_argument);
+
+  const Posit solver(cube(0.1));
+  const Pose cTo = pose(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.1, 0.2, 0.3));
+  const Points2 m = kCamera.project(transform_points(cTo, cube(0.1)));
+  EXPECT_THROW(solver.estimate(Points2(m.topRows(7)), kCamera), std::invalid_argument);
+  Points2 bad = m;
+  bad(2, 0) = INFINITY;
+  EXPECT_THROW(solver.estimate(bad, kCamera), std::invalid_argument);
+  PositOptions o;
+  o.max_iterations = 0;
+  EXPECT_THROW(solver.estimate(m, kCamera, o), std::invalid_argument);
+  o = PositOptions{};
+  o.tolerance = -1.0;
+  EXPECT_THROW(solver.estimate(m, kCamera, o), std::invalid_argument);
+  try {
+    posit(cube(0.1), Points2(m.topRows(6)), kCamera);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("image_points"), std::string::npos);
+  }
+}
+
+TEST(Posit, DegenerateImageGivesStatusAndFinitePose) {
+  // All image points on one pixel: no scale, no orientation.
+  for (const Points3& P : {cube(0.1), square(0.1)}) {
+    Points2 m(P.rows(), 2);
+    m.rowwise() = Eigen::RowVector2d(300.0, 200.0);
+    const PoseEstimate r = posit(P, m, kCamera);
+    EXPECT_EQ(r.status, PoseStatus::kDegenerate);
+    EXPECT_TRUE(r.cTo.matrix().allFinite());
+  }
+}
+
+TEST(Posit, TooCloseModelFailsWithStatusNotNaN) {
+  // A 20 cm cube 16 cm from the camera: POSIT's scaled orthographic start is too far from the
+  // perspective image and the iteration does not settle.
+  const Points3 P = cube(0.2);
+  const Pose cTo = pose(Eigen::Vector3d(0.02, 0.01, 0.16), Eigen::Vector3d(0.3, 0.5, 0.1));
+  const PoseEstimate r = posit(P, kCamera.project(transform_points(cTo, P)), kCamera);
+  EXPECT_NE(r.status, PoseStatus::kConverged);
+  EXPECT_TRUE(r.cTo.matrix().allFinite());
+  EXPECT_TRUE(is_rotation(r.cTo.linear(), 1e-9));
+}
+
+TEST(Posit, PointsBehindCameraGiveFailureStatus) {
+  // "Pixels" of a cube straddling the camera plane (x = X / Z with Z < 0 for some points).
+  const Points3 P = cube(0.2);
+  const Pose cTo = pose(Eigen::Vector3d(0.0, 0.0, 0.05), Eigen::Vector3d::Zero());
+  const Points3 pc = transform_points(cTo, P);
+  Points2 m(8, 2);
+  for (int i = 0; i < 8; ++i) {
+    m.row(i) << 800.0 * pc(i, 0) / pc(i, 2) + 320.0, 780.0 * pc(i, 1) / pc(i, 2) + 240.0;
+  }
+  const PoseEstimate r = posit(P, m, Camera(800.0, 780.0, 320.0, 240.0, 0.0, 640, 480));
+  EXPECT_NE(r.status, PoseStatus::kConverged);
+  EXPECT_TRUE(r.cTo.matrix().allFinite());
+}
+
+TEST(Posit, RefinementKeepsExactPoseAndReportsIterations) {
+  Random rng(3);
+  const Points3 P = random_points(rng, 10, false);
+  const Pose cTo = random_pose(rng);
+  PositOptions o;
+  o.refine = true;
+  const PoseEstimate r = posit(P, kCamera.project(transform_points(cTo, P)), kCamera, o);
+  EXPECT_EQ(r.status, PoseStatus::kConverged);
+  EXPECT_GT(r.refinement_iterations, 0);
+  EXPECT_LT(rotation_error(r.cTo, cTo), 1e-9);
+  EXPECT_LT(translation_error(r.cTo, cTo), 1e-9);
+}
+
+TEST(Posit, LooseToleranceStopsEarlier) {
+  Random rng(4);
+  const Points3 P = random_points(rng, 12, false);
+  const Pose cTo = random_pose(rng);
+  const Points2 m = kCamera.project(transform_points(cTo, P));
+  PositOptions loose;
+  loose.tolerance = 1e-2;
+  const PoseEstimate a = posit(P, m, kCamera, loose);
+  const PoseEstimate b = posit(P, m, kCamera, tight());
+  EXPECT_LT(a.iterations, b.iterations);
+  PositOptions one;
+  one.max_iterations = 1;
+  EXPECT_EQ(posit(P, m, kCamera, one).status, PoseStatus::kMaxIterations);
+}
+
+TEST(Posit, IsDeterministic) {
+  Random rng(8);
+  const Points3 P = random_points(rng, 9, false);
+  Points2 m = kCamera.project(transform_points(random_pose(rng), P));
+  for (int i = 0; i < m.rows(); ++i) m.row(i) += Eigen::RowVector2d(rng.normal(), rng.normal());
+  const Posit solver(P);
+  const PoseEstimate a = solver.estimate(m, kCamera);
+  const PoseEstimate b = solver.estimate(m, kCamera);
+  EXPECT_EQ(a.cTo.matrix(), b.cTo.matrix());
+  EXPECT_STREQ(to_string(PoseStatus::kBehindCamera), "behind_camera");
+  EXPECT_STREQ(to_string(ModelKind::kCoplanar), "coplanar");
+}
+
+}  // namespace
+}  // namespace visualservo

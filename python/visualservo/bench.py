@@ -43,8 +43,8 @@ def _best(fn, repeats: int) -> float:
 def _task(scheme: str, n_points: int, iterations: int) -> tuple:
     stereo = scheme.startswith("stereo")
     dt = 0.04
-    kwargs = dict(dt=dt, max_time=iterations * dt, tolerance_translation=1e-12,
-                  tolerance_rotation=1e-12, record_history=False)
+    kwargs = dict(dt=dt, max_time=iterations * dt, tolerance_translation=1e-300,
+                  tolerance_rotation=1e-300, record_history=False)
     if stereo:
         kwargs["rig"] = paper.stereo_rig()
     else:
@@ -54,7 +54,7 @@ def _task(scheme: str, n_points: int, iterations: int) -> tuple:
     return (scheme, _target(n_points), cTo, cdTo), kwargs
 
 
-def loop_iteration_us(scheme: str, n_points: int, iterations: int = 2000,
+def loop_iteration_us(scheme: str, n_points: int, iterations: int = 1000,
                       repeats: int = 5) -> float:
     """Microseconds per iteration of a whole simulated loop of `scheme` (no history)."""
     args, kwargs = _task(scheme, n_points, iterations)

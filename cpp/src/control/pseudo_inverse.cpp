@@ -1,6 +1,5 @@
 #include "visualservo/control/pseudo_inverse.hpp"
 
-#include <Eigen/Householder>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -61,14 +60,23 @@ void PseudoInverse::compute_svd(const Eigen::Ref<const InteractionMatrix>& L) {
   if (m > 6) {
     if (qr_.rows() != m) qr_.resize(m, 6);
     qr_ = L;
-    double workspace[6];
+    // Householder QR by hand (H_k = I - tau_k v_k v_k^t, v_k(0) = 1, the rest of v_k stored
+    // below the diagonal): no temporaries, hence no allocation.
     for (int k = 0; k < 6; ++k) {
-      double beta;
-      qr_.col(k).tail(m - k).makeHouseholderInPlace(tau_(k), beta);
+      const double alpha = qr_(k, k);
+      const double tail2 = qr_.col(k).tail(m - k - 1).squaredNorm();
+      if (tail2 == 0.0) {
+        tau_(k) = 0.0;
+        continue;
+      }
+      const double beta = -std::copysign(std::sqrt(alpha * alpha + tail2), alpha);
+      qr_.col(k).tail(m - k - 1) /= (alpha - beta);
+      tau_(k) = (beta - alpha) / beta;
       qr_(k, k) = beta;
-      if (k < 5) {
-        qr_.bottomRightCorner(m - k, 5 - k)
-            .applyHouseholderOnTheLeft(qr_.col(k).tail(m - k - 1), tau_(k), workspace);
+      for (int j = k + 1; j < 6; ++j) {
+        const double w = qr_(k, j) + qr_.col(k).tail(m - k - 1).dot(qr_.col(j).tail(m - k - 1));
+        qr_(k, j) -= tau_(k) * w;
+        qr_.col(j).tail(m - k - 1) -= (tau_(k) * w) * qr_.col(k).tail(m - k - 1);
       }
     }
     R = qr_.topRows<6>().triangularView<Eigen::Upper>();
@@ -108,10 +116,11 @@ void PseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& 
   if (rows_ > 6) {
     if (b_ws_.size() != rows_) b_ws_.resize(rows_);
     b_ws_ = b;
-    double workspace[1];
     for (int k = 0; k < 6; ++k) {
-      b_ws_.tail(rows_ - k).applyHouseholderOnTheLeft(qr_.col(k).tail(rows_ - k - 1), tau_(k),
-                                                       workspace);
+      const Eigen::Index n = rows_ - k - 1;
+      const double w = b_ws_(k) + qr_.col(k).tail(n).dot(b_ws_.tail(n));
+      b_ws_(k) -= tau_(k) * w;
+      b_ws_.tail(n) -= (tau_(k) * w) * qr_.col(k).tail(n);
     }
     c = b_ws_.head<6>();
   } else {

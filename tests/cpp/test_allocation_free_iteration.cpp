@@ -1,0 +1,177 @@
+// The per-iteration path of a servo loop (feature update from measurements, interaction
+// matrix, pseudo-inverse or closed-form inverse, twist) makes no heap allocation once the
+// sizes are set. glibc only: malloc and friends of this test binary are wrapped to count the
+// calls made while a counting window is open (Eigen allocates with malloc, not operator new).
+
+#include <gtest/gtest.h>
+
+#if defined(__GLIBC__)
+
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+
+#include "visualservo/control/control_law.hpp"
+#include "visualservo/control/pseudo_inverse.hpp"
+#include "visualservo/features/image_point_features.hpp"
+#include "visualservo/features/pbvs_camera_pose_features.hpp"
+#include "visualservo/features/pbvs_object_pose_features.hpp"
+#include "visualservo/features/points_3d_features.hpp"
+#include "visualservo/features/points_with_depth_features.hpp"
+#include "visualservo/features/pose_fp_features.hpp"
+#include "visualservo/features/stereo_disparity_features.hpp"
+#include "visualservo/features/stereo_image_point_features.hpp"
+#include "visualservo/geometry/pose.hpp"
+#include "visualservo/geometry/targets.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+void count() {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t n) {
+  count();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t a, std::size_t b) {
+  count();
+  return __libc_calloc(a, b);
+}
+void* realloc(void* p, std::size_t n) {
+  count();
+  return __libc_realloc(p, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) {
+  count();
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  count();
+  *out = __libc_memalign(alignment, n);
+  return *out ? 0 : 12;
+}
+}
+
+namespace vs = visualservo;
+
+namespace {
+
+/// Runs `step` a few times to size the workspaces, then counts the allocations of 50 more.
+template <typename F>
+long allocations_of(F&& step) {
+  for (int i = 0; i < 3; ++i) step(i);
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 50; ++i) step(i);
+  g_counting = false;
+  return g_allocations.load();
+}
+
+}  // namespace
+
+TEST(AllocationFreeIteration, CountingWorks) {
+  const long n = allocations_of([](int) {
+    Eigen::VectorXd v(100);
+    v.setZero();
+    EXPECT_EQ(v.sum(), 0.0);
+  });
+  EXPECT_GE(n, 50);
+}
+
+TEST(AllocationFreeIteration, EveryFamilyAndTheLaw) {
+  const vs::Camera camera(800.0, 800.0, 320.0, 240.0, 0.0, 640, 480);
+  const vs::StereoRig rig(camera, 0.12);
+  for (int n_points : {4, 20}) {
+    vs::Points3 model(n_points, 3);
+    for (int i = 0; i < n_points; ++i) {
+      model.row(i) << 0.1 * std::cos(2.4 * i), 0.1 * std::sin(2.4 * i), 0.02 * (i % 3);
+    }
+    const vs::Pose dTo = vs::pose(Eigen::Vector3d(0.02, -0.01, 0.5), Eigen::Vector3d(0.1, -0.05, 0.2));
+    const vs::Pose cTo = vs::pose(Eigen::Vector3d(0.05, 0.03, 0.7), Eigen::Vector3d(-0.2, 0.3, 0.6));
+    const vs::Points3 pd = vs::transform_points(dTo, model), pc = vs::transform_points(cTo, model);
+    const vs::Points2 pix = camera.project(pc);
+    const Eigen::VectorXd z = pc.col(2);
+    const auto lr = rig.project(pc);
+    vs::ControlLaw law(vs::AdaptiveGain(0.5));
+    law.set_saturation(0.1, 0.2);
+    law.set_eTc(vs::pose(Eigen::Vector3d(0.0, 0.0, 0.1), Eigen::Vector3d(0.0, 0.0, 0.3)));
+
+    vs::ImagePointFeatures image(camera, vs::InteractionChoice::kMean);
+    image.set_desired_from_points(pd);
+    EXPECT_EQ(allocations_of([&](int) {
+      image.update(pix, z);
+      law.compute(image.interaction_matrix(), image.error());
+    }), 0) << n_points;
+    EXPECT_EQ(allocations_of([&](int) { image.update_from_points(pc); }), 0);
+
+    vs::PointsWithDepthFeatures depth(camera);
+    depth.set_desired_from_points(pd);
+    EXPECT_EQ(allocations_of([&](int) {
+      depth.update(pix, z);
+      law.compute(depth.interaction_matrix(), depth.error());
+    }), 0) << n_points;
+
+    vs::Points3DFeatures p3(camera);
+    p3.set_desired_from_points(pd);
+    EXPECT_EQ(allocations_of([&](int) {
+      p3.update_from_points(pc);
+      law.compute(p3.interaction_matrix(), p3.error());
+    }), 0) << n_points;
+
+    vs::StereoImagePointFeatures stereo(rig);
+    stereo.set_desired_from_points(pd);
+    EXPECT_EQ(allocations_of([&](int) {
+      stereo.update(lr.first, lr.second);
+      law.compute(stereo.interaction_matrix(), stereo.error());
+    }), 0) << n_points;
+
+    vs::StereoDisparityFeatures disparity(rig);
+    disparity.set_desired_from_points(pd);
+    EXPECT_EQ(allocations_of([&](int) {
+      disparity.update(lr.first, lr.second);
+      law.compute(disparity.interaction_matrix(), disparity.error());
+    }), 0) << n_points;
+
+    {
+      vs::PseudoInverse pinv;
+      vs::Vector6d x;
+      const vs::InteractionMatrix Lc = depth.interaction_matrix();
+      EXPECT_EQ(allocations_of([&](int) { pinv.compute(Lc, true); }), 0) << "compute";
+      EXPECT_EQ(allocations_of([&](int) { pinv.solve(depth.error(), x); }), 0) << "solve";
+    }
+    // The exact SVD path (singular L) too.
+    vs::InteractionMatrix singular = depth.interaction_matrix();
+    singular.col(5) = singular.col(0);
+    EXPECT_EQ(allocations_of([&](int) {
+      EXPECT_EQ(law.compute(singular, depth.error()).status, vs::ControlStatus::kSingular);
+    }), 0) << n_points;
+  }
+  const vs::Pose dTo = vs::pose(Eigen::Vector3d(0.02, -0.01, 0.5), Eigen::Vector3d(0.1, -0.05, 0.2));
+  const vs::Pose cTo = vs::pose(Eigen::Vector3d(0.05, 0.03, 0.7), Eigen::Vector3d(-0.2, 0.3, 0.6));
+  vs::ControlLaw law(vs::AdaptiveGain(0.5));
+  vs::PoseFpFeatures fp(dTo);
+  vs::PbvsCameraPoseFeatures cam(dTo);
+  vs::PbvsObjectPoseFeatures obj(dTo);
+  EXPECT_EQ(allocations_of([&](int) {
+    fp.update(cTo);
+    law.compute_with_inverse(fp.interaction_matrix_inverse(), fp.error());
+    cam.update(cTo);
+    law.compute_with_inverse(cam.interaction_matrix_inverse(), cam.error());
+    obj.update(cTo);
+    law.compute_with_inverse(obj.interaction_matrix_inverse(), obj.error());
+    law.compute(obj.interaction_matrix(), obj.error());
+  }), 0);
+}
+
+#endif  // __GLIBC__

@@ -314,6 +314,14 @@ def test_calibration_error_changes_the_run_but_ibvs_still_converges():
     biased = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera, controller_camera=wrong)
     assert biased.status == "converged"
     assert biased.iterations != exact.iterations
+    # A hand-eye error of 5 deg on the PA-10: the image-based law still converges, on another path.
+    eTc = vs.pose([0.0, 0.0, 0.05], [0.0, 0.0, 0.0])
+    wrong_eTc = vs.pose([0.005, 0.0, 0.05], [0.0, np.radians(5.0), 0.0])
+    arm_exact = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera, robot=vs.Pa10Arm(), eTc=eTc)
+    arm_biased = vs.simulate("ibvs", TETRA, cTo, cdTo, camera=camera, robot=vs.Pa10Arm(), eTc=eTc,
+                             controller_eTc=wrong_eTc)
+    assert arm_exact.status == arm_biased.status == "converged"
+    assert not np.allclose(arm_exact.wTc[1], arm_biased.wTc[1])
 
 
 def test_a_hand_written_python_loop_reproduces_simulate_exactly():

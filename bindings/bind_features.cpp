@@ -124,7 +124,10 @@ v = (v, omega) in the camera frame (m/s, rad/s). Arrays are copies.
       .def_property_readonly(
           "interaction_matrix",
           [](const FeatureBase& f) { return matrix_to_array(f.interaction_matrix()); },
-          "Interaction matrix L, shape (dimension, 6), for the camera-frame twist.");
+          "Interaction matrix L, shape (dimension, 6), for the camera-frame twist.")
+      .def("__repr__", [](const FeatureBase& f) {
+        return "FeatureBase(dimension=" + std::to_string(f.dimension()) + ")";
+      });
 
   py::class_<LinearPointFeatures, FeatureBase>(m, "LinearPointFeatures",
                                                R"doc(Point features s_i = A p_i, L_i = [-A, A [A^-1 s_i]x].
@@ -153,7 +156,10 @@ StereoDisparityFeatures (A of eq. 14).
                              "The matrix A (3, 3) with s_i = A p_i.")
       .def_property_readonly("point_count", &LinearPointFeatures::point_count)
       .def_property_readonly("points", &LinearPointFeatures::points,
-                             "Points p_i = A^-1 s_i (n, 3) of the current features, metres.");
+                             "Points p_i = A^-1 s_i (n, 3) of the current features, metres.")
+      .def("__repr__", [](const LinearPointFeatures& f) {
+        return "LinearPointFeatures(points=" + std::to_string(f.point_count()) + ")";
+      });
 
   py::class_<ImagePointFeatures, FeatureBase>(m, "ImagePointFeatures", R"doc(Image points in pixels, eq. (2): the classic IBVS feature.
 
@@ -325,7 +331,8 @@ rig : StereoRig
       .def_property_readonly(
           "interaction_matrix_inverse",
           [](const PoseFeatureBase& f) { return Matrix6d(f.interaction_matrix_inverse()); },
-          "Closed-form inverse (6, 6) of interaction_matrix.");
+          "Closed-form inverse (6, 6) of interaction_matrix.")
+      .def("__repr__", [](const PoseFeatureBase&) { return std::string("PoseFeatureBase()"); });
 
   const char* kUpdatePoseDoc = R"doc(Compute s, e, L and L^-1 from the (estimated) pose of the object.
 

@@ -1,6 +1,8 @@
 #pragma once
 /// Point models of targets, in the object frame o, each centred on its centroid (metres).
-/// For all three, M = sum [p_i]x^2 (eq. 19) is diagonal: the condition of eq. (20).
+/// For all three, M = sum [p_i]x^2 (eq. 19) is diagonal. Eq. (20) is exact only when, further,
+/// sum p_i p_i^t = alpha I (eq. 52): true for the tetrahedron and the cube, not for the square
+/// (sum p_i p_i^t = diag(c, c, 0)), see is_isotropic_target.
 
 #include "visualservo/core/types.hpp"
 

@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#if defined(__GLIBC__)
+// Not under AddressSanitizer: its allocator must see every malloc and free.
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 
 #include <atomic>
 #include <cstddef>
@@ -174,4 +175,4 @@ TEST(AllocationFreeIteration, EveryFamilyAndTheLaw) {
   }), 0);
 }
 
-#endif  // __GLIBC__
+#endif  // __GLIBC__ && !__SANITIZE_ADDRESS__

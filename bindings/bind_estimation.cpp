@@ -67,7 +67,7 @@ tolerance : float, default 1e-6
 refine : bool, default False
     Refine the POSIT pose by Levenberg-Marquardt on the reprojection error (see refine_pose).
 refine_max_iterations : int, default 20
-refine_tolerance : float, default 1e-10
+refine_tolerance : float, default 1e-8
     Step size |omega| + |v| / mean depth below which the refinement stops.
 )doc";
 
@@ -168,7 +168,7 @@ ValueError
           py::arg("image_points"), py::arg("camera"), py::kw_only(),
           py::arg("max_iterations") = 100, py::arg("tolerance") = 1e-6,
           py::arg("refine") = false, py::arg("refine_max_iterations") = 20,
-          py::arg("refine_tolerance") = 1e-10,
+          py::arg("refine_tolerance") = 1e-8,
           (std::string(R"doc(Pose cTo of the model from its pixels.
 
 Parameters
@@ -211,7 +211,7 @@ ValueError
       py::arg("object_points"), py::arg("image_points"), py::arg("camera"), py::kw_only(),
       py::arg("max_iterations") = 100, py::arg("tolerance") = 1e-6, py::arg("refine") = false,
       py::arg("method") = "auto", py::arg("refine_max_iterations") = 20,
-      py::arg("refine_tolerance") = 1e-10,
+      py::arg("refine_tolerance") = 1e-8,
       (std::string(R"doc(Pose cTo of a point model from one image, by POSIT.
 
 Argument order of cv2.solvePnP. Coplanar models (thinnest extent <= 1e-3 of the largest) go to
@@ -253,7 +253,7 @@ ValueError
       },
       py::arg("object_points"), py::arg("image_points"), py::arg("camera"),
       py::arg("cTo_initial"), py::kw_only(), py::arg("max_iterations") = 20,
-      py::arg("tolerance") = 1e-10,
+      py::arg("tolerance") = 1e-8,
       R"doc(Refine a pose by Levenberg-Marquardt on the reprojection error in pixels.
 
 Minimises sum_i |pi(K, cTo P_i) - m_i|^2 with updates cTo <- exp([delta]^) cTo, delta a twist
@@ -269,7 +269,7 @@ camera : Camera
 cTo_initial : array_like, shape (4, 4)
     Starting pose; all points must be in front of the camera.
 max_iterations : int, default 20
-tolerance : float, default 1e-10
+tolerance : float, default 1e-8
     Stop when |omega| (rad) + |v| / mean depth of a step is below this.
 
 Returns
@@ -383,7 +383,7 @@ refinement_iterations : int
       },
       py::arg("model_points_o"), py::arg("left"), py::arg("right"), py::arg("rig"),
       py::kw_only(), py::arg("refine") = false, py::arg("max_iterations") = 20,
-      py::arg("tolerance") = 1e-10,
+      py::arg("tolerance") = 1e-8,
       R"doc(Pose of a known model in a stereo rig's cyclopean frame.
 
 Triangulates the left/right pixels (StereoRig.triangulate) and fits the model to the points
@@ -399,7 +399,7 @@ left, right : array_like, shape (n, 2)
 rig : StereoRig
 refine : bool, default False
 max_iterations : int, default 20
-tolerance : float, default 1e-10
+tolerance : float, default 1e-8
     Of the refinement.
 
 Returns

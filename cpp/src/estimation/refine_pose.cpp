@@ -28,7 +28,8 @@ struct Linearisation {
 };
 
 bool linearise(const Eigen::Ref<const Points3>& object_points, const View* views, int view_count,
-               const Camera& camera, const Pose& cTo, Linearisation& out) {
+               const Camera& camera, const Pose& cTo, Linearisation& out,
+               bool cost_only = false) {
   const Eigen::Matrix3d R = cTo.linear();
   const Eigen::Vector3d t = cTo.translation();
   const double fx = camera.fx(), fy = camera.fy(), cx = camera.cx(), cy = camera.cy();
@@ -49,6 +50,8 @@ bool linearise(const Eigen::Ref<const Points3>& object_points, const View* views
       const auto& m = *views[k].pixels;
       const double ru = fx * x + sk * y + cx - m(i, 0);
       const double rv = fy * y + cy - m(i, 1);
+      out.cost += ru * ru + rv * rv;
+      if (cost_only) continue;
       // d(x, y)/d(delta) for dq = v + omega x p: the point moves with the frame c, so the
       // rotational part uses p (not q): d(q)/d(omega) = -[p]x.
       const double X = p.x(), Y = p.y(), Z = p.z();
@@ -61,7 +64,6 @@ bool linearise(const Eigen::Ref<const Points3>& object_points, const View* views
       out.H.noalias() += ju * ju.transpose();
       out.H.noalias() += jv * jv.transpose();
       out.g.noalias() += ru * ju + rv * jv;
-      out.cost += ru * ru + rv * rv;
     }
   }
   out.mean_depth = depth_sum / static_cast<double>(n * view_count);
@@ -108,18 +110,24 @@ PoseEstimate refine_views(const Eigen::Ref<const Points3>& object_points, const 
     }
     const double step = delta.tail<3>().norm() + delta.head<3>().norm() / current.mean_depth;
     const Pose candidate = exp_twist(delta, 1.0) * cTo;
+    if (step < options.tolerance) {
+      // Converged: the last, tiny step needs only the error, not a new linearisation.
+      if (linearise(object_points, views, view_count, camera, candidate, trial, true) &&
+          trial.cost <= current.cost) {
+        cTo = candidate;
+        current.cost = trial.cost;
+      }
+      result.status = PoseStatus::kConverged;
+      break;
+    }
     const bool in_front = linearise(object_points, views, view_count, camera, candidate, trial);
     if (in_front && trial.cost <= current.cost) {
       cTo = candidate;
       std::swap(current, trial);
       mu = std::max(mu * 0.1, 1e-12);
-      if (step < options.tolerance) {
-        result.status = PoseStatus::kConverged;
-        break;
-      }
     } else {
-      // A step that small which does not lower the error: the minimum is reached.
-      if (step < options.tolerance || mu > 1e12) {
+      // No step lowers the error any more: the minimum is reached.
+      if (mu > 1e12) {
         result.status = PoseStatus::kConverged;
         break;
       }

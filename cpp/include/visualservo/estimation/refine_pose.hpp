@@ -15,7 +15,7 @@ struct RefineOptions {
   /// Cap on the iterations (>= 1), each one a linearisation and a trial step.
   int max_iterations = 20;
   /// Stop when a step moves the pose by less than this: |omega| (rad) + |v| / mean depth.
-  double tolerance = 1e-10;
+  double tolerance = 1e-8;
 };
 
 /// Minimises sum_i |pi(K, cTo P_i) - m_i|^2 (pixels^2) over cTo, starting at `cTo_initial`.

@@ -16,6 +16,15 @@ def main(argv: list[str] | None = None) -> int:
     demo.add_argument("--seed", type=int, default=0, help="pixel-noise seed")
     commands.add_parser("bench", help="print speed figures of the loop, the control path, "
                         "simulate, simulate_many and pose estimation")
+    reproduce = commands.add_parser(
+        "reproduce", help="run the paper's Section 4 experiments and sweeps; write figures "
+        "(PNG, SVG), summary.csv, summary.json and report.md")
+    reproduce.add_argument("--out", default="reproduction",
+                           help="output folder (default: reproduction)")
+    reproduce.add_argument("--quick", action="store_true",
+                           help="a fast subset: fewer sweep values, one noise seed")
+    reproduce.add_argument("--no-progress", action="store_true",
+                           help="do not draw the progress display")
     args = parser.parse_args(argv)
     if args.command == "demo":
         from . import demo as demo_module
@@ -27,7 +36,29 @@ def main(argv: list[str] | None = None) -> int:
         from . import bench
 
         bench.run()
+    elif args.command == "reproduce":
+        from . import experiments
+
+        result = experiments.reproduce(args.out, quick=args.quick,
+                                       progress=None if args.no_progress else _progress)
+        for row in result["summary"]:
+            print(f"{row['experiment']:>22} {row['scheme']:<22} {row['status']:<20} "
+                  f"path ratio {row['path_ratio']:6.2f}")
+        print(f"wrote {len(result['files'])} files to {args.out} in {result['elapsed_s']:.1f} s; "
+              f"see {args.out}/report.md")
     return 0
+
+
+def _progress(done: int, total: int, message: str) -> None:
+    """A one-line progress bar on stderr (redrawn in place on a terminal)."""
+    width = 30
+    filled = int(round(width * done / total)) if total else width
+    line = f"[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {message}"
+    if sys.stderr.isatty():
+        sys.stderr.write("\r\033[K" + line + ("\n" if done == total else ""))
+    else:
+        sys.stderr.write(line + "\n")
+    sys.stderr.flush()
 
 
 if __name__ == "__main__":

@@ -124,7 +124,11 @@ void require_options(const PositOptions& options) {
     if (options.refine_options.max_iterations < 1) {
       fail_argument("refine_options.max_iterations", "must be >= 1");
     }
-    require_positive(options.refine_options.tolerance, "refine_options.tolerance");
+    // Checked by hand: a long argument name would cost a std::string allocation per call.
+    if (!(options.refine_options.tolerance > 0.0) ||
+        !std::isfinite(options.refine_options.tolerance)) {
+      fail_argument("refine_options.tolerance", "must be finite and > 0");
+    }
   }
 }
 

@@ -56,7 +56,8 @@ singular_threshold : float, default 0.05
     reported singular (>= 0; units of J, which mix m and rad).
 max_damping : float, default 0.05
     Damping lambda at a zero singular value (>= 0); lambda^2 = (1 - (s_min / threshold)^2)
-    max_damping^2, so |qdot| <= |twist| / (2 max_damping).)doc";
+    max_damping^2 below the threshold. With max_damping >= singular_threshold / sqrt(2) (as
+    with the defaults) |qdot| <= |twist| / singular_threshold.)doc";
 
 }  // namespace
 

@@ -100,25 +100,49 @@ TEST(Robot, DampedInverseStaysBoundedAtSingularities) {
     EXPECT_LT(jv.min_singular_value, 1e-12);
     EXPECT_NEAR(jv.damping, options.max_damping, 1e-9);
     ASSERT_TRUE(jv.qdot.allFinite());
-    // Every inverted singular value gain s / (s^2 + lambda^2) is below 1 / (2 lambda).
-    EXPECT_LE(jv.qdot.norm(), some_twist(1.0).norm() / (2.0 * options.max_damping) + 1e-12);
+    // With max_damping >= threshold / sqrt 2 every gain s / (s^2 + lambda^2) is <= 1 / threshold.
+    EXPECT_LE(jv.qdot.norm(), some_twist(1.0).norm() / options.singular_threshold + 1e-12);
     EXPECT_LT(jv.manipulability, 1e-12);
   }
 }
 
 TEST(Robot, DampingGrowsSmoothlyNearASingularity) {
-  // Approach the elbow singularity E1 -> 0: the joint speed stays bounded throughout.
-  vs::Pa10Arm arm;
-  vs::DampingOptions options;
-  double largest = 0.0;
-  for (double e1 = 10.0; e1 >= 0.0; e1 -= 0.5) {
-    arm.set_q(degrees(0, 30, e1, 0, 60, 0));
-    const vs::JointVelocities jv = arm.joint_velocities(some_twist(1.0), options);
-    largest = std::max(largest, jv.qdot.norm());
-    EXPECT_GE(jv.damping, 0.0);
-    EXPECT_LE(jv.damping, options.max_damping);
+  // Approach the elbow singularity E1 -> 0 commanding, at each configuration, the worst twist:
+  // along the left singular vector of the smallest singular value s. The gain |qdot| / |v| is
+  // then s / (s^2 + lambda^2): 1 / s above the threshold, continuous through it, bounded by
+  // 1 / threshold (max_damping >= threshold / sqrt 2) and back to 0 at the singularity.
+  for (const double max_damping : {0.05, 0.01}) {
+    vs::Pa10Arm arm;
+    arm.set_velocity_limits(vs::JointVector::Constant(kInf));  // look at the damping alone
+    vs::DampingOptions options;
+    options.max_damping = max_damping;
+    const double eps = options.singular_threshold;
+    const double bound =
+        max_damping >= eps / std::sqrt(2.0)
+            ? 1.0 / eps
+            : 1.0 / (2.0 * max_damping * std::sqrt(1.0 - max_damping * max_damping / (eps * eps)));
+    double largest = 0.0, previous = -1.0;
+    for (double e1 = 40.0; e1 >= -1e-9; e1 -= 0.05) {
+      arm.set_q(degrees(0, 30, e1, 0, 60, 0));
+      const Eigen::JacobiSVD<vs::Matrix6d> svd(arm.jacobian(), Eigen::ComputeFullU);
+      const vs::Twist worst = svd.matrixU().col(5);
+      const vs::JointVelocities jv = arm.joint_velocities(worst, options);
+      const double s = svd.singularValues()(5);
+      const double lambda2 = jv.damping * jv.damping;
+      const double gain = jv.qdot.norm();
+      EXPECT_NEAR(gain, s / (s * s + lambda2), 1e-6 * (1.0 + gain)) << e1;
+      EXPECT_LE(gain, bound * (1.0 + 1e-9)) << e1;
+      if (previous >= 0.0) {
+        EXPECT_LT(std::abs(gain - previous), 0.05 * bound) << e1;
+      }
+      previous = gain;
+      largest = std::max(largest, gain);
+      EXPECT_LE(jv.damping, max_damping);
+    }
+    // The bound is attained (to the sampling of E1), and the gain vanishes at E1 = 0.
+    EXPECT_GT(largest, 0.95 * bound) << max_damping;
+    EXPECT_LT(previous, 1e-6);
   }
-  EXPECT_LE(largest, some_twist(1.0).norm() / (2.0 * options.max_damping) + 1e-12);
 }
 
 TEST(Robot, VelocityLimitsScaleUniformly) {

@@ -47,8 +47,11 @@ struct DampingOptions {
   /// (>= 0; 0 disables damping, singular values of exactly 0 are then truncated).
   double singular_threshold = 0.05;
   /// Damping factor lambda applied when the smallest singular value reaches 0 (>= 0). The damping
-  /// grows smoothly as lambda^2 = (1 - (s_min / singular_threshold)^2) max_damping^2, so every
-  /// inverted singular value gain s / (s^2 + lambda^2) stays below 1 / (2 lambda).
+  /// grows continuously as lambda^2 = (1 - (s_min / singular_threshold)^2) max_damping^2 for
+  /// s_min < singular_threshold (0 above). Every inverted singular value gain s / (s^2 + lambda^2)
+  /// then stays bounded: by 1 / singular_threshold when max_damping >= singular_threshold /
+  /// sqrt(2) (as with the defaults: |qdot| <= 20 |twist|), else by
+  /// 1 / (2 max_damping sqrt(1 - max_damping^2 / singular_threshold^2)).
   double max_damping = 0.05;
 };
 

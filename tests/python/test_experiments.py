@@ -1,0 +1,252 @@
+"""The Section 4 reproduction: files written, default outcomes, the paper's qualitative claims."""
+
+import csv
+import json
+import math
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+import pytest
+
+import visualservo as vs
+from visualservo import cli, experiments, paper
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduction")
+    calls = []
+    result = experiments.reproduce(out, quick=True, progress=lambda *a: calls.append(a))
+    return out, result, calls
+
+
+def rows_by_key(summary):
+    return {(r["experiment"], r["scheme"]): r for r in summary}
+
+
+def segment_deviation(points):
+    """Largest distance of points to the segment from the first to the last one (brute force)."""
+    a, b = points[0], points[-1]
+    worst = 0.0
+    for p in points:
+        s = np.linspace(0.0, 1.0, 2001)
+        worst = max(worst, np.min(np.linalg.norm(a + np.outer(s, b - a) - p, axis=1)))
+    return worst
+
+
+def test_quick_reproduction_writes_every_file(quick):
+    out, result, calls = quick
+    for name in ("summary.csv", "summary.json", "report.md"):
+        assert (out / name).stat().st_size > 0
+    figures = ["pixels_and_depth_image", "pixels_and_depth_camera_3d", "object_pose_image",
+               "object_pose_camera_3d", "object_pose_fov_case_image", "stereo_end_effector_3d"]
+    figures += [f"stereo_{label}" for label, _, _ in experiments.STEREO_RUNS]
+    for e in experiments.MONOCULAR_SCHEMES:
+        for p in experiments.SWEEP_VALUES:
+            figures.append(f"sweep_{e}_{p}")
+            assert (out / f"sweep_{e}_{p}.csv").stat().st_size > 0
+    for name in figures:
+        png = (out / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"
+        assert b"<svg" in (out / f"{name}.svg").read_bytes()[:2000]
+    assert (out / "sweep_stereo_motion.csv").stat().st_size > 0
+    for name in result["files"]:
+        assert (out / name).exists(), name
+    # The progress display: monotone, one call per step, ending at total.
+    done = [c[0] for c in calls]
+    assert done == sorted(done) and calls[-1][0] == calls[-1][1] == len(calls) - 1
+
+
+def test_summary_files_hold_every_experiment_and_scheme(quick):
+    out, result, _ = quick
+    data = json.loads((out / "summary.json").read_text())  # strict JSON: no NaN / Infinity
+    with (out / "summary.csv").open() as f:
+        table = list(csv.DictReader(f))
+    assert tuple(table[0].keys()) == experiments.SUMMARY_FIELDS
+    expected = [(e, s) for e, schemes in experiments.MONOCULAR_SCHEMES.items() for s in schemes]
+    expected += [("object_pose_fov_case", s) for s in experiments.MONOCULAR_SCHEMES["object_pose"]]
+    expected += [("stereo", label) for label, _, _ in experiments.STEREO_RUNS]
+    assert sorted((r["experiment"], r["scheme"]) for r in table) == sorted(expected)
+    assert sorted((r["experiment"], r["scheme"]) for r in data["summary"]) == sorted(expected)
+    for row, csv_row in zip(data["summary"], table):
+        assert row["status"] == csv_row["status"]
+        assert row["iterations"] == int(csv_row["iterations"])
+        assert row["path_ratio"] == pytest.approx(row["path_length_m"] /
+                                                  row["straight_distance_m"])
+        assert row["final_translation_error_m"] >= 0.0
+    assert data["monocular_setup"]["focal_px"] == paper.MONOCULAR_FOCAL_PX
+    assert data["quick"] is True
+
+
+def test_default_outcomes(quick):
+    _, result, _ = quick
+    by = rows_by_key(result["summary"])
+    setup = experiments.MonocularSetup()
+    for e, schemes in experiments.MONOCULAR_SCHEMES.items():
+        for s in schemes:
+            row = by[(e, s)]
+            # Converged within the documented tolerances, the target always in view.
+            assert row["status"] == "converged", (e, s)
+            assert row["final_translation_error_m"] < setup.tolerance_translation
+            assert row["final_rotation_error_deg"] < setup.tolerance_rotation_deg
+            assert row["min_border_distance_px"] > 0
+            assert row["min_joint_limit_distance"] > 0
+    # Table 2 with the defaults: neither of the paper's failures; IBVS drives the gantry farthest.
+    t2 = {s: by[("object_pose", s)] for s in experiments.MONOCULAR_SCHEMES["object_pose"]}
+    assert t2["ibvs"]["max_translation_joint_m"] > t2["pose_fp"]["max_translation_joint_m"]
+    assert t2["ibvs"]["max_translation_joint_m"] > t2["pbvs"]["max_translation_joint_m"]
+    # The supplementary task: PBVS leaves the field of view, the others converge.
+    fov = {s: by[("object_pose_fov_case", s)] for s in experiments.MONOCULAR_SCHEMES["object_pose"]}
+    assert fov["pbvs"]["status"] == "left_field_of_view"
+    assert fov["pbvs"]["min_border_distance_px"] < 0
+    assert fov["ibvs"]["status"] == fov["pose_fp"]["status"] == "converged"
+    # Stereo: every run converges (as in the paper), 3D points on the straightest path.
+    stereo = {label: by[("stereo", label)] for label, _, _ in experiments.STEREO_RUNS}
+    assert all(r["status"] == "converged" for r in stereo.values())
+    assert stereo["points3d"]["path_ratio"] < stereo["stereo_ibvs"]["path_ratio"]
+    assert stereo["points3d"]["path_ratio"] < stereo["stereo_disparity"]["path_ratio"]
+    # lambda = 0.1 takes longer to converge on a similar path.
+    assert stereo["stereo_ibvs_lambda0.1"]["time_s"] > 3 * stereo["stereo_ibvs"]["time_s"]
+    assert stereo["stereo_ibvs_lambda0.1"]["path_ratio"] == pytest.approx(
+        stereo["stereo_ibvs"]["path_ratio"], rel=0.2)
+
+
+def test_3d_features_give_a_straighter_camera_path_on_table1():
+    runs = experiments.pixels_and_depth()
+    ratio = {}
+    for s, r in runs.items():
+        positions = np.asarray(r.wTc)[:, :3, 3]
+        length = np.linalg.norm(np.diff(positions, axis=0), axis=1).sum()
+        ratio[s] = length / np.linalg.norm(positions[-1] - positions[0])
+        assert ratio[s] == pytest.approx(r.path_ratio, rel=0.02)  # metric vs the history
+    assert ratio["ibvs_depth"] < 0.75 * ratio["ibvs"]
+    assert ratio["points3d"] < 0.75 * ratio["ibvs"]
+    # ... and the gantry travels less: the paper's 'better kept from its joint limits'.
+    reach = {s: np.abs(np.asarray(r.q)[:, :3]).max() for s, r in runs.items()}
+    assert reach["points3d"] < reach["ibvs"] and reach["ibvs_depth"] < reach["ibvs"]
+
+
+def test_pose_fp_keeps_the_object_origin_on_a_straight_path():
+    runs = experiments.object_pose()
+    camera = experiments.MonocularSetup().camera()
+    deviation = {}
+    for s in ("pose_fp", "ibvs"):
+        origin = np.asarray(runs[s].cTo)[:, :3, 3]
+        deviation[s] = (segment_deviation(origin), segment_deviation(camera.project(origin)))
+    # Straight within the noise of POSIT on 1-px pixels, in space and in the image ...
+    assert deviation["pose_fp"][0] < 6e-3
+    assert deviation["pose_fp"][1] < 5.0
+    # ... while image points bend the origin's 3D path by centimetres.
+    assert deviation["ibvs"][0] > 5 * deviation["pose_fp"][0]
+    line_mm, image_px = experiments.origin_deviations(runs["pose_fp"], camera)
+    assert line_mm == pytest.approx(deviation["pose_fp"][0] * 1000, abs=1e-3)
+    assert image_px == pytest.approx(deviation["pose_fp"][1], abs=1e-2)
+
+
+def test_where_the_paper_outcomes_hold_in_the_table2_sweeps(quick):
+    _, result, _ = quick
+    sweeps = result["sweeps"]["object_pose"]
+    # Nowhere in the swept space does PBVS leave the field of view on the Table 2 task.
+    for rows in sweeps.values():
+        assert not any(r["scheme"] == "pbvs" and r["status"] == "left_field_of_view"
+                       for r in rows)
+    # Only a band of gantry travel has IBVS at a joint limit while pose_fp converges.
+    travel = {(r["scheme"], r["value"]): r for r in sweeps["travel_m"]}
+    values = sorted({v for _, v in travel})
+    band = [v for v in values if travel[("ibvs", v)]["status"] == "joint_limit"
+            and travel[("pose_fp", v)]["converged"] == 1.0]
+    assert band and min(values) < min(band) and max(band) < max(values)
+    assert travel[("pose_fp", min(values))]["status"] == "joint_limit"
+    assert travel[("ibvs", max(values))]["status"] == "converged"
+    # Past 500 px (640 x 480) the desired view no longer holds the target: infeasible cells.
+    cTo, cdTo = experiments.TASKS["object_pose"]
+    for r in sweeps["focal_px"]:
+        camera = paper.monocular_camera(r["value"])
+        points = vs.transform_points(cdTo, vs.targets.tetrahedron(0.1))
+        inside = camera.border_distance(camera.project(points))
+        assert r["desired_border_px"] == pytest.approx(inside)
+        assert (r["status"] == experiments.INFEASIBLE) == (inside < 0)
+    assert any(r["status"] == experiments.INFEASIBLE for r in sweeps["focal_px"])
+
+
+def test_sweep_matches_single_runs():
+    rows = experiments.sweep("object_pose", "travel_m", [0.3, 1.0], seeds=(5, 6),
+                             schemes=["ibvs"])
+    assert [r["value"] for r in rows] == [0.3, 1.0]
+    for r in rows:
+        setup = experiments.MonocularSetup(travel_m=r["value"])
+        cTo, cdTo = experiments.TASKS["object_pose"]
+        runs = [vs.simulate("ibvs", setup.target(), cTo, cdTo, **setup.kwargs(seed=s))
+                for s in (5, 6)]
+        assert r["converged"] == np.mean([x.converged for x in runs])
+        assert r["path_ratio"] == pytest.approx(np.median([x.path_ratio for x in runs]))
+        assert r["status"] in {x.status for x in runs}
+    assert rows[0]["status"] == "joint_limit" and rows[1]["status"] == "converged"
+
+
+def test_stereo_motion_reading():
+    motion = experiments.stereo_motion()
+    cTo, cdTo = motion["cTo"], motion["cdTo"]
+    dTc = cdTo @ vs.inverse(cTo)
+    # The paper's size: the angle of RPY (72, 57, 50) deg, and 250 mm.
+    R = (vs.rotation([0, 0, math.radians(50)]) @ vs.rotation([0, math.radians(57), 0])
+         @ vs.rotation([math.radians(72), 0, 0]))
+    angle = np.linalg.norm(vs.thetau(R))
+    assert np.degrees(angle) == pytest.approx(80.56, abs=0.01)
+    assert np.linalg.norm(vs.thetau(dTc[:3, :3])) == pytest.approx(angle, abs=1e-9)
+    assert np.linalg.norm(dTc[:3, 3]) == pytest.approx(0.25, abs=1e-9)
+    # The square in both images at both ends.
+    rig = paper.stereo_rig()
+    square = vs.targets.square(0.11, center=True)
+    for pose in (cTo, cdTo):
+        left, right = rig.project(vs.transform_points(pose, square))
+        assert rig.camera.border_distance(left) > 0 and rig.camera.border_distance(right) > 0
+    assert motion["border_px"] > 20
+    # The literal RPY tilt would not do: the chosen axis is near the optical axis.
+    assert motion["tilt_deg"] < 30
+    np.testing.assert_array_equal(experiments.stereo_motion()["cTo"], cTo)  # seeded
+
+
+def test_report_embeds_the_figures_and_states_partial_outcomes(quick):
+    out, result, _ = quick
+    report = (out / "report.md").read_text()
+    for name in result["files"]:
+        if name.endswith(".png"):
+            assert f"({name})" in report, name
+    for heading in ("## 1. Pixels and depth", "## 2. Pixels and stereo disparity",
+                    "## 3. Object pose"):
+        assert heading in report
+    assert "holds nowhere in the swept space" in report
+    assert "holds only for a gantry travel of" in report
+    assert re.search(r"\bnan\b", report, re.IGNORECASE) is None
+
+
+def test_runs_are_deterministic():
+    a = experiments.run_monocular("object_pose", "pose_fp")
+    b = experiments.run_monocular("object_pose", "pose_fp")
+    np.testing.assert_array_equal(a.cTo, b.cTo)
+    np.testing.assert_array_equal(a.pixels, b.pixels)
+
+
+def test_cli_reproduce_wiring_and_progress(monkeypatch, tmp_path, capsys):
+    seen = {}
+
+    def fake(out_dir, quick=False, progress=None):
+        seen.update(out_dir=out_dir, quick=quick)
+        progress(0, 2, "first")
+        progress(2, 2, "done")
+        return {"summary": [{"experiment": "e", "scheme": "s", "status": "converged",
+                             "path_ratio": 1.5}], "files": ["a"], "elapsed_s": 0.1}
+
+    monkeypatch.setattr(experiments, "reproduce", fake)
+    assert cli.main(["reproduce", "--out", str(tmp_path), "--quick"]) == 0
+    assert seen == {"out_dir": str(tmp_path), "quick": True}
+    captured = capsys.readouterr()
+    assert "2/2 done" in captured.err and "0/2 first" in captured.err
+    assert "report.md" in captured.out
+    with pytest.raises(SystemExit):
+        cli.main(["reproduce", "--bogus"])

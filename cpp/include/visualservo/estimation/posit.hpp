@@ -46,8 +46,20 @@ struct PositOptions {
 /// once here. Each iteration solves, for the scaled rotation rows I = i / Tz, J = j / Tz,
 ///   (P_i - centroid) . I + x_0 = x_i (1 + eps_i),  (P_i - centroid) . J + y_0 = y_i (1 + eps_i),
 /// with eps_i = k . (P_i - centroid) / Tz from the previous iteration (eps = 0 at the start:
-/// scaled orthographic projection), until the image correction stops changing. estimate() does
-/// not allocate, is const and may be called from several threads at once.
+/// scaled orthographic projection), until the image correction stops changing. The image is
+/// first seen through a virtual camera rotated to look at the mean image direction (an exact
+/// homography of the normalized coordinates), which centres the scaled orthographic start.
+///
+/// Coplanar models (Oberkampf, DeMenthon and Davis 1996): I and J are known up to multiples
+/// of the plane normal; |I| = |J| and I . J = 0 give two solutions, mirror images of each
+/// other. The first iteration opens two branches, each of which then follows its own family of
+/// solutions (the one whose normal continues the branch's). Both end poses are returned,
+/// those with points behind the camera removed, best reprojection error first. Near
+/// fronto-parallel views (plane tilted by less than about 15 degrees) a branch can stop at a
+/// spurious fixed point with a small residual; `refine` (applied to both candidates) then
+/// recovers the exact pose.
+///
+/// estimate() does not allocate, is const and may be called from several threads at once.
 class Posit {
  public:
   /// `object_points` (n >= 4, object frame, metres). The model is coplanar if its smallest

@@ -584,7 +584,8 @@ def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: 
     axes[1].axhline(0.0, color="r", lw=0.8)
     axes[2].axhline(0.0, color="r", lw=0.8)
     titles = ("fraction converged (marker: main status;\no conv. v fov s joint x infeasible)",
-              "closest approach to border (px)", "closest approach to joint limit\n(fraction of range)",
+              "closest approach to border (px)",
+              "closest approach to joint limit\n(fraction of range)",
               "camera path / straight line")
     for ax, t in zip(axes, titles):
         ax.set_title(t, fontsize=8)
@@ -725,7 +726,8 @@ def _report(out: Path, summary: list, figures: dict, sweeps: dict, motion: dict 
         lines += ["", "Outcome: " + _status_line(summary, "stereo") + ". "
                   "In the paper convergence is always achieved, better with 3D information, and "
                   "the stereo image-point end-effector path is curvy at lambda = 0.5 and 0.1 "
-                  f"alike. Here the rig's path ratio (path length / straight line) is {_fmt(s['stereo_ibvs']['path_ratio'])}"
+                  "alike. Here the rig's path ratio (path length / straight line) is "
+                  f"{_fmt(s['stereo_ibvs']['path_ratio'])}"
                   f" for stereo image points (lambda 0.1: "
                   f"{_fmt(s['stereo_ibvs_lambda0.1']['path_ratio'])}), "
                   f"{_fmt(s['points3d']['path_ratio'])} for estimated 3D points and "
@@ -822,8 +824,9 @@ def _object_pose_claims(sweeps: dict) -> list:
         band = [v for v in values if cells[("ibvs", v)]["status"] == "joint_limit"
                 and cells[("pose_fp", v)]["converged"] == 1.0]
         if band:
+            where = _ranges(values, [v in band for v in values])
             lines.append(f"**IBVS stopping at a joint limit while the pose in F_p converges "
-                         f"holds only for a gantry travel of {_ranges(values, [v in band for v in values])} m** "
+                         f"holds only for a gantry travel of {where} m** "
                          "(the prismatic joints' symmetric range, started at its centre): with "
                          "less travel every scheme stops at a limit, with more every scheme "
                          "converges.")

@@ -698,17 +698,38 @@ def _report(out: Path, summary: list, figures: dict, sweeps: dict, motion: dict 
     lines += ["## 1. Pixels and depth (Table 1, Figs. 2 and 3)", ""]
     for f in figures[e]:
         lines.append(f"![{f}]({f})")
+    r1 = {s: by[(e, s)] for s in MONOCULAR_SCHEMES[e]}
+    straighter = r1["ibvs_depth"]["path_ratio"] < r1["ibvs"]["path_ratio"] and \
+        r1["points3d"]["path_ratio"] < r1["ibvs"]["path_ratio"]
+    curved = min(r1["ibvs_depth"]["max_pixel_excursion_px"],
+                 r1["points3d"]["max_pixel_excursion_px"]) > r1["ibvs"]["max_pixel_excursion_px"]
+    in_view = all(r["min_border_distance_px"] > 0 for r in r1.values())
+    farther = r1["ibvs"]["max_translation_joint_m"] > max(
+        r1["ibvs_depth"]["max_translation_joint_m"], r1["points3d"]["max_translation_joint_m"])
+    limits = [s for s, r in r1.items() if r["status"] == "joint_limit"]
     lines += ["", f"Outcome: {_status_line(summary, e)}. "
-              f"As in the paper, with depth or 3D points the camera path is closer to a straight "
-              f"line than with image points (ratio {_fmt(ratio['ibvs_depth'])} and "
-              f"{_fmt(ratio['points3d'])} against {_fmt(ratio['ibvs'])}), and the image "
-              "trajectories of the schemes with 3D information are more curved (larger pixel "
-              "excursion from the straight image segment) while the target stays in view. "
-              "The gantry is pushed farther by image points (largest prismatic joint "
-              f"{_fmt(by[(e, 'ibvs')]['max_translation_joint_m'], 3)} m against "
-              f"{_fmt(by[(e, 'points3d')]['max_translation_joint_m'], 3)} m with 3D points), "
+              + ("As in the paper, the camera path is" if straighter
+                 else "Unlike the paper, the camera path is not")
+              + " closer to a straight line with depth and with 3D points than with image "
+              f"points (ratio {_fmt(ratio['ibvs_depth'])} and "
+              f"{_fmt(ratio['points3d'])} against {_fmt(ratio['ibvs'])}). The image "
+              "trajectories of the schemes with 3D information are "
+              + ("more" if curved else "not more")
+              + " curved than those of image points (largest pixel excursion from the straight "
+              f"image segment {_fmt(r1['ibvs_depth']['max_pixel_excursion_px'], 1)} and "
+              f"{_fmt(r1['points3d']['max_pixel_excursion_px'], 1)} px against "
+              f"{_fmt(r1['ibvs']['max_pixel_excursion_px'], 1)} px), as in the paper's Fig. 2, "
+              + ("and the target stays in view throughout. " if in_view
+                 else "and the target does not always stay in view. ")
+              + "The gantry is pushed "
+              + ("farther" if farther else "not farther")
+              + " by image points (largest prismatic joint "
+              f"{_fmt(r1['ibvs']['max_translation_joint_m'], 3)} m against "
+              f"{_fmt(r1['points3d']['max_translation_joint_m'], 3)} m with 3D points), "
               "the paper's 'better kept from reaching its joint limits'; with +-1 m of travel "
-              "no run reaches a limit.", ""]
+              + ("no run reaches a limit." if not limits
+                 else "these runs stop at a limit: " + ", ".join(limits) + "."), ""]
+    lines += _pixels_and_depth_claims(sweeps.get(e, {}))
     lines += _sweep_block(sweeps.get(e, {}), e, figures)
     # Experiment 2.
     if motion is not None:
@@ -742,6 +763,8 @@ def _report(out: Path, summary: list, figures: dict, sweeps: dict, motion: dict 
                   + ("; disparity is straighter than stereo image points"
                      if s["stereo_disparity"]["path_ratio"] < s["stereo_ibvs"]["path_ratio"]
                      else "; disparity is not straighter than stereo image points")
+                  + ". Closest approach to a PA-10 joint limit (fraction of the joint's range): "
+                  + ", ".join(f"{k} {_fmt(r['min_joint_limit_distance'], 3)}" for k, r in s.items())
                   + ".", ""]
         if stereo_rows:
             lines += ["Sensitivity to our reading of the motion (the best candidates of the "
@@ -798,6 +821,41 @@ def _report(out: Path, summary: list, figures: dict, sweeps: dict, motion: dict 
     text = "\n".join(lines)
     (out / "report.md").write_text(text)
     return text
+
+
+def _pixels_and_depth_claims(sweeps: dict) -> list:
+    """Plain statements of where the paper's Table 1 claims hold in the sweeps."""
+    if not sweeps:
+        return []
+    cells = straighter = 0
+    for rows in sweeps.values():
+        by = {(r["scheme"], r["value"]): r for r in rows}
+        for value in dict.fromkeys(r["value"] for r in rows):
+            group = [by[(s, value)] for s in MONOCULAR_SCHEMES["pixels_and_depth"]]
+            if any(r["converged"] < 1.0 for r in group):
+                continue
+            cells += 1
+            ibvs = by[("ibvs", value)]["path_ratio"]
+            straighter += (by[("ibvs_depth", value)]["path_ratio"] < ibvs
+                           and by[("points3d", value)]["path_ratio"] < ibvs)
+    lines = [f"With depth and with 3D points the camera path is straighter than with image "
+             f"points in {straighter} of the {cells} swept cells where all three converge."]
+    travel = sweeps.get("travel_m")
+    if travel:
+        by = {(r["scheme"], r["value"]): r for r in travel}
+        values = sorted({r["value"] for r in travel})
+        band = [v for v in values if by[("ibvs", v)]["status"] == "joint_limit"
+                and by[("points3d", v)]["converged"] == 1.0
+                and by[("ibvs_depth", v)]["converged"] == 1.0]
+        if band:
+            where = _ranges(values, [v in band for v in values])
+            lines.append(f"The joint-limit consequence ('better kept from reaching its joint "
+                         f"limits') shows only for a gantry travel of {where} m, where image "
+                         "points stop at a limit and the schemes with 3D information converge.")
+        else:
+            lines.append("No swept gantry travel stops image points at a joint limit while the "
+                         "schemes with 3D information converge.")
+    return lines + [""]
 
 
 def _object_pose_claims(sweeps: dict) -> list:

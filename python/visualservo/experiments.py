@@ -149,7 +149,7 @@ class StereoSetup:
     max_time_slow: float = 150.0
     seed: int = 3
     motion_seed: int = 6
-    motion_samples: int = 3000
+    motion_samples: int = 20000
 
     def eTc(self) -> np.ndarray:
         return core.pose([0.0, 0.0, self.camera_offset_m], [0.0, 0.0, 0.0])
@@ -772,9 +772,18 @@ def _report(out: Path, summary: list, figures: dict, sweeps: dict, motion: dict 
             for label, _, _ in STEREO_RUNS:
                 sel = [r for r in stereo_rows if r["scheme"] == label]
                 conv = sum(r["converged"] == 1.0 for r in sel)
+                failed = [r["status"] for r in sel if r["status"] != "converged"]
+                ends = {f: failed.count(f) for f in dict.fromkeys(failed)}
                 lines.append(f"- {label}: converged on {conv} of {len(sel)} motions, median path "
-                             f"ratio {_fmt(float(np.median([r['path_ratio'] for r in sel])))}.")
-            lines.append("")
+                             f"ratio {_fmt(float(np.median([r['path_ratio'] for r in sel])))}"
+                             + ("" if not ends else "; the others end " + ", ".join(
+                                 f"{k} ({n})" for k, n in ends.items())) + ".")
+            always = [label for label, _, _ in STEREO_RUNS
+                      if all(r["converged"] == 1.0 for r in stereo_rows if r["scheme"] == label)]
+            lines += ["", "The paper's 'convergence is always achieved' therefore holds on every "
+                      "motion tried for " + (", ".join(always) if always else "no scheme")
+                      + (", and only on part of them for the others." if len(always) <
+                         len(STEREO_RUNS) else "."), ""]
     # Experiment 3.
     e = "object_pose"
     lines += ["## 3. Object pose (Table 2, Figs. 9 and 10)", ""]
@@ -930,7 +939,8 @@ def reproduce(out_dir, quick: bool = False,
     out_dir : str or Path
         Output folder (created).
     quick : bool
-        Fewer sweep values and a single noise seed (and fewer stereo motions): seconds.
+        Every third sweep value, one noise seed instead of eight, 4 stereo motions instead of
+        24.
     progress : callable(done, total, message), optional
         Called before each step and once at the end (done == total).
 
@@ -946,7 +956,7 @@ def reproduce(out_dir, quick: bool = False,
     start = time.perf_counter()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    seeds = (1,) if quick else (1, 2, 3, 4)
+    seeds = (1,) if quick else tuple(range(1, 9))
     values = {p: (_quick_values(v) if quick else v) for p, v in SWEEP_VALUES.items()}
     steps = ["pixels_and_depth", "object_pose", "stereo"]
     steps += [f"sweep {e} {p}" for e in MONOCULAR_SCHEMES for p in values]
@@ -1008,7 +1018,7 @@ def reproduce(out_dir, quick: bool = False,
             _write_csv(out / f"{name}.csv", rows)
             files += [f"{name}.csv"] + _figure_sweep(rows, e, p, out, name)
     tick("stereo: sensitivity to the reading of the motion")
-    stereo_rows = sweep_stereo_motions(stereo_setup, count=4 if quick else 12)
+    stereo_rows = sweep_stereo_motions(stereo_setup, count=4 if quick else 24)
     _write_csv(out / "sweep_stereo_motion.csv", stereo_rows)
     files.append("sweep_stereo_motion.csv")
 

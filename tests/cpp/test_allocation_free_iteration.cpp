@@ -24,6 +24,7 @@
 #include "visualservo/features/stereo_image_point_features.hpp"
 #include "visualservo/geometry/pose.hpp"
 #include "visualservo/geometry/targets.hpp"
+#include "visualservo/simulation/servo_simulation.hpp"
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -173,6 +174,33 @@ TEST(AllocationFreeIteration, EveryFamilyAndTheLaw) {
     law.compute_with_inverse(obj.interaction_matrix_inverse(), obj.error());
     law.compute(obj.interaction_matrix(), obj.error());
   }), 0);
+}
+
+// The simulated loop itself (sensing with noise and quantization, 3D data from the truth or
+// from POSIT, features, law, exact integration, history into reserved storage) for every
+// monocular scheme and a free-flying camera.
+TEST(AllocationFreeIteration, ServoSimulationStep) {
+  for (vs::Scheme scheme : {vs::Scheme::kIbvs, vs::Scheme::kIbvsDepth, vs::Scheme::kPoints3d,
+                            vs::Scheme::kPoseFp, vs::Scheme::kPbvs, vs::Scheme::kPbvsObject}) {
+    for (vs::ThreeDSource source : {vs::ThreeDSource::kTrue, vs::ThreeDSource::kEstimated}) {
+      vs::SimulationSetup setup;
+      setup.target = vs::tetrahedron(0.1);
+      setup.cTo = vs::pose(Eigen::Vector3d(0.02, -0.01, 0.55), Eigen::Vector3d(0.1, -0.15, 0.3));
+      setup.cdTo = vs::pose(Eigen::Vector3d(-0.03, 0.02, 0.45), Eigen::Vector3d(-0.05, 0.1, -0.1));
+      setup.camera = vs::Camera(500, 500, 320, 240, 0, 640, 480);
+      vs::SimulationOptions options;
+      options.scheme = scheme;
+      options.sensor.three_d = source;
+      options.sensor.noise = vs::NoiseKind::kGaussian;
+      options.sensor.noise_u = options.sensor.noise_v = 0.2;
+      options.sensor.quantization = 0.5;
+      options.max_time = 100.0;
+      vs::ServoSimulation simulation(setup, options);
+      const long n = allocations_of([&](int) { simulation.step(); });
+      EXPECT_EQ(simulation.status(), vs::SimulationStatus::kRunning) << vs::scheme_name(scheme);
+      EXPECT_EQ(n, 0) << vs::scheme_name(scheme) << " " << vs::three_d_source_name(source);
+    }
+  }
 }
 
 #endif  // __GLIBC__ && !__SANITIZE_ADDRESS__

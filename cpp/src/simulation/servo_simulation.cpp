@@ -254,8 +254,8 @@ bool ServoSimulation::measure_3d(Measurement& m) {
       }
       m.cTo = estimate.cTo;
       m.points.resize(setup_.target.rows(), 3);
-      m.points.noalias() = (setup_.target * m.cTo.linear().transpose()).rowwise() +
-                           m.cTo.translation().transpose();
+      m.points.noalias() = setup_.target * m.cTo.linear().transpose();
+      m.points.rowwise() += m.cTo.translation().transpose();
     } else {
       m.points = controller_rig_->triangulate(m.pixels, m.right);
       m.cTo = fit_rigid_pose(setup_.target, m.points);
@@ -268,9 +268,10 @@ bool ServoSimulation::measure_3d(Measurement& m) {
 }
 
 bool ServoSimulation::sense() {
+  // Two statements: a product inside a sum would be evaluated into a heap temporary.
   points_c_.resize(setup_.target.rows(), 3);
-  points_c_.noalias() =
-      (setup_.target * cTo_.linear().transpose()).rowwise() + cTo_.translation().transpose();
+  points_c_.noalias() = setup_.target * cTo_.linear().transpose();
+  points_c_.rowwise() += cTo_.translation().transpose();
   const Camera& camera = result_.stereo ? setup_.rig->camera() : *setup_.camera;
   bool projected;
   double border;

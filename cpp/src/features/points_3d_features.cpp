@@ -19,10 +19,7 @@ void Points3DFeatures::fill(const Eigen::Ref<const Points2>& pixels,
 
 void Points3DFeatures::set_desired(const Eigen::Ref<const Points2>& pixels,
                                    const Eigen::Ref<const Eigen::VectorXd>& depths) {
-  require_point_count(pixels.rows(), 3, "pixels");
-  require_same_count(depths.size(), pixels.rows(), "depths");
-  require_all_finite(pixels, "pixels");
-  require_positive_depths(depths, "depths");
+  check_pixels_and_depths(pixels, depths, true);
   s_star_.resize(3 * pixels.rows());
   fill(pixels, depths, s_star_);
   resize_for(pixels.rows());
@@ -30,11 +27,7 @@ void Points3DFeatures::set_desired(const Eigen::Ref<const Points2>& pixels,
 
 void Points3DFeatures::update(const Eigen::Ref<const Points2>& pixels,
                               const Eigen::Ref<const Eigen::VectorXd>& depths) {
-  require_desired("update");
-  require_same_count(pixels.rows(), point_count(), "pixels");
-  require_same_count(depths.size(), point_count(), "depths");
-  require_all_finite(pixels, "pixels");
-  require_positive_depths(depths, "depths");
+  check_pixels_and_depths(pixels, depths, false);
   fill(pixels, depths, s_);
   finish_linear_update();
 }

@@ -36,8 +36,16 @@ Points3 cube(double edge) {
 Points3 transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o) {
   require_finite(points_o, "points_o");
   Points3 p(points_o.rows(), 3);
-  p.noalias() = (points_o * aTo.linear().transpose()).rowwise() + aTo.translation().transpose();
+  transform_points_into(aTo, points_o, p);
   return p;
+}
+
+void transform_points_into(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,
+                           Points3& points_a) {
+  if (points_a.rows() != points_o.rows()) points_a.resize(points_o.rows(), 3);
+  // Two statements: a product inside a sum would be evaluated into a heap temporary.
+  points_a.noalias() = points_o * aTo.linear().transpose();
+  points_a.rowwise() += aTo.translation().transpose();
 }
 
 }  // namespace visualservo

@@ -253,9 +253,7 @@ bool ServoSimulation::measure_3d(Measurement& m) {
         return false;
       }
       m.cTo = estimate.cTo;
-      m.points.resize(setup_.target.rows(), 3);
-      m.points.noalias() = setup_.target * m.cTo.linear().transpose();
-      m.points.rowwise() += m.cTo.translation().transpose();
+      transform_points_into(m.cTo, setup_.target, m.points);
     } else {
       m.points = controller_rig_->triangulate(m.pixels, m.right);
       m.cTo = fit_rigid_pose(setup_.target, m.points);
@@ -268,10 +266,7 @@ bool ServoSimulation::measure_3d(Measurement& m) {
 }
 
 bool ServoSimulation::sense() {
-  // Two statements: a product inside a sum would be evaluated into a heap temporary.
-  points_c_.resize(setup_.target.rows(), 3);
-  points_c_.noalias() = setup_.target * cTo_.linear().transpose();
-  points_c_.rowwise() += cTo_.translation().transpose();
+  transform_points_into(cTo_, setup_.target, points_c_);
   const Camera& camera = result_.stereo ? setup_.rig->camera() : *setup_.camera;
   bool projected;
   double border;

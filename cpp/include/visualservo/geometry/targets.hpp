@@ -22,4 +22,9 @@ Points3 cube(double edge);
 /// Points `points_o` (n, 3) in the object frame moved to frame a: p_a = aTo p_o.
 Points3 transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o);
 
+/// The same into a caller-owned array (resized only if its size differs; no heap allocation
+/// otherwise), without validation: the per-iteration form, with the same arithmetic.
+void transform_points_into(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,
+                           Points3& points_a);
+
 }  // namespace visualservo

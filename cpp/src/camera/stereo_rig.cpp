@@ -5,20 +5,14 @@
 #include "visualservo/core/checks.hpp"
 
 namespace visualservo {
-namespace {
-
-void require_matching_pairs(const Eigen::Ref<const Points2>& left,
-                            const Eigen::Ref<const Points2>& right) {
+void require_stereo_pairs(const Eigen::Ref<const Points2>& left,
+                          const Eigen::Ref<const Points2>& right) {
   if (left.rows() != right.rows()) {
     fail_argument("right", "has " + std::to_string(right.rows()) + " points but left has " +
                                std::to_string(left.rows()));
   }
-  require_finite(left, "left");
-  require_finite(right, "right");
-}
-
-void require_positive_disparity(const Eigen::Ref<const Points2>& left,
-                                const Eigen::Ref<const Points2>& right) {
+  if (!left.allFinite()) fail_argument("left", "contains NaN or inf");
+  if (!right.allFinite()) fail_argument("right", "contains NaN or inf");
   for (Eigen::Index i = 0; i < left.rows(); ++i) {
     const double d = left(i, 0) - right(i, 0);
     if (!(d > 0.0)) {
@@ -29,8 +23,6 @@ void require_positive_disparity(const Eigen::Ref<const Points2>& left,
     }
   }
 }
-
-}  // namespace
 
 StereoRig::StereoRig(const Camera& camera, double baseline) : camera_(camera), baseline_(baseline) {
   require_positive(baseline, "baseline");
@@ -77,8 +69,7 @@ std::pair<Points2, Points2> StereoRig::project(const Eigen::Ref<const Points3>& 
 
 Points3 StereoRig::triangulate(const Eigen::Ref<const Points2>& left,
                                const Eigen::Ref<const Points2>& right) const {
-  require_matching_pairs(left, right);
-  require_positive_disparity(left, right);
+  require_stereo_pairs(left, right);
   Points3 p(left.rows(), 3);
   for (Eigen::Index i = 0; i < left.rows(); ++i) {
     const double Z = camera_.fx() * baseline_ / (left(i, 0) - right(i, 0));
@@ -97,8 +88,7 @@ Eigen::Matrix3d StereoRig::disparity_matrix() const {
 
 Points3 StereoRig::disparity_features(const Eigen::Ref<const Points2>& left,
                                       const Eigen::Ref<const Points2>& right) const {
-  require_matching_pairs(left, right);
-  require_positive_disparity(left, right);
+  require_stereo_pairs(left, right);
   Points3 s(left.rows(), 3);
   for (Eigen::Index i = 0; i < left.rows(); ++i) {
     const double inv_d = 1.0 / (left(i, 0) - right(i, 0));

@@ -11,21 +11,7 @@ StereoDisparityFeatures::StereoDisparityFeatures(const StereoRig& rig)
 
 void StereoDisparityFeatures::check_pairs(const Eigen::Ref<const Points2>& left,
                                           const Eigen::Ref<const Points2>& right) const {
-  if (right.rows() != left.rows()) {
-    std::ostringstream os;
-    os << "has " << right.rows() << " points but left has " << left.rows();
-    fail_argument("right", os.str());
-  }
-  require_all_finite(left, "left");
-  require_all_finite(right, "right");
-  for (Eigen::Index i = 0; i < left.rows(); ++i) {
-    if (!(left(i, 0) - right(i, 0) > 0.0)) {
-      std::ostringstream os;
-      os << "point " << i << " has disparity u_l - u_r = " << left(i, 0) - right(i, 0)
-         << " <= 0: it is not in front of the rig";
-      fail_argument("left, right", os.str());
-    }
-  }
+  require_stereo_pairs(left, right);
 }
 
 void StereoDisparityFeatures::fill(const Eigen::Ref<const Points2>& left,

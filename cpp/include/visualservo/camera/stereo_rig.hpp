@@ -12,6 +12,13 @@ namespace visualservo {
 /// Two identical cameras with parallel axes; the left one at x = -b/2 and the right one at
 /// x = +b/2 of the cyclopean frame c (midpoint of the baseline, axes parallel to both cameras).
 /// Then u_l - u_r = a_u b / Z > 0 and v_l = v_r for every point in front of the rig.
+/// Validates left/right pixel pairs (n, 2) each: the same number of points, finite values and a
+/// positive disparity u_l - u_r for every point (in front of the rig). Throws
+/// std::invalid_argument naming "right", "left"/"right" or "left, right"; builds no string unless
+/// it throws (safe on the per-iteration path).
+void require_stereo_pairs(const Eigen::Ref<const Points2>& left,
+                          const Eigen::Ref<const Points2>& right);
+
 class StereoRig {
  public:
   /// `baseline` b in metres, > 0.

@@ -665,10 +665,13 @@ SimulationBatch::SimulationBatch(std::size_t count, int threads) : state_(new St
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t workers =
       std::min<std::size_t>(count, threads == 0 ? hardware : static_cast<unsigned>(threads));
+  // workers - 1 pool threads: the calling thread is the last worker once it has added every
+  // task (finish), so that no more threads are runnable than `threads`, also while the tasks
+  // are added (three runnable threads on two cores cost the runs context switches; issue 14).
   if (workers > 1) {
-    b.pool.reserve(workers);
+    b.pool.reserve(workers - 1);
     try {
-      for (std::size_t k = 0; k < workers; ++k) b.pool.emplace_back([&b] { b.work(); });
+      for (std::size_t k = 0; k + 1 < workers; ++k) b.pool.emplace_back([&b] { b.work(); });
     } catch (...) {  // a thread could not be started: stop those that were, then report it
       b.stopped.store(true, std::memory_order_relaxed);
       b.close_and_join();
@@ -707,11 +710,8 @@ std::vector<SimulationResult> SimulationBatch::finish() {
                                 std::to_string(b.count) + " tasks were added");
   }
   b.finished = true;
-  if (b.pool.empty()) {
-    b.work();  // one thread: the tasks run here, in order
-  } else {
-    b.close_and_join();
-  }
+  b.work();  // the calling thread runs the tasks not yet taken (one thread: all, in order)
+  if (!b.pool.empty()) b.close_and_join();
   if (b.failure) std::rethrow_exception(b.failure);
   return std::move(b.results);
 }

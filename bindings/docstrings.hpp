@@ -1871,8 +1871,9 @@ failure no later task starts, and the exception of the lowest failed task index 
 once all threads stop (bad input: the error a validation in task order gives).)doc";
 namespace SimulationBatch {
 inline constexpr char doc[] = R"doc(simulate_many with the tasks given one at a time while the first ones already run: the
-thread that made the batch adds the tasks in order (add) while `threads` worker threads
-(0: hardware concurrency) run those added so far; finish() waits for the last one. A caller
+thread that made the batch adds the tasks in order (add) while `threads` - 1 worker threads
+(`threads` 0: hardware concurrency) run those added so far; finish() makes the calling
+thread the last worker and returns once every task has run. A caller
 that converts each task from other objects (the Python binding) then does that serial work
 while the runs go on, instead of before them. The results and the exception rethrown are
 those of simulate_many on the same tasks (result i belongs to task i whatever the threads).

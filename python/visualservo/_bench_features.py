@@ -9,6 +9,7 @@ iterations per second).
 
 from __future__ import annotations
 
+import statistics
 import time
 
 from . import _core as core
@@ -23,17 +24,25 @@ GOAL_RATIO = 1.3
 GOAL_PHOTOMETRIC_RATE = 200.0
 
 
-def control_ratios(repeats: int = 7, iterations: int = 20000) -> dict:
+def control_ratios(rounds: int = 41, iterations: int = 4000) -> dict:
     """Control-path cost (C++, 4 points: 2 lines, 1 ellipse) of each issue-11 family over that
-    of 4-point image points: best of `repeats` interleaved measurements of each. Empty without
-    the C++ harness (an installed wheel)."""
+    of 4-point image points: the median over `rounds` of the ratio measured side by side,
+    image points, the family twice, image points again (a few milliseconds), so that both
+    sides of each ratio see the same state of the machine. On a shared virtual machine whose
+    speed drifts by 20-40 % from second to second, best-of-n figures taken seconds apart moved
+    such a ratio by +-0.1 from run to run; these medians move by about 0.01. Empty without the
+    C++ harness (an installed wheel)."""
     if _bench is None:
         return {}
-    best = dict.fromkeys(("ibvs", *FAMILIES), float("inf"))
-    for _ in range(repeats):
-        for name in best:
-            best[name] = min(best[name], _bench.control_iteration_us(name, 4, iterations))
-    return {name: best[name] / best["ibvs"] for name in FAMILIES}
+    ratios: dict = {name: [] for name in FAMILIES}
+    for _ in range(rounds):
+        for name in FAMILIES:
+            before = _bench.control_iteration_us("ibvs", 4, iterations)
+            family = _bench.control_iteration_us(name, 4, iterations)
+            family += _bench.control_iteration_us(name, 4, iterations)
+            after = _bench.control_iteration_us("ibvs", 4, iterations)
+            ratios[name].append(family / (before + after))
+    return {name: statistics.median(values) for name, values in ratios.items()}
 
 
 def photometric_rates(repeats: int = 5) -> dict:
@@ -68,7 +77,7 @@ def run(print_fn=print) -> dict:
         figures[f"control_ratio/{name}"] = ratio
         verdict = "within" if ratio <= GOAL_RATIO else "above"
         print_fn(
-            f"  {name}: {ratio:.2f} x image points at 4 points, best of 7 "
+            f"  {name}: {ratio:.2f} x image points at 4 points, median of 41 side-by-side ratios "
             f"({verdict} the goal of {GOAL_RATIO} x)"
         )
     print_fn("\nPhotometric servoing on 160 x 120 (Collewet and Marchand 2011)")

@@ -4,8 +4,9 @@ goal, measured side by side in one run:
 - one whole simulated 4-point IBVS iteration of ``simulate`` (goal <= 0.5 us), from Python (a
   1000-iteration run divided by 1000) and, in a build tree, timed inside C++ (benchmarks/);
 - a whole 500-iteration 4-point run via ``simulate`` with its history (goal <= 0.3 ms);
-- ``simulate_many`` on 2 threads against 1 (4,000 tasks of 500 iterations; goal >= 1.95x on a
-  quiet machine, no worse than the fair share under load): the wall-clock ratio, and how it
+- ``simulate_many`` on 2 threads against 1 (1,500 tasks of 500 iterations; goal >= 1.95x on a
+  quiet machine, no worse than the fair share under load): the median wall-clock ratio of
+  side-by-side rounds, two independent processes side by side for the machine's ceiling, and how it
   splits into the CPU share the scheduler gave (process CPU seconds per wall second, 2 threads
   against 1) and the work efficiency (CPU seconds of 1 thread over those of 2: 1 when threads
   add no work of their own: no lock, no contention, no serial part left idle);
@@ -88,31 +89,87 @@ def run_us(repeats: int = 30) -> tuple:
     return 1e6 * wall, 1e6 * _best.cpu
 
 
-def simulate_many_figures(tasks: int = 4000, repeats: int = 3) -> dict:
-    """simulate_many of `tasks` 500-iteration runs on 1 and 2 threads, interleaved: best wall
-    seconds and the process CPU seconds of that repetition, per thread count."""
+def _many_tasks(tasks: int):
     (scheme, target, _, cdTo), kwargs = _task(500, False)
     rng = np.random.default_rng(0)
     starts = [
         core.pose(rng.uniform(-0.02, 0.02, 3) + [0.0, 0.0, 0.6], rng.uniform(-0.1, 0.1, 3))
         for _ in range(tasks)
     ]
-    best = {1: (float("inf"), 0.0), 2: (float("inf"), 0.0)}
-    for _ in range(repeats):
-        for threads in (1, 2):
-            wall, cpu = time.perf_counter(), time.process_time()
-            core.simulate_many(scheme, target, starts, [cdTo], threads=threads, **kwargs)
-            wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-            if wall < best[threads][0]:
-                best[threads] = (wall, cpu)
-    (w1, c1), (w2, c2) = best[1], best[2]
+    return (scheme, target, starts, [cdTo]), kwargs
+
+
+def _timed_many(args, kwargs, threads: int) -> tuple:
+    wall, cpu = time.perf_counter(), time.process_time()
+    core.simulate_many(*args, threads=threads, **kwargs)
+    return time.perf_counter() - wall, time.process_time() - cpu
+
+
+def _pair_worker(tasks: int, barrier, queue) -> None:
+    args, kwargs = _many_tasks(tasks)
+    barrier.wait()
+    queue.put(_timed_many(args, kwargs, 1)[0])
+
+
+def _two_processes_s(tasks: int):
+    """Wall seconds of two independent processes, each running simulate_many of `tasks` tasks
+    on 1 thread, started together; None where fork is not available."""
+    import multiprocessing
+
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return None
+    context = multiprocessing.get_context("fork")
+    barrier, queue = context.Barrier(2), context.Queue()
+    workers = [context.Process(target=_pair_worker, args=(tasks, barrier, queue)) for _ in range(2)]
+    for worker in workers:
+        worker.start()
+    walls = [queue.get(), queue.get()]
+    for worker in workers:
+        worker.join()
+    return max(walls)
+
+
+def simulate_many_figures(tasks: int = 1500, rounds: int = 7) -> dict:
+    """simulate_many of `tasks` 500-iteration runs on 1 and 2 threads, side by side: each round
+    times 1 thread, 2 threads, 2 threads, 1 thread (about a second), so that both sides of its
+    ratio see the same state of the machine, and then two independent 1-thread processes
+    running the same tasks at once (what two cores give two programs that share nothing: the
+    machine's own ceiling). The ratio judged is the median over the rounds (this VM's speed
+    drifts by 20-40 % over seconds: best-of figures taken seconds apart moved the ratio by
+    +-0.1 between runs); the best-of ratio, the scheduler's CPU share and the work efficiency
+    (CPU seconds of 1 thread over those of 2) are given with it."""
+    import statistics
+
+    args, kwargs = _many_tasks(tasks)
+    ratios, pair_ratios = [], []
+    best = {1: float("inf"), 2: float("inf")}
+    totals = {1: [0.0, 0.0], 2: [0.0, 0.0]}  # wall, CPU
+    for _ in range(rounds):
+        one = two = 0.0
+        for threads in (1, 2, 2, 1):
+            wall, cpu = _timed_many(args, kwargs, threads)
+            best[threads] = min(best[threads], wall)
+            totals[threads][0] += wall
+            totals[threads][1] += cpu
+            if threads == 1:
+                one += wall
+            else:
+                two += wall
+        ratios.append(one / two)
+        pair = _two_processes_s(tasks)
+        if pair is not None:
+            pair_ratios.append(one / pair)  # 2 x (mean 1-thread wall) / pair wall
+    (w1, c1), (w2, c2) = totals[1], totals[2]
     return {
         "tasks": tasks,
-        "wall_1_s": w1,
-        "wall_2_s": w2,
-        "cpu_1_s": c1,
-        "cpu_2_s": c2,
-        "ratio": w1 / w2,
+        "rounds": rounds,
+        "wall_1_s": best[1],
+        "wall_2_s": best[2],
+        "ratio": statistics.median(ratios),
+        "ratio_min": min(ratios),
+        "ratio_max": max(ratios),
+        "best_ratio": best[1] / best[2],
+        "two_processes_ratio": statistics.median(pair_ratios) if pair_ratios else None,
         "scheduler_share": (c2 / w2) / (c1 / w1),
         "work_efficiency": c1 / c2,
     }
@@ -182,10 +239,17 @@ def run(print_fn=print) -> dict:
     many = simulate_many_figures()
     figures["simulate_many"] = many
     print_fn(
-        f"  simulate_many, {many['tasks']} tasks of 500 iterations: 1 thread {many['wall_1_s']:.2f}"
-        f" s, 2 threads {many['wall_2_s']:.2f} s: {many['ratio']:.2f}x; goal >= {GOAL_SCALING}x"
-        f" quiet: {_verdict(many['ratio'] >= GOAL_SCALING)}"
+        f"  simulate_many, {many['tasks']} tasks of 500 iterations, 2 threads against 1: "
+        f"{many['ratio']:.2f}x (median of {many['rounds']} side-by-side rounds, range "
+        f"{many['ratio_min']:.2f}-{many['ratio_max']:.2f}; best 1 thread {many['wall_1_s']:.3f} s, "
+        f"best 2 threads {many['wall_2_s']:.3f} s: {many['best_ratio']:.2f}x); goal >= "
+        f"{GOAL_SCALING}x quiet: {_verdict(many['ratio'] >= GOAL_SCALING)}"
     )
+    if many["two_processes_ratio"] is not None:
+        print_fn(
+            f"    two independent 1-thread processes side by side (the machine's ceiling): "
+            f"{many['two_processes_ratio']:.2f}x"
+        )
     print_fn(
         f"    = CPU share the scheduler gave 2 threads against 1: {many['scheduler_share']:.2f}x"
         f" x work efficiency (CPU s of 1 thread / of 2): {many['work_efficiency']:.3f}"

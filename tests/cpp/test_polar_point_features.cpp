@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <vector>
 
 #include "servo_test_support.hpp"
 #include "visualservo/control/control_law.hpp"
@@ -51,6 +53,43 @@ TEST(PolarPointFeatures, ValuesAndInteractionChoices) {
     // omega_z moves only the angles, at -1.
     EXPECT_DOUBLE_EQ(cur.interaction_matrix()(2 * i, 5), 0.0);
     EXPECT_DOUBLE_EQ(cur.interaction_matrix()(2 * i + 1, 5), -1.0);
+  }
+}
+
+// The angular errors against their definition (docs/conventions.md): the representatives of
+// theta_i - theta_i* within pi of their circular mean arg sum exp(i (theta_i - theta_i*)),
+// computed here with std::complex; small rotations about the optical axis (every difference
+// within pi / 2: e_i is the difference itself) and large ones (the mean is needed).
+TEST(PolarPointFeatures, AngularErrorsAreTheBranchWithinPiOfTheirCircularMean) {
+  const vs::Points3 model = vs::cube(0.1);
+  const vs::Pose dTo = vs::pose(Eigen::Vector3d(0.01, 0.02, 0.5), Eigen::Vector3d(0.1, 0.2, 0.3));
+  const vs::Points3 pd = vs::transform_points(dTo, model);
+  vs::PolarPointFeatures f(kCamera);
+  f.set_desired_from_points(pd);
+  for (const double turn : {0.0, 0.05, -0.4, 1.2, 1.6, 2.5, -3.0, 3.1, M_PI}) {
+    for (const double tilt : {0.0, 0.3}) {
+      const vs::Pose cTo = vs::compose(
+          vs::pose(Eigen::Vector3d(0.0, 0.0, 0.1), Eigen::Vector3d(tilt, 0.0, turn)), dTo);
+      const vs::Points3 pc = vs::transform_points(cTo, model);
+      f.update_from_points(pc);
+      std::complex<double> sum(0.0, 0.0);
+      std::vector<double> d(static_cast<std::size_t>(model.rows()));
+      for (Eigen::Index i = 0; i < model.rows(); ++i) {
+        d[i] = f.value()(2 * i + 1) - f.desired()(2 * i + 1);
+        sum += std::polar(1.0, d[i]);
+      }
+      const double mean = std::arg(sum);
+      bool small = true;
+      for (Eigen::Index i = 0; i < model.rows(); ++i) {
+        const double e = f.error()(2 * i + 1);
+        EXPECT_LT(std::abs(e - mean), M_PI) << "turn " << turn << ", point " << i;
+        EXPECT_NEAR(std::remainder(e - d[i], 2.0 * M_PI), 0.0, 1e-12);
+        small = small && std::abs(d[i]) < M_PI / 2;
+      }
+      if (small) {  // e_i = theta_i - theta_i* exactly
+        for (Eigen::Index i = 0; i < model.rows(); ++i) EXPECT_EQ(f.error()(2 * i + 1), d[i]);
+      }
+    }
   }
 }
 

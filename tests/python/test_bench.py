@@ -93,9 +93,12 @@ def test_the_simulation_rows_time_the_issue_task_and_print_every_goal(monkeypatc
 
     args, kwargs = _bench_sim._task(7, False)
     assert vs.simulate(*args, **kwargs).iterations == 7  # tolerances 1e-300: every step runs
-    many = _bench_sim.simulate_many_figures(tasks=6, repeats=1)
+    many = _bench_sim.simulate_many_figures(tasks=6, rounds=1)
     assert many["tasks"] == 6 and many["wall_1_s"] > 0 and many["wall_2_s"] > 0
-    assert math.isclose(many["ratio"], many["wall_1_s"] / many["wall_2_s"])
+    assert math.isclose(many["best_ratio"], many["wall_1_s"] / many["wall_2_s"])
+    # One round: its ratio is the median, the minimum and the maximum.
+    assert many["ratio"] == many["ratio_min"] == many["ratio_max"] > 0
+    assert many["two_processes_ratio"] > 0  # Linux: fork is available
     loop = _bench_sim.python_loop_us(iterations=3, repeats=1)
     assert len(loop) == 4 and all(math.isfinite(x) and x > 0 for x in loop)
     # The printing with every goal (the timings replaced by the figures above and fixed ones).

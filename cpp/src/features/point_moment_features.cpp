@@ -203,16 +203,29 @@ void PointMomentFeatures::compute_as(const Eigen::Ref<const Points2>& pixels,
   // holomorphic moment c_p0 (c_20, c_30, c_40): d c / dx_k = D_k, d c / dy_k = i D_k with
   // D_k = p z_k^(p-1) - (p / n) c_(p-1)0 (the centroid's share), so d alpha / dx_k =
   // Im(D_k / o) / h, d alpha / dy_k = Re(D_k / o) / h.
-  const Complex inv_o = std::conj(o) / std::norm(o);
+  const double inv_norm_o = 1.0 / std::norm(o);
+  const Complex inv_o(o.real() * inv_norm_o, -o.imag() * inv_norm_o);  // 1 / o
   const double inv_a = 1.0 / a, c20_n = inv_n * c1, s20_n = inv_n * s1;
+  // Per-point factors by products with reciprocals formed once (a division per point and
+  // coefficient was a third of an update's time: issue 11's speed goal).
+  const double dan_da = -0.5 * an * inv_a, an_n = an * inv_n;
+  const double inv_a2 = inv_a * inv_a, inv_a3 = inv_a2 * inv_a;
+  const double k_I1 = 2.0 * I1 * inv_a3, k_I2 = 3.0 * I2 * inv_a3 * inv_a;
   const Complex c20_over_n(c20_n, s20_n), c30_over_n = inv_n * c30;
-  Matrix6d Lm = Matrix6d::Zero();  // fixed size: no general matrix product
-  Eigen::Matrix<double, 6, 2> G;
+  // Rows 2..5 of L (a_n, the two invariants, alpha) as sum_k G_k L_k, G_k (4 x 2) their
+  // gradient with respect to (x_k, y_k); rows 0 and 1 (x_n = x_g a_n, y_n = y_g a_n) from row 2
+  // and the sums of L_k's rows: d x_n / d(x_k, y_k) = x_g d a_n / d(x_k, y_k) + (a_n / n)
+  // (1, 0), so L's row 0 = x_g (row 2) + (a_n / n) sum_k L_k,row 0 (row 1 alike with y). Fixed
+  // sizes: no general matrix product; a third fewer operations per point than all six rows.
+  Eigen::Matrix<double, 4, 6> Lr = Eigen::Matrix<double, 4, 6>::Zero();
+  Eigen::Matrix<double, 4, 2> G;
+  double sum_iz = 0.0, sum_x_iz = 0.0, sum_y_iz = 0.0, sum_x_y = 0.0, sum_px = 0.0;
+  double sum_py = 0.0, sum_x = 0.0, sum_y = 0.0;
   for (Eigen::Index k = 0; k < n; ++k) {
     const double X = xy_(k, 0) - xg, Y = xy_(k, 1) - yg;
     const Complex z(X, Y);
     const double da_x = 2.0 * X, da_y = 2.0 * Y;
-    const double dan_x = -0.5 * an / a * da_x, dan_y = -0.5 * an / a * da_y;
+    const double dan_x = dan_da * da_x, dan_y = dan_da * da_y;
     const Complex z2 = mul(z, z);
     const Complex d30 = 3.0 * (z2 - c20_over_n);  // D_k of c_30
     // d w / dx_k and d w / dy_k: c_30 is holomorphic; c_21 has D_z = 2 |z|^2 - 2 a / n and
@@ -226,45 +239,55 @@ void PointMomentFeatures::compute_as(const Eigen::Ref<const Points2>& pixels,
     const Complex d_o = h == 2 ? 2.0 * z : h == 3 ? d30 : 4.0 * (mul(z2, z) - c30_over_n);
     const Complex ratio = mul(d_o, inv_o);
     const double dalpha_x = ratio.imag() * inv_h, dalpha_y = ratio.real() * inv_h;
-    G(0, 0) = dan_x * xg + an * inv_n;
-    G(0, 1) = dan_y * xg;
-    G(1, 0) = dan_x * yg;
-    G(1, 1) = dan_y * yg + an * inv_n;
-    G(2, 0) = dan_x;
-    G(2, 1) = dan_y;
+    G(0, 0) = dan_x;
+    G(0, 1) = dan_y;
     if constexpr (symmetric) {
       // dS = u dw - S (1.5 da / a + i k dalpha); for w = c_30, u dw_y = i u dw_x.
       const Complex u_dw_x = mul(u, dw_x);
       const Complex u_dw_y = first_harmonic ? mul(u, dw_y) : times_i(u_dw_x);
       const Complex dS_x = u_dw_x - mul(S, Complex(1.5 * da_x * inv_a, k_rot * dalpha_x));
       const Complex dS_y = u_dw_y - mul(S, Complex(1.5 * da_y * inv_a, k_rot * dalpha_y));
-      G(3, 0) = dS_x.real();
-      G(3, 1) = dS_y.real();
-      G(4, 0) = dS_x.imag();
-      G(4, 1) = dS_y.imag();
+      G(1, 0) = dS_x.real();
+      G(1, 1) = dS_y.real();
+      G(2, 0) = dS_x.imag();
+      G(2, 1) = dS_y.imag();
     } else {
-      const double dc1_x = 2.0 * X, dc1_y = -2.0 * Y, ds1_x = 2.0 * Y, ds1_y = 2.0 * X;
-      const double dI1_x = 2.0 * (c1 * dc1_x + s1 * ds1_x);
-      const double dI1_y = 2.0 * (c1 * dc1_y + s1 * ds1_y);
-      // Third-order centred moments: d mu_pq / dx_k = p X^(p-1) Y^q - (p / n) mu_(p-1)q.
-      const double d30_x = 3.0 * X * X - 3.0 * m20 * inv_n;
-      const double d21_x = 2.0 * X * Y - 2.0 * m11 * inv_n, d21_y = X * X - m20 * inv_n;
-      const double d12_x = Y * Y - m02 * inv_n, d12_y = 2.0 * X * Y - 2.0 * m11 * inv_n;
-      const double d03_y = 3.0 * Y * Y - 3.0 * m02 * inv_n;
-      const double dc2_x = -3.0 * d21_x, dc2_y = d03_y - 3.0 * d21_y;
-      const double ds2_x = d30_x - 3.0 * d12_x, ds2_y = -3.0 * d12_y;
+      // I1 = c1^2 + s1^2 with (c1, s1) = c_20: d c_20 / dx_k = 2 z_k (its centroid share
+      // vanishes), d / dy_k = 2 i z_k.
+      const double dI1_x = 4.0 * (c1 * X + s1 * Y), dI1_y = 4.0 * (s1 * X - c1 * Y);
+      // I2 = c2^2 + s2^2 with s2 - i c2 = c_30, holomorphic: d c_30 / dx_k = d30 (D_k above),
+      // d / dy_k = i d30.
+      const double ds2_x = d30.real(), dc2_x = -d30.imag(), dc2_y = -ds2_x, ds2_y = dc2_x;
       const double dI2_x = 2.0 * (c2 * dc2_x + s2 * ds2_x);
       const double dI2_y = 2.0 * (c2 * dc2_y + s2 * ds2_y);
-      G(3, 0) = dI1_x / a2 - 2.0 * I1 * da_x / a3;
-      G(3, 1) = dI1_y / a2 - 2.0 * I1 * da_y / a3;
-      G(4, 0) = dI2_x / a3 - 3.0 * I2 * da_x / (a3 * a);
-      G(4, 1) = dI2_y / a3 - 3.0 * I2 * da_y / (a3 * a);
+      G(1, 0) = dI1_x * inv_a2 - k_I1 * da_x;  // d(I1 / a^2) = dI1 / a^2 - 2 I1 da / a^3
+      G(1, 1) = dI1_y * inv_a2 - k_I1 * da_y;
+      G(2, 0) = dI2_x * inv_a3 - k_I2 * da_x;  // d(I2 / a^3) = dI2 / a^3 - 3 I2 da / a^4
+      G(2, 1) = dI2_y * inv_a3 - k_I2 * da_y;
     }
-    G(5, 0) = dalpha_x;
-    G(5, 1) = dalpha_y;
-    Lm.noalias() += G * normalized_point_interaction(xy_(k, 0), xy_(k, 1), depths(k));
+    G(3, 0) = dalpha_x;
+    G(3, 1) = dalpha_y;
+    // Lr += G L_k, L_k = normalized_point_interaction(x, y, Z) (eq. 2), column by column: no
+    // products with its zeros, each column a 4-vector operation on G's two columns.
+    const double x = xy_(k, 0), y = xy_(k, 1), iz = 1.0 / depths(k);
+    const double x_iz = x * iz, y_iz = y * iz, x_y = x * y, px = 1.0 + x * x, py = 1.0 + y * y;
+    const auto g0 = G.col(0), g1 = G.col(1);
+    Lr.col(0) -= iz * g0;
+    Lr.col(1) -= iz * g1;
+    Lr.col(2) += x_iz * g0 + y_iz * g1;
+    Lr.col(3) += x_y * g0 + py * g1;
+    Lr.col(4) -= px * g0 + x_y * g1;
+    Lr.col(5) += y * g0 - x * g1;
+    sum_iz += iz, sum_x_iz += x_iz, sum_y_iz += y_iz, sum_x_y += x_y;
+    sum_px += px, sum_py += py, sum_x += x, sum_y += y;
   }
-  L = Lm;
+  L.middleRows<4>(2) = Lr;
+  const double row_x[6] = {-sum_iz, 0.0, sum_x_iz, sum_x_y, -sum_px, sum_y};   // sum L_k,row 0
+  const double row_y[6] = {0.0, -sum_iz, sum_y_iz, sum_py, -sum_x_y, -sum_x};  // sum L_k,row 1
+  for (int c = 0; c < 6; ++c) {
+    L(0, c) = xg * Lr(0, c) + an_n * row_x[c];
+    L(1, c) = yg * Lr(0, c) + an_n * row_y[c];
+  }
 }
 
 void PointMomentFeatures::compute(const Eigen::Ref<const Points2>& pixels,

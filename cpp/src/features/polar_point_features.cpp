@@ -20,9 +20,12 @@ namespace {
 }  // namespace
 
 namespace {
-// The block of polar_point_interaction from cos theta and sin theta.
-Eigen::Matrix<double, 2, 6> polar_block(double rho, double c, double s, double Z) {
-  const double iz = 1.0 / Z, ir = 1.0 / rho, k = 1.0 + rho * rho;
+// Strictly below pi / 2: |d_i| < kQuarterTurn for all i puts their circular mean within pi / 2.
+constexpr double kQuarterTurn = 1.5707963267948966;  // pi / 2 rounded to nearest (below pi / 2)
+
+// The block of polar_point_interaction from cos theta, sin theta and 1 / rho.
+Eigen::Matrix<double, 2, 6> polar_block(double rho, double ir, double c, double s, double Z) {
+  const double iz = 1.0 / Z, k = 1.0 + rho * rho;
   Eigen::Matrix<double, 2, 6> L;
   L << -c * iz, -s * iz, rho * iz, k * s, -k * c, 0.0,  //
       s * ir * iz, -c * ir * iz, 0.0, c * ir, s * ir, -1.0;
@@ -31,7 +34,7 @@ Eigen::Matrix<double, 2, 6> polar_block(double rho, double c, double s, double Z
 }  // namespace
 
 Eigen::Matrix<double, 2, 6> polar_point_interaction(double rho, double theta, double Z) {
-  return polar_block(rho, std::cos(theta), std::sin(theta), Z);
+  return polar_block(rho, 1.0 / rho, std::cos(theta), std::sin(theta), Z);
 }
 
 PolarPointFeatures::PolarPointFeatures(const Camera& camera, InteractionChoice choice)
@@ -47,10 +50,14 @@ void PolarPointFeatures::polar_of(const Eigen::Ref<const Points2>& pixels, Eigen
     const double x = (pixels(i, 0) - camera_.cx() - camera_.skew() * y) * inverse_fx_;
     const double rho = std::sqrt(x * x + y * y);
     if (!(rho >= minimum_radius())) fail_at_principal_point(name, i, rho);
+    // One division per point, 1 / rho, for cos, sin and L's second row (three divisions cost
+    // a tenth of the control path: issue 11's speed goal; results move by rounding only).
+    const double ir = 1.0 / rho;
     s(2 * i) = rho;
     s(2 * i + 1) = std::atan2(y, x);
-    cos_sin_(i, 0) = x / rho;
-    cos_sin_(i, 1) = y / rho;
+    cos_sin_(i, 0) = x * ir;
+    cos_sin_(i, 1) = y * ir;
+    inverse_rho_(i) = ir;
   }
 }
 
@@ -60,7 +67,8 @@ void PolarPointFeatures::fill_interaction(const Eigen::VectorXd& s,
   const Eigen::Index n = depths.size();
   if (L.rows() != 2 * n) L.resize(2 * n, 6);
   for (Eigen::Index i = 0; i < n; ++i) {
-    L.middleRows<2>(2 * i) = polar_block(s(2 * i), cos_sin_(i, 0), cos_sin_(i, 1), depths(i));
+    L.middleRows<2>(2 * i) =
+        polar_block(s(2 * i), inverse_rho_(i), cos_sin_(i, 0), cos_sin_(i, 1), depths(i));
   }
 }
 
@@ -69,6 +77,7 @@ void PolarPointFeatures::set_desired(const Eigen::Ref<const Points2>& pixels,
   require_pixels_and_depths(pixels, depths);
   const Eigen::Index n = pixels.rows();
   cos_sin_.resize(n, 2);
+  inverse_rho_.resize(n);
   Eigen::VectorXd s_star(2 * n);
   polar_of(pixels, s_star, "pixels");
   s_star_ = s_star;
@@ -96,7 +105,15 @@ void PolarPointFeatures::update(const Eigen::Ref<const Points2>& pixels,
   });
   // Angular errors on one branch: within pi of their circular mean, arg sum exp(i (theta_i -
   // theta_i*)), from the cosines and sines of both angles (docs/conventions.md: a feature error
-  // is a difference on the circle, not of the wrapped values).
+  // is a difference on the circle, not of the wrapped values). When every difference d_i is
+  // within pi / 2 of zero, so is their circular mean, and each d_i is within pi of it: e_i =
+  // d_i, without the mean (an atan2 a tenth of the update: issue 11's speed goal).
+  bool near_zero = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double d = s_(2 * i + 1) - s_star_(2 * i + 1);
+    near_zero = near_zero && std::abs(d) < kQuarterTurn;
+  }
+  if (near_zero) return;  // e_i = d_i, from finish_update
   double c = 0.0, s = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     c += cos_sin_(i, 0) * cos_sin_star_(i, 0) + cos_sin_(i, 1) * cos_sin_star_(i, 1);

@@ -64,8 +64,8 @@ class PolarPointFeatures : public ChoiceFeatureBase {
   std::string repr() const;
 
  private:
-  // (rho, theta) of the pixels into s (cos and sin of theta into cos_sin_); throws naming `name`
-  // for a point at the principal point.
+  // (rho, theta) of the pixels into s (cos and sin of theta into cos_sin_, 1 / rho into
+  // inverse_rho_); throws naming `name` for a point at the principal point.
   void polar_of(const Eigen::Ref<const Points2>& pixels, Eigen::VectorXd& s, const char* name);
   void fill_interaction(const Eigen::VectorXd& s, const Eigen::Ref<const Eigen::VectorXd>& depths,
                         InteractionMatrix& L) const;
@@ -73,6 +73,7 @@ class PolarPointFeatures : public ChoiceFeatureBase {
   Camera camera_;
   double inverse_fx_, inverse_fy_;  // normalized coordinates by products
   Points2 cos_sin_, cos_sin_star_;
+  Eigen::VectorXd inverse_rho_;
   Points2 pixels_ws_;
   Eigen::VectorXd depths_ws_;
 };

@@ -79,14 +79,14 @@ ValueError
     Wrong shapes or numbers of points, NaN/inf, or a disparity u_l - u_r <= 0.
 )doc";
 
+// The methods of PixelDepthPointFeatures<F>, bound on each family (the base is not a Python class).
 template <typename F>
-void def_pixel_depth_methods(py::class_<F, LinearPointFeatures>& c, const char* set_desired_doc,
-                             const char* update_doc) {
+void def_pixel_depth_methods(py::class_<F, LinearPointFeatures>& c) {
   c.def("set_desired", &F::set_desired, py::arg("pixels"), py::arg("depths"), named_errors,
-        vs_doc(set_desired_doc, kPixelsDepthsDoc))
+        vs_doc(doc::PixelDepthPointFeatures::set_desired, kPixelsDepthsDoc))
       .def("update", &F::update, py::arg("pixels"), py::arg("depths"), named_errors,
-           vs_doc(update_doc, kPixelsDepthsDoc))
-      .def_property_readonly("camera", &F::camera);
+           vs_doc(doc::PixelDepthPointFeatures::update, kPixelsDepthsDoc))
+      .def_property_readonly("camera", &F::camera, doc::PixelDepthPointFeatures::camera);
 }
 
 }  // namespace
@@ -421,8 +421,7 @@ Parameters
 camera : Camera
 )doc"));
     c.def(py::init<const Camera&>(), py::arg("camera"));
-    def_pixel_depth_methods(c, doc::PointsWithDepthFeatures::set_desired,
-                            doc::PointsWithDepthFeatures::update);
+    def_pixel_depth_methods(c);
     c.def("__repr__", &PointsWithDepthFeatures::repr);
   }
   {
@@ -435,7 +434,7 @@ camera : Camera
     takes points from any reconstruction (triangulation, pose estimation).
 )doc"));
     c.def(py::init<const Camera&>(), py::arg("camera"), doc::Points3DFeatures::ctor);
-    def_pixel_depth_methods(c, doc::Points3DFeatures::set_desired, doc::Points3DFeatures::update);
+    def_pixel_depth_methods(c);
     c.def("__repr__", &Points3DFeatures::repr);
   }
 

@@ -692,6 +692,17 @@ ValueError naming `inputs`), marks the value as set. No heap allocation.)doc";
 inline constexpr char update_value[] = R"doc(One update from the family's own computation: runs `body()`, which writes s (and L),
 clearing the value if it throws; then finish_update(inputs). No heap allocation.)doc";
 inline constexpr char clear_value[] = R"doc(Zeros in s, e and L, has_value() false.)doc";
+inline constexpr char set_desired_from_projection[] = R"doc(set_desired_from_points(points_d) of a family measured as pixels and depths (image, polar,
+partitioned and moment point features): checks points_d (at least 3 points, finite,
+Z > 0), projects them with `camera` and runs `set_desired(pixels, depths)` with their
+pixels and depths Z. Every error names "points_d", a pixel that overflows (a point too
+close to the plane Z = 0) too.)doc";
+inline constexpr char update_from_projection[] = R"doc(update_from_points(points_c) of the same families: checks points_c (set_desired first,
+`expected` points, finite, Z > 0), projects them with `camera` into the workspaces
+`pixels` (n, 2) and `depths` (n,) (sized by set_desired: no heap allocation) and runs
+`update()`, the family's update of the workspaces. Every error names "points_c". A pixel
+that overflows is left to update's checks of its pixels (the value kept), or with
+`clear_on_overflow` clears the value and throws ValueError.)doc";
 inline constexpr char clearing_value_on_error[] = R"doc(Runs `body()`, the computation of s and L of an update; if it throws (a degenerate
 configuration found midway), clears the value first, so that no half-written s or L (nor
 the previous value) is left behind. No cost unless it throws.)doc";
@@ -706,6 +717,8 @@ inline constexpr char require_positive_depths[] = R"doc(Throws ValueError naming
 inline constexpr char require_points_in_front[] = R"doc(Throws ValueError naming `name` unless every point is finite with Z > 0.)doc";
 inline constexpr char require_all_finite[] = R"doc(Throws ValueError naming `name` unless every coefficient is finite. Builds no
 string unless it throws (safe on the per-iteration path).)doc";
+inline constexpr char fail_pixel_overflow[] = R"doc(Throws ValueError naming `name`: a pixel of its points overflows (a point too close
+to the plane Z = 0).)doc";
 inline constexpr char interaction_choice_name[] = R"doc(Name of an InteractionChoice: "current", "desired", "mean".)doc";
 inline constexpr char interaction_choice_from_name[] = R"doc(The InteractionChoice of a name; throws ValueError for an unknown name.)doc";
 inline constexpr char naming_errors[] = R"doc(Runs `body()`; an error it throws is thrown again with "<name>: " before its message and its
@@ -885,6 +898,21 @@ inline constexpr char projected_error[] = R"doc(g = L^t e (6,) of the last updat
 inline constexpr char cost[] = R"doc(Mean squared intensity error e^t e / dimension() of the last update.)doc";
 }  // namespace
 
+// cpp/include/visualservo/features/pixel_depth_point_features.hpp
+namespace PixelDepthPointFeatures {
+inline constexpr char doc[] = R"doc(Base of the linear point features measured as pixels (n, 2) and depths (n,):
+PointsWithDepthFeatures (A = K, eq. 4) and Points3DFeatures (A = I, eq. 16).
+
+set_desired and update check the measurement, write s* or s with the family's
+`Derived::fill(pixels, depths, s)` (s_i = A p_i of p_i = Z_i K^-1 (u_i, v_i, 1)) and finish
+as LinearPointFeatures does (L_i = [-A, A [A^-1 s_i]x]). No heap allocation per update.)doc";
+inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).)doc";
+inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0) of the points
+p_i = Z_i K^-1 (u_i, v_i, 1): s_i = A p_i (PointsWithDepthFeatures: (u_i Z_i, v_i Z_i, Z_i),
+eq. 4; Points3DFeatures: p_i, eq. 16).)doc";
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole).)doc";
+}  // namespace
+
 // cpp/include/visualservo/features/point_interaction.hpp
 inline constexpr char normalized_point_interaction[] = R"doc(The 2x6 interaction matrix of the normalized image point (x, y) at depth Z (metres), the
 right factor of eq. (2):
@@ -1008,8 +1036,6 @@ update_from_points) or from pixels and depth estimates (update).
 Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
 features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.)doc";
 inline constexpr char ctor[] = R"doc(`camera` is used only to back-project pixels in update / set_desired.)doc";
-inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).)doc";
-inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates (n,): p_i = Z_i K^-1 (u_i, v_i, 1).)doc";
 }  // namespace
 
 // cpp/include/visualservo/features/points_with_depth_features.hpp
@@ -1020,8 +1046,6 @@ s = (u_1 Z_1, v_1 Z_1, Z_1, ...) (pixel-metres and metres); L_i = [-K, K [K^-1 s
 eq. (6). At least 3 points.
 Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
 features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.)doc";
-inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).)doc";
-inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0), eq. (4).)doc";
 }  // namespace
 
 // cpp/include/visualservo/features/polar_point_features.hpp
@@ -1871,8 +1895,9 @@ failure no later task starts, and the exception of the lowest failed task index 
 once all threads stop (bad input: the error a validation in task order gives).)doc";
 namespace SimulationBatch {
 inline constexpr char doc[] = R"doc(simulate_many with the tasks given one at a time while the first ones already run: the
-thread that made the batch adds the tasks in order (add) while `threads` worker threads
-(0: hardware concurrency) run those added so far; finish() waits for the last one. A caller
+thread that made the batch adds the tasks in order (add) while `threads` - 1 worker threads
+(`threads` 0: hardware concurrency) run those added so far; finish() makes the calling
+thread the last worker and returns once every task has run. A caller
 that converts each task from other objects (the Python binding) then does that serial work
 while the runs go on, instead of before them. The results and the exception rethrown are
 those of simulate_many on the same tasks (result i belongs to task i whatever the threads).

@@ -192,3 +192,29 @@ def test_bad_input_raises_value_error():
         p.update(np.full((4, 4), np.nan))
     with pytest.raises(ValueError, match="cTo"):
         p.update(np.eye(3))
+
+
+@pytest.mark.parametrize(
+    "family",
+    [
+        vs.ImagePointFeatures,
+        vs.PolarPointFeatures,
+        vs.PartitionedIbvsFeatures,
+        vs.PointMomentFeatures,
+    ],
+)
+def test_ground_truth_forms_name_their_argument(family):
+    # set_desired_from_points / update_from_points of the pixel-and-depth families (one shared
+    # helper, feature_base.hpp): a point so close to Z = 0 that its pixel overflows is named
+    # points_d, not the projection's points_c; finite pixels whose features overflow or
+    # degenerate keep update's error type (DegenerateFeature: in a Servo run a status) under the
+    # name points_c.
+    pd = vs.transform_points(vs.pose([0.01, 0.02, 0.6], [0.1, -0.2, 0.3]), vs.targets.cube(0.1))
+    near_plane = pd.copy()
+    near_plane[0] = [1.0, 1.0, 1e-310]
+    with pytest.raises(ValueError, match=r"^points_d: a pixel overflows"):
+        family(CAMERA).set_desired_from_points(near_plane)
+    f = family(CAMERA)
+    f.set_desired_from_points(pd)
+    with pytest.raises(vs.DegenerateFeature, match=r"^points_c: pixels"):
+        f.update_from_points(pd * np.array([1e200, 1e200, 1.0]))

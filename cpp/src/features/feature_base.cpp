@@ -91,6 +91,10 @@ void require_points_in_front(const Eigen::Ref<const Points3>& points, const char
 
 void fail_not_finite(const char* name) { fail_argument(name, "contains NaN or inf"); }
 
+void fail_pixel_overflow(const char* name) {
+  fail_argument(name, "a pixel overflows (a point too close to the plane Z = 0)");
+}
+
 const char* interaction_choice_name(InteractionChoice choice) { return enum_name(choice); }
 
 InteractionChoice interaction_choice_from_name(const std::string& name) {

@@ -2,7 +2,6 @@
 
 #include <sstream>
 
-#include "visualservo/core/checks.hpp"
 #include "visualservo/features/point_interaction.hpp"
 
 namespace visualservo {
@@ -33,17 +32,9 @@ void ImagePointFeatures::set_desired(const Eigen::Ref<const Points2>& pixels,
 }
 
 void ImagePointFeatures::set_desired_from_points(const Eigen::Ref<const Points3>& points_d) {
-  require_point_count(points_d.rows(), 3, "points_d");
-  require_points_in_front(points_d, "points_d");
-  Points2 pixels;
-  if (!camera_.try_project(points_d, pixels)) {
-    fail_argument("points_d", "a pixel overflows (a point too close to the plane Z = 0)");
-  }
-  try {
-    set_desired(pixels, points_d.col(2));
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(std::string("points_d: ") + error.what());
-  }
+  set_desired_from_projection(camera_, points_d, [this](const Points2& pixels, const auto& depths) {
+    set_desired(pixels, depths);
+  });
 }
 
 void ImagePointFeatures::update(const Eigen::Ref<const Points2>& pixels,
@@ -66,19 +57,8 @@ void ImagePointFeatures::update(const Eigen::Ref<const Points2>& pixels,
 }
 
 void ImagePointFeatures::update_from_points(const Eigen::Ref<const Points3>& points_c) {
-  require_desired("update_from_points");
-  require_same_count(points_c.rows(), point_count(), "points_c");
-  require_points_in_front(points_c, "points_c");
-  if (!camera_.try_project(points_c, pixels_ws_)) {
-    clear_value();
-    fail_argument("points_c", "a pixel overflows (a point too close to the plane Z = 0)");
-  }
-  depths_ws_ = points_c.col(2);
-  try {
-    update(pixels_ws_, depths_ws_);
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(std::string("points_c: ") + error.what());
-  }
+  update_from_projection(camera_, points_c, point_count(), pixels_ws_, depths_ws_,
+                         /*clear_on_overflow=*/true, [this] { update(pixels_ws_, depths_ws_); });
 }
 
 std::string ImagePointFeatures::repr() const {

@@ -321,9 +321,9 @@ void PointMomentFeatures::set_desired(const Eigen::Ref<const Points2>& pixels,
 }
 
 void PointMomentFeatures::set_desired_from_points(const Eigen::Ref<const Points3>& points_d) {
-  require_point_count(points_d.rows(), 3, "points_d");
-  require_points_in_front(points_d, "points_d");
-  naming_errors("points_d", [&] { set_desired(camera_.project(points_d), points_d.col(2)); });
+  set_desired_from_projection(camera_, points_d, [this](const Points2& pixels, const auto& depths) {
+    set_desired(pixels, depths);
+  });
 }
 
 void PointMomentFeatures::update(const Eigen::Ref<const Points2>& pixels,
@@ -354,12 +354,8 @@ void PointMomentFeatures::update_with_plane(const Eigen::Ref<const Points2>& pix
 }
 
 void PointMomentFeatures::update_from_points(const Eigen::Ref<const Points3>& points_c) {
-  require_desired("update_from_points");
-  require_same_count(points_c.rows(), n_, "points_c");
-  require_points_in_front(points_c, "points_c");
-  camera_.try_project(points_c, pixels_ws_);
-  depths_ws_ = points_c.col(2);
-  naming_errors("points_c", [&] { update(pixels_ws_, depths_ws_); });
+  update_from_projection(camera_, points_c, n_, pixels_ws_, depths_ws_,
+                         /*clear_on_overflow=*/false, [this] { update(pixels_ws_, depths_ws_); });
 }
 
 std::string PointMomentFeatures::repr() const {

@@ -714,7 +714,9 @@ class PointsWithDepthFeatures(LinearPointFeatures):
         """
     def update(self, pixels: numpy.typing.ArrayLike, depths: numpy.typing.ArrayLike) -> None:
         """
-        Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0), eq. (4).
+        Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0) of the points
+        p_i = Z_i K^-1 (u_i, v_i, 1): s_i = A p_i (PointsWithDepthFeatures: (u_i Z_i, v_i Z_i, Z_i),
+        eq. 4; Points3DFeatures: p_i, eq. 16).
 
         Parameters
         ----------
@@ -730,7 +732,10 @@ class PointsWithDepthFeatures(LinearPointFeatures):
             for set_desired), NaN/inf, or a depth <= 0.
         """
     @property
-    def camera(self) -> Camera: ...
+    def camera(self) -> Camera:
+        """
+        The pinhole part of the camera the features were made with (Camera::pinhole).
+        """
 
 class Points3DFeatures(LinearPointFeatures):
     """
@@ -772,7 +777,9 @@ class Points3DFeatures(LinearPointFeatures):
         """
     def update(self, pixels: numpy.typing.ArrayLike, depths: numpy.typing.ArrayLike) -> None:
         """
-        Measured pixels (n, 2) and depth estimates (n,): p_i = Z_i K^-1 (u_i, v_i, 1).
+        Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0) of the points
+        p_i = Z_i K^-1 (u_i, v_i, 1): s_i = A p_i (PointsWithDepthFeatures: (u_i Z_i, v_i Z_i, Z_i),
+        eq. 4; Points3DFeatures: p_i, eq. 16).
 
         Parameters
         ----------
@@ -788,7 +795,10 @@ class Points3DFeatures(LinearPointFeatures):
             for set_desired), NaN/inf, or a depth <= 0.
         """
     @property
-    def camera(self) -> Camera: ...
+    def camera(self) -> Camera:
+        """
+        The pinhole part of the camera the features were made with (Camera::pinhole).
+        """
 
 class StereoImagePointFeatures(FeatureBase):
     """

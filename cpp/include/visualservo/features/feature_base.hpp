@@ -28,6 +28,7 @@
 #include <string>
 #include <utility>
 
+#include "visualservo/camera/camera.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/degenerate_feature.hpp"
@@ -107,6 +108,25 @@ class FeatureBase {
   }
   /// Zeros in s, e and L, has_value() false.
   void clear_value();
+  /// set_desired_from_points(points_d) of a family measured as pixels and depths (image, polar,
+  /// partitioned and moment point features): checks points_d (at least 3 points, finite,
+  /// Z > 0), projects them with `camera` and runs `set_desired(pixels, depths)` with their
+  /// pixels and depths Z. Every error names "points_d", a pixel that overflows (a point too
+  /// close to the plane Z = 0) too.
+  template <typename SetDesired>
+  static void set_desired_from_projection(const Camera& camera,
+                                          const Eigen::Ref<const Points3>& points_d,
+                                          SetDesired&& set_desired);
+  /// update_from_points(points_c) of the same families: checks points_c (set_desired first,
+  /// `expected` points, finite, Z > 0), projects them with `camera` into the workspaces
+  /// `pixels` (n, 2) and `depths` (n,) (sized by set_desired: no heap allocation) and runs
+  /// `update()`, the family's update of the workspaces. Every error names "points_c". A pixel
+  /// that overflows is left to update's checks of its pixels (the value kept), or with
+  /// `clear_on_overflow` clears the value and throws std::invalid_argument.
+  template <typename Update>
+  void update_from_projection(const Camera& camera, const Eigen::Ref<const Points3>& points_c,
+                              Eigen::Index expected, Points2& pixels, Eigen::VectorXd& depths,
+                              bool clear_on_overflow, Update&& update);
   /// Runs `body()`, the computation of s and L of an update; if it throws (a degenerate
   /// configuration found midway), clears the value first, so that no half-written s or L (nor
   /// the previous value) is left behind. No cost unless it throws.
@@ -151,6 +171,10 @@ void require_points_in_front(const Eigen::Ref<const Points3>& points, const char
 template <typename Derived>
 void require_all_finite(const Eigen::DenseBase<Derived>& m, const char* name);
 
+/// Throws std::invalid_argument naming `name`: a pixel of its points overflows (a point too close
+/// to the plane Z = 0).
+[[noreturn]] void fail_pixel_overflow(const char* name);
+
 /// Name of an InteractionChoice: "current", "desired", "mean".
 const char* interaction_choice_name(InteractionChoice choice);
 /// The InteractionChoice of a name; throws std::invalid_argument for an unknown name.
@@ -179,6 +203,34 @@ void naming_errors(const char* name, Body&& body) {
 template <typename Derived>
 void require_all_finite(const Eigen::DenseBase<Derived>& m, const char* name) {
   if (!m.allFinite()) fail_not_finite(name);
+}
+
+template <typename SetDesired>
+void FeatureBase::set_desired_from_projection(const Camera& camera,
+                                              const Eigen::Ref<const Points3>& points_d,
+                                              SetDesired&& set_desired) {
+  require_point_count(points_d.rows(), 3, "points_d");
+  require_points_in_front(points_d, "points_d");
+  Points2 pixels;
+  if (!camera.try_project(points_d, pixels)) fail_pixel_overflow("points_d");
+  naming_errors("points_d", [&] { set_desired(pixels, points_d.col(2)); });
+}
+
+template <typename Update>
+void FeatureBase::update_from_projection(const Camera& camera,
+                                         const Eigen::Ref<const Points3>& points_c,
+                                         Eigen::Index expected, Points2& pixels,
+                                         Eigen::VectorXd& depths, bool clear_on_overflow,
+                                         Update&& update) {
+  require_desired("update_from_points");
+  require_same_count(points_c.rows(), expected, "points_c");
+  require_points_in_front(points_c, "points_c");
+  if (!camera.try_project(points_c, pixels) && clear_on_overflow) {
+    clear_value();
+    fail_pixel_overflow("points_c");
+  }
+  depths = points_c.col(2);
+  naming_errors("points_c", std::forward<Update>(update));
 }
 
 inline void require_pixels_and_depths(const Eigen::Ref<const Points2>& pixels,

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "visualservo/camera/camera.hpp"
-#include "visualservo/features/linear_point_features.hpp"
+#include "visualservo/features/pixel_depth_point_features.hpp"
 
 namespace visualservo {
 
@@ -15,25 +15,18 @@ namespace visualservo {
 /// update_from_points) or from pixels and depth estimates (update).
 /// Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
 /// features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.
-class Points3DFeatures : public LinearPointFeatures {
+class Points3DFeatures : public PixelDepthPointFeatures<Points3DFeatures> {
  public:
   /// `camera` is used only to back-project pixels in update / set_desired.
   explicit Points3DFeatures(const Camera& camera);
 
-  /// Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).
-  void set_desired(const Eigen::Ref<const Points2>& pixels,
-                   const Eigen::Ref<const Eigen::VectorXd>& depths);
-  /// Measured pixels (n, 2) and depth estimates (n,): p_i = Z_i K^-1 (u_i, v_i, 1).
-  void update(const Eigen::Ref<const Points2>& pixels,
-              const Eigen::Ref<const Eigen::VectorXd>& depths);
-
-  const Camera& camera() const { return camera_; }
   std::string repr() const;
 
  private:
+  friend class PixelDepthPointFeatures<Points3DFeatures>;
+  // s_i = Z_i K^-1 (u_i, v_i, 1) of each pixel and depth.
   void fill(const Eigen::Ref<const Points2>& pixels,
             const Eigen::Ref<const Eigen::VectorXd>& depths, Eigen::VectorXd& s) const;
-  Camera camera_;
   Eigen::Matrix3d K_inverse_;
 };
 

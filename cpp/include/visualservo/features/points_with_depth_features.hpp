@@ -5,7 +5,7 @@
 #include <string>
 
 #include "visualservo/camera/camera.hpp"
-#include "visualservo/features/linear_point_features.hpp"
+#include "visualservo/features/pixel_depth_point_features.hpp"
 
 namespace visualservo {
 
@@ -15,24 +15,17 @@ namespace visualservo {
 /// eq. (6). At least 3 points.
 /// Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
 /// features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.
-class PointsWithDepthFeatures : public LinearPointFeatures {
+class PointsWithDepthFeatures : public PixelDepthPointFeatures<PointsWithDepthFeatures> {
  public:
   explicit PointsWithDepthFeatures(const Camera& camera);
 
-  /// Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).
-  void set_desired(const Eigen::Ref<const Points2>& pixels,
-                   const Eigen::Ref<const Eigen::VectorXd>& depths);
-  /// Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0), eq. (4).
-  void update(const Eigen::Ref<const Points2>& pixels,
-              const Eigen::Ref<const Eigen::VectorXd>& depths);
-
-  const Camera& camera() const { return camera_; }
   std::string repr() const;
 
  private:
+  friend class PixelDepthPointFeatures<PointsWithDepthFeatures>;
+  // s_i = (u_i Z_i, v_i Z_i, Z_i) of each pixel and depth, eq. (4).
   void fill(const Eigen::Ref<const Points2>& pixels,
             const Eigen::Ref<const Eigen::VectorXd>& depths, Eigen::VectorXd& s) const;
-  Camera camera_;
 };
 
 }  // namespace visualservo

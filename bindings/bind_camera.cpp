@@ -26,6 +26,14 @@ Eigen::VectorXd distortion_from_python(const py::object& obj, const std::string&
   return Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Eigen::Index>(a.size()));
 }
 
+// Camera.project written straight into the numpy array it returns.
+py::array_t<double> project_to_python(const Camera& camera,
+                                      const Eigen::Ref<const Points3>& points_c) {
+  auto [array, view] = new_points_array<Points2>(points_c.rows());
+  camera.project(points_c, view);
+  return std::move(array);
+}
+
 /// (width, height) from a sequence of two integers.
 std::pair<int, int> image_size_from_python(const py::object& obj, const std::string& name) {
   if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj) || py::len(obj) != 2) {
@@ -130,8 +138,9 @@ ValueError
       .def_property_readonly("height", &Camera::height)
       .def_property_readonly("K", &Camera::K, doc::Camera::K)
       .def_property_readonly("K_inverse", &Camera::K_inverse, doc::Camera::K_inverse)
-      .def("project", &Camera::project, py::arg("points_c"), named_errors,
-           vs_doc(doc::Camera::project, R"doc(
+      .def("project",
+           py::overload_cast<const Eigen::Ref<const Points3>&>(&Camera::project, py::const_),
+           py::arg("points_c"), named_errors, vs_doc(doc::Camera::project, R"doc(
 Parameters
 ----------
 points_c : array_like, shape (n, 3)
@@ -191,7 +200,7 @@ seed : int
         doc::quantize);
 
   // The per-iteration call of a Python loop, without pybind11's dispatcher (issue 14).
-  fast_method(m.attr("Camera"), "project", &Camera::project);
+  fast_method(m.attr("Camera"), "project", &project_to_python);
 
   py::class_<StereoRig>(m, "StereoRig", vs_doc(doc::StereoRig::doc, R"doc(
 Parameters

@@ -14,6 +14,17 @@
 #include "vs_doc.hpp"
 
 namespace visualservo::bindings {
+namespace {
+
+// transform_points written straight into the numpy array it returns.
+py::array_t<double> transform_points_to_python(const Pose& aTo,
+                                               const Eigen::Ref<const Points3>& points_o) {
+  auto [array, view] = new_points_array<Points3>(points_o.rows());
+  transform_points(aTo, points_o, view);
+  return std::move(array);
+}
+
+}  // namespace
 
 void bind_geometry(py::module_& m) {
   m.def("skew", &skew, py::arg("a"), named_errors, vs_doc(doc::skew, R"doc(
@@ -141,8 +152,9 @@ Returns
 numpy.ndarray, shape (3, 3)
 )doc"));
   m.def("sinc", &sinc, py::arg("theta"), doc::sinc);
-  m.def("transform_points", &transform_points, py::arg("aTo"), py::arg("points_o"), named_errors,
-        vs_doc(doc::transform_points, R"doc(
+  m.def("transform_points",
+        py::overload_cast<const Pose&, const Eigen::Ref<const Points3>&>(&transform_points),
+        py::arg("aTo"), py::arg("points_o"), named_errors, vs_doc(doc::transform_points, R"doc(
 Parameters
 ----------
 aTo : array_like, shape (4, 4)
@@ -158,7 +170,7 @@ numpy.ndarray, shape (n, 3)
   fast_function(m, "inverse", &inverse);
   fast_function(m, "compose", &compose);
   fast_function(m, "exp_twist", &exp_twist);
-  fast_function(m, "transform_points", &transform_points);
+  fast_function(m, "transform_points", &transform_points_to_python);
 
   py::module_ targets =
       m.def_submodule("targets", "Point models of targets, centred on their centroid.");

@@ -163,6 +163,18 @@ inline py::array_t<double> new_float64_array(int ndim, const Py_intptr_t* dims) 
   return py::reinterpret_steal<py::array_t<double>>(out);
 }
 
+/// A new C-contiguous float64 array of `rows` rows of `Points` (Points3, Points2) and an Eigen
+/// map of its buffer: a binding that writes its result there returns the array without an
+/// Eigen temporary or a copy (issue 14).
+template <typename Points>
+std::pair<py::array_t<double>, Eigen::Map<Points>> new_points_array(Eigen::Index rows) {
+  constexpr Eigen::Index kCols = Points::ColsAtCompileTime;
+  const Py_intptr_t dims[2] = {rows, kCols};
+  py::array_t<double> out = new_float64_array(2, dims);
+  double* data = reinterpret_cast<double*>(py::detail::array_proxy(out.ptr())->data);
+  return {std::move(out), Eigen::Map<Points>(data, rows, kCols)};
+}
+
 /// Real numbers of `src` as a C-contiguous float64 array. TypeError naming `name` for complex,
 /// string or object data; ValueError for ragged sequences.
 inline py::array_t<double, py::array::c_style> real_array(py::handle src, const std::string& name) {

@@ -47,6 +47,9 @@ inline constexpr char K_inverse[] = R"doc(K^-1 in closed form.)doc";
 inline constexpr char project[] = R"doc(Pixels (n, 2) of points (n, 3) given in the camera frame (metres). Throws
 ValueError if a point is not finite or has Z <= 0 (at or behind the camera), or
 if its pixel overflows.)doc";
+inline constexpr char project_2[] = R"doc(The same into a caller-owned array `pixels` of n rows (a numpy array's buffer, say): the
+same checks, errors and arithmetic, no heap allocation. Throws ValueError naming
+"pixels" if its number of rows is not n.)doc";
 inline constexpr char try_project[] = R"doc(The same into a caller-owned array (resized only if its size differs), without throwing:
 returns false, leaving `pixels` unspecified, if a point is not finite, has Z <= 0 or a
 pixel that overflows.)doc";
@@ -1282,6 +1285,9 @@ inline constexpr char square[] = R"doc(The 4 corners of a square of side `side` 
 (-side/2, -side/2, 0); with `center`, a 5th point at the origin (the paper's stereo target).)doc";
 inline constexpr char cube[] = R"doc(The 8 corners of a cube of edge length `edge`, (+-edge/2, +-edge/2, +-edge/2).)doc";
 inline constexpr char transform_points[] = R"doc(Points `points_o` (n, 3) in the object frame moved to frame a: p_a = aTo p_o.)doc";
+inline constexpr char transform_points_2[] = R"doc(The same into a caller-owned array `points_a` of n rows (a numpy array's buffer, say): the
+same check of `points_o` and the same arithmetic, no heap allocation. Throws
+ValueError naming "points_a" if its number of rows is not n.)doc";
 inline constexpr char transform_points_into[] = R"doc(The same into a caller-owned array (resized only if its size differs; no heap allocation
 otherwise), without validation: the per-iteration form, with the same arithmetic.)doc";
 

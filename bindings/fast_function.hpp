@@ -3,16 +3,18 @@
 // transform_points, Camera.project; issue 14) without pybind11's dispatcher: bind them with
 // m.def as usual (py::arg names, named_errors, docstring), then
 //
-//   fast_function(m, "compose", &compose);                    // a module function
-//   fast_method(m.attr("Camera"), "project", &Camera::project);  // a method
+//   fast_function(m, "compose", &compose);                        // a module function
+//   fast_method(m.attr("Camera"), "project", &project_to_python);  // a method
 //
 // replaces the bound object by a METH_FASTCALL function that reads the arguments by position or
 // by the same names, converts them with the same casters (casters.hpp: the same conversions and
 // the same errors naming each argument), calls the C++ function and converts its result the same
-// way. The docstring (pybind11's signature line first, so the stubs do not change) is the bound
-// one. What it saves per call: pybind11's function_call record (argument and conversion-flag
-// vectors), its loader life support and overload bookkeeping, ~850 of the ~2,750 instructions of
-// a compose call (callgrind).
+// way. The function may instead be the binding's own form with the same parameters, returning
+// the numpy array it wrote the result into (transform_points, Camera.project: no Eigen
+// temporary, no copy). The docstring (pybind11's signature line first, so the stubs do not change)
+// is the bound one. What it saves per call: pybind11's function_call record (argument and
+// conversion-flag vectors), its loader life support and overload bookkeeping, ~850 of the ~2,750
+// instructions of a compose call (callgrind).
 
 #include <Python.h>
 
@@ -182,7 +184,9 @@ inline std::vector<std::string> parameter_names(const py::handle& bound) {
 }  // namespace fast_detail
 
 /// Rebinds the module function `name` (bound by m.def with py::arg names) as a fast function
-/// calling `f` (see the file comment).
+/// calling `f` (see the file comment): the bound C++ function itself, or the binding's own form
+/// of it with the same parameters (one that writes its result straight into the numpy array it
+/// returns, say; the docstring and parameter names stay those of the bound function).
 template <typename Result, typename... Args>
 void fast_function(py::module_& m, const char* name, Result (*f)(Args...)) {
   const py::object bound = m.attr(name);
@@ -192,21 +196,46 @@ void fast_function(py::module_& m, const char* name, Result (*f)(Args...)) {
   m.attr(name) = fast_detail::make(std::move(record), bound, std::move(names), m.attr("__name__"));
 }
 
+namespace fast_detail {
+
+/// Rebinds the method `name` of `cls` as the fast method of `record`, calling a function of
+/// (self, args...) with `arguments` arguments after self.
+inline void rebind_method(const py::object& cls, const char* name, std::unique_ptr<Record> record,
+                          std::size_t arguments) {
+  const py::object bound = cls.attr(name);
+  std::vector<std::string> names = parameter_names(cls.attr("__dict__")[name]);
+  if (names.size() != arguments + 1) throw std::logic_error("fast_method: parameters");
+  const py::object function =
+      make(std::move(record), bound, std::move(names), cls.attr("__module__"));
+  cls.attr(name) = py::reinterpret_steal<py::object>(PyInstanceMethod_New(function.ptr()));
+}
+
+}  // namespace fast_detail
+
 /// Rebinds the method `name` of `cls` (bound by .def with py::arg names) as a fast method
 /// calling `f` on self (see the file comment).
 template <typename Class, typename Result, typename... Args>
 void fast_method(const py::object& cls, const char* name, Result (Class::*f)(Args...) const) {
-  const py::object bound = cls.attr(name);
   auto call = [f](const Class& self, Args... args) -> Result {
     return (self.*f)(std::forward<Args>(args)...);
   };
-  auto record = std::make_unique<fast_detail::Typed<Result, decltype(call), const Class&, Args...>>(
-      std::move(call));
-  std::vector<std::string> names = fast_detail::parameter_names(cls.attr("__dict__")[name]);
-  if (names.size() != sizeof...(Args) + 1) throw std::logic_error("fast_method: parameters");
-  const py::object function =
-      fast_detail::make(std::move(record), bound, std::move(names), cls.attr("__module__"));
-  cls.attr(name) = py::reinterpret_steal<py::object>(PyInstanceMethod_New(function.ptr()));
+  fast_detail::rebind_method(
+      cls, name,
+      std::make_unique<fast_detail::Typed<Result, decltype(call), const Class&, Args...>>(
+          std::move(call)),
+      sizeof...(Args));
+}
+
+/// The same with the binding's own form `f(self, args...)` of the method (one that writes its
+/// result straight into the numpy array it returns, say); the docstring and parameter names
+/// stay those of the bound method.
+template <typename Class, typename Result, typename... Args>
+void fast_method(const py::object& cls, const char* name, Result (*f)(const Class&, Args...)) {
+  fast_detail::rebind_method(
+      cls, name,
+      std::make_unique<
+          fast_detail::Typed<Result, Result (*)(const Class&, Args...), const Class&, Args...>>(f),
+      sizeof...(Args));
 }
 
 /// Rebinds the read-only property `name` of `cls` (def_readonly of `member`) with a fast getter:

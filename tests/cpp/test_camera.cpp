@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "visualservo/camera/camera.hpp"
 
@@ -22,6 +23,31 @@ TEST(Camera, ProjectsByHand) {
   const Eigen::Vector3d h = camera.K() * p.row(1).transpose();
   EXPECT_NEAR(h.x() / h.z(), uv(1, 0), 1e-12);
   EXPECT_LT((camera.K_inverse() - camera.K().inverse()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// project into a caller-owned array (the Python binding writes into numpy's buffer): the bits
+// of project and try_project, only the rows given written, the same errors, and a wrong number
+// of rows refused naming the array.
+TEST(Camera, ProjectIntoAViewGivesTheSameBits) {
+  const vs::Camera camera(812.5, 797.25, 331.0, 245.5, 1.75, 640, 480);
+  vs::Points3 p(3, 3);
+  p << 0.1, -0.05, 0.5, -0.2, 0.3, 2.0, 0.01, 0.02, 0.7;
+  vs::Points2 out = vs::Points2::Constant(5, 2, -7.0);
+  camera.project(p, out.middleRows(1, 3));
+  vs::Points2 tried;
+  ASSERT_TRUE(camera.try_project(p, tried));
+  EXPECT_TRUE((out.middleRows(1, 3).array() == camera.project(p).array()).all());
+  EXPECT_TRUE((out.middleRows(1, 3).array() == tried.array()).all());
+  EXPECT_TRUE((out.row(0).array() == -7.0).all() && (out.row(4).array() == -7.0).all());
+  vs::Points3 behind = p;
+  behind(1, 2) = -1.0;
+  EXPECT_THROW(camera.project(behind, out.topRows(3)), std::invalid_argument);
+  try {
+    camera.project(p, out);
+    ADD_FAILURE() << "a wrong number of rows was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("pixels: ", 0), 0u) << e.what();
+  }
 }
 
 TEST(Camera, NormalizeInvertsDenormalize) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "visualservo/geometry/pose.hpp"
 #include "visualservo/geometry/skew.hpp"
@@ -52,5 +53,29 @@ TEST(Targets, TransformPoints) {
   const vs::Points3 q = vs::transform_points(cTo, p);
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
     EXPECT_LT((q.row(i).transpose() - cTo * Eigen::Vector3d(p.row(i).transpose())).norm(), 1e-15);
+  }
+}
+
+// The forms into a caller-owned array (the Python bindings write into numpy's buffer): the bits
+// of transform_points and transform_points_into, only the rows given written, the same check of
+// points_o, and a wrong number of rows refused naming the array.
+TEST(Targets, TransformPointsIntoAViewGivesTheSameBits) {
+  const vs::Pose cTo = vs::pose(Eigen::Vector3d(0.1, 0.2, 0.5), Eigen::Vector3d(0.4, 0.1, -0.3));
+  const vs::Points3 p = vs::cube(0.1) * 3.7;
+  vs::Points3 out = vs::Points3::Constant(p.rows() + 2, 3, -7.0);
+  vs::transform_points(cTo, p, out.middleRows(1, p.rows()));
+  vs::Points3 into;
+  vs::transform_points_into(cTo, p, into);
+  EXPECT_TRUE((out.middleRows(1, p.rows()).array() == vs::transform_points(cTo, p).array()).all());
+  EXPECT_TRUE((out.middleRows(1, p.rows()).array() == into.array()).all());
+  EXPECT_TRUE((out.row(0).array() == -7.0).all() && (out.bottomRows(1).array() == -7.0).all());
+  vs::Points3 bad = p;
+  bad(2, 1) = NAN;
+  EXPECT_THROW(vs::transform_points(cTo, bad, out.topRows(p.rows())), std::invalid_argument);
+  try {
+    vs::transform_points(cTo, p, out);
+    ADD_FAILURE() << "a wrong number of rows was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("points_a: ", 0), 0u) << e.what();
   }
 }

@@ -451,6 +451,41 @@ def test_the_loop_functions_take_their_arguments_like_any_binding():
         vs.Camera.project(RIG, PC)
 
 
+def test_the_fast_point_functions_write_the_cpp_arithmetic_into_a_new_array():
+    """transform_points and Camera.project write their result straight into the numpy array
+    they return (bindings/fast_function.hpp): the bits of the C++ arithmetic (p_a = R p_o + t
+    summed as transform_points_into documents; u = fx x + skew y + cx, v = fy y + cy with
+    x = X / Z, y = Y / Z), computed here by numpy in the same order, a new array per call, for
+    any number of points (0 too) and any input layout."""
+    rng = np.random.default_rng(14)
+    aTo = vs.pose(rng.uniform(-1, 1, 3), rng.uniform(-2, 2, 3))
+    camera = vs.Camera(812.5, 797.25, 331.0, 245.5, 1.75, width=640, height=480)
+    R, t = aTo[:3, :3], aTo[:3, 3]
+    for n in (0, 1, 4, 1000):
+        points = rng.uniform(-0.3, 0.3, (n, 3)) + [0.0, 0.0, 1.0]
+        x, y, z = points.T
+        expected = np.stack(
+            [
+                ((R[0, 0] * x + R[0, 1] * y) + R[0, 2] * z) + t[0],
+                ((R[1, 0] * x + R[1, 1] * y) + R[1, 2] * z) + t[1],
+                (R[2, 0] * x + (R[2, 1] * y + R[2, 2] * z)) + t[2],
+            ],
+            axis=1,
+        ).reshape(n, 3)
+        for layout in (points, np.asfortranarray(points), np.repeat(points, 2, axis=0)[::2]):
+            np.testing.assert_array_equal(vs.transform_points(aTo, layout), expected)
+        pc = expected
+        xn, yn = pc[:, 0] / pc[:, 2], pc[:, 1] / pc[:, 2]
+        pixels = np.stack([812.5 * xn + 1.75 * yn + 331.0, 797.25 * yn + 245.5], axis=1)
+        np.testing.assert_array_equal(camera.project(pc), pixels.reshape(n, 2))
+    first, second = vs.transform_points(aTo, TETRA), vs.transform_points(aTo, TETRA)
+    first[:] = 0.0
+    assert not np.shares_memory(first, second) and np.all(second != 0.0)
+    first, second = camera.project(PC), camera.project(PC)
+    first[:] = 0.0
+    assert not np.shares_memory(first, second) and np.all(second != 0.0)
+
+
 def test_property_setters_name_the_property():
     robot = vs.Pa10Arm()
     with pytest.raises(ValueError, match="^q: expected shape \\(6,\\)"):

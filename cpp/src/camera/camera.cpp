@@ -178,10 +178,9 @@ Eigen::Matrix3d Camera::K_inverse() const {
   return Ki;
 }
 
-bool Camera::try_project(const Eigen::Ref<const Points3>& points_c, Points2& pixels) const {
-  const Eigen::Index n = points_c.rows();
-  if (pixels.rows() != n) pixels.resize(n, 2);
-  for (Eigen::Index i = 0; i < n; ++i) {
+template <typename Pixels>
+bool Camera::project_rows(const Eigen::Ref<const Points3>& points_c, Pixels& pixels) const {
+  for (Eigen::Index i = 0; i < points_c.rows(); ++i) {
     const double X = points_c(i, 0), Y = points_c(i, 1), Z = points_c(i, 2);
     if (!(Z > 0.0) || !std::isfinite(X) || !std::isfinite(Y) || !std::isfinite(Z)) return false;
     double x = X / Z, y = Y / Z;
@@ -199,7 +198,18 @@ bool Camera::try_project(const Eigen::Ref<const Points3>& points_c, Points2& pix
   return true;
 }
 
+bool Camera::try_project(const Eigen::Ref<const Points3>& points_c, Points2& pixels) const {
+  if (pixels.rows() != points_c.rows()) pixels.resize(points_c.rows(), 2);
+  return project_rows(points_c, pixels);
+}
+
 Points2 Camera::project(const Eigen::Ref<const Points3>& points_c) const {
+  Points2 pixels(points_c.rows(), 2);
+  project(points_c, pixels);
+  return pixels;
+}
+
+void Camera::project(const Eigen::Ref<const Points3>& points_c, Eigen::Ref<Points2> pixels) const {
   require_finite(points_c, "points_c");
   for (Eigen::Index i = 0; i < points_c.rows(); ++i) {
     if (!(points_c(i, 2) > 0.0)) {
@@ -209,11 +219,11 @@ Points2 Camera::project(const Eigen::Ref<const Points3>& points_c) const {
       fail_argument("points_c", os.str());
     }
   }
-  Points2 pixels;
-  if (!try_project(points_c, pixels)) {
+  if (pixels.rows() != points_c.rows())
+    fail_argument("pixels", "must have as many rows as points_c");
+  if (!project_rows(points_c, pixels)) {
     fail_argument("points_c", "a pixel overflows (a point too close to the plane Z = 0)");
   }
-  return pixels;
 }
 
 namespace {

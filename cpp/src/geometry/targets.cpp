@@ -33,20 +33,14 @@ Points3 cube(double edge) {
   return p;
 }
 
-Points3 transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o) {
-  require_finite(points_o, "points_o");
-  Points3 p(points_o.rows(), 3);
-  transform_points_into(aTo, points_o, p);
-  return p;
-}
+namespace {
 
-void transform_points_into(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,
-                           Points3& points_a) {
-  if (points_a.rows() != points_o.rows()) points_a.resize(points_o.rows(), 3);
-  // p_a = R p_o + t written out with the sums of Eigen 3.4's small product points_o R^t then
-  // += t, so the same bits: x and y as one packet, ((R(j,0) x + R(j,1) y) + R(j,2) z), z by its
-  // unrolled reduction, R(2,0) x + (R(2,1) y + R(2,2) z); without the product's dynamic-size
-  // set-up (speed-core, issue 14).
+// p_a = R p_o + t written out with the sums of Eigen 3.4's small product points_o R^t then
+// += t, so the same bits: x and y as one packet, ((R(j,0) x + R(j,1) y) + R(j,2) z), z by its
+// unrolled reduction, R(2,0) x + (R(2,1) y + R(2,2) z); without the product's dynamic-size
+// set-up (speed-core, issue 14). `points_a` has the rows of `points_o`.
+template <typename Out>
+void transform_rows(const Pose& aTo, const Eigen::Ref<const Points3>& points_o, Out& points_a) {
   const Eigen::Matrix3d R = aTo.linear();
   const Eigen::Vector3d t = aTo.translation();
   for (Eigen::Index i = 0; i < points_o.rows(); ++i) {
@@ -55,6 +49,29 @@ void transform_points_into(const Pose& aTo, const Eigen::Ref<const Points3>& poi
     points_a(i, 1) = ((R(1, 0) * x + R(1, 1) * y) + R(1, 2) * z) + t(1);
     points_a(i, 2) = (R(2, 0) * x + (R(2, 1) * y + R(2, 2) * z)) + t(2);
   }
+}
+
+}  // namespace
+
+Points3 transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o) {
+  Points3 p(points_o.rows(), 3);
+  transform_points(aTo, points_o, p);
+  return p;
+}
+
+void transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,
+                      Eigen::Ref<Points3> points_a) {
+  require_finite(points_o, "points_o");
+  if (points_a.rows() != points_o.rows()) {
+    fail_argument("points_a", "must have as many rows as points_o");
+  }
+  transform_rows(aTo, points_o, points_a);
+}
+
+void transform_points_into(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,
+                           Points3& points_a) {
+  if (points_a.rows() != points_o.rows()) points_a.resize(points_o.rows(), 3);
+  transform_rows(aTo, points_o, points_a);
 }
 
 }  // namespace visualservo

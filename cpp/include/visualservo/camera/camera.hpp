@@ -78,6 +78,11 @@ class Camera {
   /// if its pixel overflows.
   Points2 project(const Eigen::Ref<const Points3>& points_c) const;
 
+  /// The same into a caller-owned array `pixels` of n rows (a numpy array's buffer, say): the
+  /// same checks, errors and arithmetic, no heap allocation. Throws std::invalid_argument naming
+  /// "pixels" if its number of rows is not n.
+  void project(const Eigen::Ref<const Points3>& points_c, Eigen::Ref<Points2> pixels) const;
+
   /// The same into a caller-owned array (resized only if its size differs), without throwing:
   /// returns false, leaving `pixels` unspecified, if a point is not finite, has Z <= 0 or a
   /// pixel that overflows.
@@ -140,6 +145,10 @@ class Camera {
   std::string repr() const;
 
  private:
+  // try_project's loop into `pixels` (n rows): a plain Points2 or a view of one.
+  template <typename Pixels>
+  bool project_rows(const Eigen::Ref<const Points3>& points_c, Pixels& pixels) const;
+
   double fx_, fy_, cx_, cy_, skew_;
   int width_, height_;
   Distortion dist_ = Distortion::Zero();

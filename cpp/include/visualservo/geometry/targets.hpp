@@ -22,6 +22,12 @@ Points3 cube(double edge);
 /// Points `points_o` (n, 3) in the object frame moved to frame a: p_a = aTo p_o.
 Points3 transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o);
 
+/// The same into a caller-owned array `points_a` of n rows (a numpy array's buffer, say): the
+/// same check of `points_o` and the same arithmetic, no heap allocation. Throws
+/// std::invalid_argument naming "points_a" if its number of rows is not n.
+void transform_points(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,
+                      Eigen::Ref<Points3> points_a);
+
 /// The same into a caller-owned array (resized only if its size differs; no heap allocation
 /// otherwise), without validation: the per-iteration form, with the same arithmetic.
 void transform_points_into(const Pose& aTo, const Eigen::Ref<const Points3>& points_o,

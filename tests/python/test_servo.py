@@ -194,6 +194,56 @@ def test_an_output_the_caller_keeps_is_never_changed_by_later_updates():
         assert weak().time == weak_values[4]
 
 
+@pytest.mark.parametrize("three_d", ["true", "estimated"])
+def test_the_fast_update_creates_no_python_object_once_warm(three_d):
+    """The common Servo.update calls ((pixels, depths) or pixels, t positional or keyword) read
+    the arrays in place and return a pooled ServoOutput (bindings/bind_servo.cpp): after a
+    warm-up, 2000 of them allocate nothing tracemalloc sees (their peak is that of an empty
+    loop: no new output, array or other object, not even a transient one; objects that CPython
+    takes from its free lists, floats, small tuples, dicts, are not seen) and leave no block
+    behind (sys.getallocatedblocks)."""
+    import itertools
+    import sys
+    import tracemalloc
+
+    camera = paper.monocular_camera()
+    servo = vs.Servo("ibvs", camera=camera, target=TETRA, gain=0.5, three_d=three_d)
+    servo.set_desired_pose(CDTO)
+    points = vs.transform_points(CTO, TETRA)
+    pixels = camera.project(points)
+    measurement = (pixels, points[:, 2]) if three_d == "true" else pixels
+    t = 0.5
+
+    def window(n):
+        """(peak of the traced memory above its start, blocks left) over n pairs of calls."""
+        for _ in range(50):  # warm: the pool filled, the free lists primed
+            servo.update(measurement, t)
+            servo.update(measurement, t=t)
+        blocks = sys.getallocatedblocks()
+        tracemalloc.reset_peak()
+        start = tracemalloc.get_traced_memory()[0]
+        for _ in itertools.repeat(None, n):
+            servo.update(measurement, t)
+            servo.update(measurement, t=t)
+        peak = tracemalloc.get_traced_memory()[1] - start
+        return peak, sys.getallocatedblocks() - blocks - 2  # the ints blocks and start
+
+    tracing = tracemalloc.is_tracing()
+    if not tracing:
+        tracemalloc.start()
+    try:
+        for _ in range(3):  # another thread of the test process may allocate meanwhile: retry
+            (empty, _), (full, left) = window(0), window(2000)
+            if full == empty and left <= 0:
+                break
+    finally:
+        if not tracing:
+            tracemalloc.stop()
+    assert full == empty and left <= 0, (empty, full, left)
+    assert servo.update(measurement, t).status == "ok"
+    assert len({id(servo.update(measurement, t)) for _ in range(10)}) == 1  # the pooled output
+
+
 def test_update_arguments_positional_keyword_and_subclass():
     camera = paper.monocular_camera()
     now = vs.transform_points(CTO, TETRA)

@@ -2,9 +2,9 @@
 
 The control path of every scheme of ``Scheme`` (lines and ellipses included: 4 points give 2
 lines and 1 ellipse) is timed in C++ by ``visualservo._bench.control_iteration_us``; here: each
-issue-11 family against 4-point image points (best of interleaved repetitions, the issue's goal
-at most 1.3 x) and photometric servoing on 160 x 120 images (the issue's goal at least 200
-iterations per second).
+issue-11 family against 4-point image points (the median of ratios measured side by side, the
+issue's goal at most 1.3 x) and photometric servoing on 160 x 120 images (the issue's goal at
+least 200 iterations per second).
 """
 
 from __future__ import annotations

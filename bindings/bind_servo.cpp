@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -271,14 +272,17 @@ PyObject* servo_update(PyObject* self, PyTypeObject* defining_class, PyObject* c
     }
     PyObject* given[kParameters] = {};
     std::copy_n(args, nargs, given);
-    py::kwargs extra;
+    // The keywords beyond the five parameters; made only when there is one (an empty dict per
+    // call cost the common path ~25 ns).
+    std::optional<py::kwargs> extra;
     const Py_ssize_t nkw = kwnames == nullptr ? 0 : PyTuple_GET_SIZE(kwnames);
     for (Py_ssize_t k = 0; k < nkw; ++k) {
       PyObject* key = PyTuple_GET_ITEM(kwnames, k);
       Py_ssize_t i = 0;
       while (i < kParameters && PyUnicode_CompareWithASCIIString(key, kNames[i]) != 0) ++i;
       if (i == kParameters) {
-        extra[key] = args[nargs + k];
+        if (!extra) extra.emplace();
+        (*extra)[key] = args[nargs + k];
       } else if (given[i] != nullptr) {
         throw py::type_error(std::string("update() got multiple values for argument '") +
                              kNames[i] + "'");
@@ -290,11 +294,12 @@ PyObject* servo_update(PyObject* self, PyTypeObject* defining_class, PyObject* c
       return given[i] ? py::reinterpret_borrow<py::object>(given[i]) : py::none();
     };
     if (given[0] != nullptr && given[2] == nullptr && given[3] == nullptr && given[4] == nullptr &&
-        extra.empty() && servo->read_common(given[0])) {
+        !extra && servo->read_common(given[0])) {
       servo->update(servo->input(), time_from(given[1]));
       return servo->output_object().release().ptr();
     }
-    const Measurement meas = measurement_from(*servo, object(0), extra);
+    if (!extra) extra.emplace();
+    const Measurement meas = measurement_from(*servo, object(0), *extra);
     const double time = time_from(given[1]);
     if (given[4] != nullptr && given[4] != Py_None) {
       servo->set_end_effector_pose(pose_from_python(given[4], "bTe"));

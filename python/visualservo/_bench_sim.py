@@ -6,7 +6,8 @@ goal, measured side by side in one run:
 - a whole 500-iteration 4-point run via ``simulate`` with its history (goal <= 0.3 ms);
 - ``simulate_many`` on 2 threads against 1 (1,500 tasks of 500 iterations; goal >= 1.95x on a
   quiet machine, no worse than the fair share under load): the median wall-clock ratio of
-  side-by-side rounds, two independent processes side by side for the machine's ceiling, and how it
+  side-by-side rounds, two independent processes side by side for the machine's ceiling, the
+  two threads beside one busy process against a fair share (2/3 of that ceiling), and how it
   splits into the CPU share the scheduler gave (process CPU seconds per wall second, 2 threads
   against 1) and the work efficiency (CPU seconds of 1 thread over those of 2: 1 when threads
   add no work of their own: no lock, no contention, no serial part left idle);
@@ -14,7 +15,8 @@ goal, measured side by side in one run:
   (``compose(wTc, exp_twist(twist, dt))``) per iteration (goal <= 2 us), and the same with the
   simulated sensor of the README (transform, project) for reference.
 
-Every figure is the best of several repetitions; the load average is printed with them.
+Single-thread figures are the best of several repetitions and the two-thread ratio the median of
+side-by-side rounds; the load average is printed with them.
 """
 
 from __future__ import annotations
@@ -129,6 +131,30 @@ def _two_processes_s(tasks: int):
     return max(walls)
 
 
+def _busy(stop) -> None:
+    while not stop.is_set():
+        sum(range(10000))
+
+
+def _under_load_s(args, kwargs, rounds: int):
+    """Best wall seconds of simulate_many on 2 threads while one other process keeps a core busy
+    (3 runnable threads on 2 cores: a fair share is 2/3 of the machine); None without fork."""
+    import multiprocessing
+
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return None
+    context = multiprocessing.get_context("fork")
+    stop = context.Event()
+    hog = context.Process(target=_busy, args=(stop,))
+    hog.start()
+    try:
+        time.sleep(0.05)
+        return min(_timed_many(args, kwargs, 2)[0] for _ in range(rounds))
+    finally:
+        stop.set()
+        hog.join()
+
+
 def simulate_many_figures(tasks: int = 1500, rounds: int = 7) -> dict:
     """simulate_many of `tasks` 500-iteration runs on 1 and 2 threads, side by side: each round
     times 1 thread, 2 threads, 2 threads, 1 thread (about a second), so that both sides of its
@@ -159,6 +185,7 @@ def simulate_many_figures(tasks: int = 1500, rounds: int = 7) -> dict:
         pair = _two_processes_s(tasks)
         if pair is not None:
             pair_ratios.append(one / pair)  # 2 x (mean 1-thread wall) / pair wall
+    loaded = _under_load_s(args, kwargs, max(1, rounds // 2))
     (w1, c1), (w2, c2) = totals[1], totals[2]
     return {
         "tasks": tasks,
@@ -170,6 +197,8 @@ def simulate_many_figures(tasks: int = 1500, rounds: int = 7) -> dict:
         "ratio_max": max(ratios),
         "best_ratio": best[1] / best[2],
         "two_processes_ratio": statistics.median(pair_ratios) if pair_ratios else None,
+        # 2 threads beside one busy process against 1 thread alone; the fair share is 4/3.
+        "under_load_ratio": best[1] / loaded if loaded else None,
         "scheduler_share": (c2 / w2) / (c1 / w1),
         "work_efficiency": c1 / c2,
     }
@@ -249,6 +278,15 @@ def run(print_fn=print) -> dict:
         print_fn(
             f"    two independent 1-thread processes side by side (the machine's ceiling): "
             f"{many['two_processes_ratio']:.2f}x"
+        )
+    if many["under_load_ratio"] is not None:
+        # A fair share: 2 of the 3 runnable threads, of what the machine gives 2 busy cores.
+        ceiling = many["two_processes_ratio"] or 2.0
+        fair = 2.0 / 3.0 * ceiling
+        print_fn(
+            f"    under load (one busy process beside it), 2 threads against 1 thread alone: "
+            f"{many['under_load_ratio']:.2f}x; a fair share, 2/3 of the two-process ceiling: "
+            f"{fair:.2f}x: {_verdict(many['under_load_ratio'] >= 0.95 * fair)} (within 5 %)"
         )
     print_fn(
         f"    = CPU share the scheduler gave 2 threads against 1: {many['scheduler_share']:.2f}x"

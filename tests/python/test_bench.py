@@ -98,7 +98,7 @@ def test_the_simulation_rows_time_the_issue_task_and_print_every_goal(monkeypatc
     assert math.isclose(many["best_ratio"], many["wall_1_s"] / many["wall_2_s"])
     # One round: its ratio is the median, the minimum and the maximum.
     assert many["ratio"] == many["ratio_min"] == many["ratio_max"] > 0
-    assert many["two_processes_ratio"] > 0  # Linux: fork is available
+    assert many["two_processes_ratio"] > 0 and many["under_load_ratio"] > 0  # Linux: fork
     loop = _bench_sim.python_loop_us(iterations=3, repeats=1)
     assert len(loop) == 4 and all(math.isfinite(x) and x > 0 for x in loop)
     # The printing with every goal (the timings replaced by the figures above and fixed ones).
@@ -109,6 +109,7 @@ def test_the_simulation_rows_time_the_issue_task_and_print_every_goal(monkeypatc
     lines = []
     _bench_sim.run(print_fn=lines.append)
     text = "\n".join(lines)
+    assert "under load (one busy process beside it)" in text and "machine's ceiling" in text
     for goal in ("goal <= 0.5 us", "goal <= 300 us", "goal >= 1.95x", "goal <= 2.0 us"):
         assert goal in text
     assert "0.400 / 0.450 us" in text and "350 / 340 us" in text

@@ -9,8 +9,8 @@ goal, measured side by side in one run:
   side-by-side rounds, two independent processes side by side for the machine's ceiling, the
   two threads beside one busy process against a fair share (2/3 of that ceiling), and how it
   splits into the CPU share the scheduler gave (process CPU seconds per wall second, 2 threads
-  against 1) and the work efficiency (CPU seconds of 1 thread over those of 2: 1 when threads
-  add no work of their own: no lock, no contention, no serial part left idle);
+  against 1) and the work efficiency (CPU seconds per task of 1 thread over those of 2: 1 when
+  threads add no work of their own: no lock, no contention, no serial part left idle);
 - the README's Python loop on ``vs.Servo``: update + control (``Servo.update``) + integration
   (``compose(wTc, exp_twist(twist, dt))``) per iteration (goal <= 2 us), and the same with the
   simulated sensor of the README (transform, project) for reference.
@@ -155,52 +155,54 @@ def _under_load_s(args, kwargs, rounds: int):
         hog.join()
 
 
-def simulate_many_figures(tasks: int = 1500, rounds: int = 7) -> dict:
-    """simulate_many of `tasks` 500-iteration runs on 1 and 2 threads, side by side: each round
-    times 1 thread, 2 threads, 2 threads, 1 thread (about a second), so that both sides of its
-    ratio see the same state of the machine, and then two independent 1-thread processes
-    running the same tasks at once (what two cores give two programs that share nothing: the
-    machine's own ceiling). The ratio judged is the median over the rounds (this VM's speed
-    drifts by 20-40 % over seconds: best-of figures taken seconds apart moved the ratio by
-    +-0.1 between runs); the best-of ratio, the scheduler's CPU share and the work efficiency
-    (CPU seconds of 1 thread over those of 2) are given with it."""
+def simulate_many_figures(tasks: int = 1500, rounds: int = 9) -> dict:
+    """simulate_many of 500-iteration runs, 2 threads on `tasks` tasks against 1 thread on half
+    as many, so that both take about the same wall time. Each round times 1 thread, 2 threads,
+    2 threads, 1 thread (under a second): both sides of its ratio, 2 (t1 + t1') / (t2 + t2'),
+    see the same state of the machine for as long. This VM's speed drifts by 20-40 % over
+    seconds; best-of figures taken seconds apart moved the ratio by +-0.1 between runs, and
+    with 1-thread rounds twice as long as 2-thread ones a round's ratio could exceed 2. Then
+    two independent 1-thread processes run half the tasks each, at once: what two cores give
+    two programs that share nothing, the machine's own ceiling. The ratio judged is the median
+    over the rounds; the best-of ratio, the scheduler's CPU share and the work efficiency (CPU
+    seconds per task of 1 thread over those of 2) are given with it, and 2 threads beside one
+    busy process (under load)."""
     import statistics
 
-    args, kwargs = _many_tasks(tasks)
+    half = max(1, tasks // 2)
+    args_1, kwargs = _many_tasks(half)
+    args_2, _ = _many_tasks(2 * half)
     ratios, pair_ratios = [], []
     best = {1: float("inf"), 2: float("inf")}
     totals = {1: [0.0, 0.0], 2: [0.0, 0.0]}  # wall, CPU
     for _ in range(rounds):
-        one = two = 0.0
+        walls = {1: 0.0, 2: 0.0}
         for threads in (1, 2, 2, 1):
-            wall, cpu = _timed_many(args, kwargs, threads)
+            wall, cpu = _timed_many(args_1 if threads == 1 else args_2, kwargs, threads)
             best[threads] = min(best[threads], wall)
             totals[threads][0] += wall
             totals[threads][1] += cpu
-            if threads == 1:
-                one += wall
-            else:
-                two += wall
-        ratios.append(one / two)
-        pair = _two_processes_s(tasks)
+            walls[threads] += wall
+        ratios.append(2.0 * walls[1] / walls[2])
+        pair = _two_processes_s(half)
         if pair is not None:
-            pair_ratios.append(one / pair)  # 2 x (mean 1-thread wall) / pair wall
-    loaded = _under_load_s(args, kwargs, max(1, rounds // 2))
+            pair_ratios.append(walls[1] / pair)  # 2 x (mean 1-thread wall) / pair wall
+    loaded = _under_load_s(args_2, kwargs, max(1, rounds // 2))
     (w1, c1), (w2, c2) = totals[1], totals[2]
     return {
-        "tasks": tasks,
+        "tasks": 2 * half,
         "rounds": rounds,
-        "wall_1_s": best[1],
+        "wall_1_s": best[1],  # half the tasks
         "wall_2_s": best[2],
         "ratio": statistics.median(ratios),
         "ratio_min": min(ratios),
         "ratio_max": max(ratios),
-        "best_ratio": best[1] / best[2],
+        "best_ratio": 2.0 * best[1] / best[2],
         "two_processes_ratio": statistics.median(pair_ratios) if pair_ratios else None,
-        # 2 threads beside one busy process against 1 thread alone; the fair share is 4/3.
-        "under_load_ratio": best[1] / loaded if loaded else None,
+        # 2 threads beside one busy process against 1 thread alone (runs per second).
+        "under_load_ratio": 2.0 * best[1] / loaded if loaded else None,
         "scheduler_share": (c2 / w2) / (c1 / w1),
-        "work_efficiency": c1 / c2,
+        "work_efficiency": 2.0 * c1 / c2,
     }
 
 
@@ -268,11 +270,12 @@ def run(print_fn=print) -> dict:
     many = simulate_many_figures()
     figures["simulate_many"] = many
     print_fn(
-        f"  simulate_many, {many['tasks']} tasks of 500 iterations, 2 threads against 1: "
-        f"{many['ratio']:.2f}x (median of {many['rounds']} side-by-side rounds, range "
-        f"{many['ratio_min']:.2f}-{many['ratio_max']:.2f}; best 1 thread {many['wall_1_s']:.3f} s, "
-        f"best 2 threads {many['wall_2_s']:.3f} s: {many['best_ratio']:.2f}x); goal >= "
-        f"{GOAL_SCALING}x quiet: {_verdict(many['ratio'] >= GOAL_SCALING)}"
+        f"  simulate_many, runs of 500 iterations per second, 2 threads ({many['tasks']} tasks) "
+        f"against 1 ({many['tasks'] // 2}): {many['ratio']:.2f}x (median of {many['rounds']} "
+        f"side-by-side rounds, range {many['ratio_min']:.2f}-{many['ratio_max']:.2f}; best 1 "
+        f"thread {many['wall_1_s']:.3f} s, best 2 threads {many['wall_2_s']:.3f} s: "
+        f"{many['best_ratio']:.2f}x); goal >= {GOAL_SCALING}x quiet: "
+        f"{_verdict(many['ratio'] >= GOAL_SCALING)}"
     )
     if many["two_processes_ratio"] is not None:
         print_fn(
@@ -290,7 +293,7 @@ def run(print_fn=print) -> dict:
         )
     print_fn(
         f"    = CPU share the scheduler gave 2 threads against 1: {many['scheduler_share']:.2f}x"
-        f" x work efficiency (CPU s of 1 thread / of 2): {many['work_efficiency']:.3f}"
+        f" x work efficiency (CPU s per task of 1 thread / of 2): {many['work_efficiency']:.3f}"
     )
     given, given_cpu, sensed, sensed_cpu = python_loop_us()
     figures["python_loop_us"], figures["python_loop_cpu_us"] = given, given_cpu

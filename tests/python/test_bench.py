@@ -95,7 +95,8 @@ def test_the_simulation_rows_time_the_issue_task_and_print_every_goal(monkeypatc
     assert vs.simulate(*args, **kwargs).iterations == 7  # tolerances 1e-300: every step runs
     many = _bench_sim.simulate_many_figures(tasks=6, rounds=1)
     assert many["tasks"] == 6 and many["wall_1_s"] > 0 and many["wall_2_s"] > 0
-    assert math.isclose(many["best_ratio"], many["wall_1_s"] / many["wall_2_s"])
+    # Runs per second: 2 threads on 6 tasks against 1 thread on 3.
+    assert math.isclose(many["best_ratio"], 2 * many["wall_1_s"] / many["wall_2_s"])
     # One round: its ratio is the median, the minimum and the maximum.
     assert many["ratio"] == many["ratio_min"] == many["ratio_max"] > 0
     assert many["two_processes_ratio"] > 0 and many["under_load_ratio"] > 0  # Linux: fork

@@ -407,7 +407,7 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
            named_errors, vs_doc(doc::ImagePointFeatures::update, kPixelsDepthsDoc))
       .def("update_from_points", &ImagePointFeatures::update_from_points, py::arg("points_c"),
            named_errors, vs_doc(doc::ImagePointFeatures::update_from_points, kPointsDoc))
-      .def_property_readonly("camera", &ImagePointFeatures::camera)
+      .def_property_readonly("camera", &ImagePointFeatures::camera, doc::ImagePointFeatures::camera)
       .def_property_readonly("point_count", &ImagePointFeatures::point_count,
                              doc::ImagePointFeatures::point_count)
       .def_property_readonly("interaction", &ImagePointFeatures::choice)
@@ -640,6 +640,7 @@ struct UpdateDocs {
   const char* set_desired_from_points;
   const char* update;
   const char* update_from_points;
+  const char* camera;
 };
 
 template <typename F, typename C>
@@ -652,7 +653,7 @@ void def_features_a_updates(C& c, const UpdateDocs& docs) {
            vs_doc(docs.update, kFeaturesAPixelsDepthsDoc))
       .def("update_from_points", &F::update_from_points, py::arg("points_c"), named_errors,
            vs_doc(docs.update_from_points, kFeaturesAPointsDoc))
-      .def_property_readonly("camera", &F::camera)
+      .def_property_readonly("camera", &F::camera, docs.camera)
       .def_property_readonly("point_count", &F::point_count)
       .def("__repr__", &F::repr);
 }
@@ -683,7 +684,8 @@ it is the status 'singular'.
           py::arg("camera"), py::arg("interaction") = "current");
     def_features_a_updates<PolarPointFeatures>(
         c, {doc::PolarPointFeatures::set_desired, doc::PolarPointFeatures::set_desired_from_points,
-            doc::PolarPointFeatures::update, doc::PolarPointFeatures::update_from_points});
+            doc::PolarPointFeatures::update, doc::PolarPointFeatures::update_from_points,
+            doc::PolarPointFeatures::camera});
     c.def_property_readonly(
          "interaction",
          [](const PolarPointFeatures& f) { return interaction_choice_name(f.choice()); })
@@ -729,10 +731,10 @@ optical-axis rotation tasks (tests: at most 0.35 mm against 5 cm to unbounded fo
 )doc"));
     c.def(py::init<const Camera&>(), py::arg("camera"));
     def_features_a_updates<PartitionedIbvsFeatures>(
-        c,
-        {doc::PartitionedIbvsFeatures::set_desired,
-         doc::PartitionedIbvsFeatures::set_desired_from_points,
-         doc::PartitionedIbvsFeatures::update, doc::PartitionedIbvsFeatures::update_from_points});
+        c, {doc::PartitionedIbvsFeatures::set_desired,
+            doc::PartitionedIbvsFeatures::set_desired_from_points,
+            doc::PartitionedIbvsFeatures::update, doc::PartitionedIbvsFeatures::update_from_points,
+            doc::PartitionedIbvsFeatures::camera});
     c.def_property_readonly("control_matrix", &PartitionedIbvsFeatures::control_matrix,
                             doc::PartitionedIbvsFeatures::control_matrix)
         .def_property_readonly("control_error", &PartitionedIbvsFeatures::control_error,
@@ -778,9 +780,9 @@ pose with the same moments (see the tests), and a symmetric target's symmetry is
           py::arg("camera"), py::arg("orientation") = "auto", py::arg("invariants") = "auto",
           doc::PointMomentFeatures::ctor);
     def_features_a_updates<PointMomentFeatures>(
-        c,
-        {doc::PointMomentFeatures::set_desired, doc::PointMomentFeatures::set_desired_from_points,
-         doc::PointMomentFeatures::update, doc::PointMomentFeatures::update_from_points});
+        c, {doc::PointMomentFeatures::set_desired,
+            doc::PointMomentFeatures::set_desired_from_points, doc::PointMomentFeatures::update,
+            doc::PointMomentFeatures::update_from_points, doc::PointMomentFeatures::camera});
     c.def("update_with_plane", &PointMomentFeatures::update_with_plane, py::arg("pixels"),
           py::arg("plane"), named_errors, vs_doc(doc::PointMomentFeatures::update_with_plane, R"doc(
 Parameters

@@ -704,8 +704,8 @@ inline constexpr char update_from_projection[] = R"doc(update_from_points(points
 `expected` points, finite, Z > 0), projects them with `camera` into the workspaces
 `pixels` (n, 2) and `depths` (n,) (sized by set_desired: no heap allocation) and runs
 `update()`, the family's update of the workspaces. Every error names "points_c". A pixel
-that overflows is left to update's checks of its pixels (the value kept), or with
-`clear_on_overflow` clears the value and throws ValueError.)doc";
+that overflows throws ValueError, the value kept, or cleared with
+`clear_on_overflow`.)doc";
 inline constexpr char clearing_value_on_error[] = R"doc(Runs `body()`, the computation of s and L of an update; if it throws (a degenerate
 configuration found midway), clears the value first, so that no half-written s or L (nor
 the previous value) is left behind. No cost unless it throws.)doc";
@@ -746,6 +746,8 @@ inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* 
 inline constexpr char set_desired_from_points[] = R"doc(Desired features of points (n, 3) given in the desired camera frame.)doc";
 inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0, used by L only).)doc";
 inline constexpr char update_from_points[] = R"doc(Ground truth: the features of points (n, 3) in the current camera frame.)doc";
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+features are of undistorted pixels, as a Servo measures them.)doc";
 inline constexpr char point_count[] = R"doc(Number of points of the desired features.)doc";
 }  // namespace
 
@@ -839,6 +841,8 @@ inline constexpr char control_error[] = R"doc(b, shape (2n + 2,).)doc";
 inline constexpr char segment_first[] = R"doc(Indices (i, j) of the directed segment of theta_z.)doc";
 inline constexpr char area[] = R"doc(Current polygon area sigma^2 (normalized units) and its desired value.)doc";
 inline constexpr char hull_size[] = R"doc(Number of vertices of the current convex hull.)doc";
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+features are of undistorted pixels, as a Servo measures them.)doc";
 }  // namespace
 
 // cpp/include/visualservo/features/pbvs_camera_pose_features.hpp
@@ -1023,6 +1027,8 @@ inline constexpr char orientation[] = R"doc(The orientation in use (chosen at se
 inline constexpr char invariants[] = R"doc(The invariants in use (chosen at set_desired for kAuto; kAuto until then).)doc";
 inline constexpr char full_turn[] = R"doc(True if alpha is a full-turn angle (the desired set has no central symmetry).)doc";
 inline constexpr char alpha_period[] = R"doc(The period of alpha (2 pi / h, or 2 pi for a full-turn alpha; radians).)doc";
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+features are of undistorted pixels, as a Servo measures them.)doc";
 }  // namespace
 inline constexpr char plane_inverse_depth[] = R"doc(The plane (A, B, C) with 1/Z = A x + B y + C (x, y normalized) of the plane through the
 point p_c (camera frame, metres) with normal n_c (camera frame): from n . (X - p) = 0,
@@ -1079,6 +1085,8 @@ inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* 
 inline constexpr char set_desired_from_points[] = R"doc(Desired features of points (n, 3) given in the desired camera frame.)doc";
 inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0, used by L only).)doc";
 inline constexpr char update_from_points[] = R"doc(Ground truth: the features of points (n, 3) in the current camera frame.)doc";
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+features are of undistorted pixels, as a Servo measures them.)doc";
 inline constexpr char minimum_radius[] = R"doc(Radius (normalized units) below which a point counts as at the principal point.)doc";
 }  // namespace
 

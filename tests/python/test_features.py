@@ -203,6 +203,34 @@ def test_bad_input_raises_value_error():
         vs.PointMomentFeatures,
     ],
 )
+def test_ground_truth_forms_are_of_undistorted_pixels(family):
+    # The features are of undistorted pixels (what a Servo passes them): with a distorted
+    # camera, set_desired_from_points / update_from_points give the features of the same camera
+    # without distortion, and camera is its pinhole part.
+    distortion = np.zeros(5)
+    distortion[0] = -0.3
+    distorted = vs.Camera(800.0, 780.0, 320.0, 240.0, width=640, height=480, distortion=distortion)
+    pinhole = vs.Camera(800.0, 780.0, 320.0, 240.0, width=640, height=480)
+    pd = vs.transform_points(vs.pose([0.05, 0.02, 0.6], [0.1, -0.2, 0.3]), vs.targets.cube(0.1))
+    pc = vs.transform_points(vs.pose([0.06, 0.0, 0.7], [0.0, 0.2, 0.5]), vs.targets.cube(0.1))
+    a, b = family(distorted), family(pinhole)
+    for f in (a, b):
+        f.set_desired_from_points(pd)
+        f.update_from_points(pc)
+    assert np.array_equal(a.desired, b.desired) and np.array_equal(a.value, b.value)
+    assert np.array_equal(a.interaction_matrix, b.interaction_matrix)
+    assert not np.any(a.camera.distortion)
+
+
+@pytest.mark.parametrize(
+    "family",
+    [
+        vs.ImagePointFeatures,
+        vs.PolarPointFeatures,
+        vs.PartitionedIbvsFeatures,
+        vs.PointMomentFeatures,
+    ],
+)
 def test_ground_truth_forms_name_their_argument(family):
     # set_desired_from_points / update_from_points of the pixel-and-depth families (one shared
     # helper, feature_base.hpp): a point so close to Z = 0 that its pixel overflows is named

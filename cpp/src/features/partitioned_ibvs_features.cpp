@@ -47,7 +47,7 @@ Eigen::Index convex_hull(const Points2& p, std::vector<int>& order, std::vector<
 }  // namespace
 
 PartitionedIbvsFeatures::PartitionedIbvsFeatures(const Camera& camera)
-    : camera_(camera), inverse_fx_(1.0 / camera.fx()), inverse_fy_(1.0 / camera.fy()) {}
+    : camera_(camera.pinhole()), inverse_fx_(1.0 / camera.fx()), inverse_fy_(1.0 / camera.fy()) {}
 
 void PartitionedIbvsFeatures::compute(const Eigen::Ref<const Points2>& pixels,
                                       const Eigen::Ref<const Eigen::VectorXd>& depths,

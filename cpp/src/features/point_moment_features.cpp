@@ -43,7 +43,7 @@ const Complex kBranchTurn[5][4] = {
 
 PointMomentFeatures::PointMomentFeatures(const Camera& camera, MomentOrientation orientation,
                                          MomentInvariants invariants)
-    : camera_(camera),
+    : camera_(camera.pinhole()),
       inverse_fx_(1.0 / camera.fx()),
       inverse_fy_(1.0 / camera.fy()),
       orientation_option_(orientation),

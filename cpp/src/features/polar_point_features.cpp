@@ -39,7 +39,7 @@ Eigen::Matrix<double, 2, 6> polar_point_interaction(double rho, double theta, do
 
 PolarPointFeatures::PolarPointFeatures(const Camera& camera, InteractionChoice choice)
     : ChoiceFeatureBase(choice),
-      camera_(camera),
+      camera_(camera.pinhole()),
       inverse_fx_(1.0 / camera.fx()),
       inverse_fy_(1.0 / camera.fy()) {}
 
@@ -108,22 +108,18 @@ void PolarPointFeatures::update(const Eigen::Ref<const Points2>& pixels,
   // is a difference on the circle, not of the wrapped values). When every difference d_i is
   // within pi / 2 of zero, so is their circular mean, and each d_i is within pi of it: e_i =
   // d_i, without the mean (an atan2 a tenth of the update: issue 11's speed goal).
+  // finish_update left the differences d_i = theta_i - theta_i* in e.
   bool near_zero = true;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double d = s_(2 * i + 1) - s_star_(2 * i + 1);
-    near_zero = near_zero && std::abs(d) < kQuarterTurn;
-  }
-  if (near_zero) return;  // e_i = d_i, from finish_update
+  for (Eigen::Index i = 0; i < n; ++i)
+    near_zero = near_zero && std::abs(e_(2 * i + 1)) < kQuarterTurn;
+  if (near_zero) return;
   double c = 0.0, s = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     c += cos_sin_(i, 0) * cos_sin_star_(i, 0) + cos_sin_(i, 1) * cos_sin_star_(i, 1);
     s += cos_sin_(i, 1) * cos_sin_star_(i, 0) - cos_sin_(i, 0) * cos_sin_star_(i, 1);
   }
   const double mean = std::atan2(s, c);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double d = s_(2 * i + 1) - s_star_(2 * i + 1);
-    e_(2 * i + 1) = mean + wrap_angle(d - mean);
-  }
+  for (Eigen::Index i = 0; i < n; ++i) e_(2 * i + 1) = mean + wrap_angle(e_(2 * i + 1) - mean);
 }
 
 void PolarPointFeatures::update_from_points(const Eigen::Ref<const Points3>& points_c) {

@@ -671,7 +671,11 @@ class ImagePointFeatures(FeatureBase):
             Wrong shape or number of points, NaN/inf, or a point at or behind the camera.
         """
     @property
-    def camera(self) -> Camera: ...
+    def camera(self) -> Camera:
+        """
+        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        features are of undistorted pixels, as a Servo measures them.
+        """
     @property
     def interaction(self) -> str: ...
     @property
@@ -1253,7 +1257,11 @@ class PolarPointFeatures(FeatureBase):
             Wrong shape or number of points, NaN/inf, or a point at or behind the camera.
         """
     @property
-    def camera(self) -> Camera: ...
+    def camera(self) -> Camera:
+        """
+        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        features are of undistorted pixels, as a Servo measures them.
+        """
     @property
     def interaction(self) -> str: ...
     @property
@@ -1378,7 +1386,11 @@ class PartitionedIbvsFeatures(FeatureBase):
         Current polygon area sigma^2 (normalized units) and its desired value.
         """
     @property
-    def camera(self) -> Camera: ...
+    def camera(self) -> Camera:
+        """
+        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        features are of undistorted pixels, as a Servo measures them.
+        """
     @property
     def control_error(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1586,7 +1598,11 @@ class PointMomentFeatures(FeatureBase):
         The period of alpha (2 pi / h, or 2 pi for a full-turn alpha; radians).
         """
     @property
-    def camera(self) -> Camera: ...
+    def camera(self) -> Camera:
+        """
+        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        features are of undistorted pixels, as a Servo measures them.
+        """
     @property
     def centroid(self) -> numpy.typing.NDArray[numpy.float64]:
         """

@@ -121,8 +121,8 @@ class FeatureBase {
   /// `expected` points, finite, Z > 0), projects them with `camera` into the workspaces
   /// `pixels` (n, 2) and `depths` (n,) (sized by set_desired: no heap allocation) and runs
   /// `update()`, the family's update of the workspaces. Every error names "points_c". A pixel
-  /// that overflows is left to update's checks of its pixels (the value kept), or with
-  /// `clear_on_overflow` clears the value and throws std::invalid_argument.
+  /// that overflows throws std::invalid_argument, the value kept, or cleared with
+  /// `clear_on_overflow`.
   template <typename Update>
   void update_from_projection(const Camera& camera, const Eigen::Ref<const Points3>& points_c,
                               Eigen::Index expected, Points2& pixels, Eigen::VectorXd& depths,
@@ -225,8 +225,8 @@ void FeatureBase::update_from_projection(const Camera& camera,
   require_desired("update_from_points");
   require_same_count(points_c.rows(), expected, "points_c");
   require_points_in_front(points_c, "points_c");
-  if (!camera.try_project(points_c, pixels) && clear_on_overflow) {
-    clear_value();
+  if (!camera.try_project(points_c, pixels)) {  // the rows after the failing one are stale
+    if (clear_on_overflow) clear_value();
     fail_pixel_overflow("points_c");
   }
   depths = points_c.col(2);

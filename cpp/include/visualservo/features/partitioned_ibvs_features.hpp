@@ -70,6 +70,8 @@ class PartitionedIbvsFeatures : public FeatureBase {
   double desired_area() const { return area_star_; }
   /// Number of vertices of the current convex hull.
   Eigen::Index hull_size() const { return hull_size_; }
+  /// The pinhole part of the camera the features were made with (Camera::pinhole): the
+  /// features are of undistorted pixels, as a Servo measures them.
   const Camera& camera() const { return camera_; }
   Eigen::Index point_count() const { return n_; }
   std::string repr() const;

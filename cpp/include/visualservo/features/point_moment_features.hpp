@@ -149,6 +149,8 @@ class PointMomentFeatures : public FeatureBase {
   bool full_turn() const { return full_turn_; }
   /// The period of alpha (2 pi / h, or 2 pi for a full-turn alpha; radians).
   double alpha_period() const;
+  /// The pinhole part of the camera the features were made with (Camera::pinhole): the
+  /// features are of undistorted pixels, as a Servo measures them.
   const Camera& camera() const { return camera_; }
   Eigen::Index point_count() const { return n_; }
   std::string repr() const;

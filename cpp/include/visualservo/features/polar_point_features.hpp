@@ -57,6 +57,8 @@ class PolarPointFeatures : public ChoiceFeatureBase {
   /// Ground truth: the features of points (n, 3) in the current camera frame.
   void update_from_points(const Eigen::Ref<const Points3>& points_c);
 
+  /// The pinhole part of the camera the features were made with (Camera::pinhole): the
+  /// features are of undistorted pixels, as a Servo measures them.
   const Camera& camera() const { return camera_; }
   Eigen::Index point_count() const { return dimension() / 2; }
   /// Radius (normalized units) below which a point counts as at the principal point.

@@ -107,22 +107,30 @@ def _timed_many(args, kwargs, threads: int) -> tuple:
     return time.perf_counter() - wall, time.process_time() - cpu
 
 
-def _pair_worker(tasks: int, barrier, queue) -> None:
-    args, kwargs = _many_tasks(tasks)
-    barrier.wait()
-    queue.put(_timed_many(args, kwargs, 1)[0])
-
-
-def _two_processes_s(tasks: int):
-    """Wall seconds of two independent processes, each running simulate_many of `tasks` tasks
-    on 1 thread, started together; None where fork is not available."""
+def _fork_context():
+    """multiprocessing's fork context, or None where fork is not available."""
     import multiprocessing
 
     if "fork" not in multiprocessing.get_all_start_methods():
         return None
-    context = multiprocessing.get_context("fork")
+    return multiprocessing.get_context("fork")
+
+
+def _pair_worker(args, kwargs, barrier, queue) -> None:
+    barrier.wait()
+    queue.put(_timed_many(args, kwargs, 1)[0])
+
+
+def _two_processes_s(args, kwargs):
+    """Wall seconds of two independent (forked) processes, each running simulate_many of the
+    same tasks on 1 thread, started together; None where fork is not available."""
+    context = _fork_context()
+    if context is None:
+        return None
     barrier, queue = context.Barrier(2), context.Queue()
-    workers = [context.Process(target=_pair_worker, args=(tasks, barrier, queue)) for _ in range(2)]
+    workers = [
+        context.Process(target=_pair_worker, args=(args, kwargs, barrier, queue)) for _ in range(2)
+    ]
     for worker in workers:
         worker.start()
     walls = [queue.get(), queue.get()]
@@ -139,11 +147,9 @@ def _busy(stop) -> None:
 def _under_load_s(args, kwargs, rounds: int):
     """Best wall seconds of simulate_many on 2 threads while one other process keeps a core busy
     (3 runnable threads on 2 cores: a fair share is 2/3 of the machine); None without fork."""
-    import multiprocessing
-
-    if "fork" not in multiprocessing.get_all_start_methods():
+    context = _fork_context()
+    if context is None:
         return None
-    context = multiprocessing.get_context("fork")
     stop = context.Event()
     hog = context.Process(target=_busy, args=(stop,))
     hog.start()
@@ -184,7 +190,7 @@ def simulate_many_figures(tasks: int = 1500, rounds: int = 9) -> dict:
             totals[threads][1] += cpu
             walls[threads] += wall
         ratios.append(2.0 * walls[1] / walls[2])
-        pair = _two_processes_s(half)
+        pair = _two_processes_s(args_1, kwargs)
         if pair is not None:
             pair_ratios.append(walls[1] / pair)  # 2 x (mean 1-thread wall) / pair wall
     loaded = _under_load_s(args_2, kwargs, max(1, rounds // 2))

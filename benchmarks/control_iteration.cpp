@@ -159,7 +159,7 @@ double control_iteration_us(Scheme scheme, int n_points, int repeats,
       f.set_desired_from_points(pd);
       return time_loop_us(repeats, [&](int i) {
         f.update(i % 2 ? pix_a : pix_b, i % 2 ? z_a : z_b);
-        return law.compute(f.control_matrix(), f.control_error()).twist_e(0);
+        return law.compute_partitioned(f.control_matrix(), f.control_error()).twist_e(0);
       });
     }
     case Scheme::kMoments: {

@@ -147,6 +147,25 @@ Raises
 ValueError
     Mismatched sizes or NaN/inf.
 )doc"))
+      .def("compute_partitioned", &ControlLaw::compute_partitioned, py::arg("L"), py::arg("e"),
+           named_errors, vs_doc(doc::ControlLaw::compute_partitioned, R"doc(
+Parameters
+----------
+L : array_like, shape (m + 2, 6)
+    The partitioned law's A, ``PartitionedIbvsFeatures.control_matrix`` (any matrix is
+    accepted: one not of that form takes the path of ``compute``).
+e : array_like, shape (m + 2,)
+    Its b, ``PartitionedIbvsFeatures.control_error``.
+
+Returns
+-------
+ControlOutput
+
+Raises
+------
+ValueError
+    Mismatched sizes or NaN/inf.
+)doc"))
       .def("compute_with_inverse", &ControlLaw::compute_with_inverse, py::arg("L_inverse"),
            py::arg("e"), named_errors, doc::ControlLaw::compute_with_inverse)
       .def("set_saturation", &ControlLaw::set_saturation, py::arg("max_linear_speed"),

@@ -257,6 +257,13 @@ inline constexpr char ctor[] = R"doc(`singular_threshold`: relative singular-val
 `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
 for none). Throws ValueError naming the argument otherwise.)doc";
 inline constexpr char compute[] = R"doc(Twist from L (m x 6) and e (m,).)doc";
+inline constexpr char compute_partitioned[] = R"doc(compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
+(PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
+faster: the pseudo-inverse by PseudoInverse::compute_partitioned, whose fast path solves
+the least squares of the 4 columns of J_xy alone (4 x 4 normal equations instead of
+6 x 6). The same twist, status, rank and condition number as compute(L, e), to rounding,
+for any L and e (a matrix not of the partitioned form takes compute's path), and the same
+errors.)doc";
 inline constexpr char compute_with_inverse[] = R"doc(Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
 (equal to that of L): Frobenius-norm bound, or exact SVD above the fast limit.)doc";
 inline constexpr char set_saturation[] = R"doc(Saturation limits (m/s, rad/s; > 0, +inf = none).)doc";
@@ -316,6 +323,18 @@ inline constexpr char ctor[] = R"doc(`relative_threshold` in [0, 1).
 `relative_threshold` in [0, 1); `fast_condition_limit` >= 1 (1: always the SVD path).)doc";
 inline constexpr char compute[] = R"doc(Factorises L (m x 6, m >= 1, finite); `exact` forces the SVD path. Throws
 ValueError otherwise.)doc";
+inline constexpr char compute_partitioned[] = R"doc(compute(L, exact) for the matrices of the partitioned law (PartitionedIbvsFeatures,
+Corke and Hutchinson 2001), faster; the same results as compute(L, exact), to rounding,
+for every L. Its form: L ((m + 2) x 6, m >= 4) whose last two rows each hold one non-zero
+entry, in two different columns p and q that are zero in every other row, so that L is
+block diagonal up to the order of its columns, [[J, 0], [0, D]] (J the m x 4 block of the
+other columns, D = diag(L(m, p), L(m + 1, q))). The Cholesky factor of L^t L is then that
+of J^t J (4 x 4) in J's columns and ``|D|`` in p and q: the fast path factorises J^t J alone,
+its kappa_F is sqrt(||U_J||_F^2 + ||D||_F^2) sqrt(||U_J^-1||_F^2 + ||D^-1||_F^2), the
+figure that compute(L) finds and compares with the fast limit, and L^+ b is J^+ b_top in
+J's columns and D^-1 b_bottom in p and q. Any other L, and any L of the form that the fast
+path cannot vouch for (kappa_F above the limit, a failed Cholesky, an entry of D or the
+norm of a column of J beyond 2^+-400, `exact`), goes to compute(L, exact) itself.)doc";
 inline constexpr char solve[] = R"doc(x = L^+ b for b of size m (the rows of the last compute). Throws on a size mismatch.)doc";
 inline constexpr char matrix[] = R"doc(The 6 x m matrix L^+ (allocates; not for the per-iteration path). Throws
 ValueError naming "L" if an entry of L^+ exceeds the largest double.)doc";
@@ -826,7 +845,8 @@ components are r_xy = -lambda J_xy^+ (e_points - J_z r_z / (-lambda)). control_m
 control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw::compute)
 gives exactly this twist: A = [[J_xy, 0], [0, c I_2]] and b = [e_points - J_z x_z; c x_z]
 (x_z the raw z components, c = ||J_xy||_F / 2 a scale that keeps A's conditioning that of
-J_xy). With an adaptive gain, lambda is evaluated at ||b||.
+J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
+(a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
 Degenerate configurations (collinear points: no polygon area; two points of the segment
 coincide) throw DegenerateFeature (a ValueError) naming the pixels; a Servo task

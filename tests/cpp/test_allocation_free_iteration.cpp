@@ -13,6 +13,7 @@
 #include "visualservo/control/control_law.hpp"
 #include "visualservo/control/pseudo_inverse.hpp"
 #include "visualservo/features/image_point_features.hpp"
+#include "visualservo/features/partitioned_ibvs_features.hpp"
 #include "visualservo/features/photometric_features.hpp"
 #include "visualservo/features/point_moment_features.hpp"
 #include "visualservo/features/points_with_depth_features.hpp"
@@ -91,6 +92,17 @@ TEST_F(AllocationFreeIteration, TheLawAndThePseudoInverse) {
     EXPECT_EQ(allocations_of([&](int) {
                 image.update(pix, z);
                 law.compute(image.interaction_matrix(), image.error());
+              }),
+              0)
+        << n_points;
+
+    // The partitioned law's fast path, alternating with compute on L.
+    vs::PartitionedIbvsFeatures partitioned(camera);
+    partitioned.set_desired_from_points(pd);
+    EXPECT_EQ(allocations_of([&](int) {
+                partitioned.update(pix, z);
+                law.compute_partitioned(partitioned.control_matrix(), partitioned.control_error());
+                law.compute(partitioned.interaction_matrix(), partitioned.error());
               }),
               0)
         << n_points;

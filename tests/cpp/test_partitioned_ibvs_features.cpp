@@ -7,6 +7,7 @@
 
 #include <Eigen/QR>
 #include <cmath>
+#include <limits>
 
 #include "servo_test_support.hpp"
 #include "visualservo/control/control_law.hpp"
@@ -110,6 +111,59 @@ TEST(PartitionedIbvsFeatures, ControlMatrixGivesThePartitionedLaw) {
     EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + expected.norm())) << trial;
     EXPECT_NEAR(wz, lambda * f.error()(n2), 1e-12);  // omega_z = lambda (theta_z - theta_z*)
   }
+}
+
+// ControlLaw::compute_partitioned, the law's fast path on A's block form: the twist, status,
+// rank and condition number of compute(A, b), with a saturation and an end effector, on random
+// poses of the cube and on the optical-axis rotation of a square (A's J_xy block then has
+// zero entries of its own).
+TEST(PartitionedIbvsFeatures, ComputePartitionedIsTheLawOnA) {
+  vs::Random r(17);
+  const vs::Pose eTc = vs::pose(Eigen::Vector3d(0.0, 0.01, 0.1), Eigen::Vector3d(0.1, 0.0, 0.3));
+  for (int trial = 0; trial < 40; ++trial) {
+    const bool square = trial % 4 == 0;
+    const vs::Points3 model = square ? vs::square(0.2) : vs::cube(0.1);
+    vs::PartitionedIbvsFeatures f(trial % 2 ? kCamera : kSquare);
+    const vs::Pose cdTo = vs::pose(Eigen::Vector3d(0.0, 0.0, 0.6), Eigen::Vector3d::Zero());
+    const vs::Pose cTo =
+        square ? vs::pose(Eigen::Vector3d(0.0, 0.0, 0.6), Eigen::Vector3d(0.0, 0.0, 0.5 * trial))
+               : vs::testing::random_cTo(r);
+    f.set_desired_from_points(
+        vs::transform_points(square ? cdTo : vs::testing::random_cTo(r), model));
+    f.update_from_points(vs::transform_points(cTo, model));
+    vs::ControlLaw plain{vs::AdaptiveGain(4.0, 0.4, 30.0)}, block{vs::AdaptiveGain(4.0, 0.4, 30.0)};
+    for (vs::ControlLaw* law : {&plain, &block}) {
+      law->set_saturation(0.3, 0.5);
+      law->set_eTc(eTc);
+    }
+    const vs::ControlOutput a = plain.compute(f.control_matrix(), f.control_error());
+    const vs::ControlOutput b = block.compute_partitioned(f.control_matrix(), f.control_error());
+    EXPECT_FALSE(b.used_svd) << trial;
+    EXPECT_EQ(b.used_svd, a.used_svd) << trial;
+    EXPECT_EQ(b.status, a.status) << trial;
+    EXPECT_EQ(b.rank, a.rank) << trial;
+    EXPECT_NEAR(b.condition_number, a.condition_number, 1e-13 * a.condition_number) << trial;
+    EXPECT_EQ(b.gain, a.gain) << trial;
+    EXPECT_EQ(b.saturation_scale == 1.0, a.saturation_scale == 1.0) << trial;
+    EXPECT_NEAR(b.saturation_scale, a.saturation_scale, 1e-14) << trial;
+    EXPECT_LE((b.twist - a.twist).cwiseAbs().maxCoeff(), 1e-15 * a.twist.cwiseAbs().maxCoeff())
+        << trial;
+    EXPECT_LE((b.twist_e - a.twist_e).cwiseAbs().maxCoeff(),
+              1e-15 * a.twist_e.cwiseAbs().maxCoeff())
+        << trial;
+  }
+  // The same errors as compute.
+  vs::PartitionedIbvsFeatures f(kCamera);
+  f.set_desired_from_points(vs::transform_points(vs::testing::random_cTo(r), vs::cube(0.1)));
+  f.update_from_points(vs::transform_points(vs::testing::random_cTo(r), vs::cube(0.1)));
+  vs::ControlLaw law;
+  Eigen::VectorXd b = f.control_error();
+  EXPECT_THROW(law.compute_partitioned(f.control_matrix(), b.head(17)), std::invalid_argument);
+  b(3) = std::nan("");
+  EXPECT_THROW(law.compute_partitioned(f.control_matrix(), b), std::invalid_argument);
+  vs::InteractionMatrix A = f.control_matrix();
+  A(16, 5) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(law.compute_partitioned(A, f.control_error()), std::invalid_argument);
 }
 
 namespace {

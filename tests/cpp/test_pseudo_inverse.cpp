@@ -3,6 +3,10 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "visualservo/control/pseudo_inverse.hpp"
 #include "visualservo/core/random.hpp"
@@ -122,4 +126,142 @@ TEST(PseudoInverse, RejectsBadInput) {
   EXPECT_THROW(p.solve(Eigen::VectorXd::Zero(7), x), std::invalid_argument);
   EXPECT_THROW(vs::PseudoInverse(-1.0), std::invalid_argument);
   EXPECT_THROW(vs::PseudoInverse(1.0), std::invalid_argument);
+}
+
+namespace {
+// A matrix of the partitioned law's form, [[J, 0], [0, D]] up to the order of the columns: J
+// (m x 4) random in the columns other than p and q, D(p) in row m, D(q) in row m + 1.
+vs::InteractionMatrix partitioned_form(vs::Random& r, Eigen::Index m, int p, int q, double Dp,
+                                       double Dq) {
+  vs::InteractionMatrix L = vs::InteractionMatrix::Zero(m + 2, 6);
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (j != p && j != q) L(i, j) = r.uniform_symmetric(100.0);
+  L(m, p) = Dp;
+  L(m + 1, q) = Dq;
+  return L;
+}
+
+// Everything a caller reads after compute: the same path, rank, condition number, solution
+// and matrix (the solution to a relative 1e-15: the fast path takes compute's steps on J's
+// columns, whose other terms are exact zeros).
+void expect_same_as_compute(const vs::InteractionMatrix& L, const Eigen::VectorXd& b,
+                            const std::string& what) {
+  vs::PseudoInverse plain, block;
+  plain.compute(L);
+  block.compute_partitioned(L);
+  EXPECT_EQ(block.used_svd(), plain.used_svd()) << what;
+  EXPECT_EQ(block.rank(), plain.rank()) << what;
+  if (std::isinf(plain.condition_number())) {
+    EXPECT_TRUE(std::isinf(block.condition_number())) << what;
+  } else {
+    EXPECT_NEAR(block.condition_number(), plain.condition_number(),
+                1e-13 * plain.condition_number())
+        << what;
+  }
+  EXPECT_EQ(block.singular_values(), plain.singular_values()) << what;
+  vs::Vector6d x_plain, x_block;
+  plain.solve(b, x_plain);
+  block.solve(b, x_block);
+  EXPECT_LE((x_block - x_plain).cwiseAbs().maxCoeff(), 1e-15 * x_plain.cwiseAbs().maxCoeff())
+      << what << "\n"
+      << x_block.transpose() << "\n"
+      << x_plain.transpose();
+  const Eigen::MatrixXd P = block.matrix(), ref = reference(L);
+  EXPECT_LE((P - plain.matrix()).cwiseAbs().maxCoeff(), 1e-15 * ref.cwiseAbs().maxCoeff()) << what;
+  // The reference to the accuracy of the path: kappa^2 eps on the fast one (kappa_F <= 1e4).
+  const double kappa = std::isfinite(plain.condition_number()) ? plain.condition_number() : 1.0;
+  const double accuracy = plain.used_svd() ? 1e-11 : 1e-11 + 10.0 * kappa * kappa * 1e-16;
+  EXPECT_LE((P - ref).cwiseAbs().maxCoeff(), accuracy * ref.cwiseAbs().maxCoeff()) << what;
+}
+}  // namespace
+
+// compute_partitioned: the partitioned law's A (PartitionedIbvsFeatures) for every pair of
+// columns (p, q) and several row counts, against compute and against the reference
+// pseudo-inverse; the fast path's condition number is compute's kappa_F.
+TEST(PseudoInverse, PartitionedFormMatchesCompute) {
+  vs::Random r(12);
+  for (Eigen::Index m : {4, 5, 8, 20}) {
+    for (int p = 0; p < 6; ++p) {
+      for (int q = 0; q < 6; ++q) {
+        if (p == q) continue;
+        const vs::InteractionMatrix L =
+            partitioned_form(r, m, p, q, r.uniform_symmetric(50.0), -(1.0 + 29.0 * r.uniform()));
+        Eigen::VectorXd b(m + 2);
+        for (Eigen::Index i = 0; i < m + 2; ++i) b(i) = r.uniform_symmetric(1.0);
+        const std::string what =
+            "m " + std::to_string(m) + " p " + std::to_string(p) + " q " + std::to_string(q);
+        vs::PseudoInverse block;
+        block.compute_partitioned(L);
+        EXPECT_FALSE(block.used_svd()) << what;
+        EXPECT_EQ(block.rank(), 6) << what;
+        expect_same_as_compute(L, b, what);
+      }
+    }
+  }
+}
+
+// The cases the fast path cannot vouch for, and matrices not of the form, take compute's path:
+// the same results; bad input the same errors.
+TEST(PseudoInverse, PartitionedFallsBackToCompute) {
+  vs::Random r(13);
+  const Eigen::Index m = 8;
+  Eigen::VectorXd b(m + 2);
+  for (Eigen::Index i = 0; i < m + 2; ++i) b(i) = r.uniform_symmetric(1.0);
+  const vs::InteractionMatrix base = partitioned_form(r, m, 5, 2, 40.0, 40.0);
+  struct Case {
+    std::string name;
+    vs::InteractionMatrix L;
+    bool svd;  // compute takes its SVD path
+  };
+  std::vector<Case> cases;
+  cases.push_back({"random", random_matrix(r, m + 2), false});
+  vs::InteractionMatrix L = base;
+  L(3, 5) = 1e-3;  // column p not zero in J's rows
+  cases.push_back({"column p", L, false});
+  L = base;
+  L(m, 0) = 2.0;  // two entries in row m
+  cases.push_back({"row m", L, false});
+  L = base;
+  L(m + 1, 2) = 0.0, L(m + 1, 5) = 3.0;  // rows m and m + 1 in the same column
+  cases.push_back({"same column", L, true});
+  L = base;
+  L.col(4) = 2.0 * L.col(1) - L.col(3);  // J of rank 3: A of rank 5
+  cases.push_back({"rank 5", L, true});
+  L = base;
+  L.col(4) = 2.0 * L.col(1) - L.col(3) + 1e-7 * L.col(0);  // kappa_F above 1e4
+  cases.push_back({"ill-conditioned", L, true});
+  L = base;
+  L(m, 5) = 1e-2;  // D against J: kappa_F above 1e4 (its singular value above the threshold)
+  cases.push_back({"small D", L, true});
+  L = base * 1e125;  // entries beyond 2^400 (compute scales them)
+  cases.push_back({"huge", L, false});
+  L = base * 1e-125;
+  cases.push_back({"tiny", L, false});
+  L = base;
+  L.col(0) *= 1e-123;  // one column of J below 2^-400 in norm
+  cases.push_back({"tiny column", L, true});
+  L = vs::InteractionMatrix::Zero(m + 2, 6);
+  cases.push_back({"zero", L, true});
+  for (const Case& c : cases) {
+    vs::PseudoInverse plain;
+    plain.compute(c.L);
+    EXPECT_EQ(plain.used_svd(), c.svd) << c.name;
+    expect_same_as_compute(c.L, b, c.name);
+  }
+  vs::PseudoInverse block;
+  for (const auto& [row, col] : {std::pair<int, int>{2, 1}, {2, 5}, {m, 5}, {m + 1, 2}, {m, 0}}) {
+    L = base;
+    L(row, col) = std::nan("");
+    EXPECT_THROW(block.compute_partitioned(L), std::invalid_argument) << row << " " << col;
+    L(row, col) = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(block.compute_partitioned(L), std::invalid_argument) << row << " " << col;
+  }
+  block.compute_partitioned(base);
+  vs::Vector6d x;
+  EXPECT_THROW(block.solve(Eigen::VectorXd::Zero(m), x), std::invalid_argument);
+  // A compute after the fast path forgets it.
+  const vs::InteractionMatrix other = random_matrix(r, m + 2);
+  block.compute(other);
+  EXPECT_LT((block.matrix() - reference(other)).cwiseAbs().maxCoeff(), 1e-11);
 }

@@ -48,6 +48,9 @@ V6 = np.array([0.01, -0.02, 0.03, 0.04, -0.05, 0.06])
 V3 = np.array([0.1, -0.2, 0.3])
 L8 = np.vstack([vs.pixel_point_interaction(CAM, u, v, z) for (u, v), z in zip(PIX, Z)])
 E8 = (PIX - PIXD).reshape(-1)
+A10 = np.zeros((10, 6))  # the partitioned law's form: J_xy, then one entry in each last row
+A10[:8, [0, 1, 3, 4]] = L8[:, [0, 1, 3, 4]]
+A10[8, 5] = A10[9, 2] = 400.0
 Q6 = np.zeros(6)
 TIMES = np.array([0.0, 0.5, 1.0])
 LIMITS = vs.JointLimits(-np.ones(6), np.ones(6), np.ones(6))
@@ -258,6 +261,13 @@ ENTRIES: list[Entry] = [
         inf_ok=("condition_limit",),
     ),
     method("ControlLaw.compute", lambda: vs.ControlLaw(0.5), "compute", L=L8, e=E8),
+    method(
+        "ControlLaw.compute_partitioned",
+        lambda: vs.ControlLaw(0.5),
+        "compute_partitioned",
+        L=A10,
+        e=np.ones(10),
+    ),
     method(
         "ControlLaw.compute_with_inverse",
         lambda: vs.ControlLaw(0.5),

@@ -135,6 +135,11 @@ CALLS = [
     ("StereoRig.disparity_features", RIG.disparity_features, dict(left=LEFT, right=RIGHT)),
     ("ControlLaw.compute", vs.ControlLaw(0.5).compute, dict(L=np.eye(8, 6), e=np.ones(8))),
     (
+        "ControlLaw.compute_partitioned",
+        vs.ControlLaw(0.5).compute_partitioned,
+        dict(L=np.eye(10, 6), e=np.ones(10)),
+    ),
+    (
         "ControlLaw.compute_with_inverse",
         vs.ControlLaw(0.5).compute_with_inverse,
         dict(L_inverse=np.eye(6), e=V6),

@@ -118,6 +118,13 @@ def test_partitioned_law_is_the_explicit_partition():
     expected = np.array([rxy[0], rxy[1], vz, rxy[2], rxy[3], wz])
     twist = vs.ControlLaw(lam).compute(f.control_matrix, f.control_error).twist
     np.testing.assert_allclose(twist, expected, atol=1e-9)
+    # The law's fast path on A's block form (the Servo's): the same output.
+    law, fast = vs.ControlLaw(lam), vs.ControlLaw(lam)
+    plain = law.compute(f.control_matrix, f.control_error)
+    out = fast.compute_partitioned(f.control_matrix, f.control_error)
+    np.testing.assert_allclose(out.twist, plain.twist, rtol=0, atol=1e-15 * np.abs(twist).max())
+    assert (out.status, out.rank, out.used_svd) == (plain.status, plain.rank, plain.used_svd)
+    assert out.condition_number == pytest.approx(plain.condition_number, rel=1e-13)
     assert f.control_matrix.shape == (18, 6) and f.control_error.shape == (18,)
     i, j = f.segment
     assert 0 <= i < j < 8 and f.hull_size >= 3 and f.area > 0 and f.desired_area > 0

@@ -61,6 +61,17 @@ void ControlLaw::set_eTc(const Pose& eTc) {
 
 const ControlOutput& ControlLaw::compute(const Eigen::Ref<const InteractionMatrix>& L,
                                          const Eigen::Ref<const Eigen::VectorXd>& e) {
+  return compute_least_squares(L, e, false);
+}
+
+const ControlOutput& ControlLaw::compute_partitioned(const Eigen::Ref<const InteractionMatrix>& L,
+                                                     const Eigen::Ref<const Eigen::VectorXd>& e) {
+  return compute_least_squares(L, e, true);
+}
+
+const ControlOutput& ControlLaw::compute_least_squares(const Eigen::Ref<const InteractionMatrix>& L,
+                                                       const Eigen::Ref<const Eigen::VectorXd>& e,
+                                                       bool partitioned) {
   if (e.size() != L.rows()) {
     std::ostringstream os;
     os << "has size " << e.size() << " but L has " << L.rows() << " rows";
@@ -68,7 +79,11 @@ const ControlOutput& ControlLaw::compute(const Eigen::Ref<const InteractionMatri
   }
   if (!all_finite(e)) fail_argument("e", "contains NaN or inf");
   const double error_norm = checked_error_norm(e);
-  pinv_.compute(L);
+  if (partitioned) {
+    pinv_.compute_partitioned(L);
+  } else {
+    pinv_.compute(L);
+  }
   Vector6d x;
   pinv_.solve(e, x);
   out_.error_norm = error_norm;

@@ -96,6 +96,7 @@ double finite_largest_magnitude(const Eigen::Ref<const InteractionMatrix>& L) {
 void PseudoInverse::compute(const Eigen::Ref<const InteractionMatrix>& L, bool exact) {
   const Eigen::Index m = L.rows();
   if (m < 1) fail_argument("L", "has no rows");
+  partitioned_ = false;
   // One pass for both: the largest |entry|, and whether every entry is finite.
   const double largest = finite_largest_magnitude(L);
   if (!(largest <= std::numeric_limits<double>::max())) fail_argument("L", "contains NaN or inf");
@@ -273,6 +274,161 @@ void upper_inverse(const Matrix6d& U, Matrix6d& X) {
 
 }  // namespace
 
+namespace {
+// The index of the lowest set bit of a non-zero mask of 6 bits.
+int lowest_bit(unsigned mask) {
+  int j = 0;
+  while (!(mask & 1u)) mask >>= 1, ++j;
+  return j;
+}
+}  // namespace
+
+void PseudoInverse::compute_partitioned(const Eigen::Ref<const InteractionMatrix>& L, bool exact) {
+  if (!exact && fast_limit_ > 1.0 && L.rows() >= 6 && factorise_partitioned(L)) return;
+  compute(L, exact);
+}
+
+bool PseudoInverse::factorise_partitioned(const Eigen::Ref<const InteractionMatrix>& L) {
+  const Eigen::Index m = L.rows() - 2;  // the rows of J
+  // The form: one non-zero entry in each of the last two rows (a NaN counts as non-zero, so
+  // that compute finds it and names it), in two columns p != q, zero in the other rows.
+  unsigned row_p = 0, row_q = 0;  // bit j: entry j of row m (m + 1) is not zero
+  for (int j = 0; j < 6; ++j) {
+    row_p |= static_cast<unsigned>(L(m, j) != 0.0) << j;
+    row_q |= static_cast<unsigned>(L(m + 1, j) != 0.0) << j;
+  }
+  if (row_p == 0 || (row_p & (row_p - 1)) != 0 || row_q == 0 || (row_q & (row_q - 1)) != 0 ||
+      row_p == row_q) {
+    return false;
+  }
+  const int p = lowest_bit(row_p), q = lowest_bit(row_q);
+  const double* lp = L.col(p).data();
+  const double* lq = L.col(q).data();
+  double others = 0.0;  // 0 iff columns p and q are zero in J's rows (NaN otherwise too)
+  for (Eigen::Index k = 0; k < m; ++k) others += std::abs(lp[k]) + std::abs(lq[k]);
+  if (!(others == 0.0)) return false;
+  const double Dp = L(m, p), Dq = L(m + 1, q);
+  // compute's scale rule for D (the entries of J: below, by J^t J's diagonal).
+  for (const double d : {Dp, Dq}) {
+    if (!(std::abs(d) <= kScaleAbove && std::abs(d) >= kScaleBelow)) return false;
+  }
+  int c[4];  // J's columns, increasing
+  unsigned rest = 0x3Fu & ~(row_p | row_q);
+  for (int j = 0; j < 4; ++j, rest &= rest - 1) c[j] = lowest_bit(rest);
+  if (J_rows_.rows() != m) J_rows_.resize(m, 4);
+  // N = J^t J, each entry summed in the order k = 0, 1, ... from 0 (the arithmetic of
+  // normal_matrix: the bits of compute(L)'s entries, to which L's zero rows add nothing), and
+  // J copied row by row for solve.
+  const double* j0 = L.col(c[0]).data();
+  const double* j1 = L.col(c[1]).data();
+  const double* j2 = L.col(c[2]).data();
+  const double* j3 = L.col(c[3]).data();
+  double* rows = J_rows_.data();
+  double N[4][4];
+#if defined(__SSE2__)
+  __m128d a00 = _mm_setzero_pd(), a01 = a00, a10 = a00, a11 = a00, a21 = a00, a31 = a00;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const __m128d p0 = _mm_loadh_pd(_mm_load_sd(j0 + k), j1 + k);
+    const __m128d p1 = _mm_loadh_pd(_mm_load_sd(j2 + k), j3 + k);
+    _mm_storeu_pd(rows + 4 * k, p0);
+    _mm_storeu_pd(rows + 4 * k + 2, p1);
+    const __m128d b0 = _mm_unpacklo_pd(p0, p0), b1 = _mm_unpackhi_pd(p0, p0);
+    const __m128d b2 = _mm_unpacklo_pd(p1, p1), b3 = _mm_unpackhi_pd(p1, p1);
+    a00 = _mm_add_pd(a00, _mm_mul_pd(b0, p0));
+    a01 = _mm_add_pd(a01, _mm_mul_pd(b0, p1));
+    a10 = _mm_add_pd(a10, _mm_mul_pd(b1, p0));
+    a11 = _mm_add_pd(a11, _mm_mul_pd(b1, p1));
+    a21 = _mm_add_pd(a21, _mm_mul_pd(b2, p1));
+    a31 = _mm_add_pd(a31, _mm_mul_pd(b3, p1));
+  }
+  double lower[2];  // N(1, 0), N(3, 2): the entries of the pairs below the diagonal
+  _mm_storeu_pd(&N[0][0], a00), _mm_storeu_pd(&N[0][2], a01);
+  _mm_storel_pd(&lower[0], a10), _mm_storeh_pd(&N[1][1], a10), _mm_storeu_pd(&N[1][2], a11);
+  _mm_storeu_pd(&N[2][2], a21);
+  _mm_storel_pd(&lower[1], a31), _mm_storeh_pd(&N[3][3], a31);
+#else
+  const double* cols[4] = {j0, j1, j2, j3};
+  for (Eigen::Index k = 0; k < m; ++k) {
+    for (int j = 0; j < 4; ++j) rows[4 * k + j] = cols[j][k];
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i; j < 4; ++j) {
+      double sum = 0.0;
+      for (Eigen::Index k = 0; k < m; ++k) sum += cols[i][k] * cols[j][k];
+      N[i][j] = sum;
+    }
+  }
+#endif
+  // compute's scale rule for J: a column whose squared norm is beyond 2^+-800 (an entry beyond
+  // 2^400, or all below 2^-400 times the root of m), NaN or inf goes to compute.
+  for (int j = 0; j < 4; ++j) {
+    if (!(N[j][j] <= kScaleAbove * kScaleAbove && N[j][j] >= kScaleBelow * kScaleBelow)) {
+      return false;
+    }
+  }
+  // The steps of cholesky_upper and upper_inverse on J's columns: the entries of compute(L)'s
+  // factors in those columns (their other terms are products with exact zeros).
+  double U[4][4], X[4][4];
+  VS_UNROLL
+  for (int k = 0; k < 4; ++k) {
+    double pivot = N[k][k];
+    VS_UNROLL
+    for (int j = 0; j < k; ++j) pivot -= U[j][k] * U[j][k];
+    if (!(pivot > 0.0)) return false;
+    const double d = std::sqrt(pivot);
+    U[k][k] = d;
+    VS_UNROLL
+    for (int i = k + 1; i < 4; ++i) {
+      double x = N[k][i];
+      VS_UNROLL
+      for (int j = 0; j < k; ++j) x -= U[j][k] * U[j][i];
+      U[k][i] = x / d;
+    }
+  }
+  VS_UNROLL
+  for (int i = 3; i >= 0; --i) {
+    X[i][i] = 1.0 / U[i][i];
+    VS_UNROLL
+    for (int j = i + 1; j < 4; ++j) {
+      double x = 0.0;
+      VS_UNROLL
+      for (int k = i + 1; k <= j; ++k) x -= U[i][k] * X[k][j];
+      X[i][j] = x / U[i][i];
+    }
+  }
+  // |D| as cholesky_upper finds it, sqrt(D^2), and its inverse.
+  const double dp = std::sqrt(Dp * Dp), dq = std::sqrt(Dq * Dq);
+  const double ip = 1.0 / dp, iq = 1.0 / dq;
+  double u2 = dp * dp + dq * dq, x2 = ip * ip + iq * iq;
+  VS_UNROLL
+  for (int i = 0; i < 4; ++i) {
+    VS_UNROLL
+    for (int j = i; j < 4; ++j) u2 += U[i][j] * U[i][j], x2 += X[i][j] * X[i][j];
+  }
+  const double kappa = std::sqrt(u2) * std::sqrt(x2);
+  if (!(std::isfinite(kappa) && kappa <= fast_limit_)) return false;
+  VS_UNROLL
+  for (int i = 0; i < 4; ++i) {
+    VS_UNROLL
+    for (int j = i; j < 4; ++j) U_inverse_(i, j) = X[i][j];
+    block_columns_[i] = c[i];
+  }
+  rows_ = L.rows();
+  block_p_ = p;
+  block_q_ = q;
+  block_p_value_ = Dp;
+  block_q_value_ = Dq;
+  block_inverse_p_ = ip;
+  block_inverse_q_ = iq;
+  partitioned_ = true;
+  scale_exponent_ = 0;
+  used_svd_ = false;
+  rank_ = 6;
+  condition_ = kappa;
+  sigma_.setZero();
+  return true;
+}
+
 void PseudoInverse::factorise(const Eigen::Ref<const InteractionMatrix>& L, bool exact) {
   const Eigen::Index m = L.rows();
   rows_ = m;
@@ -403,6 +559,48 @@ void PseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& 
     std::ostringstream os;
     os << "has size " << b.size() << " but L has " << rows_ << " rows";
     fail_argument("e", os.str());
+  }
+  if (partitioned_) {
+    // The steps of the m >= 6 path below on J's columns (4 x 4 U^-1) and on p and q; g = J^t
+    // b_top summed in the order k = 0, 1, ... from 0 as in transposed_product.
+    const Eigen::Index m = rows_ - 2;
+    const double* bk = b.data();
+    const double* rows = J_rows_.data();
+    double g[4], h[4];
+#if defined(__SSE2__)
+    __m128d g0 = _mm_setzero_pd(), g1 = g0;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const __m128d y = _mm_set1_pd(bk[k]);
+      g0 = _mm_add_pd(g0, _mm_mul_pd(_mm_loadu_pd(rows + 4 * k), y));
+      g1 = _mm_add_pd(g1, _mm_mul_pd(_mm_loadu_pd(rows + 4 * k + 2), y));
+    }
+    _mm_storeu_pd(g, g0);
+    _mm_storeu_pd(g + 2, g1);
+#else
+    for (int j = 0; j < 4; ++j) {
+      double sum = 0.0;
+      for (Eigen::Index k = 0; k < m; ++k) sum += rows[4 * k + j] * bk[k];
+      g[j] = sum;
+    }
+#endif
+    VS_UNROLL
+    for (int i = 0; i < 4; ++i) {  // h = U^-t g
+      double sum = 0.0;
+      VS_UNROLL
+      for (int k = 0; k <= i; ++k) sum += U_inverse_(k, i) * g[k];
+      h[i] = sum;
+    }
+    VS_UNROLL
+    for (int i = 0; i < 4; ++i) {  // x = U^-1 h
+      double sum = 0.0;
+      VS_UNROLL
+      for (int k = i; k < 4; ++k) sum += U_inverse_(i, k) * h[k];
+      x(block_columns_[i]) = sum;
+    }
+    // The last two rows' columns: g = D b_bottom, h = g / |D|, x = h / |D|.
+    x(block_p_) = block_inverse_p_ * (block_inverse_p_ * (block_p_value_ * bk[m]));
+    x(block_q_) = block_inverse_q_ * (block_inverse_q_ * (block_q_value_ * bk[m + 1]));
+    return;
   }
   if (!used_svd_) {
     if (rows_ >= 6) {

@@ -50,6 +50,8 @@ class Servo::Task {
   /// and e (the partitioned law): A, else nullptr (then the law uses L and e).
   virtual const InteractionMatrix* control_matrix() const { return nullptr; }
   virtual const Eigen::VectorXd* control_error() const { return nullptr; }
+  /// True if A is of the partitioned law's block form (ControlLaw::compute_partitioned).
+  virtual bool partitioned_law() const { return false; }
 };
 
 namespace {
@@ -134,6 +136,7 @@ class PartitionedTask final : public Servo::Task {
   const FeatureBase* features() const override { return &f_; }
   const InteractionMatrix* control_matrix() const override { return &f_.control_matrix(); }
   const Eigen::VectorXd* control_error() const override { return &f_.control_error(); }
+  bool partitioned_law() const override { return true; }
 
  private:
   PartitionedIbvsFeatures f_;
@@ -772,8 +775,10 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     const Matrix6d* L_inverse = task_->interaction_matrix_inverse();
     const InteractionMatrix* A = task_->control_matrix();  // features-a: the partitioned law
     const ControlOutput& out = L_inverse ? law_.compute_with_inverse(*L_inverse, f.error())
-                               : A       ? law_.compute(*A, *task_->control_error())
-                                         : law_.compute(f.interaction_matrix(), f.error());
+                               : A && task_->partitioned_law()
+                                   ? law_.compute_partitioned(*A, *task_->control_error())
+                               : A ? law_.compute(*A, *task_->control_error())
+                                   : law_.compute(f.interaction_matrix(), f.error());
     output_.error_norm = out.error_norm;
     output_.gain = out.gain;
     output_.condition_number = out.condition_number;

@@ -1291,7 +1291,8 @@ class PartitionedIbvsFeatures(FeatureBase):
     control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw::compute)
     gives exactly this twist: A = [[J_xy, 0], [0, c I_2]] and b = [e_points - J_z x_z; c x_z]
     (x_z the raw z components, c = ||J_xy||_F / 2 a scale that keeps A's conditioning that of
-    J_xy). With an adaptive gain, lambda is evaluated at ||b||.
+    J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
+    (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
     Degenerate configurations (collinear points: no polygon area; two points of the segment
     coincide) throw DegenerateFeature (a ValueError) naming the pixels; a Servo task
@@ -2154,6 +2155,35 @@ class ControlLaw:
         ----------
         L : array_like, shape (m, 6)
         e : array_like, shape (m,)
+
+        Returns
+        -------
+        ControlOutput
+
+        Raises
+        ------
+        ValueError
+            Mismatched sizes or NaN/inf.
+        """
+    def compute_partitioned(
+        self, L: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike
+    ) -> ControlOutput:
+        """
+        compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
+        (PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
+        faster: the pseudo-inverse by PseudoInverse::compute_partitioned, whose fast path solves
+        the least squares of the 4 columns of J_xy alone (4 x 4 normal equations instead of
+        6 x 6). The same twist, status, rank and condition number as compute(L, e), to rounding,
+        for any L and e (a matrix not of the partitioned form takes compute's path), and the same
+        errors.
+
+        Parameters
+        ----------
+        L : array_like, shape (m + 2, 6)
+            The partitioned law's A, ``PartitionedIbvsFeatures.control_matrix`` (any matrix is
+            accepted: one not of that form takes the path of ``compute``).
+        e : array_like, shape (m + 2,)
+            Its b, ``PartitionedIbvsFeatures.control_error``.
 
         Returns
         -------

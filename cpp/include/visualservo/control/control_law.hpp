@@ -87,6 +87,15 @@ class ControlLaw {
   /// Twist from L (m x 6) and e (m,).
   const ControlOutput& compute(const Eigen::Ref<const InteractionMatrix>& L,
                                const Eigen::Ref<const Eigen::VectorXd>& e);
+  /// compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
+  /// (PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
+  /// faster: the pseudo-inverse by PseudoInverse::compute_partitioned, whose fast path solves
+  /// the least squares of the 4 columns of J_xy alone (4 x 4 normal equations instead of
+  /// 6 x 6). The same twist, status, rank and condition number as compute(L, e), to rounding,
+  /// for any L and e (a matrix not of the partitioned form takes compute's path), and the same
+  /// errors.
+  const ControlOutput& compute_partitioned(const Eigen::Ref<const InteractionMatrix>& L,
+                                           const Eigen::Ref<const Eigen::VectorXd>& e);
   /// Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
   /// (equal to that of L): Frobenius-norm bound, or exact SVD above the fast limit.
   const ControlOutput& compute_with_inverse(const Matrix6d& L_inverse,
@@ -112,6 +121,9 @@ class ControlLaw {
   std::string repr() const;
 
  private:
+  const ControlOutput& compute_least_squares(const Eigen::Ref<const InteractionMatrix>& L,
+                                             const Eigen::Ref<const Eigen::VectorXd>& e,
+                                             bool partitioned);
   void finish(const Vector6d& raw_twist, double lambda);
   void overflow();
 

@@ -48,6 +48,19 @@ class PseudoInverse {
   /// Factorises L (m x 6, m >= 1, finite); `exact` forces the SVD path. Throws
   /// std::invalid_argument otherwise.
   void compute(const Eigen::Ref<const InteractionMatrix>& L, bool exact = false);
+  /// compute(L, exact) for the matrices of the partitioned law (PartitionedIbvsFeatures,
+  /// Corke and Hutchinson 2001), faster; the same results as compute(L, exact), to rounding,
+  /// for every L. Its form: L ((m + 2) x 6, m >= 4) whose last two rows each hold one non-zero
+  /// entry, in two different columns p and q that are zero in every other row, so that L is
+  /// block diagonal up to the order of its columns, [[J, 0], [0, D]] (J the m x 4 block of the
+  /// other columns, D = diag(L(m, p), L(m + 1, q))). The Cholesky factor of L^t L is then that
+  /// of J^t J (4 x 4) in J's columns and |D| in p and q: the fast path factorises J^t J alone,
+  /// its kappa_F is sqrt(||U_J||_F^2 + ||D||_F^2) sqrt(||U_J^-1||_F^2 + ||D^-1||_F^2), the
+  /// figure that compute(L) finds and compares with the fast limit, and L^+ b is J^+ b_top in
+  /// J's columns and D^-1 b_bottom in p and q. Any other L, and any L of the form that the fast
+  /// path cannot vouch for (kappa_F above the limit, a failed Cholesky, an entry of D or the
+  /// norm of a column of J beyond 2^+-400, `exact`), goes to compute(L, exact) itself.
+  void compute_partitioned(const Eigen::Ref<const InteractionMatrix>& L, bool exact = false);
   /// x = L^+ b for b of size m (the rows of the last compute). Throws on a size mismatch.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& x);
   /// The 6 x m matrix L^+ (allocates; not for the per-iteration path). Throws
@@ -74,6 +87,9 @@ class PseudoInverse {
   void factorise(const Eigen::Ref<const InteractionMatrix>& L, bool exact);
   // The fast path for m < 6 rows; false when it cannot vouch for L (the SVD path then).
   bool factorise_few_rows(const Eigen::Ref<const InteractionMatrix>& L);
+  // The fast path of compute_partitioned; false when L is not of the form or the path cannot
+  // vouch for it (compute then).
+  bool factorise_partitioned(const Eigen::Ref<const InteractionMatrix>& L);
   void compute_svd(const Eigen::Ref<const InteractionMatrix>& L);
   void unscale(Vector6d& x) const;
 
@@ -85,12 +101,20 @@ class PseudoInverse {
   int scale_exponent_ = 0;    // k of 2^k L (0: not scaled)
   InteractionMatrix scaled_;  // 2^k L when scaled
   InteractionMatrix L_;       // fast path: L (m >= 6; its columns contiguous), D L (m < 6)
-  Matrix6d U_inverse_;        // inverse Cholesky factor (fast path)
-  Matrix6d scaled_rows_;      // D L, rows of unit norm (fast path, m < 6)
-  Vector6d row_scale_;        // D (fast path, m < 6)
-  InteractionMatrix qr_;      // Householder vectors below the diagonal, R above
-  Vector6d tau_;              // Householder coefficients
-  Eigen::VectorXd b_ws_;      // Q^t b
+  // compute_partitioned's fast path: J (m x 4) row by row, its columns of L (increasing), the
+  // columns p and q of the last two rows, D and 1 / |D| (U^-1 in p and q).
+  bool partitioned_ = false;
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> J_rows_;
+  int block_columns_[4] = {0, 1, 3, 4};
+  int block_p_ = 5, block_q_ = 2;
+  double block_p_value_ = 0.0, block_q_value_ = 0.0;
+  double block_inverse_p_ = 0.0, block_inverse_q_ = 0.0;
+  Matrix6d U_inverse_;    // inverse Cholesky factor (fast path)
+  Matrix6d scaled_rows_;  // D L, rows of unit norm (fast path, m < 6)
+  Vector6d row_scale_;    // D (fast path, m < 6)
+  InteractionMatrix qr_;  // Householder vectors below the diagonal, R above
+  Vector6d tau_;          // Householder coefficients
+  Eigen::VectorXd b_ws_;  // Q^t b
   Vector6d sigma_, sigma_inverse_;
   Eigen::JacobiSVD<Matrix6d> svd_;
 };

@@ -36,7 +36,8 @@ namespace visualservo {
 /// control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw::compute)
 /// gives exactly this twist: A = [[J_xy, 0], [0, c I_2]] and b = [e_points - J_z x_z; c x_z]
 /// (x_z the raw z components, c = ||J_xy||_F / 2 a scale that keeps A's conditioning that of
-/// J_xy). With an adaptive gain, lambda is evaluated at ||b||.
+/// J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
+/// (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 ///
 /// Degenerate configurations (collinear points: no polygon area; two points of the segment
 /// coincide) throw DegenerateFeature (a std::invalid_argument) naming the pixels; a Servo task

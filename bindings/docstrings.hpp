@@ -248,8 +248,9 @@ max_angular_speed (direction kept), and moved to the end effector through eTc.
 Pseudo-inverse by QR + SVD with a relative singular-value threshold: singular directions are
 dropped and reported (status kSingular), never inverted into huge or NaN velocities.
 
-Per iteration: law.compute(f.interaction_matrix(), f.error()) or
-law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()); no heap allocation
+Per iteration: law.compute(f.interaction_matrix(), f.error()),
+law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()) or, for partitioned
+IBVS, law.compute_partitioned(f.control_matrix(), f.control_error()); no heap allocation
 once the law has seen the size of L. Throws ValueError for mismatched sizes,
 non-finite input or an error e whose norm overflows; never returns NaN or inf (status
 kOverflow instead, with a zero twist).)doc";
@@ -317,7 +318,8 @@ are factorised as 2^k L, exactly, and the scale undone in the results: the pseud
 of any finite L is then computed to working accuracy (solve returns inf only when the
 solution itself exceeds the largest double).
 
-Per iteration: compute(L) then solve(b, x). The object owns its workspace; no heap
+Per iteration: compute(L) (or compute_partitioned(L)) then solve(b, x). The object owns its
+workspace; no heap
 allocation once it has seen a matrix with the same number of rows.)doc";
 inline constexpr char ctor[] = R"doc(`relative_threshold` in [0, 1).
 `relative_threshold` in [0, 1); `fast_condition_limit` >= 1 (1: always the SVD path).)doc";

@@ -2106,8 +2106,9 @@ class ControlLaw:
     Pseudo-inverse by QR + SVD with a relative singular-value threshold: singular directions are
     dropped and reported (status kSingular), never inverted into huge or NaN velocities.
 
-    Per iteration: law.compute(f.interaction_matrix(), f.error()) or
-    law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()); no heap allocation
+    Per iteration: law.compute(f.interaction_matrix(), f.error()),
+    law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()) or, for partitioned
+    IBVS, law.compute_partitioned(f.control_matrix(), f.control_error()); no heap allocation
     once the law has seen the size of L. Throws ValueError for mismatched sizes,
     non-finite input or an error e whose norm overflows; never returns NaN or inf (status
     kOverflow instead, with a zero twist).

@@ -37,7 +37,8 @@ namespace visualservo {
 /// of any finite L is then computed to working accuracy (solve returns inf only when the
 /// solution itself exceeds the largest double).
 ///
-/// Per iteration: compute(L) then solve(b, x). The object owns its workspace; no heap
+/// Per iteration: compute(L) (or compute_partitioned(L)) then solve(b, x). The object owns its
+/// workspace; no heap
 /// allocation once it has seen a matrix with the same number of rows.
 class PseudoInverse {
  public:

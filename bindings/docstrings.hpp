@@ -1657,11 +1657,12 @@ inline constexpr char twist[] = R"doc(Twist (v, omega) of the controlled frame i
 zero unless status is kOk.)doc";
 inline constexpr char twist_e[] = R"doc(The same motion as the end-effector twist, twist_transform(eTc) * twist.)doc";
 inline constexpr char error[] = R"doc(Error e = s - s* (m,) and interaction matrix L (m, 6) of the update.)doc";
-inline constexpr char error_norm[] = R"doc(||e||, the gain lambda(||e||) used (1/s), the condition number of L (see ControlOutput),
-its numerical rank and the saturation factor in (0, 1].)doc";
+inline constexpr char error_norm[] = R"doc(||e|| (||b|| for the laws on A and b), the gain lambda(||e||) used (1/s), the condition
+number of L (see ControlOutput), its numerical rank and the saturation factor in (0, 1].)doc";
 inline constexpr char control_status[] = R"doc(Numerical state of the inversion of L (ControlLaw; of J in joint space).)doc";
 inline constexpr char qdot[] = R"doc(Joint velocities (n,) when a robot Jacobian was given (set_joint_state), else empty:
-qdot = -lambda (L cVe eJe)^+ e + P g, and the secondary part P g alone.)doc";
+qdot = -lambda (L cVe eJe)^+ e + P g (A and b of the partitioned and photometric laws in
+place of L and e), and the secondary part P g alone.)doc";
 inline constexpr char qdot_secondary[] = R"doc(The projected secondary part P g of qdot (n,), else None.)doc";
 inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
@@ -1672,13 +1673,16 @@ the controller knows; the desired state is set from a desired pose (set_desired_
 taught by showing (set_desired_measurement); then per sample update(measurement, t).
 
 The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
-inverse of the pose schemes, eq. 72), saturated, and moved to the end effector through eTc
-(ControlLaw). Eye-to-hand (Configuration::kEyeToHand, set_end_effector_pose every sample),
-s_dot = -L cVe v_e, so the end-effector twist is twist_e = -eVc v with v the law's twist
-(the camera's motion relative to the target). Joint space (set_joint_state every sample,
-ViSP's EYEINHAND_L_cVe_eJe): qdot = -lambda J^+ e with J = L cVe eJe (m x n, any number n of
-joints; -L cVe eJe eye-to-hand), plus the secondary tasks (set_secondary_task, joint-limit
-avoidance) projected by the Projector; twist and twist_e are then those the joint
+inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
+partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
+form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
+(Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
+the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
+-lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
+in place of L and e where the scheme's law has them, so that the camera twist of n >= 6
+independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
+joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
 velocities produce. The twist saturation applies to the Cartesian law only. With
 ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
 from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a

@@ -8,6 +8,7 @@
 #include <Eigen/SVD>
 #include <random>
 
+#include "photometric_test_support.hpp"
 #include "visualservo/geometry/exp_twist.hpp"
 #include "visualservo/geometry/pose.hpp"
 #include "visualservo/geometry/targets.hpp"
@@ -85,6 +86,51 @@ TEST(ServoJointSpace, JointVelocitiesArePseudoInverseOfTaskJacobianTimesError) {
   vs::Servo joints = make_servo(vs::ServoOptions(), eTc);
   joints.set_joint_state(vs::twist_transform(eTc), Eigen::VectorXd());
   EXPECT_LT((joints.update(measure(kStart)).twist - v).norm(), 1e-12 * v.norm());
+}
+
+// The laws on their own A and b (partitioned IBVS, photometric servoing) keep them in joint
+// space: with 6 or 7 independent joints the camera twist cVe eJe qdot is the Cartesian law's
+// -lambda A^+ b, the adaptive gain evaluated at ||b|| in both (before, the joint law took the
+// stacked L and e: plain IBVS on the points, theta_z and ln sigma).
+TEST(ServoJointSpace, PartitionedAndPhotometricLawsKeepTheirTwist) {
+  const vs::Pose eTc = vs::pose(Eigen::Vector3d(0.01, 0.0, 0.08), Eigen::Vector3d(0.0, 0.2, 0.1));
+  vs::ServoOptions options;
+  options.gain = vs::AdaptiveGain(4.0, 0.4, 30.0);
+  options.scheme = vs::Scheme::kPartitioned;
+  for (int n : {6, 7}) {
+    vs::Servo cartesian = make_servo(options, eTc), joints = make_servo(options, eTc);
+    const vs::ServoOutput expected = cartesian.update(measure(kStart));
+    joints.set_joint_state(random_jacobian(n, 11u + n), Eigen::VectorXd());
+    const vs::ServoOutput& out = joints.update(measure(kStart));
+    ASSERT_EQ(out.status, vs::ServoStatus::kOk);
+    EXPECT_LT((out.twist - expected.twist).norm(), 1e-10 * expected.twist.norm()) << n;
+    EXPECT_EQ(out.gain, expected.gain) << n;
+    EXPECT_EQ(out.error_norm, expected.error_norm) << n;
+  }
+  // Photometric servoing on a textured plane, 2 cm and 2 degrees from the desired view.
+  vs::ServoModel model;
+  model.camera = vs::testing::photometric_camera();
+  model.plane = vs::testing::smooth_plane();
+  model.eTc = eTc;
+  options.scheme = vs::Scheme::kPhotometric;
+  const vs::Pose cdTo = vs::pose(Eigen::Vector3d(0.0, 0.0, 0.5), Eigen::Vector3d(0.05, -0.04, 0.1));
+  vs::Measurement m;
+  m.cTo = vs::pose(Eigen::Vector3d(0.01, -0.01, 0.02), Eigen::Vector3d(0, 0, 0.035))
+              .inverse(Eigen::Isometry) *
+          cdTo;
+  m.image = model.plane->render(*model.camera, m.cTo);
+  for (auto choice : {vs::InteractionChoice::kDesired, vs::InteractionChoice::kCurrent}) {
+    options.interaction = choice;
+    vs::Servo cartesian(model, options), joints(model, options);
+    cartesian.set_desired_pose(cdTo);
+    joints.set_desired_pose(cdTo);
+    const vs::ServoOutput expected = cartesian.update(m);
+    joints.set_joint_state(random_jacobian(7, 5u), Eigen::VectorXd());
+    const vs::ServoOutput& out = joints.update(m);
+    ASSERT_EQ(out.status, vs::ServoStatus::kOk);
+    EXPECT_LT((out.twist - expected.twist).norm(), 1e-9 * expected.twist.norm());
+    EXPECT_EQ(out.gain, expected.gain);
+  }
 }
 
 // Documented: with 6 independent features on 6 joints the task uses every joint, the classical

@@ -618,10 +618,13 @@ double hand_over(double x) {
 }  // namespace
 
 void Servo::joint_law(const FeatureBase& f) {
-  const Eigen::VectorXd& e = f.error();
+  // The law's matrix and vector: the task's A and b where it has them (the partitioned law; the
+  // photometric law's 6-row form of L^t L), as the Cartesian law takes them, else L and e.
+  const InteractionMatrix* A = task_->control_matrix();
+  const Eigen::VectorXd& e = A ? *task_->control_error() : f.error();
   const Eigen::Index n = eJe_.cols();
   cJ_.noalias() = V_ce_ * eJe_;
-  J_.noalias() = f.interaction_matrix() * cJ_;
+  J_.noalias() = (A ? *A : f.interaction_matrix()) * cJ_;
   const double error_norm = e.norm();
   output_.error_norm = error_norm;
   if (!J_.allFinite()) {

@@ -3237,8 +3237,8 @@ class ServoOutput:
     @property
     def error_norm(self) -> float:
         """
-        ||e||, the gain lambda(||e||) used (1/s), the condition number of L (see ControlOutput),
-        its numerical rank and the saturation factor in (0, 1].
+        ||e|| (||b|| for the laws on A and b), the gain lambda(||e||) used (1/s), the condition
+        number of L (see ControlOutput), its numerical rank and the saturation factor in (0, 1].
         """
     @property
     def gain(self) -> float: ...
@@ -3255,7 +3255,8 @@ class ServoOutput:
     def qdot(self) -> typing.Any:
         """
         Joint velocities (n,) when a robot Jacobian was given (set_joint_state), else empty:
-        qdot = -lambda (L cVe eJe)^+ e + P g, and the secondary part P g alone.
+        qdot = -lambda (L cVe eJe)^+ e + P g (A and b of the partitioned and photometric laws in
+        place of L and e), and the secondary part P g alone.
         """
     @property
     def qdot_secondary(self) -> typing.Any:
@@ -3292,13 +3293,16 @@ class Servo:
     taught by showing (set_desired_measurement); then per sample update(measurement, t).
 
     The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
-    inverse of the pose schemes, eq. 72), saturated, and moved to the end effector through eTc
-    (ControlLaw). Eye-to-hand (Configuration::kEyeToHand, set_end_effector_pose every sample),
-    s_dot = -L cVe v_e, so the end-effector twist is twist_e = -eVc v with v the law's twist
-    (the camera's motion relative to the target). Joint space (set_joint_state every sample,
-    ViSP's EYEINHAND_L_cVe_eJe): qdot = -lambda J^+ e with J = L cVe eJe (m x n, any number n of
-    joints; -L cVe eJe eye-to-hand), plus the secondary tasks (set_secondary_task, joint-limit
-    avoidance) projected by the Projector; twist and twist_e are then those the joint
+    inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
+    partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
+    form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
+    (Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+    end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
+    the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
+    -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
+    in place of L and e where the scheme's law has them, so that the camera twist of n >= 6
+    independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
+    joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
     velocities produce. The twist saturation applies to the Cartesian law only. With
     ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
     from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a

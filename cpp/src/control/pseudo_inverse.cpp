@@ -228,14 +228,24 @@ void zero_strict_lower(Matrix6d& A) {
   a[29] = 0.0;
 }
 
-// Cholesky factor U (upper, U^t U = N) of a symmetric 6 x 6 N; false unless N is numerically
-// positive definite (a pivot <= 0 or NaN).
-bool cholesky_upper(const Matrix6d& N, Matrix6d& U) {
+// The 6 entries below the diagonal of a 4 x 4 set to 0.
+void zero_strict_lower(Eigen::Matrix4d& A) {
+  double* a = A.data();
+  a[1] = a[2] = a[3] = 0.0;
+  a[6] = a[7] = 0.0;
+  a[11] = 0.0;
+}
+
+// Cholesky factor U (upper, U^t U = N) of a symmetric n x n N (n = 6, or 4 for
+// compute_partitioned; only N's upper triangle is read); false unless N is numerically positive
+// definite (a pivot <= 0 or NaN).
+template <int n>
+bool cholesky_upper(const Eigen::Matrix<double, n, n>& N, Eigen::Matrix<double, n, n>& U) {
   // The strict lower triangle only (U.setZero() compiled to a `rep stos` of the whole matrix,
   // whose start-up cost showed in the profile); the rest is written below.
   zero_strict_lower(U);
   VS_UNROLL
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < n; ++k) {
     double pivot = N(k, k);
     VS_UNROLL
     for (int j = 0; j < k; ++j) pivot -= U(j, k) * U(j, k);
@@ -243,7 +253,7 @@ bool cholesky_upper(const Matrix6d& N, Matrix6d& U) {
     const double d = std::sqrt(pivot);
     U(k, k) = d;
     VS_UNROLL
-    for (int i = k + 1; i < 6; ++i) {  // independent divisions: they pipeline
+    for (int i = k + 1; i < n; ++i) {  // independent divisions: they pipeline
       double x = N(k, i);
       VS_UNROLL
       for (int j = 0; j < k; ++j) x -= U(j, k) * U(j, i);
@@ -253,17 +263,18 @@ bool cholesky_upper(const Matrix6d& N, Matrix6d& U) {
   return true;
 }
 
-// X = U^-1 for an upper-triangular U with a non-zero diagonal (back substitution), row by row
-// from the last, so that the divisions of one row are independent of each other (a column at a
-// time chained them; divisions dominated the first version of this kernel). Reciprocals instead
-// of divisions would be faster still, but lose the accuracy the tests ask of eq. (11).
-void upper_inverse(const Matrix6d& U, Matrix6d& X) {
+// X = U^-1 for an upper-triangular n x n U with a non-zero diagonal (back substitution), row by
+// row from the last, so that the divisions of one row are independent of each other (a column
+// at a time chained them; divisions dominated the first version of this kernel). Reciprocals
+// instead of divisions would be faster still, but lose the accuracy the tests ask of eq. (11).
+template <int n>
+void upper_inverse(const Eigen::Matrix<double, n, n>& U, Eigen::Matrix<double, n, n>& X) {
   zero_strict_lower(X);  // (the rest is written below)
   VS_UNROLL
-  for (int i = 5; i >= 0; --i) {
+  for (int i = n - 1; i >= 0; --i) {
     X(i, i) = 1.0 / U(i, i);
     VS_UNROLL
-    for (int j = i + 1; j < 6; ++j) {
+    for (int j = i + 1; j < n; ++j) {
       double x = 0.0;
       VS_UNROLL
       for (int k = i + 1; k <= j; ++k) x -= U(i, k) * X(k, j);
@@ -324,7 +335,7 @@ bool PseudoInverse::factorise_partitioned(const Eigen::Ref<const InteractionMatr
   const double* j2 = L.col(c[2]).data();
   const double* j3 = L.col(c[3]).data();
   double* rows = J_rows_.data();
-  double N[4][4];
+  Eigen::Matrix4d N;  // its upper triangle
 #if defined(__SSE2__)
   __m128d a00 = _mm_setzero_pd(), a01 = a00, a10 = a00, a11 = a00, a21 = a00, a31 = a00;
   for (Eigen::Index k = 0; k < m; ++k) {
@@ -341,11 +352,14 @@ bool PseudoInverse::factorise_partitioned(const Eigen::Ref<const InteractionMatr
     a21 = _mm_add_pd(a21, _mm_mul_pd(b2, p1));
     a31 = _mm_add_pd(a31, _mm_mul_pd(b3, p1));
   }
-  double lower[2];  // N(1, 0), N(3, 2): the entries of the pairs below the diagonal
-  _mm_storeu_pd(&N[0][0], a00), _mm_storeu_pd(&N[0][2], a01);
-  _mm_storel_pd(&lower[0], a10), _mm_storeh_pd(&N[1][1], a10), _mm_storeu_pd(&N[1][2], a11);
-  _mm_storeu_pd(&N[2][2], a21);
-  _mm_storel_pd(&lower[1], a31), _mm_storeh_pd(&N[3][3], a31);
+  double u[4][4];  // row by row; the entries (1, 0) and (3, 2) of the pairs are not read
+  _mm_storeu_pd(&u[0][0], a00), _mm_storeu_pd(&u[0][2], a01);
+  _mm_storeu_pd(&u[1][0], a10), _mm_storeu_pd(&u[1][2], a11);
+  _mm_storeu_pd(&u[2][2], a21);
+  _mm_storeu_pd(&u[3][2], a31);
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i; j < 4; ++j) N(i, j) = u[i][j];
+  }
 #else
   const double* cols[4] = {j0, j1, j2, j3};
   for (Eigen::Index k = 0; k < m; ++k) {
@@ -355,64 +369,30 @@ bool PseudoInverse::factorise_partitioned(const Eigen::Ref<const InteractionMatr
     for (int j = i; j < 4; ++j) {
       double sum = 0.0;
       for (Eigen::Index k = 0; k < m; ++k) sum += cols[i][k] * cols[j][k];
-      N[i][j] = sum;
+      N(i, j) = sum;
     }
   }
 #endif
   // compute's scale rule for J: a column whose squared norm is beyond 2^+-800 (an entry beyond
   // 2^400, or all below 2^-400 times the root of m), NaN or inf goes to compute.
   for (int j = 0; j < 4; ++j) {
-    if (!(N[j][j] <= kScaleAbove * kScaleAbove && N[j][j] >= kScaleBelow * kScaleBelow)) {
+    if (!(N(j, j) <= kScaleAbove * kScaleAbove && N(j, j) >= kScaleBelow * kScaleBelow)) {
       return false;
     }
   }
-  // The steps of cholesky_upper and upper_inverse on J's columns: the entries of compute(L)'s
-  // factors in those columns (their other terms are products with exact zeros).
-  double U[4][4], X[4][4];
-  VS_UNROLL
-  for (int k = 0; k < 4; ++k) {
-    double pivot = N[k][k];
-    VS_UNROLL
-    for (int j = 0; j < k; ++j) pivot -= U[j][k] * U[j][k];
-    if (!(pivot > 0.0)) return false;
-    const double d = std::sqrt(pivot);
-    U[k][k] = d;
-    VS_UNROLL
-    for (int i = k + 1; i < 4; ++i) {
-      double x = N[k][i];
-      VS_UNROLL
-      for (int j = 0; j < k; ++j) x -= U[j][k] * U[j][i];
-      U[k][i] = x / d;
-    }
-  }
-  VS_UNROLL
-  for (int i = 3; i >= 0; --i) {
-    X[i][i] = 1.0 / U[i][i];
-    VS_UNROLL
-    for (int j = i + 1; j < 4; ++j) {
-      double x = 0.0;
-      VS_UNROLL
-      for (int k = i + 1; k <= j; ++k) x -= U[i][k] * X[k][j];
-      X[i][j] = x / U[i][i];
-    }
-  }
+  // cholesky_upper and upper_inverse on J's columns: the entries of compute(L)'s factors in
+  // those columns (their other terms are products with exact zeros).
+  Eigen::Matrix4d U, X;
+  if (!cholesky_upper(N, U)) return false;
+  upper_inverse(U, X);
   // |D| as cholesky_upper finds it, sqrt(D^2), and its inverse.
   const double dp = std::sqrt(Dp * Dp), dq = std::sqrt(Dq * Dq);
   const double ip = 1.0 / dp, iq = 1.0 / dq;
-  double u2 = dp * dp + dq * dq, x2 = ip * ip + iq * iq;
-  VS_UNROLL
-  for (int i = 0; i < 4; ++i) {
-    VS_UNROLL
-    for (int j = i; j < 4; ++j) u2 += U[i][j] * U[i][j], x2 += X[i][j] * X[i][j];
-  }
-  const double kappa = std::sqrt(u2) * std::sqrt(x2);
+  const double kappa = std::sqrt(U.squaredNorm() + dp * dp + dq * dq) *
+                       std::sqrt(X.squaredNorm() + ip * ip + iq * iq);
   if (!(std::isfinite(kappa) && kappa <= fast_limit_)) return false;
-  VS_UNROLL
-  for (int i = 0; i < 4; ++i) {
-    VS_UNROLL
-    for (int j = i; j < 4; ++j) U_inverse_(i, j) = X[i][j];
-    block_columns_[i] = c[i];
-  }
+  U_inverse_.topLeftCorner<4, 4>() = X;
+  for (int i = 0; i < 4; ++i) block_columns_[i] = c[i];
   rows_ = L.rows();
   block_p_ = p;
   block_q_ = q;

@@ -307,7 +307,9 @@ def test_features_refuse_what_overflows_and_keep_no_value(tiny, huge):
     f = vs.ImagePointFeatures(CAM)
     f.set_desired_from_points(vs.transform_points(vs.pose([0, 0, 0.5], [0, 0, 0]), TET))
     pix = CAM.project(vs.transform_points(vs.pose([0, 0, 0.6], [0, 0, 0]), TET))
-    for pixels, depths in [(pix, np.full(4, tiny)), (pix * huge, np.full(4, 0.5))]:
+    with np.errstate(over="ignore"):  # pixels beyond the largest double (inf) are a case too
+        far = pix * huge
+    for pixels, depths in [(pix, np.full(4, tiny)), (far, np.full(4, 0.5))]:
         with pytest.raises(ValueError, match="pixels|depths"):
             f.update(pixels, depths)
         assert not f.has_value

@@ -194,15 +194,16 @@ def test_bad_input_raises_value_error():
         p.update(np.eye(3))
 
 
-@pytest.mark.parametrize(
-    "family",
-    [
-        vs.ImagePointFeatures,
-        vs.PolarPointFeatures,
-        vs.PartitionedIbvsFeatures,
-        vs.PointMomentFeatures,
-    ],
-)
+# The families measured from pixels and depths, with ground-truth forms from 3D points.
+PIXEL_DEPTH_FAMILIES = [
+    vs.ImagePointFeatures,
+    vs.PolarPointFeatures,
+    vs.PartitionedIbvsFeatures,
+    vs.PointMomentFeatures,
+]
+
+
+@pytest.mark.parametrize("family", PIXEL_DEPTH_FAMILIES)
 def test_ground_truth_forms_are_of_undistorted_pixels(family):
     # The features are of undistorted pixels (what a Servo passes them): with a distorted
     # camera, set_desired_from_points / update_from_points give the features of the same camera
@@ -222,15 +223,7 @@ def test_ground_truth_forms_are_of_undistorted_pixels(family):
     assert not np.any(a.camera.distortion)
 
 
-@pytest.mark.parametrize(
-    "family",
-    [
-        vs.ImagePointFeatures,
-        vs.PolarPointFeatures,
-        vs.PartitionedIbvsFeatures,
-        vs.PointMomentFeatures,
-    ],
-)
+@pytest.mark.parametrize("family", PIXEL_DEPTH_FAMILIES)
 def test_ground_truth_forms_name_their_argument(family):
     # set_desired_from_points / update_from_points of the pixel-and-depth families (one shared
     # helper, feature_base.hpp): a point so close to Z = 0 that its pixel overflows is named

@@ -283,15 +283,13 @@ void upper_inverse(const Eigen::Matrix<double, n, n>& U, Eigen::Matrix<double, n
   }
 }
 
-}  // namespace
-
-namespace {
 // The index of the lowest set bit of a non-zero mask of 6 bits.
 int lowest_bit(unsigned mask) {
   int j = 0;
   while (!(mask & 1u)) mask >>= 1, ++j;
   return j;
 }
+
 }  // namespace
 
 void PseudoInverse::compute_partitioned(const Eigen::Ref<const InteractionMatrix>& L, bool exact) {
@@ -329,7 +327,9 @@ bool PseudoInverse::factorise_partitioned(const Eigen::Ref<const InteractionMatr
   if (J_rows_.rows() != m) J_rows_.resize(m, 4);
   // N = J^t J, each entry summed in the order k = 0, 1, ... from 0 (the arithmetic of
   // normal_matrix: the bits of compute(L)'s entries, to which L's zero rows add nothing), and
-  // J copied row by row for solve.
+  // J copied row by row for solve. A kernel of its own: normal_matrix on all 6 columns of L and
+  // transposed_product in solve cost about 800 instructions more per 4-point iteration (callgrind),
+  // which made the partitioned control path 1.34x image points' instead of 1.12x.
   const double* j0 = L.col(c[0]).data();
   const double* j1 = L.col(c[1]).data();
   const double* j2 = L.col(c[2]).data();

@@ -1,0 +1,134 @@
+"""The two small protocols a servo loop needs, implemented by simulators and real drivers alike.
+
+A *sensor* gives what the camera saw and when; a *robot* gives its joint state and Jacobian and
+takes velocity commands; a *clock* says what time it is and waits. A real driver waits on the
+wall clock; a simulator implements the clock itself, so that waiting steps its physics. The
+runtime (``visualservo.runtime.run``) sees only these methods, so the same loop drives a MuJoCo
+arm, the library's kinematic robots and a real robot (docs/conventions.md: SI units, twists
+``(v, omega)`` translation first, poses ``aTb`` as (4, 4) float64 arrays).
+
+Ground truth is optional: a sensor or robot that knows the true pose of the target in the
+camera frame has ``true_cTo() -> (4, 4)``, and the runtime then judges convergence on it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+__all__ = ["Clock", "JointLimits", "Robot", "RobotState", "Sensor", "WallClock"]
+
+
+@dataclasses.dataclass(frozen=True)
+class RobotState:
+    """The robot's state at one instant.
+
+    Attributes
+    ----------
+    t : float
+        Time of the state (s, on the robot's clock).
+    q : numpy.ndarray, shape (n,)
+        Joint positions (rad or m).
+    qdot : numpy.ndarray, shape (n,)
+        Joint velocities (rad/s or m/s).
+    bTe : numpy.ndarray, shape (4, 4)
+        Pose of the end effector (frame e) in the robot's base frame b.
+    eJe : numpy.ndarray, shape (6, n)
+        Jacobian of the end effector's twist (v, omega), expressed in frame e, with respect to
+        qdot: twist_e = eJe @ qdot.
+    """
+
+    t: float
+    q: np.ndarray
+    qdot: np.ndarray
+    bTe: np.ndarray
+    eJe: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class JointLimits:
+    """Limits of a robot's joints, each a (n,) array (inf where a joint has none).
+
+    Attributes
+    ----------
+    q_min, q_max : numpy.ndarray, shape (n,)
+        Joint position range (rad or m).
+    qdot_max : numpy.ndarray, shape (n,)
+        Largest joint speed |qdot_i| (rad/s or m/s).
+    qddot_max : numpy.ndarray, shape (n,)
+        Largest joint acceleration |qddot_i| (rad/s^2 or m/s^2).
+    """
+
+    q_min: np.ndarray
+    q_max: np.ndarray
+    qdot_max: np.ndarray
+    qddot_max: np.ndarray
+
+
+@runtime_checkable
+class Sensor(Protocol):
+    """A camera, or anything that measures: ``grab() -> (frame, timestamp)``.
+
+    ``frame`` is an image (numpy uint8, (H, W) or (H, W, 3)) for a detector to read, or a
+    measurement the servo takes directly (pixels (n, 2), say); ``timestamp`` is the time (s, on
+    the same clock as the robot's) at which it was taken, so the runtime can tell a stale frame.
+    ``grab`` returns ``(None, t)`` when no new frame is available.
+    """
+
+    def grab(self) -> tuple[object, float]: ...
+
+
+@runtime_checkable
+class Robot(Protocol):
+    """A robot driven by velocity: its state, its limits and two ways to command it.
+
+    ``command_joint_velocities(qdot)`` (n,) and ``command_twist(twist_e)`` (6,) (end-effector
+    twist in frame e) each hold until the next command; ``stop()`` commands zero. A robot that
+    offers only one interface raises ``NotImplementedError`` for the other only if the runtime is
+    asked to use it.
+    """
+
+    @property
+    def limits(self) -> JointLimits: ...
+
+    def state(self) -> RobotState: ...
+
+    def command_joint_velocities(self, qdot: np.ndarray) -> None: ...
+
+    def command_twist(self, twist_e: np.ndarray) -> None: ...
+
+    def stop(self) -> None: ...
+
+
+@runtime_checkable
+class Clock(Protocol):
+    """Time and waiting: ``now()`` (s) and ``wait_until(t)``.
+
+    A simulator is its own clock: ``wait_until(t)`` advances its physics (with the last command
+    held) until its time reaches t, so a simulated run takes as long as its computation.
+    """
+
+    def now(self) -> float: ...
+
+    def wait_until(self, t: float) -> None: ...
+
+
+class WallClock:
+    """The real time of a real robot: ``time.monotonic`` and ``time.sleep``."""
+
+    def __repr__(self) -> str:
+        return "WallClock()"
+
+    def now(self) -> float:
+        import time
+
+        return time.monotonic()
+
+    def wait_until(self, t: float) -> None:
+        import time
+
+        delay = t - time.monotonic()
+        if delay > 0:
+            time.sleep(delay)

@@ -14,7 +14,13 @@ def simulate(scheme, target, cTo, cdTo, *, sensing: str = "points", **kwargs):
         from .imaging.servo_loop import simulate_images
 
         return simulate_images(scheme, target, cTo, cdTo, **kwargs)
-    raise ValueError(f"sensing: unknown '{sensing}'; valid: 'points', 'image'")
+    if sensing == "keypoints":
+        from .perception import simulate_keypoints
+
+        if scheme != "ibvs":
+            raise ValueError(f"scheme: sensing='keypoints' runs 'ibvs', got '{scheme}'")
+        return simulate_keypoints(cTo, cdTo, plane=target, **kwargs)
+    raise ValueError(f"sensing: unknown '{sensing}'; valid: 'points', 'image', 'keypoints'")
 
 
 simulate.__doc__ = (
@@ -23,7 +29,7 @@ simulate.__doc__ = (
 
 Notes
 -----
-Image sensing, the keyword ``sensing`` ({'points', 'image'}, default 'points'):
+Image sensing, the keyword ``sensing`` ({'points', 'image', 'keypoints'}, default 'points'):
 'points' runs the C++ loop above on projected points (noise, quantization, rates, delay).
 'image': each sample renders the true scene (``imaging.Renderer``, the camera's
 distortion included), detects and tracks the dots or the marker (``imaging.DotTracker``,
@@ -31,5 +37,9 @@ distortion included), detects and tracks the dots or the marker (``imaging.DotTr
 detection failure ends the run with the status 'tracking_lost'. It takes the arguments of
 ``imaging.simulate_images`` (image_target, dot_radius, render_options, seed, ...) and
 returns an ``imaging.ImageSimulationResult`` (the detected pixels next to the true ones).
+'keypoints' (scheme 'ibvs', target a ``TexturedPlane`` or None for
+``perception.keypoint_plane()``): keypoints detected, matched to the desired image and tracked
+(``perception.simulate_keypoints``, whose arguments it takes), IBVS on the matched points;
+returns a ``perception.KeypointSimulationResult``.
 """
 )

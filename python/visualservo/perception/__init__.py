@@ -1,0 +1,41 @@
+"""Perception for real scenes: keypoints in the loop, robust weights, camera and hand-eye
+calibration (OpenCV).
+
+Keypoints
+    ``KeypointMatcher`` (ORB, AKAZE, SIFT; RANSAC homography or fundamental matrix),
+    ``KltTracker`` and ``KeypointTracker`` (pyramidal KLT with re-detection), ``KeypointMatch``
+    (ids, pixels, desired pixels, inliers, homography), ``matched_ibvs_step`` (IBVS on the
+    matched rows, optionally robust), ``simulate_keypoints`` (``simulate(..., sensing=
+    "keypoints")``) on ``keypoint_plane()``, a photograph mosaic.
+Robust weights
+    ``huber_weights``, ``tukey_weights``, ``mad_scale``, ``point_weights``.
+"""
+
+from ._keypoint_loop import KeypointSimulationResult, simulate_keypoints
+from ._keypoints import DETECTORS, KeypointMatch, KeypointMatcher, fit_model
+from ._law import MatchedStep, depths_from_homography, matched_ibvs_step
+from ._robust import huber_weights, mad_scale, point_weights, tukey_weights
+from ._textures import keypoint_camera, keypoint_desired_pose, keypoint_plane, photo_texture
+from ._tracking import KeypointTracker, KltTracker
+
+__all__ = [
+    "DETECTORS",
+    "KeypointMatch",
+    "KeypointMatcher",
+    "KeypointSimulationResult",
+    "KeypointTracker",
+    "KltTracker",
+    "MatchedStep",
+    "depths_from_homography",
+    "fit_model",
+    "huber_weights",
+    "keypoint_camera",
+    "keypoint_desired_pose",
+    "keypoint_plane",
+    "mad_scale",
+    "matched_ibvs_step",
+    "photo_texture",
+    "point_weights",
+    "simulate_keypoints",
+    "tukey_weights",
+]

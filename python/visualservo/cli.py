@@ -98,7 +98,30 @@ def main(argv: list[str] | None = None) -> int:
     track.add_argument("--out", default="track", help="output folder (default: track)")
     track.add_argument("--gain", type=float, default=0.5, help="lambda (1/s)")
     track.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
+    calibrate = commands.add_parser(
+        "calibrate",
+        help="camera intrinsics from images of a chessboard or ChArUco board; write the OpenCV "
+        "YAML (camera.yaml), per-image errors (calibration.json) and a coverage figure",
+    )
+    calibrate.add_argument("images", nargs="+", help="image files of the board")
+    calibrate.add_argument(
+        "--board",
+        required=True,
+        help="chessboard:COLSxROWS:SQUARE (inner corners, metres) or "
+        "charuco:COLSxROWS:SQUARE:MARKER[:DICT] (squares, metres)",
+    )
+    calibrate.add_argument(
+        "--model",
+        choices=("plumb_bob", "radial2", "rational"),
+        default="plumb_bob",
+        help="distortion model (default plumb_bob: k1, k2, p1, p2, k3)",
+    )
+    calibrate.add_argument("--out", default="calibration", help="output folder")
     args = parser.parse_args(argv)
+    if args.command == "calibrate":
+        from .perception._calibrate_command import run_calibrate
+
+        return run_calibrate(args.images, args.board, args.model, args.out)
     if args.command == "demo":
         from . import demo as demo_module
 

@@ -9,8 +9,14 @@ Keypoints
     "keypoints")``) on ``keypoint_plane()``, a photograph mosaic.
 Robust weights
     ``huber_weights``, ``tukey_weights``, ``mad_scale``, ``point_weights``.
+Camera calibration
+    ``calibrate_camera`` (chessboard or ChArUco ``Board``, ``parse_board``), its
+    ``IntrinsicsCalibration`` and ``plot_coverage``; ``render_board`` and ``board_poses`` make
+    boards seen through a known camera (the tests' ground truth).
 """
 
+from ._boards import Board, board_poses, parse_board, render_board
+from ._intrinsics import IntrinsicsCalibration, calibrate_camera, plot_coverage
 from ._keypoint_loop import KeypointSimulationResult, simulate_keypoints
 from ._keypoints import DETECTORS, KeypointMatch, KeypointMatcher, fit_model
 from ._law import MatchedStep, depths_from_homography, matched_ibvs_step
@@ -19,6 +25,13 @@ from ._textures import keypoint_camera, keypoint_desired_pose, keypoint_plane, p
 from ._tracking import KeypointTracker, KltTracker
 
 __all__ = [
+    "Board",
+    "IntrinsicsCalibration",
+    "board_poses",
+    "calibrate_camera",
+    "parse_board",
+    "plot_coverage",
+    "render_board",
     "DETECTORS",
     "KeypointMatch",
     "KeypointMatcher",

@@ -13,9 +13,18 @@ Camera calibration
     ``calibrate_camera`` (chessboard or ChArUco ``Board``, ``parse_board``), its
     ``IntrinsicsCalibration`` and ``plot_coverage``; ``render_board`` and ``board_poses`` make
     boards seen through a known camera (the tests' ground truth).
+Hand-eye calibration
+    ``calibrate_hand_eye`` (eye-in-hand eTc, eye-to-hand bTc; OpenCV's methods and a
+    refinement of the reprojection error), ``HandEyeCalibration``, ``DegenerateMotionWarning``.
 """
 
 from ._boards import Board, board_poses, parse_board, render_board
+from ._handeye import (
+    HAND_EYE_METHODS,
+    DegenerateMotionWarning,
+    HandEyeCalibration,
+    calibrate_hand_eye,
+)
 from ._intrinsics import IntrinsicsCalibration, calibrate_camera, plot_coverage
 from ._keypoint_loop import KeypointSimulationResult, simulate_keypoints
 from ._keypoints import DETECTORS, KeypointMatch, KeypointMatcher, fit_model
@@ -26,6 +35,10 @@ from ._tracking import KeypointTracker, KltTracker
 
 __all__ = [
     "Board",
+    "DegenerateMotionWarning",
+    "HAND_EYE_METHODS",
+    "HandEyeCalibration",
+    "calibrate_hand_eye",
     "IntrinsicsCalibration",
     "board_poses",
     "calibrate_camera",

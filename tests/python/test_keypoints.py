@@ -72,13 +72,21 @@ def test_matches_and_homography_against_the_rendered_truth(detector, desired_ima
     # The outliers RANSAC flags are mostly wrong matches.
     if (~inl).sum() >= 5:
         assert np.median(d[~inl]) > 4.0
-    # The homography transfers the image like the true one: within a pixel in the median, 3 at
-    # the corners (extrapolated from keypoints located to about a pixel).
-    u, v = np.meshgrid(np.linspace(0, CAMERA.width, 9), np.linspace(0, CAMERA.height, 7))
+    # The homography transfers the image like the true one: within a pixel in the median, 2 px
+    # everywhere the matches span (keypoints are located to about a pixel; beyond their hull
+    # the error grows as the extrapolation's).
+    import cv2
+
+    u, v = np.meshgrid(np.linspace(0, CAMERA.width, 17), np.linspace(0, CAMERA.height, 13))
     grid = np.column_stack([u.ravel(), v.ravel()])
+    hull = cv2.convexHull(match.pixels[inl].astype(np.float32))
+    inside = np.array(
+        [cv2.pointPolygonTest(hull, (float(a), float(b)), False) >= 0 for a, b in grid]
+    )
+    assert inside.mean() > 0.25
     H_true = _true_homography(cTo, CDTO)
     transfer = np.linalg.norm(_apply(match.homography, grid) - _apply(H_true, grid), axis=1)
-    assert np.median(transfer) < 1.0 and np.max(transfer) < 3.0
+    assert np.median(transfer[inside]) < 1.0 and np.max(transfer[inside]) < 2.0
 
 
 def test_akaze_is_there_or_names_the_package():

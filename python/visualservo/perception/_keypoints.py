@@ -21,10 +21,36 @@ DETECTORS = ("orb", "akaze", "sift")
 _MODELS = ("homography", "fundamental")
 
 
+def _spread(keypoints, shape, count, cells=(8, 6)):
+    """At most `count` keypoints spread over the image: the strongest of each cell of a grid
+    first (count / cells each), then the strongest of the others."""
+    if len(keypoints) <= count:
+        return list(keypoints)
+    h, w = shape
+    order = sorted(range(len(keypoints)), key=lambda i: -keypoints[i].response)
+    per_cell = max(1, count // (cells[0] * cells[1]))
+    used = {}
+    first, rest = [], []
+    for i in order:
+        x, y = keypoints[i].pt
+        c = (min(int(x * cells[0] / w), cells[0] - 1), min(int(y * cells[1] / h), cells[1] - 1))
+        if used.get(c, 0) < per_cell:
+            used[c] = used.get(c, 0) + 1
+            first.append(i)
+        else:
+            rest.append(i)
+    chosen = (first + rest)[:count]
+    return [keypoints[i] for i in chosen]
+
+
 def _create_detector(cv2, detector: str, features: int):
     if detector == "orb":
-        # A low FAST threshold: rendered textures have softer corners than camera images.
-        return cv2.ORB_create(nfeatures=features, fastThreshold=7, edgeThreshold=15, patchSize=15)
+        # A low FAST threshold: rendered textures have softer corners than camera images. Three
+        # times the keypoints wanted are detected, then spread over the image (`_spread`): ORB's
+        # strongest corners cluster on the most textured part of a scene.
+        return cv2.ORB_create(
+            nfeatures=3 * features, fastThreshold=7, edgeThreshold=15, patchSize=15
+        )
     if detector == "sift":
         return cv2.SIFT_create(nfeatures=features)
     if detector == "akaze":
@@ -175,7 +201,11 @@ class KeypointMatcher:
         `image`: uint8 grey/BGR, or float grey in [0, 1], (H, W).
         """
         gray = gray8(image, name)
-        keypoints, descriptors = self._detector.detectAndCompute(gray, None)
+        if self.detector == "orb":
+            keypoints = _spread(self._detector.detect(gray, None), gray.shape, self.features)
+            keypoints, descriptors = self._detector.compute(gray, keypoints)
+        else:
+            keypoints, descriptors = self._detector.detectAndCompute(gray, None)
         pixels = np.array([kp.pt for kp in keypoints], dtype=np.float64).reshape(-1, 2)
         return pixels, (descriptors if len(keypoints) else None)
 

@@ -23,7 +23,7 @@ class KltTracker:
 
     Parameters
     ----------
-    window : int, default 21
+    window : int, default 15
         Side of the square search window, pixels (odd, >= 3).
     levels : int, default 3
         Pyramid levels above the full image (0: none).
@@ -32,7 +32,7 @@ class KltTracker:
         is dropped.
     """
 
-    def __init__(self, window=21, levels=3, forward_backward=1.0):
+    def __init__(self, window=15, levels=3, forward_backward=1.0):
         self.window = _checks.integer(window, "window", minimum=3, maximum=201)
         self.levels = _checks.integer(levels, "levels", minimum=0, maximum=10)
         self.forward_backward = _checks.real_number(

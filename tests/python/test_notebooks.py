@@ -14,6 +14,7 @@ EXPECTED = [
     "03_object_pose.ipynb",
     "04_images.ipynb",
     "05_more_features.ipynb",
+    "07_keypoints_and_calibration.ipynb",
 ]
 
 

@@ -217,15 +217,21 @@ def test_depths_from_the_homography_are_the_true_depths(desired_image):
     np.testing.assert_allclose(z, (points_o @ cTo[:3, :3].T + cTo[:3, 3])[:, 2], rtol=1e-9)
 
 
-def test_closed_loop_converges_from_half_overlap_and_loses_track_without_overlap():
-    cTo = _view([0.32, 0.0, 0.0], [0.0, 0.0, 0.05])
+@pytest.mark.parametrize(
+    "translation, rotation", [([0.32, 0.0, 0.0], [0.0, 0.0, 0.05]), ([0.2, 0.12, 0.0], [0, 0, 0.1])]
+)
+def test_closed_loop_converges_from_half_overlap(translation, rotation):
+    cTo = _view(translation, rotation)
     assert 0.4 <= _overlap(cTo, CDTO) <= 0.6
     r = vs.simulate("ibvs", PLANE, cTo, CDTO, sensing="keypoints", camera=CAMERA)
     assert r.status == "converged", r
     assert r.final_translation_error < 5e-3 and r.final_rotation_error < math.radians(0.5)
-    assert r.inliers[0] < 0.7 * r.inliers[-1] or r.inliers[0] >= 8
-    assert r.max_match_error_px < 4.0
+    assert r.inliers[0] >= 8
+    assert r.max_match_error_px < 4.0  # every inlier, over the run, near its true projection
     assert np.all(np.isfinite(r.velocity)) and np.all(np.isfinite(r.cTo))
+
+
+def test_tracking_is_lost_without_overlap():
     gone = _view([0.9, 0.0, 0.0], [0.0, 0.0, 0.0])
     assert _overlap(gone, CDTO) == 0.0
     lost = P.simulate_keypoints(gone, CDTO, camera=CAMERA, plane=PLANE)
@@ -265,4 +271,8 @@ def test_bad_inputs_are_refused_by_name(desired_image):
         P.matched_ibvs_step(few, CAMERA, [0.6, 0.6], vs.ControlLaw(0.5))
     with pytest.raises(ValueError, match="depth"):
         P.simulate_keypoints(CDTO, CDTO, depth="lidar")
+    with pytest.raises(TypeError, match="camera"):
+        P.matched_ibvs_step(few, "camera", [0.6, 0.6], vs.ControlLaw(0.5))
+    with pytest.raises(ValueError, match="current"):
+        P.KltTracker().track(desired_image, desired_image[:100], [[10.0, 10.0]])
     assert "KeypointMatch(count=2" in repr(few)

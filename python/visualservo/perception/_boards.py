@@ -104,13 +104,18 @@ class Board:
         return np.where(black, 0, 255).astype(np.uint8)
 
     def detect(self, gray):
-        """Corner ids (k,) and pixels (k, 2) of the board in a uint8 grey image, or None.
+        """Corner ids (k,) and pixels (k, 2) of the board in an image, or None.
+
+        `gray`: uint8 grey or BGR, or float grey in [0, 1].
 
         A chessboard is found whole (``cv2.findChessboardCornersSB``, sub-pixel) or not at all;
         a ChArUco board may be partly seen (at least 6 corners kept).
         """
         import cv2
 
+        from ._images import gray8
+
+        gray = gray8(gray, "gray")
         if self._charuco is None:
             flags = cv2.CALIB_CB_NORMALIZE_IMAGE | cv2.CALIB_CB_ACCURACY
             found, corners = cv2.findChessboardCornersSB(gray, (self.columns, self.rows), flags)

@@ -30,7 +30,9 @@ class KeypointSimulationResult:
     Attributes
     ----------
     status : str
-        'converged', 'tracking_lost', 'max_time', 'singular' or 'diverged'.
+        'converged', 'tracking_lost' (fewer than ``min_points`` inliers), 'estimation_failed'
+        (no depth from the homography, or fewer than 3 points of non-zero robust weight),
+        'max_time', 'singular' or 'diverged'.
     t : numpy.ndarray, shape (N,)
         Seconds.
     cTo : numpy.ndarray, shape (N, 4, 4)
@@ -50,6 +52,10 @@ class KeypointSimulationResult:
         Metres and radians, of the last camera pose against the desired one.
     desired_image, first_image : numpy.ndarray, shape (H, W)
         The rendered reference and first images (float in [0, 1]).
+    reference_pixels : numpy.ndarray, shape (n, 2)
+        The reference keypoints (row i: id i) in the desired image.
+    redetections : int
+        How many times the tracker detected and matched anew (the first image included).
     """
 
     def __init__(self, **fields):
@@ -209,11 +215,11 @@ def simulate_keypoints(
                 interaction=interaction,
                 min_points=min_points,
             )
-        except ValueError:
+        except ValueError:  # enough inliers, but no depth or too few of non-zero weight
             h["v"].append(twist)
-            status = "tracking_lost"
+            status = "estimation_failed"
             break
-        if step.output.status != "ok":
+        if step.output.status not in ("ok", "ill_conditioned"):
             h["v"].append(twist)
             status = "singular" if step.output.status == "singular" else "diverged"
             break

@@ -142,6 +142,8 @@ def matched_ibvs_step(
     """
     if not isinstance(match, KeypointMatch):
         raise TypeError(f"match: expected a KeypointMatch, got {type(match).__name__}")
+    if not isinstance(camera, _core.Camera):
+        raise TypeError(f"camera: expected a Camera, got {type(camera).__name__}")
     if not isinstance(law, _core.ControlLaw):
         raise TypeError(f"law: expected a ControlLaw, got {type(law).__name__}")
     if depth not in DEPTH_SOURCES:

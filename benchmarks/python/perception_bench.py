@@ -67,11 +67,15 @@ def main(argv=None):
         extra = cv2.goodFeaturesToTrack(gray, 400, 0.01, 5).reshape(-1, 2)
         pixels = np.vstack([pixels, extra])[:200]
     klt = P.KltTracker()
-    wall, cpu = _median_ms(lambda: klt.track(gray, gray_next, pixels), args.repeats)
-    print(
-        f"KLT of {len(pixels)} points (forward + backward): {wall:.2f} ms wall, {cpu:.2f} ms CPU "
-        "(goal <= 3)"
-    )
+    for label, tracker in (
+        ("forward", P.KltTracker(forward_backward=None)),
+        ("forward + backward", klt),
+    ):
+        wall, cpu = _median_ms(lambda t=tracker: t.track(gray, gray_next, pixels), args.repeats)
+        print(
+            f"KLT of {len(pixels)} points ({label}): {wall:.2f} ms wall, {cpu:.2f} ms CPU "
+            "(goal <= 3)"
+        )
 
     rng = np.random.default_rng(0)
     ids = np.arange(200)

@@ -127,6 +127,12 @@ def test_klt_tracks_to_the_true_motion(desired_image):
     truth = _truth(matcher, cTo)
     d = np.linalg.norm(tracked[ok] - truth[ok], axis=1)
     assert np.median(d) < 0.2 and np.percentile(d, 95) < 0.5
+    # Without the backward check: the same forward tracks, more points kept.
+    fast, ok_fast = P.KltTracker(forward_backward=None).track(
+        desired_image, image, matcher.reference_pixels
+    )
+    assert np.all(ok_fast[ok])
+    np.testing.assert_allclose(fast[ok], tracked[ok], atol=1e-9)
 
 
 def test_tracker_follows_and_redetects_when_too_few_survive(desired_image):

@@ -45,11 +45,11 @@ def _spread(keypoints, shape, count, cells=(8, 6)):
 
 def _create_detector(cv2, detector: str, features: int):
     if detector == "orb":
-        # A low FAST threshold: rendered textures have softer corners than camera images. Three
-        # times the keypoints wanted are detected, then spread over the image (`_spread`): ORB's
+        # A low FAST threshold: rendered textures have softer corners than camera images. Twice
+        # the keypoints wanted are detected, then spread over the image (`_spread`): ORB's
         # strongest corners cluster on the most textured part of a scene.
         return cv2.ORB_create(
-            nfeatures=3 * features, fastThreshold=7, edgeThreshold=15, patchSize=15
+            nfeatures=2 * features, fastThreshold=12, edgeThreshold=15, patchSize=15
         )
     if detector == "sift":
         return cv2.SIFT_create(nfeatures=features)

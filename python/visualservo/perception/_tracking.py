@@ -27,16 +27,18 @@ class KltTracker:
         Side of the square search window, pixels (odd, >= 3).
     levels : int, default 3
         Pyramid levels above the full image (0: none).
-    forward_backward : float, default 1.0
+    forward_backward : float or None, default 1.0
         Pixels: a point tracked back to the first image farther than this from where it started
-        is dropped.
+        is dropped. None: no backward tracking (half the cost, no check).
     """
 
     def __init__(self, window=15, levels=3, forward_backward=1.0):
         self.window = _checks.integer(window, "window", minimum=3, maximum=201)
         self.levels = _checks.integer(levels, "levels", minimum=0, maximum=10)
-        self.forward_backward = _checks.real_number(
-            forward_backward, "forward_backward", minimum=0.0, strict=True
+        self.forward_backward = (
+            None
+            if forward_backward is None
+            else _checks.real_number(forward_backward, "forward_backward", minimum=0.0, strict=True)
         )
 
     def track(self, previous, current, pixels):
@@ -72,14 +74,15 @@ class KltTracker:
             maxLevel=self.levels,
             criteria=(cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 30, 0.01),
         )
-        q, ok1, _ = cv2.calcOpticalFlowPyrLK(a, b, p32, None, **params)
-        back, ok2, _ = cv2.calcOpticalFlowPyrLK(b, a, q, None, **params)
-        q = q.reshape(-1, 2).astype(np.float64)
-        fb = np.linalg.norm(back.reshape(-1, 2) - p32.reshape(-1, 2), axis=1)
+        q32, ok1, _ = cv2.calcOpticalFlowPyrLK(a, b, p32, None, **params)
+        q = q32.reshape(-1, 2).astype(np.float64)
         h, w = a.shape
         inside = (q[:, 0] >= 0) & (q[:, 0] <= w - 1) & (q[:, 1] >= 0) & (q[:, 1] <= h - 1)
-        ok = ok1.ravel().astype(bool) & ok2.ravel().astype(bool) & inside
-        ok &= np.isfinite(q).all(axis=1) & (fb <= self.forward_backward)
+        ok = ok1.ravel().astype(bool) & inside & np.isfinite(q).all(axis=1)
+        if self.forward_backward is not None:
+            back, ok2, _ = cv2.calcOpticalFlowPyrLK(b, a, q32, None, **params)
+            fb = np.linalg.norm(back.reshape(-1, 2) - p32.reshape(-1, 2), axis=1)
+            ok &= ok2.ravel().astype(bool) & (fb <= self.forward_backward)
         q[~ok] = p[~ok]
         return q, ok
 

@@ -282,3 +282,37 @@ def test_bad_inputs_are_refused_by_name(desired_image):
     with pytest.raises(ValueError, match="current"):
         P.KltTracker().track(desired_image, desired_image[:100], [[10.0, 10.0]])
     assert "KeypointMatch(count=2" in repr(few)
+
+
+def test_public_docstrings_render_and_classes_have_a_repr():
+    docutils_core = pytest.importorskip("docutils.core")
+    docscrape = pytest.importorskip("numpydoc.docscrape_sphinx")
+    import inspect
+    import io
+
+    import docutils
+    from docutils.parsers.rst import roles
+
+    for role in ("obj", "class", "func", "meth", "attr", "ref", "math"):
+        roles.register_generic_role(role, docutils.nodes.literal)
+    docs = [("perception", P.__doc__)]
+    for name in P.__all__:
+        obj = getattr(P, name)
+        if inspect.isclass(obj) or callable(obj):
+            docs.append((name, obj.__doc__))
+            if inspect.isclass(obj) and not issubclass(obj, Warning):
+                assert "__repr__" in vars(obj), name
+    failures = []
+    for name, doc in docs:
+        if not doc:
+            failures.append(f"{name}: no docstring")
+            continue
+        rst = str(docscrape.SphinxDocString(inspect.cleandoc(doc)))
+        warnings = io.StringIO()
+        docutils_core.publish_doctree(
+            rst,
+            settings_overrides={"warning_stream": warnings, "report_level": 2, "halt_level": 5},
+        )
+        if warnings.getvalue():
+            failures.append(f"{name}: {warnings.getvalue().strip()}")
+    assert not failures, "\n".join(failures)

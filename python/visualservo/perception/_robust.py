@@ -27,7 +27,7 @@ _MAD_TO_SIGMA = 1.482602218505602  # 1 / Phi^-1(3/4)
 
 
 def mad_scale(residuals, min_scale=0.0) -> float:
-    """Robust scale of `residuals` (n,): max(1.4826 median(|r - median(r)|), min_scale).
+    """Robust scale of `residuals` (n,): ``max(1.4826 median(|r - median(r)|), min_scale)``.
 
     Raises
     ------

@@ -149,3 +149,18 @@ def test_refusals_name_their_argument(chessboard, tmp_path, capsys):
     )
     assert "at least 3" in capsys.readouterr().err
     assert "Board(kind='chessboard'" in repr(board)
+
+
+def test_a_charuco_board_partly_out_of_view_gives_its_visible_corners(charuco):
+    board = charuco[0]
+    # The board's centre near the left border: part of it falls outside the image.
+    cTo = vs.pose([-0.2, 0.0, 0.45], [0.0, 0.2, 0.05])
+    cTo[:3, 3] -= cTo[:3, :3] @ board.object_points.mean(axis=0)
+    points_c = board.object_points @ cTo[:3, :3].T + cTo[:3, 3]
+    truth = np.asarray(TRUE.project(points_c))
+    visible = np.asarray(TRUE.in_view(truth, 0.0)).ravel()
+    assert 0.2 < visible.mean() < 0.9
+    ids, pixels = board.detect(P.render_board(board, TRUE, cTo))
+    assert set(ids) <= set(np.flatnonzero(visible))
+    assert len(ids) >= 0.6 * visible.sum()
+    assert np.max(np.linalg.norm(pixels - truth[ids], axis=1)) < 0.4

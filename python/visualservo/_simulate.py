@@ -19,6 +19,10 @@ def simulate(scheme, target, cTo, cdTo, *, sensing: str = "points", **kwargs):
 
         if scheme != "ibvs":
             raise ValueError(f"scheme: sensing='keypoints' runs 'ibvs', got '{scheme}'")
+        if target is not None and not isinstance(target, _core.TexturedPlane):
+            raise TypeError(
+                f"target: sensing='keypoints' takes a TexturedPlane, got {type(target).__name__}"
+            )
         return simulate_keypoints(cTo, cdTo, plane=target, **kwargs)
     raise ValueError(f"sensing: unknown '{sensing}'; valid: 'points', 'image', 'keypoints'")
 

@@ -272,6 +272,8 @@ def test_bad_inputs_are_refused_by_name(desired_image):
         vs.simulate("ibvs", PLANE, CDTO, CDTO, sensing="laser")
     with pytest.raises(ValueError, match="scheme"):
         vs.simulate("pbvs", PLANE, CDTO, CDTO, sensing="keypoints")
+    with pytest.raises(TypeError, match="target"):
+        vs.simulate("ibvs", vs.targets.square(0.1), CDTO, CDTO, sensing="keypoints")
     few = P.KeypointMatch([0, 1], [[1.0, 2.0], [3.0, 4.0]], [[1.0, 2.0], [3.0, 4.0]], [1, 1], None)
     with pytest.raises(ValueError, match="match"):
         P.matched_ibvs_step(few, CAMERA, [0.6, 0.6], vs.ControlLaw(0.5))

@@ -279,6 +279,9 @@ def test_bad_inputs_are_refused_by_name(desired_image):
         P.matched_ibvs_step(few, CAMERA, [0.6, 0.6], vs.ControlLaw(0.5))
     with pytest.raises(ValueError, match="depth"):
         P.simulate_keypoints(CDTO, CDTO, depth="lidar")
+    lens = vs.Camera(300.0, 300.0, 159.5, 119.5, width=320, height=240, distortion=[0.1, 0, 0, 0])
+    with pytest.raises(ValueError, match="camera"):
+        P.simulate_keypoints(CDTO, CDTO, camera=lens)
     with pytest.raises(TypeError, match="camera"):
         P.matched_ibvs_step(few, "camera", [0.6, 0.6], vs.ControlLaw(0.5))
     with pytest.raises(ValueError, match="current"):

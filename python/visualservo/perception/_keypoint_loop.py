@@ -117,7 +117,8 @@ def simulate_keypoints(
     cTo, cdTo : array_like, shape (4, 4)
         Initial and desired poses of the plane in the camera frame.
     camera : Camera, optional
-        Default ``keypoint_camera()`` (320 x 240).
+        Default ``keypoint_camera()`` (320 x 240). Without distortion: ``TexturedPlane``
+        renders through the pinhole model.
     plane : TexturedPlane, optional
         Default ``keypoint_plane()`` (a photograph mosaic, 1.5 x 1.0 m).
     detector : {'orb', 'akaze', 'sift'}, default 'orb'
@@ -152,6 +153,10 @@ def simulate_keypoints(
         raise TypeError(f"camera: expected a Camera, got {type(camera).__name__}")
     if not isinstance(plane, _core.TexturedPlane):
         raise TypeError(f"plane: expected a TexturedPlane, got {type(plane).__name__}")
+    if camera.has_distortion:  # the images would be pinhole ones read through a distortion
+        raise ValueError(
+            "camera: TexturedPlane renders through the pinhole model only; pass camera.pinhole()"
+        )
     if depth not in DEPTH_SOURCES or depth == "given":
         raise ValueError(f"depth: unknown '{depth}'; valid: 'homography', 'desired'")
     gain = _checks.real_number(gain, "gain", minimum=0.0, strict=True)

@@ -56,6 +56,7 @@ class Board:
         self.marker = None
         self.dictionary = dictionary
         self._charuco = None
+        self._texture = None  # the board image render_board samples, made once
         if kind == "charuco":
             if marker is None:
                 raise ValueError("marker: a ChArUco board needs the marker side")
@@ -227,23 +228,24 @@ def render_board(board, camera, cTo, *, supersample=2, noise=1.0, seed=0, backgr
     noise = _checks.real_number(noise, "noise", minimum=0.0)
     m = _sub_pixel_rays(camera, s)
     texels = 100
-    texture = board.image(texels)
+    if getattr(board, "_texture", None) is None:
+        board._texture = board.image(texels).astype(np.float32)
+    texture = board._texture
     x0, y0, _, _ = board.extent
     # Board coordinates (X, Y, 1) ~ [r1 r2 t]^-1 (x, y, 1) of each ray.
     G = np.linalg.inv(cTo[:3, [0, 1, 3]])
-    rays = np.concatenate([m, np.ones(m.shape[:2] + (1,))], axis=2)
-    q = rays @ G.T
-    w = q[..., 2]
+    x, y = m[..., 0], m[..., 1]
+    w = G[2, 0] * x + G[2, 1] * y + G[2, 2]
     # The ray meets the plane in front of the camera where its depth lambda = 1 / w > 0.
     front = w > 1e-12
-    w = np.where(front, w, 1.0)
-    X = q[..., 0] / w
-    Y = q[..., 1] / w
     per_m = texels / board.square
-    map_x = np.where(front, (X - x0) * per_m - 0.5, -10.0).astype(np.float32)
-    map_y = np.where(front, (Y - y0) * per_m - 0.5, -10.0).astype(np.float32)
+    scale = np.where(front, per_m / np.where(front, w, 1.0), 0.0)
+    map_x = (G[0, 0] * x + G[0, 1] * y + G[0, 2]) * scale - (x0 * per_m + 0.5)
+    map_y = (G[1, 0] * x + G[1, 1] * y + G[1, 2]) * scale - (y0 * per_m + 0.5)
+    map_x = np.where(front, map_x, -10.0).astype(np.float32)
+    map_y = np.where(front, map_y, -10.0).astype(np.float32)
     big = cv2.remap(
-        texture.astype(np.float32),
+        texture,
         map_x,
         map_y,
         cv2.INTER_LINEAR,

@@ -321,3 +321,18 @@ def test_public_docstrings_render_and_classes_have_a_repr():
         if warnings.getvalue():
             failures.append(f"{name}: {warnings.getvalue().strip()}")
     assert not failures, "\n".join(failures)
+
+
+def test_the_defaults_work_on_the_photometric_plane_and_sift_on_the_photographs():
+    from visualservo import photometric
+
+    cam, plane, cdTo = photometric.camera(), photometric.plane(), photometric.desired_pose()
+    cTo = photometric.displaced(cdTo, [0.03, 0.02, 0.0], [0.0, 0.0, 0.05])
+    r = P.simulate_keypoints(cTo, cdTo, camera=cam, plane=plane)  # smooth noise texture
+    assert r.status == "converged", r
+    assert r.final_translation_error < 5e-3 and r.final_rotation_error < math.radians(0.5)
+    s = P.simulate_keypoints(
+        _view([0.2, 0.12, 0.0], [0, 0, 0.1]), CDTO, camera=CAMERA, detector="sift"
+    )
+    assert s.status == "converged", s
+    assert s.final_translation_error < 5e-3

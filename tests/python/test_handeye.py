@@ -121,3 +121,32 @@ def test_bad_inputs_are_refused_by_name():
         )
     with pytest.raises(TypeError, match="bTe"):
         P.calibrate_hand_eye(3, cTo)
+
+
+def test_calibrate_camera_then_hand_eye_from_rendered_images():
+    """The whole chain on images: intrinsics from 12 rendered chessboards, then eTc from 15
+    arm poses whose corners are detected in rendered images and located by solvePnP through
+    the calibrated camera."""
+    lens = vs.Camera(
+        600.0, 605.0, 318.0, 243.0, width=640, height=480, distortion=[-0.25, 0.08, 1e-3, -5e-4, 0]
+    )
+    board = P.parse_board("chessboard:9x6:0.025")
+    shots = [
+        P.render_board(board, lens, T, seed=k)
+        for k, T in enumerate(P.board_poses(board, lens, 12, seed=1))
+    ]
+    camera = P.calibrate_camera(shots, board).camera
+    bTe, cTo, pixels, points = [], [], [], []
+    for k, c in enumerate(P.board_poses(board, lens, 15, seed=5)):
+        ids, p = board.detect(P.render_board(board, lens, c, seed=100 + k))
+        _, rvec, tvec = cv2.solvePnP(board.object_points[ids], p, camera.K, camera.distortion)
+        bTe.append(BTO @ vs.inverse(c) @ vs.inverse(TRUE_ETC))
+        cTo.append(vs.pose_from_rvec_tvec(rvec.ravel(), tvec.ravel()))
+        pixels.append(p)
+        points.append(board.object_points[ids])
+    r = P.calibrate_hand_eye(
+        bTe, cTo, method="park", object_points=points, pixels=pixels, camera=camera
+    )
+    t, rot = _error(r.eTc, TRUE_ETC)
+    assert t < 1e-3 and rot < math.radians(0.1)
+    assert np.all(r.per_view_rms_px < 0.3)

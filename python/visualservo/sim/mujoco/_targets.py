@@ -1,0 +1,144 @@
+"""Targets as MuJoCo geoms in the target's body (frame o of the object).
+
+- ``imaging.DotTarget``: each dot a thin disc (a cylinder 1 mm thick, its axis along the dot's
+  normal) of the dot's grey level; coplanar dots get a white backing plate 1 mm behind them, so
+  that they are dark on light whatever is behind the target.
+- ``imaging.MarkerTarget``: the marker image drawn by ``cv2.aruco`` at run time (with its white
+  quiet zone) as the texture of a plate.
+- ``TexturedPlane`` (photometric servoing): its texture on a plate of its size.
+
+A plate is a plane geom facing -z of the object frame, the side the library's targets face (a
+camera looking along +z of the object sees them); its texture rows run along +y of the object
+and its columns along +x, as in ``TexturedPlane``. Target geoms take no part in contacts.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..._core import TexturedPlane
+from ...imaging.render import DotTarget, MarkerTarget
+from ._mjcf import quaternion
+
+__all__ = ["add_target", "check_target", "target_points"]
+
+_DISC_HALF_THICKNESS = 0.0005  # m
+_TEXELS_PER_BIT = 16  # marker texture resolution: each marker bit 16 x 16 texels
+
+
+def check_target(target, name: str = "target"):
+    """The target, or TypeError naming ``name``."""
+    if not isinstance(target, (DotTarget, MarkerTarget, TexturedPlane)):
+        raise TypeError(
+            f"{name}: expected an imaging.DotTarget, imaging.MarkerTarget or TexturedPlane, "
+            f"got {type(target).__name__}"
+        )
+    return target
+
+
+def target_points(target) -> np.ndarray:
+    """Points (n, 3), object frame, m, that must be in view: dots, marker or plane corners."""
+    if isinstance(target, DotTarget):
+        return target.points
+    if isinstance(target, MarkerTarget):
+        return target.model_points
+    hx, hy = 0.5 * target.width, 0.5 * target.height
+    return np.array([[-hx, -hy, 0.0], [hx, -hy, 0.0], [hx, hy, 0.0], [-hx, hy, 0.0]])
+
+
+def _z_to(normal: np.ndarray) -> np.ndarray:
+    """A rotation taking +z to ``normal`` (unit)."""
+    z = np.asarray(normal, float)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+def _plate(mujoco, spec, body, name: str, grey: np.ndarray, half_x: float, half_y: float):
+    """A textured plane geom of 2 half_x by 2 half_y facing -z of ``body``: grey (rows, cols)
+    uint8, row 0 at y = -half_y, column 0 at x = -half_x."""
+    rows, cols = grey.shape
+    # The plane geom faces its own +z: turned by pi about x, so its +y is the object's -y. Its
+    # texture's first row lies at the geom's +y edge (measured on renders), the object's -y.
+    rgb = np.repeat(np.ascontiguousarray(grey)[:, :, None], 3, axis=2)
+    texture = spec.add_texture(
+        name=f"{name}_texture",
+        type=mujoco.mjtTexture.mjTEXTURE_2D,
+        width=cols,
+        height=rows,
+        nchannel=3,
+    )
+    texture.data = rgb.tobytes()
+    material = spec.add_material(name=f"{name}_material", texuniform=False, texrepeat=[1, 1])
+    material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = f"{name}_texture"
+    material.specular = 0.0
+    material.shininess = 0.0
+    body.add_geom(
+        name=f"{name}_plate",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[half_x, half_y, 0.01],
+        quat=[0.0, 1.0, 0.0, 0.0],
+        material=f"{name}_material",
+        contype=0,
+        conaffinity=0,
+    )
+
+
+def add_target(mujoco, spec, body, target, name: str = "target") -> None:
+    """Add the geoms of ``target`` to ``body`` (an MjsBody at frame o); module notes."""
+    if isinstance(target, DotTarget):
+        level = target.intensity / 255.0
+        for k, (point, normal) in enumerate(zip(target.points, target.normals)):
+            if target.shape == "sphere":
+                body.add_geom(
+                    name=f"{name}_dot{k}",
+                    type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                    size=[target.radius, 0, 0],
+                    pos=point,
+                    rgba=[level, level, level, 1.0],
+                    contype=0,
+                    conaffinity=0,
+                )
+                continue
+            body.add_geom(
+                name=f"{name}_dot{k}",
+                type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                size=[target.radius, _DISC_HALF_THICKNESS, 0],
+                pos=point,
+                quat=quaternion(_z_to(normal)),
+                rgba=[level, level, level, 1.0],
+                contype=0,
+                conaffinity=0,
+            )
+        normals = target.normals
+        flat = np.allclose(normals, normals[0], atol=1e-9) and np.ptp(
+            target.points @ normals[0]
+        ) < 1e-9
+        if flat and np.allclose(normals[0], [0.0, 0.0, -1.0], atol=1e-9):
+            lo, hi = target.points.min(axis=0), target.points.max(axis=0)
+            pad = 3.0 * target.radius
+            half = 0.5 * (hi - lo) + pad
+            centre = 0.5 * (hi + lo)
+            body.add_geom(
+                name=f"{name}_backing",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[half[0], half[1], _DISC_HALF_THICKNESS],
+                pos=[centre[0], centre[1], centre[2] + 3 * _DISC_HALF_THICKNESS],
+                rgba=[0.95, 0.95, 0.95, 1.0],
+                contype=0,
+                conaffinity=0,
+            )
+        return
+    if isinstance(target, MarkerTarget):
+        import cv2
+
+        bits = target._bits
+        marker = np.kron(target._texture, np.ones((_TEXELS_PER_BIT,) * 2, np.uint8))
+        margin = int(round(target.margin * bits * _TEXELS_PER_BIT))
+        grey = cv2.copyMakeBorder(marker, *(margin,) * 4, cv2.BORDER_CONSTANT, value=255)
+        half = 0.5 * target.side * grey.shape[0] / marker.shape[0]
+        _plate(mujoco, spec, body, name, grey, half, half)
+        return
+    grey = np.clip(np.rint(np.asarray(target.texture) * 255.0), 0, 255).astype(np.uint8)
+    _plate(mujoco, spec, body, name, grey, 0.5 * target.width, 0.5 * target.height)

@@ -1,4 +1,4 @@
-"""MuJoCo arms in the loop: physics, rendering and ground truth (``pip install "visualservo[mujoco]"``).
+"""MuJoCo arms in the loop: physics, rendering, ground truth (`pip install "visualservo[mujoco]"`).
 
 ``PandaScene`` and ``UR5eScene`` write their own MJCF (published kinematics, capsule links, a
 table; nothing downloaded); ``ArmScene.from_mjcf`` loads a user's model. A scene is a sensor,

@@ -54,7 +54,9 @@ def distortion_maps(camera: Camera):
     try:
         pinhole = camera.undistort(np.column_stack([u.ravel(), v.ravel()]))
     except ValueError as error:
-        raise ValueError(f"camera: its distortion cannot be inverted over the image ({error})")
+        raise ValueError(
+            f"camera: its distortion cannot be inverted over the image ({error})"
+        ) from None
     map_u = pinhole[:, 0].reshape(H, W).astype(np.float32)
     map_v = pinhole[:, 1].reshape(H, W).astype(np.float32)
     return map_u, map_v

@@ -32,7 +32,10 @@ def _egl_starts() -> bool:
         if not query or not platform:
             return False
         query_devices = ctypes.CFUNCTYPE(
-            ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(ctypes.c_int)
+            ctypes.c_uint,
+            ctypes.c_int,
+            ctypes.POINTER(ctypes.c_void_p),
+            ctypes.POINTER(ctypes.c_int),
         )(query)
         devices = (ctypes.c_void_p * 8)()
         count = ctypes.c_int(0)
@@ -91,9 +94,13 @@ def make_renderer(mujoco, model, height: int, width: int):
     """A ``mujoco.Renderer`` of (height, width) or RuntimeError saying what to install."""
     try:
         return mujoco.Renderer(model, height=height, width=width)
-    except Exception as error:  # noqa: BLE001 - any GL failure has the same remedy
-        backend = os.environ.get("MUJOCO_GL", "(unset)")
+    except Exception as error:
+        backend = os.environ.get("MUJOCO_GL")
+        hint = (
+            f"MUJOCO_GL={backend}"
+            if backend
+            else "MUJOCO_GL unset: mujoco was imported before visualservo.sim.mujoco could set it"
+        )
         raise RuntimeError(
-            f"MuJoCo could not start a headless renderer (MUJOCO_GL={backend}): {error}; "
-            f"{INSTALL_GL}"
+            f"MuJoCo could not start a headless renderer ({hint}): {error}; {INSTALL_GL}"
         ) from None

@@ -54,7 +54,10 @@ def _segment(body: str, start, end, radius: float, rgba: str) -> str:
     start, end = np.asarray(start, float), np.asarray(end, float)
     common = f'contype="1" conaffinity="0" rgba="{rgba}" density="{_DENSITY}"'
     if np.linalg.norm(end - start) < 1e-6:
-        return f'<geom name="{body}_geom" type="sphere" size="{radius}" pos="{vector(start)}" {common}/>'
+        return (
+            f'<geom name="{body}_geom" type="sphere" size="{radius}" pos="{vector(start)}" '
+            f"{common}/>"
+        )
     return (
         f'<geom name="{body}_geom" type="capsule" size="{radius}" '
         f'fromto="{vector(start)} {vector(end)}" {common}/>'

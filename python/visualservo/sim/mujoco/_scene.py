@@ -231,7 +231,7 @@ class ArmScene:
         # The user's model alone: names, the site's pose in its body, the base.
         try:
             bare = spec.compile()
-        except Exception as error:  # noqa: BLE001 - MuJoCo's compiler raises its own types
+        except Exception as error:
             raise ValueError(f"mjcf: MuJoCo cannot compile it ({error})") from None
         known = [bare.joint(j).name for j in range(bare.njnt)]
         missing = [j for j in joint_names if j not in known]
@@ -262,7 +262,7 @@ class ArmScene:
         if not own_model and (W > offscreen[0] or H > offscreen[1]):
             raise ValueError(
                 f"camera: its {W} x {H} image does not fit the model's offscreen buffer "
-                f"{offscreen[0]} x {offscreen[1]}: set <visual><global offwidth=\"{W}\" "
+                f'{offscreen[0]} x {offscreen[1]}: set <visual><global offwidth="{W}" '
                 f'offheight="{H}"/> in the MJCF'
             )
         q_min = np.array(
@@ -306,12 +306,14 @@ class ArmScene:
             mount, mount_T_c = spec.worldbody, None  # placed below, once the hand is known
         intrinsics = _camera.mujoco_intrinsics(camera)
 
-        for joint in joint_names:
-            if interface == "position":
+        # Gains are set once the model is compiled (_set_gains): they scale with its inertia.
+        if interface == "position":
+            for joint, jid in zip(joint_names, joint_ids):
                 servo = spec.add_actuator(name=f"vs_position_{joint}", target=joint)
                 servo.trntype = mujoco.mjtTrn.mjTRN_JOINT
-                jid = joint_ids[joint_names.index(joint)]
-                servo.set_to_intvelocity(kp=1.0)
+                servo.dyntype = mujoco.mjtDyn.mjDYN_INTEGRATOR  # reference = integral of ctrl
+                servo.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+                servo.biastype = mujoco.mjtBias.mjBIAS_AFFINE
                 if bare.jnt_limited[jid]:
                     servo.actlimited = mujoco.mjtLimited.mjLIMITED_TRUE
                     servo.actrange = list(bare.jnt_range[jid])
@@ -320,13 +322,12 @@ class ArmScene:
         for joint in joint_names:
             servo = spec.add_actuator(name=f"vs_velocity_{joint}", target=joint)
             servo.trntype = mujoco.mjtTrn.mjTRN_JOINT
-            servo.set_to_velocity(kv=1.0)
+            servo.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+            servo.biastype = mujoco.mjtBias.mjBIAS_AFFINE
 
         # eye_to_hand: the target on the hand; wTc from the target at q0 when not given.
         if configuration == "eye_to_hand":
-            eTo = (
-                _default_eTo(own_model) if eTo is None else _checks.pose(eTo, "eTo")
-            )
+            eTo = _default_eTo(own_model) if eTo is None else _checks.pose(eTo, "eTo")
             target_parent, parent_T_o = spec_body[body_names[site_body]], body_T_e @ eTo
         else:
             target_parent, parent_T_o = spec.worldbody, None
@@ -362,13 +363,15 @@ class ArmScene:
         self._spec = spec
         self.model, self.data = self._compile(mujoco, spec, joint_names, q0)
         m = self.model
-        self._site_e = site_id
+        # Ids by name: the added camera site and target body may renumber the model's.
+        self._site_e = m.site(camera_site).id
         self._site_c = m.site("vs_camera").id
         self._camera_id = m.camera("vs_camera").id
         self._target_body = m.body("vs_target").id
-        self._base_body = base_body
-        self._site_body = site_body
-        self._arm_bodies = set(arm_bodies)
+        self._base_body = m.body(body_names[base_body]).id
+        self._site_body = m.body(body_names[site_body]).id
+        self._arm_bodies = {m.body(body_names[b]).id for b in arm_bodies}
+        joint_ids = [m.joint(j).id for j in joint_names]
         self._qadr = m.jnt_qposadr[joint_ids]
         self._dadr = m.jnt_dofadr[joint_ids]
         self._n = len(joint_ids)
@@ -402,7 +405,10 @@ class ArmScene:
     def _set_gains(self) -> None:
         mujoco, m, d = self._mujoco, self.model, self.data
         M = np.zeros((m.nv, m.nv))
-        mujoco.mj_fullM(m, d, M)
+        try:
+            mujoco.mj_fullM(m, d, M)
+        except TypeError:  # MuJoCo 3.x: mj_fullM(m, dst, qM)
+            mujoco.mj_fullM(m, M, d.qM)
         inertia = np.diag(M)[self._dadr]
         w = self._bandwidth
         kp, kv = w * w * inertia, 2.0 * w * inertia
@@ -439,8 +445,11 @@ class ArmScene:
             raise ValueError("target: behind the camera at the start (check wTo/eTo, q0, eTc)")
         pixels = self.camera.project(points_c)
         W, H = self.camera.width, self.camera.height
-        out = (pixels[:, 0] < 0) | (pixels[:, 0] > W - 1) | (pixels[:, 1] < 0) | (
-            pixels[:, 1] > H - 1
+        out = (
+            (pixels[:, 0] < 0)
+            | (pixels[:, 0] > W - 1)
+            | (pixels[:, 1] < 0)
+            | (pixels[:, 1] > H - 1)
         )
         if np.any(out):
             raise ValueError(
@@ -594,6 +603,8 @@ class ArmScene:
         else:
             ctrl[: self._n] = self._qdot_cmd
         self._mujoco.mj_step(self.model, self.data, steps)
+        # mj_step leaves poses and Jacobians of the state before its last integration.
+        self._mujoco.mj_forward(self.model, self.data)
 
     def step(self, qdot, dt) -> None:
         """Hold ``qdot`` (n,), rad/s, for ``dt`` s of physics."""
@@ -644,7 +655,7 @@ class ArmScene:
     def __del__(self):
         try:
             self.close()
-        except Exception:  # noqa: BLE001 - interpreter shutdown
+        except Exception:
             pass
 
 

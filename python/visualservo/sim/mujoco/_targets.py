@@ -112,9 +112,10 @@ def add_target(mujoco, spec, body, target, name: str = "target") -> None:
                 conaffinity=0,
             )
         normals = target.normals
-        flat = np.allclose(normals, normals[0], atol=1e-9) and np.ptp(
-            target.points @ normals[0]
-        ) < 1e-9
+        flat = (
+            np.allclose(normals, normals[0], atol=1e-9)
+            and np.ptp(target.points @ normals[0]) < 1e-9
+        )
         if flat and np.allclose(normals[0], [0.0, 0.0, -1.0], atol=1e-9):
             lo, hi = target.points.min(axis=0), target.points.max(axis=0)
             pad = 3.0 * target.radius

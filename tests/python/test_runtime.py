@@ -63,15 +63,29 @@ def assert_stopped(robot):
 
 @pytest.mark.parametrize(
     "model, joint_space",
-    [(vs.Pa10Arm, True), (vs.Pa10Arm, False), (vs.FreeFlyingCamera, False), (vs.CartesianGantry, True)],
+    [
+        (vs.Pa10Arm, True),
+        (vs.Pa10Arm, False),
+        (vs.FreeFlyingCamera, False),
+        (vs.CartesianGantry, True),
+    ],
 )
 def test_run_on_kinematic_adapters_matches_simulate(model, joint_space):
     # Same scheme, gain and period, and the same order (measure, test convergence on the true
     # pose, update, command, step): the same trajectory to rounding.
     sim = vs.simulate(
-        "ibvs", TARGET, CTO, CDTO, camera=CAMERA, robot=model(), eTc=ETC,
-        joint_space=joint_space, gain=0.5, dt=1.0 / RATE, max_time=20.0,
-    )  # fmt: skip
+        "ibvs",
+        TARGET,
+        CTO,
+        CDTO,
+        camera=CAMERA,
+        robot=model(),
+        eTc=ETC,
+        joint_space=joint_space,
+        gain=0.5,
+        dt=1.0 / RATE,
+        max_time=20.0,
+    )
     robot, sensor = make_task(model())
     result = rt.run(
         make_servo(), sensor, robot, rate=RATE, max_time=20.0, joint_space=joint_space, cdTo=CDTO
@@ -82,12 +96,64 @@ def test_run_on_kinematic_adapters_matches_simulate(model, joint_space):
     np.testing.assert_allclose(result.true_cTo, sim.cTo, rtol=0, atol=1e-12)
     np.testing.assert_allclose(result.q, sim.q, rtol=0, atol=1e-12)
     np.testing.assert_allclose(result.t, sim.t, rtol=0, atol=1e-12)
-    twists = np.array([c.twist if c.command_kind != "stop" else np.zeros(6) for c in result.history])
+    twists = np.array(
+        [c.twist if c.command_kind != "stop" else np.zeros(6) for c in result.history]
+    )
     np.testing.assert_allclose(twists, sim.velocity, rtol=0, atol=1e-12)
     for key in ("path_length", "straight_distance", "time_to_converge", "final_translation_error"):
         assert result.metrics[key] == pytest.approx(sim.metrics[key], rel=1e-9, abs=1e-15)
     assert result.metrics["min_joint_limit_distance"] == sim.metrics["min_joint_limit_distance"]
     assert_stopped(robot)
+
+
+@pytest.mark.parametrize("joint_space", [True, False])
+def test_eye_to_hand_run_matches_simulate(joint_space):
+    # The arm carries the target at eTo; the camera is fixed where it sees it at CTO.
+    eTo = vs.pose([0.0, 0.0, 0.1], [0.0, 0.0, 0.0])
+    sim = vs.simulate(
+        "ibvs",
+        TARGET,
+        CTO,
+        CDTO,
+        camera=CAMERA,
+        robot=vs.Pa10Arm(),
+        configuration="eye_to_hand",
+        eTo=eTo,
+        joint_space=joint_space,
+        gain=0.5,
+        dt=1.0 / RATE,
+        max_time=20.0,
+    )
+    robot = rt.KinematicRobot(vs.Pa10Arm(), dt=1.0 / RATE)
+    sensor = rt.ProjectionSensor(
+        CAMERA,
+        TARGET,
+        robot,
+        CTO,
+        configuration="eye_to_hand",
+        eTo=eTo,
+        measurement="pixels_and_depths",
+    )
+    bTc = vs.Pa10Arm().bTe @ eTo @ vs.inverse(CTO)
+    servo = vs.Servo(
+        "ibvs", camera=CAMERA, target=TARGET, gain=0.5, configuration="eye_to_hand", bTc=bTc
+    )
+    servo.set_desired_pose(CDTO)
+    result = rt.run(
+        servo,
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=20.0,
+        joint_space=joint_space,
+        configuration="eye_to_hand",
+        cdTo=CDTO,
+    )
+    assert sim.status == result.status == "converged"
+    assert result.iterations == sim.iterations
+    np.testing.assert_allclose(result.true_cTo, sim.cTo, rtol=0, atol=1e-12)
+    for key in ("path_length", "straight_distance", "final_translation_error"):
+        assert result.metrics[key] == pytest.approx(sim.metrics[key], rel=1e-9, abs=1e-15)
 
 
 def test_joint_limit_ends_the_run_where_simulate_ends_it():
@@ -98,9 +164,18 @@ def test_joint_limit_ends_the_run_where_simulate_ends_it():
         return vs.Pa10Arm(lower_limits=lower, upper_limits=upper)
 
     sim = vs.simulate(
-        "ibvs", TARGET, CTO, CDTO, camera=CAMERA, robot=arm(), eTc=ETC, joint_space=True,
-        gain=0.5, dt=1.0 / RATE, max_time=20.0,
-    )  # fmt: skip
+        "ibvs",
+        TARGET,
+        CTO,
+        CDTO,
+        camera=CAMERA,
+        robot=arm(),
+        eTc=ETC,
+        joint_space=True,
+        gain=0.5,
+        dt=1.0 / RATE,
+        max_time=20.0,
+    )
     robot, sensor = make_task(arm())
     result = rt.run(make_servo(), sensor, robot, rate=RATE, max_time=20.0, cdTo=CDTO)
     assert sim.status == result.status == "joint_limit"
@@ -116,9 +191,16 @@ def test_left_field_of_view_ends_the_run_where_simulate_ends_it():
     cTo = vs.pose([0.038, 0.022, 0.637], [0.415, 0.155, 0.668])
     cdTo = vs.pose([0.015, 0.0, 0.423], [-0.018, -0.459, -0.588])
     sim = vs.simulate(
-        "pbvs", TARGET, cTo, cdTo, camera=narrow, robot=vs.FreeFlyingCamera(), gain=0.5,
-        dt=1.0 / RATE, max_time=20.0,
-    )  # fmt: skip
+        "pbvs",
+        TARGET,
+        cTo,
+        cdTo,
+        camera=narrow,
+        robot=vs.FreeFlyingCamera(),
+        gain=0.5,
+        dt=1.0 / RATE,
+        max_time=20.0,
+    )
     robot = rt.KinematicRobot(vs.FreeFlyingCamera(), dt=1.0 / RATE)
     sensor = rt.ProjectionSensor(narrow, TARGET, robot, cTo, measurement="cTo")
     servo = vs.Servo("pbvs", camera=narrow, target=TARGET, gain=0.5)
@@ -152,9 +234,11 @@ def test_joint_velocity_limit_scales_the_whole_command():
     qdot_max = np.array([0.05, 0.05, 0.1, 0.1, 0.1, 0.1])
     robot, sensor = make_task()
     enforced = rt.JointLimits(
-        q_min=np.asarray(limits.lower), q_max=np.asarray(limits.upper), qdot_max=qdot_max,
+        q_min=np.asarray(limits.lower),
+        q_max=np.asarray(limits.upper),
+        qdot_max=qdot_max,
         qddot_max=np.full(6, np.inf),
-    )  # fmt: skip
+    )
     result = rt.run(make_servo(gain=2.0), sensor, robot, rate=RATE, max_time=3.0, limits=enforced)
     driven = [c for c in result.history if c.command_kind == "joint"]
     scaled = [c for c in driven if c.scale < 1.0]
@@ -188,9 +272,15 @@ def test_joint_acceleration_limit_bounds_every_change_of_command():
 def test_twist_speed_limit_keeps_the_screw_axis():
     robot, sensor = make_task(vs.FreeFlyingCamera())
     result = rt.run(
-        make_servo(gain=2.0), sensor, robot, rate=RATE, max_time=3.0, joint_space=False,
-        max_linear_speed=0.01, max_angular_speed=0.05,
-    )  # fmt: skip
+        make_servo(gain=2.0),
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=3.0,
+        joint_space=False,
+        max_linear_speed=0.01,
+        max_angular_speed=0.05,
+    )
     driven = [c for c in result.history if c.command_kind == "twist"]
     assert sum(c.scale < 1 for c in driven) > 10
     for c in driven:
@@ -307,9 +397,17 @@ def test_latency_feeds_the_measurement_k_frames_old():
 def _latency_run(latency, compensate):
     robot, sensor = make_task(vs.FreeFlyingCamera())
     return rt.run(
-        make_servo(gain=4.0), sensor, robot, rate=RATE, max_time=20.0, joint_space=False,
-        cdTo=CDTO, latency=latency, compensate_latency=compensate, camera=CAMERA,
-    )  # fmt: skip
+        make_servo(gain=4.0),
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=20.0,
+        joint_space=False,
+        cdTo=CDTO,
+        latency=latency,
+        compensate_latency=compensate,
+        camera=CAMERA,
+    )
 
 
 def test_latency_compensation_restores_the_undelayed_behaviour():
@@ -320,8 +418,10 @@ def test_latency_compensation_restores_the_undelayed_behaviour():
     late = _latency_run(4, False)
     compensated = _latency_run(4, True)
     assert ideal.status == late.status == compensated.status == "converged"
-    rises = {name: int(np.sum(np.diff(r.error_norm) > 0)) for name, r in
-             [("ideal", ideal), ("late", late), ("compensated", compensated)]}  # fmt: skip
+    rises = {
+        name: int(np.sum(np.diff(r.error_norm) > 0))
+        for name, r in [("ideal", ideal), ("late", late), ("compensated", compensated)]
+    }
     assert rises["ideal"] == rises["compensated"] == 0 and rises["late"] > 10
     assert late.metrics["path_length"] > 1.5 * ideal.metrics["path_length"]
     assert compensated.metrics["path_length"] < 1.05 * ideal.metrics["path_length"]

@@ -171,7 +171,7 @@ def run(
         raise TypeError(f"servo: expected a visualservo Servo, got {type(servo).__name__}")
     if not servo.has_desired:
         raise ValueError("servo: set its desired state first (set_desired_pose or ...measurement)")
-    if not isinstance(sensor, object) or not callable(getattr(sensor, "grab", None)):
+    if not callable(getattr(sensor, "grab", None)):
         raise TypeError(f"sensor: expected a Sensor (with grab()), got {type(sensor).__name__}")
     if not isinstance(robot, Robot):
         raise TypeError(
@@ -191,6 +191,8 @@ def run(
     latency = _checks.integer(latency, "latency", minimum=0)
     if compensate_latency and configuration != "eye_in_hand":
         raise ValueError("compensate_latency: supported eye-in-hand only")
+    if camera is not None and not isinstance(camera, core.Camera):
+        raise TypeError(f"camera: expected a Camera, got {type(camera).__name__}")
     if cdTo is not None:
         cdTo = np.array(_checks.pose(cdTo, "cdTo"), dtype=np.float64)
     for value, name in (
@@ -238,7 +240,6 @@ def run(
     history: list[Cycle] = []
     buffer = LatencyBuffer(latency)
     previous = np.zeros(n) if joint_space else np.zeros(6)
-    previous_twist_c = np.zeros(6)
     reference = None
     status, message = None, ""
     ages: list[float] = []
@@ -387,8 +388,7 @@ def run(
             previous = cycle.command
             if compensate_latency and latency > 0:
                 twist_e = eJe @ command if joint_space else command
-                previous_twist_c = cVe @ twist_e
-                buffer.moved(previous_twist_c, period)
+                buffer.moved(cVe @ twist_e, period)
             add(cycle)
             k += 1
             clock.wait_until(t_start + k * period)
@@ -404,7 +404,10 @@ def run(
             status = status or "exception"
         metrics = _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo)
         if recorder is not None:
-            recorder.close(status=status, message=message, metrics=metrics)
+            try:
+                recorder.close(status=status, message=message, metrics=metrics)
+            except Exception as error:  # the run's result is kept; the file may be incomplete
+                message = (message + "; " if message else "") + f"recording failed: {error}"
     return RunResult(status, history, metrics, rate, message)
 
 

@@ -12,11 +12,9 @@ __all__ = ["limit_joint_velocities", "limit_twist"]
 
 def _common_scale(values: np.ndarray, bounds: np.ndarray) -> float:
     """Largest s in [0, 1] with s |values_i| <= bounds_i for every i (bounds > 0, may be inf)."""
-    s = 1.0
-    for value, bound in zip(np.abs(values), bounds):
-        if value > bound:
-            s = min(s, bound / value)
-    return s
+    with np.errstate(divide="ignore", invalid="ignore"):
+        worst = float(np.max(np.abs(values) / bounds, initial=0.0))  # inf bounds give 0
+    return 1.0 / worst if worst > 1.0 else 1.0
 
 
 def limit_joint_velocities(

@@ -38,6 +38,7 @@ __all__ = ["ArmScene", "PandaScene", "UR5eScene"]
 
 _INTERFACES = ("position", "velocity")
 _CONFIGURATIONS = ("eye_in_hand", "eye_to_hand")
+_LIMIT_OVERSHOOT = 0.02  # rad (m): how far past a joint's range its position reference may go
 _INSIDE_MARGIN = 0.002  # m: a camera closer than this to the inside of a hand geom is in it
 
 
@@ -315,8 +316,12 @@ class ArmScene:
                 servo.gaintype = mujoco.mjtGain.mjGAIN_FIXED
                 servo.biastype = mujoco.mjtBias.mjBIAS_AFFINE
                 if bare.jnt_limited[jid]:
+                    # The reference may pass the range by a little, so that a joint driven to
+                    # its limit presses on it (MuJoCo's soft stop) and is seen there.
                     servo.actlimited = mujoco.mjtLimited.mjLIMITED_TRUE
-                    servo.actrange = list(bare.jnt_range[jid])
+                    servo.actrange = list(
+                        bare.jnt_range[jid] + [-_LIMIT_OVERSHOOT, _LIMIT_OVERSHOOT]
+                    )
                 else:
                     servo.actlimited = mujoco.mjtLimited.mjLIMITED_FALSE
         for joint in joint_names:
@@ -456,6 +461,18 @@ class ArmScene:
                 f"target: {int(out.sum())} of {len(out)} of its points are outside the camera's "
                 f"view at the start (check wTo/eTo, q0, eTc)"
             )
+
+    def true_in_view(self) -> bool:
+        """Ground truth: are all the target's points in front of the camera and in its image?"""
+        points_c = _apply(self.true_cTo(), _targets.target_points(self.target))
+        if np.any(points_c[:, 2] <= 1e-6):
+            return False
+        pixels = self.camera.project(points_c)
+        W, H = self.camera.width, self.camera.height
+        return bool(
+            np.all((pixels[:, 0] >= 0) & (pixels[:, 0] <= W - 1))
+            and np.all((pixels[:, 1] >= 0) & (pixels[:, 1] <= H - 1))
+        )
 
     def __repr__(self) -> str:
         target = type(self.target).__name__

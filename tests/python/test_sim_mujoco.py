@@ -368,3 +368,51 @@ def test_reprs():
     assert repr(scene).startswith("PandaScene(camera=320x240, target=DotTarget")
     assert repr(vsm.PANDA) == "ArmDescription(name='panda', joints=7, modified DH)"
     assert repr(vsm.UR5E) == "ArmDescription(name='ur5e', joints=6, standard DH)"
+
+
+def test_the_default_interface_tracks_the_commanded_motion_better():
+    """A sinusoidal joint-velocity command held per 40-ms period for 1 s: the position servos
+    with velocity feed-forward (the default) stay nearer the command's integral than MuJoCo's
+    velocity actuators, which drift with no position feedback."""
+    rng = np.random.default_rng(0)
+    amplitude, frequency = rng.uniform(0.15, 0.3, 7), rng.uniform(0.3, 1.0, 7)
+    errors = {}
+    for interface in ("position", "velocity"):
+        scene = vsm.PandaScene(CAMERA, SQUARE, interface=interface)
+        ideal = scene.q
+        worst = 0.0
+        for k in range(25):
+            qdot = amplitude * np.sin(2 * np.pi * frequency * 0.04 * k)
+            scene.step(qdot, 0.04)
+            ideal = ideal + 0.04 * qdot
+            worst = max(worst, np.abs(scene.q - ideal).max())
+        errors[interface] = worst
+    assert vsm.PandaScene(CAMERA, SQUARE).interface == "position"
+    assert errors["position"] < 0.5 * errors["velocity"], errors
+    assert errors["position"] < 3e-3, errors
+
+
+def test_command_twist_moves_the_end_effector_by_that_twist():
+    scene = vsm.PandaScene(CAMERA, SQUARE)
+    twist_e = np.array([0.02, -0.01, 0.03, 0.05, -0.04, 0.1])
+    scene.command_twist(twist_e)
+    np.testing.assert_allclose(scene.eJe() @ scene.commanded, twist_e, atol=1e-12)
+    wTe0 = scene.wTe()
+    scene.wait_until(0.3)
+    scene.wait_until(0.3)  # nothing left to do: the time is reached
+    assert abs(scene.now() - 0.3) < 1e-9
+    wTe1 = scene.wTe()
+    # A short move: the displacement in e is about 0.3 s of the twist (lag and curvature 10 %).
+    moved = wTe0[:3, :3].T @ (wTe1[:3, 3] - wTe0[:3, 3])
+    np.testing.assert_allclose(moved, 0.3 * twist_e[:3], atol=0.1 * 0.3 * 0.04)
+
+
+def test_overview_render_shows_the_arm():
+    scene = vsm.PandaScene(CAMERA, SQUARE)
+    view = scene.render_view(160, 120)
+    assert view.shape == (120, 160, 3) and view.dtype == np.uint8
+    assert view.std() > 10.0  # arm and table, not a blank image
+    with pytest.raises(ValueError, match="width, height"):
+        scene.render_view(4000, 3000)
+    scene.close()
+    assert scene.render().shape == (240, 320, 3)  # renders again after close

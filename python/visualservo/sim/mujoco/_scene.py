@@ -659,6 +659,62 @@ class ArmScene:
             )
         return np.ascontiguousarray(image)
 
+    def render_view(
+        self,
+        width: int = 320,
+        height: int = 240,
+        *,
+        lookat=None,
+        distance: float = 1.8,
+        azimuth: float = 135.0,
+        elevation: float = -20.0,
+    ) -> np.ndarray:
+        """A view of the whole scene (arm, target, camera) from a free camera, for figures.
+
+        Parameters
+        ----------
+        width, height : int
+            Image size, pixels (at most the model's offscreen buffer).
+        lookat : array_like, shape (3,), optional
+            The point looked at, world frame, m; default 0.1 m above the centroid of the base,
+            the target and the end effector.
+        distance : float
+            From ``lookat``, m.
+        azimuth, elevation : float
+            Viewing direction, degrees (MuJoCo's free camera).
+
+        Returns
+        -------
+        numpy.ndarray, uint8, shape (height, width, 3)
+            BGR, never distorted.
+        """
+        mujoco = self._mujoco
+        width = _checks.integer(width, "width", minimum=1)
+        height = _checks.integer(height, "height", minimum=1)
+        buffer = (self.model.vis.global_.offwidth, self.model.vis.global_.offheight)
+        if width > buffer[0] or height > buffer[1]:
+            raise ValueError(
+                f"width, height: {width} x {height} exceeds the offscreen buffer "
+                f"{buffer[0]} x {buffer[1]}"
+            )
+        key = (width, height)
+        views = self.__dict__.setdefault("_views", {})
+        if key not in views:
+            views[key] = _gl.make_renderer(mujoco, self.model, height, width)
+            views[key].scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = self._shadows
+        free = mujoco.MjvCamera()
+        free.type = mujoco.mjtCamera.mjCAMERA_FREE
+        free.lookat[:] = (
+            (self.wTb()[:3, 3] + self.wTo()[:3, 3] + self.wTe()[:3, 3]) / 3.0 + [0, 0, 0.1]
+            if lookat is None
+            else _checks.real_array(lookat, "lookat", (3,))
+        )
+        free.distance = _checks.real_number(distance, "distance", minimum=0.0, strict=True)
+        free.azimuth = _checks.real_number(azimuth, "azimuth")
+        free.elevation = _checks.real_number(elevation, "elevation")
+        views[key].update_scene(self.data, camera=free)
+        return np.ascontiguousarray(views[key].render()[:, :, ::-1])
+
     def grab(self) -> tuple[np.ndarray, float]:
         """Sensor: the rendered image (``render``) and the simulated time it was taken, s."""
         return self.render(), self.now()
@@ -668,6 +724,8 @@ class ArmScene:
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+        for view in self.__dict__.pop("_views", {}).values():
+            view.close()
 
     def __del__(self):
         try:

@@ -25,10 +25,12 @@ CAMERA = vs.Camera(300.0, 290.0, 163.0, 118.0, width=320, height=240)
 # An irregular quadrilateral: its dots are told apart by POSIT without a hint.
 DOTS = DotTarget(
     [[-0.05, -0.04, 0.0], [0.045, -0.035, 0.0], [0.04, 0.05, 0.0], [-0.035, 0.03, 0.0]],
-    radius=0.006,
+    radius=0.008,
 )
 MARKER = MarkerTarget("DICT_4X4_50", 5, 0.08)
-TOLERANCE = dict(tolerance_translation=1e-3, tolerance_rotation=math.radians(0.2))
+# The run stops within 1.5 mm / 0.4 deg; rendered 8-mm dots leave a floor of about 0.5-1 mm
+# (centroid biases of a few hundredths of a pixel at 0.3 m), markers about 0.2 mm.
+TOLERANCE = dict(tolerance_translation=1.5e-3, tolerance_rotation=math.radians(0.4))
 
 
 def _pose_error(scene, cdTo):

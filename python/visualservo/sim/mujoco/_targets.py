@@ -1,8 +1,9 @@
 """Targets as MuJoCo geoms in the target's body (frame o of the object).
 
-- ``imaging.DotTarget``: each dot a thin disc (a cylinder 1 mm thick, its axis along the dot's
-  normal) of the dot's grey level; coplanar dots get a white backing plate 1 mm behind them, so
-  that they are dark on light whatever is behind the target.
+- ``imaging.DotTarget``: each dot a thin disc (a cylinder 0.2 mm thick, its axis along the
+  dot's normal, its front face through the dot's centre) of the dot's grey level; coplanar dots
+  facing -z get a white backing plate just behind them, so that they are dark on light
+  whatever is behind the target.
 - ``imaging.MarkerTarget``: the marker image drawn by ``cv2.aruco`` at run time (with its white
   quiet zone) as the texture of a plate.
 - ``TexturedPlane`` (photometric servoing): its texture on a plate of its size.
@@ -22,7 +23,10 @@ from ._mjcf import quaternion
 
 __all__ = ["add_target", "check_target", "target_points"]
 
-_DISC_HALF_THICKNESS = 0.0005  # m
+# m: thin discs, their front face on the dot's plane. A 1-mm disc seen at 0.3 m under a tilt
+# shows its rim on one side, which moved the centroid of a 4-px dot by about 0.1 px.
+_DISC_HALF_THICKNESS = 0.0001
+_PLATE_GAP = 0.0003  # m between a dot's plane and the front of its backing plate
 _TEXELS_PER_BIT = 16  # marker texture resolution: each marker bit 16 x 16 texels
 
 
@@ -105,7 +109,7 @@ def add_target(mujoco, spec, body, target, name: str = "target") -> None:
                 name=f"{name}_dot{k}",
                 type=mujoco.mjtGeom.mjGEOM_CYLINDER,
                 size=[target.radius, _DISC_HALF_THICKNESS, 0],
-                pos=point,
+                pos=point - _DISC_HALF_THICKNESS * normal,
                 quat=quaternion(_z_to(normal)),
                 rgba=[level, level, level, 1.0],
                 contype=0,
@@ -124,8 +128,8 @@ def add_target(mujoco, spec, body, target, name: str = "target") -> None:
             body.add_geom(
                 name=f"{name}_backing",
                 type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[half[0], half[1], _DISC_HALF_THICKNESS],
-                pos=[centre[0], centre[1], centre[2] + 3 * _DISC_HALF_THICKNESS],
+                size=[half[0], half[1], 0.0005],
+                pos=[centre[0], centre[1], centre[2] + _PLATE_GAP + 0.0005],
                 rgba=[0.95, 0.95, 0.95, 1.0],
                 contype=0,
                 conaffinity=0,

@@ -416,3 +416,37 @@ def test_overview_render_shows_the_arm():
         scene.render_view(4000, 3000)
     scene.close()
     assert scene.render().shape == (240, 320, 3)  # renders again after close
+
+
+def test_a_scene_is_a_sensor_a_robot_and_a_clock(panda):
+    from visualservo import runtime
+
+    assert isinstance(panda, runtime.Sensor)
+    assert isinstance(panda, runtime.Robot)
+    assert isinstance(panda, runtime.Clock)
+    image, stamp = panda.grab()
+    assert image.shape == (240, 320, 3) and stamp == panda.now()
+    limits = panda.limits
+    np.testing.assert_array_equal(limits.qdot_max, vsm.PANDA.qdot_max)
+    np.testing.assert_array_equal(limits.qddot_max, vsm.PANDA.qddot_max)
+    state = panda.state()
+    assert state.eJe.shape == (6, 7) and state.bTe.shape == (4, 4) and state.t == panda.now()
+    assert panda.true_in_view()
+
+
+def test_user_mjcf_from_a_file(tmp_path):
+    path = tmp_path / "ur5e.xml"
+    path.write_text(vsm.arm_xml(vsm.UR5E))
+    joints = [f"joint{i}" for i in range(1, 7)]
+    scene = vsm.ArmScene.from_mjcf(
+        path,
+        CAMERA,
+        SQUARE,
+        joint_names=joints,
+        camera_site="flange",
+        eTc=vs.pose([0.0, 0.0, 0.06], [0.0, 0.0, 0.0]),
+        q0=vsm.UR5E.q_home,
+    )
+    np.testing.assert_allclose(scene.bTe(), ur5e_fk(vsm.UR5E.q_home), atol=1e-12)
+    scene.step(np.full(6, 0.1), 0.2)
+    np.testing.assert_allclose(scene.q, vsm.UR5E.q_home + 0.02, atol=2e-3)

@@ -5,8 +5,8 @@ table; nothing downloaded); ``ArmScene.from_mjcf`` loads a user's model. A scene
 a robot and a clock of ``visualservo.runtime`` and knows the true ``cTo``. MuJoCo is imported
 headless (``MUJOCO_GL=egl`` when unset, else OSMesa) when a scene is built.
 
-Example
--------
+Examples
+--------
 >>> import visualservo as vs
 >>> from visualservo.imaging import DotTarget
 >>> from visualservo.sim.mujoco import PandaScene

@@ -450,3 +450,17 @@ def test_user_mjcf_from_a_file(tmp_path):
     np.testing.assert_allclose(scene.bTe(), ur5e_fk(vsm.UR5E.q_home), atol=1e-12)
     scene.step(np.full(6, 0.1), 0.2)
     np.testing.assert_allclose(scene.q, vsm.UR5E.q_home + 0.02, atol=2e-3)
+
+
+def test_an_arm_folded_onto_its_base_is_reported():
+    """Elbow folded back (joint 4 at -3 rad): by the published kinematics the flange comes down
+    beside the base column, 7 cm from its axis and below the shoulder (0.333 m); the base's
+    capsule has a radius of 7 cm and the hand a half-width of 9 cm."""
+    scene = vsm.PandaScene(CAMERA, SQUARE)
+    assert scene.collision() is None
+    q = np.array([0.0, 0.3, 0.0, -3.0, 0.0, 0.5, 0.0])
+    flange = panda_fk(q)[:3, 3]
+    assert np.hypot(flange[0], flange[1]) < 0.08 and flange[2] < 0.333
+    scene.reset(q)
+    report = scene.collision()
+    assert report is not None and "folded on itself" in report and "base" in report, report

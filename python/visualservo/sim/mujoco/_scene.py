@@ -39,6 +39,7 @@ __all__ = ["ArmScene", "PandaScene", "UR5eScene"]
 _INTERFACES = ("position", "velocity")
 _CONFIGURATIONS = ("eye_in_hand", "eye_to_hand")
 _LIMIT_OVERSHOOT = 0.02  # rad (m): how far past a joint's range its position reference may go
+_SELF_LINKS = 4  # bodies this far apart in the chain are checked against each other
 _INSIDE_MARGIN = 0.002  # m: a camera closer than this to the inside of a hand geom is in it
 
 
@@ -385,6 +386,7 @@ class ArmScene:
         self._renderer = None
         self._maps = _camera.distortion_maps(self.camera)
 
+        self._self_pairs = self._self_collision_pairs()
         if configuration == "eye_in_hand":
             self._check_camera_outside_hand(eTc)
         self._check_target_in_view()
@@ -427,6 +429,36 @@ class ArmScene:
         m.actuator_biasprm[velocity, 1] = 0.0
         m.actuator_biasprm[velocity, 2] = -kv
         self._kp, self._kv = kp, kv
+
+    def _self_collision_pairs(self) -> list[tuple[int, int]]:
+        """Pairs of colliding geoms (contype or conaffinity set) of the arm and its base, on
+        bodies at least _SELF_LINKS apart in the chain and apart at the start: neighbouring
+        links overlap at their joints by design, distant ones only when the arm folds on itself."""
+        m, d, mujoco = self.model, self.data, self._mujoco
+        bodies = self._arm_bodies | {self._base_body}
+        bodies.discard(self._target_body)
+
+        def depth(b):
+            k = 0
+            while b > 0:
+                b, k = int(m.body_parentid[b]), k + 1
+            return k
+
+        geoms = [
+            g
+            for g in range(m.ngeom)
+            if int(m.geom_bodyid[g]) in bodies and (m.geom_contype[g] or m.geom_conaffinity[g])
+        ]
+        fromto = np.zeros(6)
+        pairs = []
+        for i, g1 in enumerate(geoms):
+            for g2 in geoms[i + 1 :]:
+                b1, b2 = int(m.geom_bodyid[g1]), int(m.geom_bodyid[g2])
+                if abs(depth(b1) - depth(b2)) < _SELF_LINKS:
+                    continue
+                if mujoco.mj_geomDistance(m, d, g1, g2, 0.01, fromto) > 0.0:
+                    pairs.append((g1, g2))
+        return pairs
 
     def _check_camera_outside_hand(self, eTc) -> None:
         m, d, mujoco = self.model, self.data, self._mujoco
@@ -547,8 +579,11 @@ class ArmScene:
         """None while the arm touches nothing, else what it touches (a sentence).
 
         Reported: a contact between a moving body of the arm and a static geom of the scene
-        (the table, a floor) other than the arm's own base, and the end effector or the camera
-        below the table top (z = 0 of the world for the library's arms).
+        (the table, a floor) other than the arm's own base; two links at least four bodies
+        apart in the chain (or a link and the base) that touch, when they were apart at the
+        start (``mj_geomDistance``; neighbouring links overlap at their joints by design); and
+        the end effector or the camera below the table top (z = 0 of the world for the
+        library's arms).
         """
         m, d = self.model, self.data
         for contact in d.contact[: d.ncon]:
@@ -561,6 +596,11 @@ class ArmScene:
                     and contact.dist < 0
                 ):
                     return f"{m.body(arm).name} touches {m.geom(g).name or 'a static geom'}"
+        fromto = np.zeros(6)
+        for g1, g2 in self._self_pairs:
+            if self._mujoco.mj_geomDistance(m, d, g1, g2, 0.01, fromto) < 0.0:
+                b1, b2 = m.body(int(m.geom_bodyid[g1])).name, m.body(int(m.geom_bodyid[g2])).name
+                return f"{b1} touches {b2} (the arm folded on itself)"
         for label, site in (("end effector", self._site_e), ("camera", self._site_c)):
             if d.site_xpos[site][2] < self._table_z:
                 return f"the {label} is below the table top"

@@ -103,6 +103,10 @@ def test_run_on_kinematic_adapters_matches_simulate(model, joint_space):
     for key in ("path_length", "straight_distance", "time_to_converge", "final_translation_error"):
         assert result.metrics[key] == pytest.approx(sim.metrics[key], rel=1e-9, abs=1e-15)
     assert result.metrics["min_joint_limit_distance"] == sim.metrics["min_joint_limit_distance"]
+    # From the measured pixels (exact projections here) of the cycles that updated the servo:
+    # all of simulate's samples but the last (converged: no update).
+    border = min(CAMERA.border_distance(p) for p in sim.pixels[:-1])
+    assert result.metrics["min_border_distance"] == pytest.approx(border, abs=1e-9)
     assert_stopped(robot)
 
 
@@ -335,7 +339,7 @@ def test_tracking_lost_stops_the_robot_and_keeps_the_history():
     assert_stopped(robot)
 
 
-def test_an_exception_in_the_detector_is_a_status():
+def test_an_exception_in_the_detector_is_a_status(tmp_path):
     robot, sensor = make_task()
     calls = []
 
@@ -345,10 +349,47 @@ def test_an_exception_in_the_detector_is_a_status():
             raise RuntimeError("camera driver fell over")
         return frame
 
-    result = rt.run(make_servo(), sensor, robot, detector=detector, rate=RATE)
+    path = tmp_path / "run.parquet"
+    result = rt.run(make_servo(), sensor, robot, detector=detector, rate=RATE, record=path)
     assert result.status == "exception"
     assert "camera driver fell over" in result.message
     assert len(result.history) == 7
+    assert_stopped(robot)
+    # The recording up to the failure is kept, and says how the run ended.
+    cycles, settings = rt.read_recording(path)
+    assert [c.index for c in cycles] == list(range(7))
+    if "summary" in settings:
+        assert settings["summary"]["status"] == "exception"
+
+
+class FailingArm:
+    """A Robot whose driver raises on the `fail_at`-th command; it counts the stops."""
+
+    def __init__(self, robot, fail_at):
+        self.robot, self.fail_at, self.commands, self.stops = robot, fail_at, 0, 0
+        self.limits = robot.limits
+        self.state, self.command_twist = robot.state, robot.command_twist
+        self.now, self.wait_until = robot.now, robot.wait_until
+
+    def command_joint_velocities(self, qdot):
+        self.commands += 1
+        if self.commands == self.fail_at:
+            raise OSError("lost the connection to the controller")
+        self.robot.command_joint_velocities(qdot)
+
+    def stop(self):
+        self.stops += 1
+        self.robot.stop()
+
+
+def test_an_exception_in_the_driver_is_a_status_and_the_robot_is_stopped():
+    robot, sensor = make_task()
+    arm = FailingArm(robot, fail_at=12)
+    result = rt.run(make_servo(), sensor, arm, rate=RATE)
+    assert result.status == "exception"
+    assert "OSError: lost the connection" in result.message
+    assert len(result.history) == 11
+    assert arm.stops >= 1
     assert_stopped(robot)
 
 

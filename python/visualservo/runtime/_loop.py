@@ -402,7 +402,10 @@ def run(
         except Exception as error:
             message = (message + "; " if message else "") + f"stop() failed: {error}"
             status = status or "exception"
-        metrics = _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo)
+        border_camera = camera if camera is not None else getattr(sensor, "camera", None)
+        if not isinstance(border_camera, core.Camera):
+            border_camera = None
+        metrics = _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, border_camera)
         if recorder is not None:
             try:
                 recorder.close(status=status, message=message, metrics=metrics)
@@ -411,7 +414,18 @@ def run(
     return RunResult(status, history, metrics, rate, message)
 
 
-def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo) -> dict:
+def _pixels(measurement):
+    """The (n, 2) pixels of a measurement, or None if it has none."""
+    if isinstance(measurement, dict):
+        measurement = measurement.get("pixels")
+    elif isinstance(measurement, tuple):
+        measurement = measurement[0] if measurement else None
+    if isinstance(measurement, np.ndarray) and measurement.ndim == 2 and measurement.shape[1] == 2:
+        return measurement
+    return None
+
+
+def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, camera) -> dict:
     truths = [c.true_cTo for c in history]
     have_truth = bool(history) and all(T is not None for T in truths)
     if have_truth:
@@ -434,6 +448,12 @@ def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo) -> dict:
         ratio = path / straight
     else:
         ratio = 1.0 if path == 0 else None
+    borders = []
+    if camera is not None:
+        for c in history:
+            pixels = _pixels(c.measurement)
+            if pixels is not None:
+                borders.append(float(camera.border_distance(pixels)))
     distances = [_joint_limit_distance(c.q, limits) for c in history]
     distances = [d for d in distances if d is not None]
     return {
@@ -444,6 +464,7 @@ def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo) -> dict:
         "final_translation_error": final_t,
         "final_rotation_error": final_r,
         "min_joint_limit_distance": min(distances) if distances else None,
+        "min_border_distance": min(borders) if borders else None,
         "max_measurement_age": max(ages) if ages else None,
         "max_safety_scale_reduction": 1.0 - min((c.scale for c in history), default=1.0),
     }

@@ -108,7 +108,9 @@ class RunResult:
         path_length (m), straight_distance (m, None without a desired pose and ground truth),
         path_ratio, time_to_converge (s), final_translation_error (m),
         final_rotation_error (rad), min_joint_limit_distance (fraction of the range),
-        max_measurement_age (s), max_safety_scale_reduction (1 - the smallest safety scale).
+        min_border_distance (px: the measured pixels' nearest approach to the image border,
+        when the camera is known: ``run(camera=)`` or ``sensor.camera``), max_measurement_age
+        (s), max_safety_scale_reduction (1 - the smallest safety scale).
         A metric that does not apply is None, never NaN.
     message : str
         What happened, for a run that ended on an exception or a stop ('' otherwise).

@@ -8,7 +8,9 @@ arm, the library's kinematic robots and a real robot (docs/conventions.md: SI un
 ``(v, omega)`` translation first, poses ``aTb`` as (4, 4) float64 arrays).
 
 Ground truth is optional: a sensor or robot that knows the true pose of the target in the
-camera frame has ``true_cTo() -> (4, 4)``, and the runtime then judges convergence on it.
+camera frame has ``true_cTo() -> (4, 4)``, and the runtime then judges convergence on it; a
+sensor that knows whether the whole target is in the image has ``true_in_view() -> bool``, and
+the runtime ends a run 'left_field_of_view' when it is not (docs/runtime.md).
 """
 
 from __future__ import annotations

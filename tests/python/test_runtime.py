@@ -410,6 +410,22 @@ def test_a_servo_status_other_than_ok_stops_the_run():
     assert_stopped(robot)
 
 
+def test_keyboard_interrupt_stops_the_robot_and_returns_the_result():
+    robot, sensor = make_task()
+    calls = []
+
+    def detector(frame):
+        calls.append(1)
+        if len(calls) == 4:
+            raise KeyboardInterrupt
+        return frame
+
+    result = rt.run(make_servo(), sensor, robot, detector=detector, rate=RATE)
+    assert result.status == "stopped" and result.message == "KeyboardInterrupt"
+    assert len(result.history) == 3
+    assert_stopped(robot)
+
+
 def test_stop_callback_ends_the_run():
     robot, sensor = make_task()
     result = rt.run(make_servo(), sensor, robot, rate=RATE, stop=lambda: robot.now() >= 0.4)
@@ -563,4 +579,7 @@ def test_reprs_name_the_parts():
     assert "KinematicRobot(Pa10Arm" in repr(robot)
     assert "ProjectionSensor(4 points" in repr(sensor)
     assert "status='max_time'" in repr(result) and "iterations=5" in repr(result)
+    assert repr(result.history[0]) == (
+        "Cycle(index=0, t=0, status='ok', command_kind='joint', scale=1)"
+    )
     assert repr(rt.WallClock()) == "WallClock()"

@@ -76,6 +76,7 @@ class KinematicRobot:
 
     @property
     def limits(self) -> JointLimits:
+        """The robot's joint range and speed limits and the adapter's acceleration limits."""
         r = self._robot
         return JointLimits(
             q_min=np.array(r.lower_limits, dtype=np.float64),
@@ -85,6 +86,7 @@ class KinematicRobot:
         )
 
     def state(self) -> RobotState:
+        """q, the joint velocities of the last step, bTe and eJe (6, 6) now."""
         r = self._robot
         return RobotState(
             t=self.now(),
@@ -99,22 +101,27 @@ class KinematicRobot:
         return np.array(v, dtype=np.float64)
 
     def command_joint_velocities(self, qdot) -> None:
+        """Hold the joint velocities `qdot` (n,) (rad/s or m/s) until the next command."""
         self._command = self._checked(qdot, "qdot", self._robot.dof)
         self._mode = "joint"
 
     def command_twist(self, twist_e) -> None:
+        """Hold the end-effector twist `twist_e` (6,) (v, omega) in frame e, m/s and rad/s."""
         self._command = self._checked(twist_e, "twist_e", 6)
         self._mode = "twist"
 
     def stop(self) -> None:
+        """Command zero (the kinematic robot stops at once)."""
         self._command = np.zeros(self._robot.dof)
         self._mode = "joint"
         self._qdot = np.zeros(self._robot.dof)
 
     def now(self) -> float:
+        """Simulated time (s): t0 + steps * dt."""
         return self._t0 + self._steps * self.dt
 
     def wait_until(self, t: float) -> None:
+        """Step the robot, the last command held, until the time reaches `t` (s)."""
         while self.now() + 0.5 * self.dt <= t:
             self._step()
 
@@ -250,6 +257,7 @@ class ProjectionSensor:
         return projected is not None and bool(self.camera.all_in_view(projected[1]))
 
     def grab(self):
+        """(measurement or image, time stamp s) now; (None, t) behind the camera or dropped."""
         t = self.robot.now()
         if self.drop_after is not None and self._frames >= self.drop_after:
             return None, t

@@ -29,6 +29,9 @@ class LatencyBuffer:
         self.latency = latency
         self._frames = collections.deque(maxlen=latency + 1)
 
+    def __repr__(self) -> str:
+        return f"LatencyBuffer(latency={self.latency}, frames={len(self._frames)})"
+
     def push(self, measurement, stamp: float) -> None:
         self._frames.append([measurement, stamp, np.zeros(6)])
 

@@ -25,7 +25,7 @@ RUN_STATUSES = (
 )
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(repr=False)
 class Cycle:
     """One cycle of the loop: what was measured, what the servo said, what was sent.
 
@@ -90,6 +90,12 @@ class Cycle:
     def updated(self) -> bool:
         """True if the servo was updated in this cycle."""
         return self.measurement is not None
+
+    def __repr__(self) -> str:
+        return (
+            f"Cycle(index={self.index}, t={self.t:.6g}, status='{self.status}', "
+            f"command_kind='{self.command_kind}', scale={self.scale:.4g})"
+        )
 
 
 class RunResult:

@@ -426,6 +426,41 @@ def test_keyboard_interrupt_stops_the_robot_and_returns_the_result():
     assert_stopped(robot)
 
 
+class WallTimeArm:
+    """A robot that is not a clock (as a real one): it moves by the wall time elapsed between
+    the runtime's calls, so the runtime paces it with WallClock."""
+
+    def __init__(self):
+        # The kinematic clock keeps the wall time (the sensor's stamps come from it).
+        self.clock = rt.WallClock()
+        self.last = self.clock.now()
+        self.kinematic = rt.KinematicRobot(vs.Pa10Arm(), dt=1e-3, t0=self.last)
+        self.limits = self.kinematic.limits
+        self.command_joint_velocities = self.kinematic.command_joint_velocities
+        self.command_twist = self.kinematic.command_twist
+        self.stop = self.kinematic.stop
+
+    def state(self):
+        now = self.clock.now()
+        self.kinematic.wait_until(self.kinematic.now() + (now - self.last))
+        self.last = now
+        return self.kinematic.state()
+
+
+def test_a_robot_without_a_clock_runs_on_the_wall_clock():
+    arm = WallTimeArm()
+    sensor = rt.ProjectionSensor(CAMERA, TARGET, arm.kinematic, CTO, eTc=ETC)
+    servo = make_servo(three_d="estimated")
+    result = rt.run(servo, sensor, arm, rate=200.0, max_time=0.1)
+    assert result.status == "max_time"
+    assert result.iterations == 20
+    # Each cycle starts no earlier than its deadline k / rate.
+    assert np.all(result.t >= np.arange(result.samples) / 200.0 - 1e-12)
+    assert np.all(np.diff(result.t) > 0)
+    # The arm moved towards the goal: the error decreased.
+    assert result.error_norm[-1] < result.error_norm[0]
+
+
 def test_stop_callback_ends_the_run():
     robot, sensor = make_task()
     result = rt.run(make_servo(), sensor, robot, rate=RATE, stop=lambda: robot.now() >= 0.4)

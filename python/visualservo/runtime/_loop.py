@@ -228,6 +228,8 @@ def run(
     eye_to_hand = configuration == "eye_to_hand"
     cVe = core.twist_transform(core.inverse(np.asarray(servo.law.eTc)))
     steps = int(math.ceil(max_time * rate - 1e-9))
+    if not joint_space:
+        servo.clear_joint_state()  # the Cartesian law, whatever the servo did before
 
     recorder = None
     if record is not None:

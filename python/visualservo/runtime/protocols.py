@@ -58,9 +58,9 @@ class JointLimits:
     q_min, q_max : numpy.ndarray, shape (n,)
         Joint position range (rad or m).
     qdot_max : numpy.ndarray, shape (n,)
-        Largest joint speed |qdot_i| (rad/s or m/s).
+        Largest joint speed ``|qdot_i|`` (rad/s or m/s).
     qddot_max : numpy.ndarray, shape (n,)
-        Largest joint acceleration |qddot_i| (rad/s^2 or m/s^2).
+        Largest joint acceleration ``|qddot_i|`` (rad/s^2 or m/s^2).
     """
 
     q_min: np.ndarray

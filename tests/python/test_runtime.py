@@ -393,6 +393,33 @@ def test_an_exception_in_the_driver_is_a_status_and_the_robot_is_stopped():
     assert_stopped(robot)
 
 
+class NaNArm(FailingArm):
+    """A Robot whose state reads NaN joint positions from the 6th reading on."""
+
+    def __init__(self, robot):
+        super().__init__(robot, fail_at=-1)
+        del self.state  # this class's state(), not the wrapped robot's
+        self.readings = 0
+
+    def state(self):
+        self.readings += 1
+        state = self.robot.state()
+        if self.readings > 6:  # the runtime reads the state once before the first cycle
+            return rt.RobotState(state.t, np.full(6, np.nan), state.qdot, state.bTe, state.eJe)
+        return state
+
+
+def test_a_non_finite_robot_state_ends_the_run_naming_it():
+    robot, sensor = make_task()
+    arm = NaNArm(robot)
+    result = rt.run(make_servo(), sensor, arm, rate=RATE)
+    assert result.status == "exception"
+    assert "robot.state().q: not finite" in result.message
+    assert len(result.history) == 5
+    assert arm.stops >= 1
+    assert_stopped(robot)
+
+
 def test_a_servo_status_other_than_ok_stops_the_run():
     robot, sensor = make_task()
     calls = []

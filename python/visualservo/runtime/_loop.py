@@ -40,6 +40,21 @@ def _joint_limit_distance(q: np.ndarray, limits: JointLimits) -> float | None:
     return float(np.min(np.minimum(qf - lo, hi - qf) / (hi - lo)))
 
 
+def _read_state(robot, n: int):
+    """q (n,), qdot (n,), bTe (4, 4), eJe (6, n) of ``robot.state()`` as float64 copies;
+    ValueError naming the field when one has the wrong shape or is not finite."""
+    state = robot.state()
+    fields = []
+    for name, shape in (("q", (n,)), ("qdot", (n,)), ("bTe", (4, 4)), ("eJe", (6, n))):
+        value = np.array(getattr(state, name), dtype=np.float64)
+        if value.shape != shape:
+            raise ValueError(f"robot.state().{name}: expected shape {shape}, got {value.shape}")
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"robot.state().{name}: not finite")
+        fields.append(value)
+    return fields
+
+
 def _check_limits(limits, n: int) -> JointLimits:
     if not isinstance(limits, JointLimits):
         raise TypeError(f"limits: expected a runtime.JointLimits, got {type(limits).__name__}")
@@ -256,13 +271,12 @@ def run(
     try:
         while True:
             t = clock.now() - t_start
-            state = robot.state()
-            q = np.array(state.q, dtype=np.float64)
-            eJe = np.array(state.eJe, dtype=np.float64)
-            bTe = np.array(state.bTe, dtype=np.float64)
+            q, qdot_measured, bTe, eJe = _read_state(robot, n)
             truth = None
             if truth_source is not None:
                 truth = np.array(truth_source.true_cTo(), dtype=np.float64)
+                if truth.shape != (4, 4) or not np.all(np.isfinite(truth)):
+                    raise ValueError("true_cTo(): expected a finite (4, 4) pose")
                 if reference is None and cdTo is not None:
                     reference = max(np.linalg.norm(truth[:3, 3]), np.linalg.norm(cdTo[:3, 3]))
             frame, stamp = sensor.grab()
@@ -290,7 +304,7 @@ def run(
                 command=np.zeros(n if joint_space else 6),
                 scale=1.0,
                 q=q,
-                qdot_measured=np.array(state.qdot, dtype=np.float64),
+                qdot_measured=qdot_measured,
                 bTe=bTe,
                 eJe=eJe,
                 true_cTo=truth,

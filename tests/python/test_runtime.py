@@ -576,6 +576,67 @@ def test_replay_reproduces_the_outputs_bit_for_bit(tmp_path):
         assert settings["summary"]["status"] == result.status == "max_time"
 
 
+def test_replay_of_an_eye_to_hand_cartesian_run_with_compensated_latency(tmp_path):
+    # Eye-to-hand the servo is given bTe every cycle and estimates the 3D points by POSIT; with
+    # the latency compensation (the second run) it is fed predicted pixels. The recording holds
+    # what the servo was given, so the replay is exact in both.
+    path = tmp_path / "e2h.parquet"
+    eTo = vs.pose([0.0, 0.0, 0.1], [0.0, 0.0, 0.0])
+    robot = rt.KinematicRobot(vs.Pa10Arm(), dt=1.0 / RATE)
+    sensor = rt.ProjectionSensor(CAMERA, TARGET, robot, CTO, configuration="eye_to_hand", eTo=eTo)
+    bTc = vs.Pa10Arm().bTe @ eTo @ vs.inverse(CTO)
+
+    def servo():
+        s = vs.Servo(
+            "points3d",
+            camera=CAMERA,
+            target=TARGET,
+            gain=0.5,
+            three_d="estimated",
+            configuration="eye_to_hand",
+            bTc=bTc,
+        )
+        s.set_desired_pose(CDTO)
+        return s
+
+    result = rt.run(
+        servo(),
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=2.0,
+        joint_space=False,
+        configuration="eye_to_hand",
+        record=path,
+    )
+    outputs = rt.replay(path, servo())
+    updated = [c for c in result.history if c.updated]
+    assert len(outputs) == len(updated) == 50
+    assert all(np.array_equal(o.twist_e, c.twist_e) for o, c in zip(outputs, updated))
+    assert all(o.qdot is None for o in outputs)
+
+    path = tmp_path / "late.parquet"
+    robot, sensor = make_task()
+    result = rt.run(
+        make_servo(gain=2.0),
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=2.0,
+        latency=3,
+        compensate_latency=True,
+        camera=CAMERA,
+        record=path,
+    )
+    outputs = rt.replay(path, make_servo(gain=2.0))
+    updated = [c for c in result.history if c.updated]
+    assert all(np.array_equal(o.qdot, c.qdot) for o, c in zip(outputs, updated))
+    # What was fed is the prediction, not the old frame.
+    c = result.history[20]
+    old = CAMERA.project(vs.transform_points(result.history[17].true_cTo, TARGET))
+    assert not np.array_equal(c.measurement[0], old)
+
+
 def test_replay_of_a_damaged_or_foreign_file_names_it(tmp_path):
     pa = pytest.importorskip("pyarrow")
     pq = pytest.importorskip("pyarrow.parquet")

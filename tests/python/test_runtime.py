@@ -513,6 +513,38 @@ def test_latency_feeds_the_measurement_k_frames_old():
     )
 
 
+def test_prediction_is_the_first_order_of_the_true_motion():
+    # The camera moves by a small displacement (v, omega) dt: the predicted pixels and depths
+    # against the exact projection after the move, with a distorted camera. The residual is of
+    # second order: a quarter when the displacement halves.
+    from visualservo.runtime._latency import predict
+
+    camera = vs.Camera(
+        500.0, 480.0, 330.0, 230.0, width=640, height=480, distortion=[-0.1, 0.02, 0.0, 0.0, 0.0]
+    )
+    residuals = []
+    for scale in (1e-2, 5e-3):
+        displacement = scale * np.array([0.3, -0.2, 0.5, 0.4, -0.3, 0.6])
+        points_c = vs.transform_points(CTO, TARGET)
+        moved = vs.transform_points(vs.inverse(vs.exp_twist(displacement, 1.0)) @ CTO, TARGET)
+        pixels, depths = predict((camera.project(points_c), points_c[:, 2]), displacement, camera)
+        error_px = np.abs(pixels - camera.project(moved)).max()
+        error_z = np.abs(depths - moved[:, 2]).max()
+        residuals.append((error_px, error_z))
+        assert error_px < 0.05 and error_z < 1e-4
+        # Against not predicting at all: the motion is far larger than the residual.
+        assert np.abs(camera.project(points_c) - camera.project(moved)).max() > 20 * error_px
+    assert residuals[1][0] == pytest.approx(residuals[0][0] / 4, rel=0.15)
+    assert residuals[1][1] == pytest.approx(residuals[0][1] / 4, rel=0.15)
+    # A pose is moved by the inverse displacement, exactly.
+    displacement = np.array([0.01, 0.0, -0.02, 0.0, 0.03, 0.0])
+    np.testing.assert_allclose(
+        predict(CTO, displacement),
+        vs.inverse(vs.exp_twist(displacement, 1.0)) @ CTO,
+        atol=1e-15,
+    )
+
+
 def _latency_run(latency, compensate):
     robot, sensor = make_task(vs.FreeFlyingCamera())
     return rt.run(

@@ -59,8 +59,7 @@ def _predict_points(camera, pixels, depths, displacement):
     # Z_dot = -v_z - (omega x p)_z with p = Z (x, y, 1).
     zdot = -v[2] - (w[0] * Y * Z - w[1] * X * Z)
     xp, yp, zp = X + xdot, Y + ydot, Z + zdot
-    points = np.stack([xp, yp, np.ones_like(xp)], axis=1)
-    return camera.project(points), zp
+    return camera.denormalize(np.stack([xp, yp], axis=1)), zp
 
 
 def predict(measurement, displacement: np.ndarray, camera=None, depth=None):

@@ -230,6 +230,15 @@ def test_converges_on_the_error_norm_without_ground_truth():
     assert np.linalg.norm(dT[:3, 3]) < 1e-3
 
 
+def test_the_robot_may_give_the_ground_truth():
+    robot, sensor = make_task()
+    robot.true_cTo = sensor.true_cTo  # a simulator whose robot knows the target
+    blind = Wrapped(sensor, after=10**9, mode="none", truth=False)
+    result = rt.run(make_servo(), blind, robot, rate=RATE, max_time=20.0, cdTo=CDTO)
+    assert result.status == "converged" and result.iterations == 383  # as with the sensor's
+    assert result.metrics["final_translation_error"] < 1e-4
+
+
 # --- safety ----------------------------------------------------------------------------------
 
 

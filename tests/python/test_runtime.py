@@ -103,6 +103,10 @@ def test_run_on_kinematic_adapters_matches_simulate(model, joint_space):
     for key in ("path_length", "straight_distance", "time_to_converge", "final_translation_error"):
         assert result.metrics[key] == pytest.approx(sim.metrics[key], rel=1e-9, abs=1e-15)
     assert result.metrics["min_joint_limit_distance"] == sim.metrics["min_joint_limit_distance"]
+    # From the measured pixels (exact projections here) of the cycles that updated the servo:
+    # all of simulate's samples but the last (converged: no update).
+    border = min(CAMERA.border_distance(p) for p in sim.pixels[:-1])
+    assert result.metrics["min_border_distance"] == pytest.approx(border, abs=1e-9)
     assert_stopped(robot)
 
 
@@ -226,6 +230,15 @@ def test_converges_on_the_error_norm_without_ground_truth():
     assert np.linalg.norm(dT[:3, 3]) < 1e-3
 
 
+def test_the_robot_may_give_the_ground_truth():
+    robot, sensor = make_task()
+    robot.true_cTo = sensor.true_cTo  # a simulator whose robot knows the target
+    blind = Wrapped(sensor, after=10**9, mode="none", truth=False)
+    result = rt.run(make_servo(), blind, robot, rate=RATE, max_time=20.0, cdTo=CDTO)
+    assert result.status == "converged" and result.iterations == 383  # as with the sensor's
+    assert result.metrics["final_translation_error"] < 1e-4
+
+
 # --- safety ----------------------------------------------------------------------------------
 
 
@@ -335,7 +348,7 @@ def test_tracking_lost_stops_the_robot_and_keeps_the_history():
     assert_stopped(robot)
 
 
-def test_an_exception_in_the_detector_is_a_status():
+def test_an_exception_in_the_detector_is_a_status(tmp_path):
     robot, sensor = make_task()
     calls = []
 
@@ -345,10 +358,74 @@ def test_an_exception_in_the_detector_is_a_status():
             raise RuntimeError("camera driver fell over")
         return frame
 
-    result = rt.run(make_servo(), sensor, robot, detector=detector, rate=RATE)
+    path = tmp_path / "run.parquet"
+    result = rt.run(make_servo(), sensor, robot, detector=detector, rate=RATE, record=path)
     assert result.status == "exception"
     assert "camera driver fell over" in result.message
     assert len(result.history) == 7
+    assert_stopped(robot)
+    # The recording up to the failure is kept, and says how the run ended.
+    cycles, settings = rt.read_recording(path)
+    assert [c.index for c in cycles] == list(range(7))
+    if "summary" in settings:
+        assert settings["summary"]["status"] == "exception"
+
+
+class FailingArm:
+    """A Robot whose driver raises on the `fail_at`-th command; it counts the stops."""
+
+    def __init__(self, robot, fail_at):
+        self.robot, self.fail_at, self.commands, self.stops = robot, fail_at, 0, 0
+        self.limits = robot.limits
+        self.state, self.command_twist = robot.state, robot.command_twist
+        self.now, self.wait_until = robot.now, robot.wait_until
+
+    def command_joint_velocities(self, qdot):
+        self.commands += 1
+        if self.commands == self.fail_at:
+            raise OSError("lost the connection to the controller")
+        self.robot.command_joint_velocities(qdot)
+
+    def stop(self):
+        self.stops += 1
+        self.robot.stop()
+
+
+def test_an_exception_in_the_driver_is_a_status_and_the_robot_is_stopped():
+    robot, sensor = make_task()
+    arm = FailingArm(robot, fail_at=12)
+    result = rt.run(make_servo(), sensor, arm, rate=RATE)
+    assert result.status == "exception"
+    assert "OSError: lost the connection" in result.message
+    assert len(result.history) == 11
+    assert arm.stops >= 1
+    assert_stopped(robot)
+
+
+class NaNArm(FailingArm):
+    """A Robot whose state reads NaN joint positions from the 6th reading on."""
+
+    def __init__(self, robot):
+        super().__init__(robot, fail_at=-1)
+        del self.state  # this class's state(), not the wrapped robot's
+        self.readings = 0
+
+    def state(self):
+        self.readings += 1
+        state = self.robot.state()
+        if self.readings > 6:  # the runtime reads the state once before the first cycle
+            return rt.RobotState(state.t, np.full(6, np.nan), state.qdot, state.bTe, state.eJe)
+        return state
+
+
+def test_a_non_finite_robot_state_ends_the_run_naming_it():
+    robot, sensor = make_task()
+    arm = NaNArm(robot)
+    result = rt.run(make_servo(), sensor, arm, rate=RATE)
+    assert result.status == "exception"
+    assert "robot.state().q: not finite" in result.message
+    assert len(result.history) == 5
+    assert arm.stops >= 1
     assert_stopped(robot)
 
 
@@ -367,6 +444,57 @@ def test_a_servo_status_other_than_ok_stops_the_run():
     assert result.history[-1].command_kind == "stop"
     assert len(result.history) == 6
     assert_stopped(robot)
+
+
+def test_keyboard_interrupt_stops_the_robot_and_returns_the_result():
+    robot, sensor = make_task()
+    calls = []
+
+    def detector(frame):
+        calls.append(1)
+        if len(calls) == 4:
+            raise KeyboardInterrupt
+        return frame
+
+    result = rt.run(make_servo(), sensor, robot, detector=detector, rate=RATE)
+    assert result.status == "stopped" and result.message == "KeyboardInterrupt"
+    assert len(result.history) == 3
+    assert_stopped(robot)
+
+
+class WallTimeArm:
+    """A robot that is not a clock (as a real one): it moves by the wall time elapsed between
+    the runtime's calls, so the runtime paces it with WallClock."""
+
+    def __init__(self):
+        # The kinematic clock keeps the wall time (the sensor's stamps come from it).
+        self.clock = rt.WallClock()
+        self.last = self.clock.now()
+        self.kinematic = rt.KinematicRobot(vs.Pa10Arm(), dt=1e-3, t0=self.last)
+        self.limits = self.kinematic.limits
+        self.command_joint_velocities = self.kinematic.command_joint_velocities
+        self.command_twist = self.kinematic.command_twist
+        self.stop = self.kinematic.stop
+
+    def state(self):
+        now = self.clock.now()
+        self.kinematic.wait_until(self.kinematic.now() + (now - self.last))
+        self.last = now
+        return self.kinematic.state()
+
+
+def test_a_robot_without_a_clock_runs_on_the_wall_clock():
+    arm = WallTimeArm()
+    sensor = rt.ProjectionSensor(CAMERA, TARGET, arm.kinematic, CTO, eTc=ETC)
+    servo = make_servo(three_d="estimated")
+    result = rt.run(servo, sensor, arm, rate=200.0, max_time=0.1)
+    assert result.status == "max_time"
+    assert result.iterations == 20
+    # Each cycle starts no earlier than its deadline k / rate.
+    assert np.all(result.t >= np.arange(result.samples) / 200.0 - 1e-12)
+    assert np.all(np.diff(result.t) > 0)
+    # The arm moved towards the goal: the error decreased.
+    assert result.error_norm[-1] < result.error_norm[0]
 
 
 def test_stop_callback_ends_the_run():
@@ -391,6 +519,38 @@ def test_latency_feeds_the_measurement_k_frames_old():
     source = result.history[17]
     np.testing.assert_array_equal(
         c.measurement[0], CAMERA.project(vs.transform_points(source.true_cTo, TARGET))
+    )
+
+
+def test_prediction_is_the_first_order_of_the_true_motion():
+    # The camera moves by a small displacement (v, omega) dt: the predicted pixels and depths
+    # against the exact projection after the move, with a distorted camera. The residual is of
+    # second order: a quarter when the displacement halves.
+    from visualservo.runtime._latency import predict
+
+    camera = vs.Camera(
+        500.0, 480.0, 330.0, 230.0, width=640, height=480, distortion=[-0.1, 0.02, 0.0, 0.0, 0.0]
+    )
+    residuals = []
+    for scale in (1e-2, 5e-3):
+        displacement = scale * np.array([0.3, -0.2, 0.5, 0.4, -0.3, 0.6])
+        points_c = vs.transform_points(CTO, TARGET)
+        moved = vs.transform_points(vs.inverse(vs.exp_twist(displacement, 1.0)) @ CTO, TARGET)
+        pixels, depths = predict((camera.project(points_c), points_c[:, 2]), displacement, camera)
+        error_px = np.abs(pixels - camera.project(moved)).max()
+        error_z = np.abs(depths - moved[:, 2]).max()
+        residuals.append((error_px, error_z))
+        assert error_px < 0.05 and error_z < 1e-4
+        # Against not predicting at all: the motion is far larger than the residual.
+        assert np.abs(camera.project(points_c) - camera.project(moved)).max() > 20 * error_px
+    assert residuals[1][0] == pytest.approx(residuals[0][0] / 4, rel=0.15)
+    assert residuals[1][1] == pytest.approx(residuals[0][1] / 4, rel=0.15)
+    # A pose is moved by the inverse displacement, exactly.
+    displacement = np.array([0.01, 0.0, -0.02, 0.0, 0.03, 0.0])
+    np.testing.assert_allclose(
+        predict(CTO, displacement),
+        vs.inverse(vs.exp_twist(displacement, 1.0)) @ CTO,
+        atol=1e-15,
     )
 
 
@@ -455,6 +615,67 @@ def test_replay_reproduces_the_outputs_bit_for_bit(tmp_path):
         assert np.array_equal(a.eJe, b.eJe)
     if "summary" in settings:
         assert settings["summary"]["status"] == result.status == "max_time"
+
+
+def test_replay_of_an_eye_to_hand_cartesian_run_with_compensated_latency(tmp_path):
+    # Eye-to-hand the servo is given bTe every cycle and estimates the 3D points by POSIT; with
+    # the latency compensation (the second run) it is fed predicted pixels. The recording holds
+    # what the servo was given, so the replay is exact in both.
+    path = tmp_path / "e2h.parquet"
+    eTo = vs.pose([0.0, 0.0, 0.1], [0.0, 0.0, 0.0])
+    robot = rt.KinematicRobot(vs.Pa10Arm(), dt=1.0 / RATE)
+    sensor = rt.ProjectionSensor(CAMERA, TARGET, robot, CTO, configuration="eye_to_hand", eTo=eTo)
+    bTc = vs.Pa10Arm().bTe @ eTo @ vs.inverse(CTO)
+
+    def servo():
+        s = vs.Servo(
+            "points3d",
+            camera=CAMERA,
+            target=TARGET,
+            gain=0.5,
+            three_d="estimated",
+            configuration="eye_to_hand",
+            bTc=bTc,
+        )
+        s.set_desired_pose(CDTO)
+        return s
+
+    result = rt.run(
+        servo(),
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=2.0,
+        joint_space=False,
+        configuration="eye_to_hand",
+        record=path,
+    )
+    outputs = rt.replay(path, servo())
+    updated = [c for c in result.history if c.updated]
+    assert len(outputs) == len(updated) == 50
+    assert all(np.array_equal(o.twist_e, c.twist_e) for o, c in zip(outputs, updated))
+    assert all(o.qdot is None for o in outputs)
+
+    path = tmp_path / "late.parquet"
+    robot, sensor = make_task()
+    result = rt.run(
+        make_servo(gain=2.0),
+        sensor,
+        robot,
+        rate=RATE,
+        max_time=2.0,
+        latency=3,
+        compensate_latency=True,
+        camera=CAMERA,
+        record=path,
+    )
+    outputs = rt.replay(path, make_servo(gain=2.0))
+    updated = [c for c in result.history if c.updated]
+    assert all(np.array_equal(o.qdot, c.qdot) for o, c in zip(outputs, updated))
+    # What was fed is the prediction, not the old frame.
+    c = result.history[20]
+    old = CAMERA.project(vs.transform_points(result.history[17].true_cTo, TARGET))
+    assert not np.array_equal(c.measurement[0], old)
 
 
 def test_replay_of_a_damaged_or_foreign_file_names_it(tmp_path):
@@ -522,4 +743,21 @@ def test_reprs_name_the_parts():
     assert "KinematicRobot(Pa10Arm" in repr(robot)
     assert "ProjectionSensor(4 points" in repr(sensor)
     assert "status='max_time'" in repr(result) and "iterations=5" in repr(result)
+    assert repr(result.history[0]) == (
+        "Cycle(index=0, t=0, status='ok', command_kind='joint', scale=1)"
+    )
     assert repr(rt.WallClock()) == "WallClock()"
+
+
+def test_the_benchmark_prints_the_cost_of_a_cycle():
+    from visualservo import _bench_runtime
+
+    lines = []
+    figures = _bench_runtime.run(print_fn=lines.append, repeats=1, max_time=0.4)
+    assert set(figures) == {
+        "runtime_cycle_us",
+        "runtime_cycle_recorded_us",
+        "runtime_simulate_sample_us",
+    }
+    assert all(value > 0 for value in figures.values())
+    assert "us per cycle" in lines[0]

@@ -40,6 +40,21 @@ def _joint_limit_distance(q: np.ndarray, limits: JointLimits) -> float | None:
     return float(np.min(np.minimum(qf - lo, hi - qf) / (hi - lo)))
 
 
+def _read_state(robot, n: int):
+    """q (n,), qdot (n,), bTe (4, 4), eJe (6, n) of ``robot.state()`` as float64 copies;
+    ValueError naming the field when one has the wrong shape or is not finite."""
+    state = robot.state()
+    fields = []
+    for name, shape in (("q", (n,)), ("qdot", (n,)), ("bTe", (4, 4)), ("eJe", (6, n))):
+        value = np.array(getattr(state, name), dtype=np.float64)
+        if value.shape != shape:
+            raise ValueError(f"robot.state().{name}: expected shape {shape}, got {value.shape}")
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"robot.state().{name}: not finite")
+        fields.append(value)
+    return fields
+
+
 def _check_limits(limits, n: int) -> JointLimits:
     if not isinstance(limits, JointLimits):
         raise TypeError(f"limits: expected a runtime.JointLimits, got {type(limits).__name__}")
@@ -228,6 +243,8 @@ def run(
     eye_to_hand = configuration == "eye_to_hand"
     cVe = core.twist_transform(core.inverse(np.asarray(servo.law.eTc)))
     steps = int(math.ceil(max_time * rate - 1e-9))
+    if not joint_space:
+        servo.clear_joint_state()  # the Cartesian law, whatever the servo did before
 
     recorder = None
     if record is not None:
@@ -254,13 +271,12 @@ def run(
     try:
         while True:
             t = clock.now() - t_start
-            state = robot.state()
-            q = np.array(state.q, dtype=np.float64)
-            eJe = np.array(state.eJe, dtype=np.float64)
-            bTe = np.array(state.bTe, dtype=np.float64)
+            q, qdot_measured, bTe, eJe = _read_state(robot, n)
             truth = None
             if truth_source is not None:
                 truth = np.array(truth_source.true_cTo(), dtype=np.float64)
+                if truth.shape != (4, 4) or not np.all(np.isfinite(truth)):
+                    raise ValueError("true_cTo(): expected a finite (4, 4) pose")
                 if reference is None and cdTo is not None:
                     reference = max(np.linalg.norm(truth[:3, 3]), np.linalg.norm(cdTo[:3, 3]))
             frame, stamp = sensor.grab()
@@ -288,7 +304,7 @@ def run(
                 command=np.zeros(n if joint_space else 6),
                 scale=1.0,
                 q=q,
-                qdot_measured=np.array(state.qdot, dtype=np.float64),
+                qdot_measured=qdot_measured,
                 bTe=bTe,
                 eJe=eJe,
                 true_cTo=truth,
@@ -402,7 +418,10 @@ def run(
         except Exception as error:
             message = (message + "; " if message else "") + f"stop() failed: {error}"
             status = status or "exception"
-        metrics = _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo)
+        border_camera = camera if camera is not None else getattr(sensor, "camera", None)
+        if not isinstance(border_camera, core.Camera):
+            border_camera = None
+        metrics = _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, border_camera)
         if recorder is not None:
             try:
                 recorder.close(status=status, message=message, metrics=metrics)
@@ -411,7 +430,18 @@ def run(
     return RunResult(status, history, metrics, rate, message)
 
 
-def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo) -> dict:
+def _pixels(measurement):
+    """The (n, 2) pixels of a measurement, or None if it has none."""
+    if isinstance(measurement, dict):
+        measurement = measurement.get("pixels")
+    elif isinstance(measurement, tuple):
+        measurement = measurement[0] if measurement else None
+    if isinstance(measurement, np.ndarray) and measurement.ndim == 2 and measurement.shape[1] == 2:
+        return measurement
+    return None
+
+
+def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, camera) -> dict:
     truths = [c.true_cTo for c in history]
     have_truth = bool(history) and all(T is not None for T in truths)
     if have_truth:
@@ -434,6 +464,12 @@ def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo) -> dict:
         ratio = path / straight
     else:
         ratio = 1.0 if path == 0 else None
+    borders = []
+    if camera is not None:
+        for c in history:
+            pixels = _pixels(c.measurement)
+            if pixels is not None:
+                borders.append(float(camera.border_distance(pixels)))
     distances = [_joint_limit_distance(c.q, limits) for c in history]
     distances = [d for d in distances if d is not None]
     return {
@@ -444,6 +480,7 @@ def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo) -> dict:
         "final_translation_error": final_t,
         "final_rotation_error": final_r,
         "min_joint_limit_distance": min(distances) if distances else None,
+        "min_border_distance": min(borders) if borders else None,
         "max_measurement_age": max(ages) if ages else None,
         "max_safety_scale_reduction": 1.0 - min((c.scale for c in history), default=1.0),
     }

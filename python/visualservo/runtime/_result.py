@@ -25,7 +25,7 @@ RUN_STATUSES = (
 )
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(repr=False)
 class Cycle:
     """One cycle of the loop: what was measured, what the servo said, what was sent.
 
@@ -91,6 +91,12 @@ class Cycle:
         """True if the servo was updated in this cycle."""
         return self.measurement is not None
 
+    def __repr__(self) -> str:
+        return (
+            f"Cycle(index={self.index}, t={self.t:.6g}, status='{self.status}', "
+            f"command_kind='{self.command_kind}', scale={self.scale:.4g})"
+        )
+
 
 class RunResult:
     """The outcome of ``visualservo.runtime.run``.
@@ -108,7 +114,9 @@ class RunResult:
         path_length (m), straight_distance (m, None without a desired pose and ground truth),
         path_ratio, time_to_converge (s), final_translation_error (m),
         final_rotation_error (rad), min_joint_limit_distance (fraction of the range),
-        max_measurement_age (s), max_safety_scale_reduction (1 - the smallest safety scale).
+        min_border_distance (px: the measured pixels' nearest approach to the image border,
+        when the camera is known: ``run(camera=)`` or ``sensor.camera``), max_measurement_age
+        (s), max_safety_scale_reduction (1 - the smallest safety scale).
         A metric that does not apply is None, never NaN.
     message : str
         What happened, for a run that ended on an exception or a stop ('' otherwise).

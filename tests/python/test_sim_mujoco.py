@@ -446,8 +446,10 @@ def test_user_mjcf_from_a_file(tmp_path):
         camera_site="flange",
         eTc=vs.pose([0.0, 0.0, 0.06], [0.0, 0.0, 0.0]),
         q0=vsm.UR5E.q_home,
+        table_z=0.5,
     )
     np.testing.assert_allclose(scene.bTe(), ur5e_fk(vsm.UR5E.q_home), atol=1e-12)
+    assert "below the table top" in scene.collision()  # the flange is at z = 0.465
     scene.step(np.full(6, 0.1), 0.2)
     np.testing.assert_allclose(scene.q, vsm.UR5E.q_home + 0.02, atol=2e-3)
 
@@ -464,3 +466,36 @@ def test_an_arm_folded_onto_its_base_is_reported():
     scene.reset(q)
     report = scene.collision()
     assert report is not None and "folded on itself" in report and "base" in report, report
+
+
+def test_user_mjcf_keeps_its_other_actuators_and_drops_the_arms():
+    """A gripper actuator with an activation ahead of the scene's: commands still reach the
+    arm's joints, the user's own actuator on joint 1 is replaced."""
+    xml = vsm.arm_xml(vsm.PANDA).replace(
+        '<body name="hand"',
+        '<body name="finger" pos="0 0 0.107"><joint name="finger_joint" type="slide" '
+        'axis="0 1 0" range="0 0.04"/><geom type="box" size="0.01 0.01 0.01" pos="0 0.05 0.06" '
+        'contype="0" conaffinity="0"/></body><body name="hand"',
+    )
+    xml = xml.replace(
+        "</worldbody></mujoco>",
+        '</worldbody><actuator><intvelocity name="grip" joint="finger_joint" kp="100" '
+        'actrange="0 0.04"/><position name="old" joint="joint1" kp="10"/></actuator></mujoco>',
+    )
+    scene = vsm.ArmScene.from_mjcf(
+        xml,
+        CAMERA,
+        SQUARE,
+        joint_names=[f"joint{i}" for i in range(1, 8)],
+        camera_site="flange",
+        eTc=vs.pose([0.0, 0.0, 0.06], [0.0, 0.0, 0.0]),
+        q0=vsm.PANDA.q_home,
+    )
+    names = [scene.model.actuator(a).name for a in range(scene.model.nu)]
+    assert "grip" in names and "old" not in names and names[0] == "grip"
+    qdot = np.array([0.2, -0.1, 0.1, 0.2, -0.2, 0.2, 0.3])
+    for _ in range(5):
+        scene.step(qdot, 0.04)
+    np.testing.assert_allclose(scene.q, vsm.PANDA.q_home + 0.2 * qdot, atol=3e-3)
+    finger = scene.model.joint("finger_joint").qposadr[0]
+    assert abs(scene.data.qpos[finger]) < 1e-3  # the gripper's command stayed zero

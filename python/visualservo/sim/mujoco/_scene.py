@@ -114,6 +114,7 @@ class ArmScene:
         bandwidth: float = 50.0,
         shadows: bool = False,
         multisample: bool = False,
+        table_z: float | None = None,
     ) -> ArmScene:
         """A scene from a user's MJCF (a file path or an XML string), e.g. a MuJoCo Menagerie arm.
 
@@ -138,6 +139,10 @@ class ArmScene:
             OpenCV axes) and q0 to the model's qpos0.
         qdot_max, qddot_max : array_like, shape (n,), optional
             Joint speed (rad/s) and acceleration (rad/s^2) limits; default no limit (inf).
+        table_z : float, optional
+            Height (m, world z) of a table or floor the end effector and the camera must stay
+            above (``collision``); default none. Contacts with the model's static geoms are
+            reported either way.
 
         Raises
         ------
@@ -170,6 +175,8 @@ class ArmScene:
             if np.any(np.isnan(limits[key])) or np.any(limits[key] <= 0):
                 raise ValueError(f"{key}: expected {n} limits > 0 (inf for none)")
         self = object.__new__(cls)
+        if table_z is not None:
+            self._table_z = _checks.real_number(table_z, "table_z")
         self._build(
             mujoco,
             spec,
@@ -287,6 +294,9 @@ class ArmScene:
         spec_body = {b.name: b for b in spec.bodies}
         body_names = [bare.body(b).name for b in range(bare.nbody)]
         arm_bodies = [b for b in range(bare.nbody) if self._descends(bare, b, first_body)]
+        needed = {body_names[b] for b in arm_bodies + [base_body, site_body]}
+        if "" in needed or len(set(body_names)) != len(body_names):
+            raise ValueError("mjcf: the arm's bodies must have names, each its own")
         for b in arm_bodies:
             spec_body[body_names[b]].gravcomp = 1.0
         for actuator in list(spec.actuators):
@@ -381,6 +391,7 @@ class ArmScene:
         self._qadr = m.jnt_qposadr[joint_ids]
         self._dadr = m.jnt_dofadr[joint_ids]
         self._n = len(joint_ids)
+        self._position_ids, self._velocity_ids = _actuator_ids(m, joint_names, interface)
         self._set_gains()
         self._qdot_cmd = np.zeros(self._n)
         self._renderer = None
@@ -404,8 +415,9 @@ class ArmScene:
         data = mujoco.MjData(model)
         qadr = model.jnt_qposadr[[model.joint(j).id for j in joint_names]]
         data.qpos[qadr] = q0
-        if model.na:
-            data.act[:] = q0[: model.na]
+        position, _ = _actuator_ids(model, joint_names, self.interface)
+        if position:
+            data.act[model.actuator_actadr[position]] = q0
         mujoco.mj_forward(model, data)
         return model, data
 
@@ -419,12 +431,11 @@ class ArmScene:
         inertia = np.diag(M)[self._dadr]
         w = self._bandwidth
         kp, kv = w * w * inertia, 2.0 * w * inertia
-        n = self._n
-        velocity = slice(n, 2 * n) if self.interface == "position" else slice(0, n)
-        if self.interface == "position":
-            m.actuator_gainprm[:n, 0] = kp
-            m.actuator_biasprm[:n, 1] = -kp
-            m.actuator_biasprm[:n, 2] = 0.0
+        position, velocity = self._position_ids, self._velocity_ids
+        if position:
+            m.actuator_gainprm[position, 0] = kp
+            m.actuator_biasprm[position, 1] = -kp
+            m.actuator_biasprm[position, 2] = 0.0
         m.actuator_gainprm[velocity, 0] = kv
         m.actuator_biasprm[velocity, 1] = 0.0
         m.actuator_biasprm[velocity, 2] = -kv
@@ -654,11 +665,9 @@ class ArmScene:
         if steps <= 0:
             return
         ctrl = self.data.ctrl
-        if self.interface == "position":
-            ctrl[: self._n] = self._qdot_cmd
-            ctrl[self._n : 2 * self._n] = self._qdot_cmd
-        else:
-            ctrl[: self._n] = self._qdot_cmd
+        if self._position_ids:
+            ctrl[self._position_ids] = self._qdot_cmd  # integrated into the position reference
+        ctrl[self._velocity_ids] = self._qdot_cmd
         self._mujoco.mj_step(self.model, self.data, steps)
         # mj_step leaves poses and Jacobians of the state before its last integration.
         self._mujoco.mj_forward(self.model, self.data)
@@ -674,8 +683,8 @@ class ArmScene:
         q0 = self._q0 if q0 is None else _checks.real_array(q0, "q0", (self._n,))
         self._mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[self._qadr] = q0
-        if self.model.na:
-            self.data.act[: self._n] = q0
+        if self._position_ids:
+            self.data.act[self.model.actuator_actadr[self._position_ids]] = q0
         self._qdot_cmd = np.zeros(self._n)
         self._mujoco.mj_forward(self.model, self.data)
 
@@ -777,6 +786,16 @@ class ArmScene:
             self.close()
         except Exception:
             pass
+
+
+def _actuator_ids(model, joint_names, interface) -> tuple[list[int], list[int]]:
+    """Ids of the scene's position-reference and velocity actuators, in joint order."""
+    position = (
+        [model.actuator(f"vs_position_{j}").id for j in joint_names]
+        if interface == "position"
+        else []
+    )
+    return position, [model.actuator(f"vs_velocity_{j}").id for j in joint_names]
 
 
 def _apply(T: np.ndarray, points: np.ndarray) -> np.ndarray:

@@ -74,6 +74,20 @@ def test_dots_eye_in_hand_panda_converges_on_the_true_pose():
     assert result.iterations < 250
 
 
+def test_dots_through_a_distorted_lens_converge_on_the_true_pose():
+    """Frames remapped by the lens model (k1 = -0.3: about 1 px at the dots, 19 px at the
+    image's corners): the tracker and the servo undistort the pixels with the same camera."""
+    camera = vs.Camera(
+        300.0, 290.0, 163.0, 118.0, width=320, height=240, distortion=[-0.3, 0.1, 0.0, 0.0, 0.0]
+    )
+    scene = vsm.PandaScene(camera, DOTS)
+    servo = _servo(scene, DOTS.points)
+    servo.set_desired_pose(CDTO)
+    result = runtime.run(servo, scene, scene, DotTracker(camera, DOTS.points), rate=25.0,
+                         max_time=12.0, cdTo=CDTO, **TOLERANCE)  # fmt: skip
+    _assert_converged(result, scene, CDTO)
+
+
 def test_marker_eye_in_hand_ur5e_converges_on_the_true_pose():
     scene = vsm.UR5eScene(CAMERA, MARKER)
     servo = _servo(scene, MARKER.model_points)

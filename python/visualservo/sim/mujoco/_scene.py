@@ -375,7 +375,9 @@ class ArmScene:
         body_o = target_parent.add_body(
             name="vs_target", pos=parent_T_o[:3, 3], quat=quaternion(parent_T_o[:3, :3])
         )
-        _targets.add_target(mujoco, spec, body_o, self.target)
+        _targets.add_target(
+            mujoco, spec, body_o, self.target, moving=configuration == "eye_to_hand"
+        )
         self._spec = spec
         self.model, self.data = self._compile(mujoco, spec, joint_names, q0)
         m = self.model

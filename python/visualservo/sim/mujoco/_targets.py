@@ -7,6 +7,9 @@
 - ``imaging.MarkerTarget``: the marker image drawn by ``cv2.aruco`` at run time (with its white
   quiet zone) as the texture of a plate.
 - ``TexturedPlane`` (photometric servoing): its texture on a plate of its size.
+- ``perception.Board`` (camera and hand-eye calibration): ``Board.image`` (chessboard or
+  ChArUco, one square of white margin) on a plate covering ``Board.extent``, so that the
+  board's corner points (``Board.object_points``) lie where the texture draws them.
 
 A plate is a plane geom facing -z of the object frame, the side the library's targets face (a
 camera looking along +z of the object sees them); its texture rows run along +y of the object
@@ -30,20 +33,33 @@ _PLATE_GAP = 0.0003  # m between a dot's plane and the front of its backing plat
 _TEXELS_PER_BIT = 16  # marker texture resolution: each marker bit 16 x 16 texels
 
 
+_BOX_HALF_THICKNESS = 0.0005  # m: a board on a moving body is a box this half-thick
+_TEXELS_PER_SQUARE = 64  # board texture resolution: texels per square side
+
+
+def _board_class():
+    from ...perception._boards import Board
+
+    return Board
+
+
 def check_target(target, name: str = "target"):
     """The target, or TypeError naming ``name``."""
-    if not isinstance(target, (DotTarget, MarkerTarget, TexturedPlane)):
+    if not isinstance(target, (DotTarget, MarkerTarget, TexturedPlane, _board_class())):
         raise TypeError(
-            f"{name}: expected an imaging.DotTarget, imaging.MarkerTarget or TexturedPlane, "
-            f"got {type(target).__name__}"
+            f"{name}: expected an imaging.DotTarget, imaging.MarkerTarget, TexturedPlane or "
+            f"perception.Board, got {type(target).__name__}"
         )
     return target
 
 
 def target_points(target) -> np.ndarray:
-    """Points (n, 3), object frame, m, that must be in view: dots, marker or plane corners."""
+    """Points (n, 3), object frame, m, that must be in view: dots, marker or plane corners, a
+    board's corner points."""
     if isinstance(target, DotTarget):
         return target.points
+    if isinstance(target, _board_class()):
+        return target.object_points
     if isinstance(target, MarkerTarget):
         return target.model_points
     hx, hy = 0.5 * target.width, 0.5 * target.height
@@ -59,9 +75,19 @@ def _z_to(normal: np.ndarray) -> np.ndarray:
     return np.column_stack([x, np.cross(z, x), z])
 
 
-def _plate(mujoco, spec, body, name: str, grey: np.ndarray, half_x: float, half_y: float):
-    """A textured plane geom of 2 half_x by 2 half_y facing -z of ``body``: grey (rows, cols)
-    uint8, row 0 at y = -half_y, column 0 at x = -half_x."""
+def _plate(
+    mujoco,
+    spec,
+    body,
+    name: str,
+    grey: np.ndarray,
+    half_x: float,
+    half_y: float,
+    centre=(0, 0),
+    moving=False,
+):
+    """A textured plane geom of 2 half_x by 2 half_y facing -z of ``body``, centred on (x, y) =
+    ``centre``: grey (rows, cols) uint8, row 0 at its -y edge, column 0 at its -x edge."""
     rows, cols = grey.shape
     # The plane geom faces its own +z: turned by pi about x, so its +y is the object's -y. Its
     # texture's first row lies at the geom's +y edge (measured on renders), the object's -y.
@@ -78,10 +104,25 @@ def _plate(mujoco, spec, body, name: str, grey: np.ndarray, half_x: float, half_
     material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = f"{name}_texture"
     material.specular = 0.0
     material.shininess = 0.0
+    if moving:
+        # MuJoCo allows plane geoms in static bodies only: on a moving body a thin box, its
+        # front face on z = 0 (a 2D texture covers each face of a box).
+        body.add_geom(
+            name=f"{name}_plate",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[half_x, half_y, _BOX_HALF_THICKNESS],
+            pos=[float(centre[0]), float(centre[1]), _BOX_HALF_THICKNESS],
+            quat=[0.0, 1.0, 0.0, 0.0],
+            material=f"{name}_material",
+            contype=0,
+            conaffinity=0,
+        )
+        return
     body.add_geom(
         name=f"{name}_plate",
         type=mujoco.mjtGeom.mjGEOM_PLANE,
         size=[half_x, half_y, 0.01],
+        pos=[float(centre[0]), float(centre[1]), 0.0],
         quat=[0.0, 1.0, 0.0, 0.0],
         material=f"{name}_material",
         contype=0,
@@ -89,8 +130,9 @@ def _plate(mujoco, spec, body, name: str, grey: np.ndarray, half_x: float, half_
     )
 
 
-def add_target(mujoco, spec, body, target, name: str = "target") -> None:
-    """Add the geoms of ``target`` to ``body`` (an MjsBody at frame o); module notes."""
+def add_target(mujoco, spec, body, target, name: str = "target", moving: bool = False) -> None:
+    """Add the geoms of ``target`` to ``body`` (an MjsBody at frame o); module notes.
+    ``moving``: the body rides on the arm (a board is then a thin box, not a plane)."""
     if isinstance(target, DotTarget):
         level = target.intensity / 255.0
         for k, (point, normal) in enumerate(zip(target.points, target.normals)):
@@ -144,6 +186,12 @@ def add_target(mujoco, spec, body, target, name: str = "target") -> None:
         grey = cv2.copyMakeBorder(marker, *(margin,) * 4, cv2.BORDER_CONSTANT, value=255)
         half = 0.5 * target.side * grey.shape[0] / marker.shape[0]
         _plate(mujoco, spec, body, name, grey, half, half)
+        return
+    if isinstance(target, _board_class()):
+        x0, y0, x1, y1 = target.extent
+        grey = target.image(_TEXELS_PER_SQUARE)
+        centre = (0.5 * (x0 + x1), 0.5 * (y0 + y1))
+        _plate(mujoco, spec, body, name, grey, 0.5 * (x1 - x0), 0.5 * (y1 - y0), centre, moving)
         return
     grey = np.clip(np.rint(np.asarray(target.texture) * 255.0), 0, 255).astype(np.uint8)
     _plate(mujoco, spec, body, name, grey, 0.5 * target.width, 0.5 * target.height)

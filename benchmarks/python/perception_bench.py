@@ -24,7 +24,8 @@ from visualservo import perception as P
 
 def _median_ms(fn, repeats):
     """Median wall-clock and CPU (process) milliseconds of fn(); on a loaded machine the CPU
-    time is the one-core figure."""
+    time is the one-core figure (the least CPU time, printed beside it, is the one least
+    slowed by other processes' use of the caches)."""
     fn()  # warm up
     wall, cpu = [], []
     for _ in range(repeats):
@@ -32,6 +33,7 @@ def _median_ms(fn, repeats):
         fn()
         wall.append(time.perf_counter() - t)
         cpu.append(time.process_time() - c)
+    _median_ms.best = 1e3 * float(np.min(cpu))
     return 1e3 * float(np.median(wall)), 1e3 * float(np.median(cpu))
 
 
@@ -59,7 +61,7 @@ def main(argv=None):
     wall, cpu = _median_ms(lambda: matcher.match(gray), args.repeats)
     print(
         f"ORB detect + match + RANSAC, 640 x 480, 500 features: {wall:.2f} ms wall, "
-        f"{cpu:.2f} ms CPU (goal <= 10)"
+        f"{cpu:.2f} ms CPU, best {_median_ms.best:.2f} (goal <= 10)"
     )
 
     pixels = match.pixels[match.inliers][:200]
@@ -73,8 +75,8 @@ def main(argv=None):
     ):
         wall, cpu = _median_ms(lambda t=tracker: t.track(gray, gray_next, pixels), args.repeats)
         print(
-            f"KLT of {len(pixels)} points ({label}): {wall:.2f} ms wall, {cpu:.2f} ms CPU "
-            "(goal <= 3)"
+            f"KLT of {len(pixels)} points ({label}): {wall:.2f} ms wall, {cpu:.2f} ms CPU, "
+            f"best {_median_ms.best:.2f} (goal <= 3)"
         )
 
     rng = np.random.default_rng(0)

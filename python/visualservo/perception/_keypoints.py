@@ -49,11 +49,19 @@ def _spread(keypoints, shape, count, cells=(8, 6)):
 
 def _create_detector(cv2, detector: str, features: int):
     if detector == "orb":
-        # A low FAST threshold: rendered textures have softer corners than camera images. Twice
-        # the keypoints wanted are detected, then spread over the image (`_spread`): ORB's
-        # strongest corners cluster on the most textured part of a scene.
+        # A low FAST threshold: rendered textures have softer corners than camera images (at 20
+        # the smooth noise plane loses its track). Twice the keypoints wanted are detected, then
+        # spread over the image (`_spread`): ORB's strongest corners cluster on the most
+        # textured part of a scene. Five pyramid levels 1.3 apart span nearly the scale range
+        # of eight 1.2 apart (2.9x against 3.6x) on 15 % less image: 11.0 ms per 640 x 480
+        # frame instead of 18.8 (medians of one run of the bench's match) with more inliers.
         return cv2.ORB_create(
-            nfeatures=2 * features, fastThreshold=12, edgeThreshold=15, patchSize=15
+            nfeatures=2 * features,
+            fastThreshold=12,
+            edgeThreshold=15,
+            patchSize=15,
+            nlevels=5,
+            scaleFactor=1.3,
         )
     if detector == "sift":
         return cv2.SIFT_create(nfeatures=features)

@@ -23,8 +23,9 @@ class KltTracker:
 
     Parameters
     ----------
-    window : int, default 15
-        Side of the square search window, pixels (odd, >= 3).
+    window : int, default 11
+        Side of the square search window, pixels (odd, >= 3). 11 costs half of 15 (the work
+        grows with the window's area) and tracks the library's textures as closely.
     levels : int, default 3
         Pyramid levels above the full image (0: none).
     forward_backward : float or None, default 1.0
@@ -32,7 +33,7 @@ class KltTracker:
         is dropped. None: no backward tracking (half the cost, no check).
     """
 
-    def __init__(self, window=15, levels=3, forward_backward=1.0):
+    def __init__(self, window=11, levels=3, forward_backward=1.0):
         self.window = _checks.integer(window, "window", minimum=3, maximum=201)
         self.levels = _checks.integer(levels, "levels", minimum=0, maximum=10)
         self.forward_backward = (

@@ -78,6 +78,34 @@ def test_every_method_refines_to_a_millimetre_and_a_tenth_of_a_degree(data, meth
     assert setup in repr(r)
 
 
+def test_the_estimated_uncertainty_matches_the_spread_of_the_errors():
+    """Over 20 noise draws the RMS of the true errors of eTc (as the right increment
+    X_true = X exp(v, omega), the campaign's parametrization) is what X_covariance predicts,
+    within the sampling spread of 20 draws."""
+    errors_t, errors_r, std_t, std_r = [], [], [], []
+    for seed in range(20):
+        bTe, cTo, pixels = _views("eye_in_hand", seed=100 + seed)
+        r = P.calibrate_hand_eye(
+            bTe, cTo, method="park", object_points=POINTS, pixels=pixels, camera=CAMERA
+        )
+        D = vs.inverse(r.eTc) @ TRUE_ETC
+        errors_t.append(np.linalg.norm(D[:3, 3]))
+        errors_r.append(np.linalg.norm(vs.thetau(D[:3, :3])))
+        std_t.append(r.X_std_translation_m)
+        std_r.append(r.X_std_rotation_rad)
+        assert r.X_covariance.shape == (6, 6)
+        assert np.all(np.linalg.eigvalsh(r.X_covariance) > 0)
+    ratio_t = np.sqrt(np.mean(np.square(errors_t))) / np.mean(std_t)
+    ratio_r = np.sqrt(np.mean(np.square(errors_r))) / np.mean(std_r)
+    print(f"RMS error / predicted: {ratio_t:.2f} (translation), {ratio_r:.2f} (rotation)")
+    assert 0.6 < ratio_t < 1.5 and 0.6 < ratio_r < 1.5, (ratio_t, ratio_r)
+    levels = r.campaign_levels(3.0)
+    assert levels["hand_eye_translation"] == pytest.approx(3.0 * r.X_std_translation_m)
+    assert levels["hand_eye_rotation"] == pytest.approx(math.degrees(3.0 * r.X_std_rotation_rad))
+    with pytest.raises(ValueError, match="k"):
+        r.campaign_levels(0.0)
+
+
 def test_without_pixels_the_linear_estimate_is_returned():
     bTe, cTo, _ = _views("eye_in_hand", n=8, seed=2)
     r = P.calibrate_hand_eye(bTe, cTo, method="park")
@@ -86,6 +114,9 @@ def test_without_pixels_the_linear_estimate_is_returned():
     assert _error(r.eTc, TRUE_ETC)[0] < 5e-3
     with pytest.raises(ValueError, match="setup"):
         _ = r.bTc
+    assert r.X_covariance is None and r.X_std_translation_m is None
+    with pytest.raises(ValueError, match="pixels"):
+        r.campaign_levels()
 
 
 def test_parallel_rotation_axes_are_warned():

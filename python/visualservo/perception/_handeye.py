@@ -68,6 +68,14 @@ class HandEyeCalibration:
         Distance between each measured cTo_i and the one X and Y predict (m, rad).
     degenerate : bool
         True when the motions were found degenerate (a warning was issued).
+    X_covariance : numpy.ndarray, shape (6, 6), or None
+        Refined: the covariance of X's error as a right increment ``X_true = X exp(delta)``,
+        delta = (v, omega) in m and rad, from the reprojection residuals (s^2 (J^t J)^-1 over
+        both unknowns, s^2 the residuals' variance per coordinate, the X block). None when not
+        refined.
+    X_std_translation_m, X_std_rotation_rad : float or None
+        The RMS size of that error's translation ||v|| and rotation ||omega||, sqrt of the
+        trace of each 3 x 3 block (None when not refined).
     """
 
     def __init__(self, **fields):
@@ -86,6 +94,30 @@ class HandEyeCalibration:
         if self.setup != "eye_to_hand":
             raise ValueError("setup: an eye-in-hand calibration has eTc, not bTc")
         return self.X
+
+    def campaign_levels(self, k=3.0) -> dict:
+        """Sizes of a campaign's hand-eye perturbations that this calibration's residual
+        uncertainty covers: {'hand_eye_translation': m, 'hand_eye_rotation': deg}.
+
+        `k` times the RMS error sizes (``X_std_translation_m``, ``X_std_rotation_rad``): the
+        campaign moves the controller's eTc by ``eTc @ error`` with an error of exactly the
+        level's size in a random direction, the parametrization of ``X_covariance``.
+
+        Raises
+        ------
+        ValueError
+            Not refined (no pixels were given: named 'pixels'), or `k` not > 0.
+        """
+        if self.X_covariance is None:
+            raise ValueError(
+                "pixels: this calibration was not refined (give pixels, object_points and "
+                "camera), so it has no uncertainty to size a perturbation with"
+            )
+        k = _checks.real_number(k, "k", minimum=0.0, strict=True)
+        return {
+            "hand_eye_translation": k * self.X_std_translation_m,
+            "hand_eye_rotation": math.degrees(k * self.X_std_rotation_rad),
+        }
 
     def __repr__(self) -> str:
         name = "eTc" if self.setup == "eye_in_hand" else "bTc"
@@ -256,6 +288,27 @@ def _refine(setup, X, Y, bTe, points, pixels, camera, iterations=50):
     return X, Y, True
 
 
+def _covariance(setup, X, Y, bTe, points, pixels, camera, h=1e-7):
+    """s^2 (J^t J)^-1 (12, 12) at (X, Y) of the right increments of X and Y, or None."""
+    r = _reprojection(setup, X, Y, bTe, points, pixels, camera)
+    if r is None or r.size <= 12:
+        return None
+    J = np.empty((r.size, 12))
+    for k in range(12):
+        d = np.zeros(12)
+        d[k] = h
+        Xk, Yk = X @ _core.exp_twist(d[:6], 1.0), Y @ _core.exp_twist(d[6:], 1.0)
+        rk = _reprojection(setup, Xk, Yk, bTe, points, pixels, camera)
+        if rk is None:
+            return None
+        J[:, k] = (rk - r) / h
+    s2 = float(r @ r) / (r.size - 12)
+    try:
+        return s2 * np.linalg.inv(J.T @ J)
+    except np.linalg.LinAlgError:
+        return None
+
+
 def calibrate_hand_eye(
     bTe,
     cTo,
@@ -363,6 +416,11 @@ def calibrate_hand_eye(
             d = np.asarray(camera.project(pc)) - p
             rms.append(float(np.sqrt(np.mean(np.sum(d**2, axis=1)))))
         rms = np.array(rms)
+    covariance = None
+    if refined:
+        full = _covariance(setup, X, Y, bTe, points, view_pixels, camera)
+        if full is not None and np.all(np.isfinite(full)):
+            covariance = full[:6, :6]
     dt, dr = [], []
     for B, C in zip(bTe, cTo):
         D = C @ _core.inverse(_predicted(setup, X, Y, B))
@@ -380,4 +438,11 @@ def calibrate_hand_eye(
         per_view_translation_m=np.array(dt),
         per_view_rotation_rad=np.array(dr),
         degenerate=reason is not None,
+        X_covariance=covariance,
+        X_std_translation_m=None
+        if covariance is None
+        else float(np.sqrt(np.trace(covariance[:3, :3]))),
+        X_std_rotation_rad=None
+        if covariance is None
+        else float(np.sqrt(np.trace(covariance[3:, 3:]))),
     )

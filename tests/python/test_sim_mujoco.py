@@ -152,6 +152,14 @@ def test_mujoco_camera_pose_is_the_opencv_camera_turned_about_x(panda):
     np.testing.assert_allclose(panda.true_cTo()[:2, 3], 0.0, atol=1e-12)
 
 
+def test_mujoco_renders_with_the_library_intrinsics(panda):
+    """The frustum MuJoCo renders with (no OpenGL needed) is the camera's K."""
+    from visualservo.sim.mujoco import _camera
+
+    K = _camera.frustum_intrinsics(mujoco, panda.model, panda.data, panda._camera_id)
+    np.testing.assert_allclose(K, [CAMERA.fx, CAMERA.fy, CAMERA.cx, CAMERA.cy], atol=1e-3)
+
+
 def _dots_at(points_c, radius=0.006):
     """A flat target of discs facing the camera at cTo = I, dots at ``points_c`` (n, 3)."""
     return DotTarget(points_c, radius=radius)

@@ -301,7 +301,10 @@ class ArmScene:
             spec_body[body_names[b]].gravcomp = 1.0
         for actuator in list(spec.actuators):
             if actuator.target in joint_names:
-                spec.delete(actuator)
+                if hasattr(spec, "delete"):
+                    spec.delete(actuator)
+                else:  # MuJoCo 3.3
+                    actuator.delete()
         spec.visual.global_.offwidth = max(offscreen[0], W)
         spec.visual.global_.offheight = max(offscreen[1], H)
         spec.visual.quality.shadowsize = 4096 if shadows else 0
@@ -383,6 +386,7 @@ class ArmScene:
         self._site_e = m.site(camera_site).id
         self._site_c = m.site("vs_camera").id
         self._camera_id = m.camera("vs_camera").id
+        _camera.match_intrinsics(mujoco, m, self.data, self._camera_id, self.camera)
         self._target_body = m.body("vs_target").id
         self._base_body = m.body(body_names[base_body]).id
         self._site_body = m.body(body_names[site_body]).id

@@ -9,6 +9,8 @@ never bit for bit: a GPU's EGL and llvmpipe rasterise differently).
 from __future__ import annotations
 
 import math
+import os
+import sys
 
 import numpy as np
 import pytest
@@ -507,3 +509,20 @@ def test_user_mjcf_keeps_its_other_actuators_and_drops_the_arms():
     np.testing.assert_allclose(scene.q, vsm.PANDA.q_home + 0.2 * qdot, atol=3e-3)
     finger = scene.model.joint("finger_joint").qposadr[0]
     assert abs(scene.data.qpos[finger]) < 1e-3  # the gripper's command stayed zero
+
+
+def test_headless_backend_falls_back_to_osmesa(monkeypatch):
+    """MUJOCO_GL unset and MuJoCo not yet imported: egl when an EGL device starts, else
+    osmesa when its library is there; a MUJOCO_GL the user set is kept."""
+    monkeypatch.delitem(sys.modules, "mujoco")
+    monkeypatch.delenv("MUJOCO_GL", raising=False)
+    monkeypatch.delenv("PYOPENGL_PLATFORM", raising=False)
+    monkeypatch.setattr(_gl, "_egl_starts", lambda: False)
+    monkeypatch.setattr(_gl, "_osmesa_installed", lambda: True)
+    assert _gl.choose_backend() == "osmesa"
+    assert os.environ["MUJOCO_GL"] == "osmesa" and os.environ["PYOPENGL_PLATFORM"] == "osmesa"
+    monkeypatch.delenv("MUJOCO_GL")
+    monkeypatch.setattr(_gl, "_egl_starts", lambda: True)
+    assert _gl.choose_backend() == "egl"
+    monkeypatch.setenv("MUJOCO_GL", "glfw")
+    assert _gl.choose_backend() == "glfw"

@@ -85,7 +85,7 @@ def frustum_intrinsics(mujoco, model, data, camera_id: int) -> np.ndarray:
         mujoco.MjvOption(),
         mujoco.MjvPerturb(),
         view,
-        int(mujoco.mjtCatBit.mjCAT_ALL),
+        0,  # no geom category: the camera alone (no geom buffer to fill)
         scene,
     )
     gl = scene.camera[0]

@@ -489,12 +489,36 @@ def test_a_robot_without_a_clock_runs_on_the_wall_clock():
     servo = make_servo(three_d="estimated")
     result = rt.run(servo, sensor, arm, rate=200.0, max_time=0.1)
     assert result.status == "max_time"
-    assert result.iterations == 20
+    # 20 periods: a cycle each, but for the periods an overrun skipped (on a loaded machine).
+    assert result.iterations + result.metrics["missed_periods"] == 20
     # Each cycle starts no earlier than its deadline k / rate.
     assert np.all(result.t >= np.arange(result.samples) / 200.0 - 1e-12)
     assert np.all(np.diff(result.t) > 0)
     # The arm moved towards the goal: the error decreased.
     assert result.error_norm[-1] < result.error_norm[0]
+
+
+def test_an_overrun_skips_the_missed_periods():
+    import time
+
+    arm = WallTimeArm()
+    sensor = rt.ProjectionSensor(CAMERA, TARGET, arm.kinematic, CTO, eTc=ETC)
+    calls = []
+
+    def slow_once(frame):  # the 5th frame takes 4 periods of 5 ms
+        calls.append(1)
+        if len(calls) == 5:
+            time.sleep(0.02)
+        return frame
+
+    servo = make_servo(three_d="estimated")
+    result = rt.run(servo, sensor, arm, detector=slow_once, rate=200.0, max_time=0.1)
+    assert result.status == "max_time"
+    missed = result.metrics["missed_periods"]
+    assert missed >= 3
+    # The periods were skipped, not run: fewer commands than periods, the time limit kept.
+    assert result.iterations == 20 - missed
+    assert result.history[-1].t >= 0.1 - 1e-12
 
 
 def test_stop_callback_ends_the_run():

@@ -124,7 +124,9 @@ def run(
     rate : float, default 25
         Loop rate (Hz, > 0).
     max_time : float, default 60
-        Time limit (s, > 0): the run ends 'max_time' after ceil(max_time * rate) commands.
+        Time limit (s, > 0): the run ends 'max_time' after ceil(max_time * rate) periods. A
+        cycle that overruns its period by more than a whole period skips the periods it missed
+        (``metrics["missed_periods"]``) instead of running their cycles back to back.
     clock : Clock, optional
         Default: the robot if it implements ``now`` and ``wait_until`` (a simulator), else
         ``WallClock()``.
@@ -261,7 +263,9 @@ def run(
     status, message = None, ""
     ages: list[float] = []
     t_start = clock.now()
-    k = 0
+    k = 0  # the cycle
+    slot = 0  # its period: k plus the periods skipped after overruns
+    missed = 0
 
     def add(cycle: Cycle) -> None:
         history.append(cycle)
@@ -341,7 +345,7 @@ def run(
                 end = "robot_singular"
             elif lost is not None:
                 end, message = "tracking_lost", lost
-            elif k >= steps:
+            elif slot >= steps:
                 end = "max_time"
             elif used is None or t - used[1] > max_measurement_age:
                 end = "stale_measurement"
@@ -407,7 +411,15 @@ def run(
                 buffer.moved(cVe @ twist_e, period)
             add(cycle)
             k += 1
-            clock.wait_until(t_start + k * period)
+            slot += 1
+            late = clock.now() - (t_start + slot * period)
+            if late > period:
+                # An overrun of more than a period: skip the periods missed rather than run
+                # their cycles back to back (a burst of commands on stale frames).
+                skipped = int(late // period)
+                slot += skipped
+                missed += skipped
+            clock.wait_until(t_start + slot * period)
     except KeyboardInterrupt:
         status, message = "stopped", "KeyboardInterrupt"
     except Exception as error:  # a failure of the detector, servo or driver is a status
@@ -422,6 +434,7 @@ def run(
         if not isinstance(border_camera, core.Camera):
             border_camera = None
         metrics = _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, border_camera)
+        metrics["missed_periods"] = missed
         if recorder is not None:
             try:
                 recorder.close(status=status, message=message, metrics=metrics)

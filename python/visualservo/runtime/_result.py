@@ -116,7 +116,8 @@ class RunResult:
         final_rotation_error (rad), min_joint_limit_distance (fraction of the range),
         min_border_distance (px: the measured pixels' nearest approach to the image border,
         when the camera is known: ``run(camera=)`` or ``sensor.camera``), max_measurement_age
-        (s), max_safety_scale_reduction (1 - the smallest safety scale).
+        (s), max_safety_scale_reduction (1 - the smallest safety scale), missed_periods
+        (periods skipped after overruns).
         A metric that does not apply is None, never NaN.
     message : str
         What happened, for a run that ended on an exception or a stop ('' otherwise).

@@ -352,7 +352,6 @@ class ArmScene:
             target_parent, parent_T_o = spec.worldbody, None
 
         # A first compile with the camera and the target deferred gives the poses at q0.
-        self._joint_ids = joint_ids
         model, data = self._compile(mujoco, spec, joint_names, q0)
         wTe0 = _pose_of(data.site_xpos[site_id], data.site_xmat[site_id])
         if configuration == "eye_in_hand":

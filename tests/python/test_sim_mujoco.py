@@ -526,3 +526,58 @@ def test_headless_backend_falls_back_to_osmesa(monkeypatch):
     assert _gl.choose_backend() == "egl"
     monkeypatch.setenv("MUJOCO_GL", "glfw")
     assert _gl.choose_backend() == "glfw"
+
+
+def test_segments_are_drawn_where_they_project():
+    """Dark capsules along three segments: the pixels on their projections are dark, those
+    8 px to the side are the light table."""
+    segments = np.array(
+        [
+            [-0.08, -0.05, 0.0, 0.04, -0.05, 0.0],
+            [0.06, -0.07, 0.0, 0.06, 0.07, 0.0],
+            [-0.07, 0.065, 0.0, -0.01, 0.01, 0.0],
+        ]
+    )
+    target = vsm.SegmentTarget(segments, width=0.004)
+    scene = vsm.PandaScene(CAMERA, target)
+    grey = scene.render().mean(axis=2)
+    cTo = scene.true_cTo()
+    for segment in segments:
+        t = np.linspace(0.15, 0.85, 15)[:, None]
+        points = segment[:3] + t * (segment[3:] - segment[:3])
+        on = CAMERA.project(vs.transform_points(cTo, points))
+        direction = on[-1] - on[0]
+        side = np.array([-direction[1], direction[0]]) / np.linalg.norm(direction)
+        off = on + 8.0 * side
+        assert grey[np.rint(on[:, 1]).astype(int), np.rint(on[:, 0]).astype(int)].max() < 100
+        assert grey[np.rint(off[:, 1]).astype(int), np.rint(off[:, 0]).astype(int)].min() > 180
+    assert repr(target) == "SegmentTarget(3 segments, width=0.004 m)"
+    with pytest.raises(ValueError, match="segments"):
+        vsm.SegmentTarget(np.zeros((1, 6)))
+
+
+def test_discs_land_at_their_outline_centroids():
+    discs = np.array(
+        [
+            [-0.06, -0.04, 0.0, 0.0, 0.0, -1.0, 0.012],
+            [0.05, -0.03, 0.0, 0.1, 0.0, -1.0, 0.008],
+            [0.0, 0.05, 0.0, 0.0, -0.2, -1.0, 0.015],
+        ]
+    )
+    target = vsm.DiscTarget(discs)
+    # 3 cm above the table, which would cut the tilted discs' lower edges.
+    above = vs.pose([0.0, 0.0, 0.03], [0.0, 0.0, 0.0]) @ vsm.PandaScene(CAMERA, SQUARE).wTo()
+    scene = vsm.PandaScene(CAMERA, target, wTo=above, multisample=True)
+    cTo = scene.true_cTo()
+    exact = np.vstack(
+        [
+            dot_outline_centroids(
+                CAMERA, cTo, DotTarget([d[:3]], radius=d[6], normals=target.discs[k, 3:6])
+            )
+            for k, d in enumerate(discs)
+        ]
+    )
+    found = _blob_centroids(scene.render(), exact)
+    assert np.abs(found - exact).max() < 0.1, found - exact
+    with pytest.raises(ValueError, match="discs"):
+        vsm.DiscTarget([[0, 0, 0, 0, 0, 0, 0.01]])

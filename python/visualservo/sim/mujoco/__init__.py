@@ -20,5 +20,16 @@ Examples
 from ._arms import PANDA, UR5E, ArmDescription
 from ._mjcf import arm_xml
 from ._scene import ArmScene, PandaScene, UR5eScene
+from ._targets import DiscTarget, SegmentTarget
 
-__all__ = ["PANDA", "UR5E", "ArmDescription", "ArmScene", "PandaScene", "UR5eScene", "arm_xml"]
+__all__ = [
+    "PANDA",
+    "UR5E",
+    "ArmDescription",
+    "ArmScene",
+    "DiscTarget",
+    "PandaScene",
+    "SegmentTarget",
+    "UR5eScene",
+    "arm_xml",
+]

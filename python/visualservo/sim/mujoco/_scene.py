@@ -81,7 +81,7 @@ class ArmScene:
     Attributes
     ----------
     camera : Camera
-    target : DotTarget, MarkerTarget or TexturedPlane
+    target : DotTarget, MarkerTarget, TexturedPlane, SegmentTarget or DiscTarget
     configuration : {'eye_in_hand', 'eye_to_hand'}
     interface : {'position', 'velocity'}
         The joint-velocity interface (module notes).
@@ -126,7 +126,7 @@ class ArmScene:
         camera : Camera
             The camera (no skew); the model's offscreen buffer (``<visual><global offwidth
             offheight>``) must hold its image.
-        target : imaging.DotTarget, imaging.MarkerTarget or TexturedPlane
+        target : imaging.DotTarget, imaging.MarkerTarget, TexturedPlane, SegmentTarget or DiscTarget
         joint_names : sequence of str
             The arm's hinge or slide joints, base to tip (their actuators are replaced by the
             scene's velocity interface; gravity is compensated on the bodies they move).
@@ -889,7 +889,7 @@ class PandaScene(ArmScene):
     camera : Camera
         Intrinsics and size of the rendered images (fx != fy and any principal point; no skew);
         a camera with lens distortion gets distorted images.
-    target : imaging.DotTarget, imaging.MarkerTarget or TexturedPlane
+    target : imaging.DotTarget, imaging.MarkerTarget, TexturedPlane, SegmentTarget or DiscTarget
     eTc : array_like, shape (4, 4), optional
         Eye-in-hand: the camera (OpenCV axes) on the flange; default 6 cm along the flange's z,
         just beyond the hand, looking where the flange points.

@@ -7,6 +7,9 @@
 - ``imaging.MarkerTarget``: the marker image drawn by ``cv2.aruco`` at run time (with its white
   quiet zone) as the texture of a plate.
 - ``TexturedPlane`` (photometric servoing): its texture on a plate of its size.
+- ``SegmentTarget`` (the line features): 3D segments as thin capsules; ``DiscTarget`` (the
+  ellipse features): discs of their own centre, normal and radius, as ``shape_rendering`` takes
+  them.
 
 A plate is a plane geom facing -z of the object frame, the side the library's targets face (a
 camera looking along +z of the object sees them); its texture rows run along +y of the object
@@ -15,13 +18,16 @@ and its columns along +x, as in ``TexturedPlane``. Target geoms take no part in 
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
+from ... import _checks
 from ..._core import TexturedPlane
 from ...imaging.render import DotTarget, MarkerTarget
 from ._mjcf import quaternion
 
-__all__ = ["add_target", "check_target", "target_points"]
+__all__ = ["DiscTarget", "SegmentTarget", "add_target", "check_target", "target_points"]
 
 # m: thin discs, their front face on the dot's plane. A 1-mm disc seen at 0.3 m under a tilt
 # shows its rim on one side, which moved the centroid of a 4-px dot by about 0.1 px.
@@ -30,12 +36,95 @@ _PLATE_GAP = 0.0003  # m between a dot's plane and the front of its backing plat
 _TEXELS_PER_BIT = 16  # marker texture resolution: each marker bit 16 x 16 texels
 
 
+def _grey(value, name: str) -> float:
+    return _checks.real_number(value, name, minimum=0.0, maximum=255.0) / 255.0
+
+
+@dataclasses.dataclass(frozen=True)
+class SegmentTarget:
+    """3D line segments in the object frame, drawn as capsules of diameter ``width``.
+
+    Parameters
+    ----------
+    segments : array_like, shape (n, 6)
+        Each row (x1, y1, z1, x2, y2, z2): the ends of a segment, object frame, m (the layout of
+        ``shape_rendering.render_lines``).
+    width : float
+        Diameter of the drawn segments, m (> 0).
+    intensity : float
+        Grey level of the segments, 0-255 (default 20: dark on the light table).
+    """
+
+    segments: np.ndarray
+    width: float = 0.004
+    intensity: float = 20.0
+
+    def __post_init__(self):
+        segments = _checks.real_array(self.segments, "segments", (None, 6))
+        if len(segments) == 0:
+            raise ValueError("segments: expected one or more segments")
+        if np.any(np.linalg.norm(segments[:, 3:] - segments[:, :3], axis=1) < 1e-9):
+            raise ValueError("segments: a segment has two equal ends")
+        object.__setattr__(self, "segments", segments)
+        object.__setattr__(
+            self, "width", _checks.real_number(self.width, "width", minimum=0.0, strict=True)
+        )
+        _grey(self.intensity, "intensity")
+
+    def __repr__(self) -> str:
+        return f"SegmentTarget({len(self.segments)} segments, width={self.width:g} m)"
+
+    @property
+    def model_points(self) -> np.ndarray:
+        """The segments' ends (2n, 3), object frame, m."""
+        return self.segments.reshape(-1, 3)
+
+
+@dataclasses.dataclass(frozen=True)
+class DiscTarget:
+    """Flat discs in the object frame, each its own centre, normal and radius.
+
+    Parameters
+    ----------
+    discs : array_like, shape (n, 7)
+        Each row (centre (3), normal (3), radius), object frame, m (the layout of
+        ``shape_rendering.render_circles``); normals are normalised.
+    intensity : float
+        Grey level of the discs, 0-255 (default 20).
+    """
+
+    discs: np.ndarray
+    intensity: float = 20.0
+
+    def __post_init__(self):
+        discs = _checks.real_array(self.discs, "discs", (None, 7)).copy()
+        if len(discs) == 0:
+            raise ValueError("discs: expected one or more discs")
+        norms = np.linalg.norm(discs[:, 3:6], axis=1)
+        if np.any(norms < 1e-12) or np.any(discs[:, 6] <= 0):
+            raise ValueError("discs: normals must be non-zero and radii > 0")
+        discs[:, 3:6] /= norms[:, None]
+        object.__setattr__(self, "discs", discs)
+        _grey(self.intensity, "intensity")
+
+    def __repr__(self) -> str:
+        return f"DiscTarget({len(self.discs)} discs)"
+
+    @property
+    def model_points(self) -> np.ndarray:
+        """The discs' centres (n, 3), object frame, m."""
+        return self.discs[:, :3]
+
+
+_TARGETS = (DotTarget, MarkerTarget, TexturedPlane, SegmentTarget, DiscTarget)
+
+
 def check_target(target, name: str = "target"):
     """The target, or TypeError naming ``name``."""
-    if not isinstance(target, (DotTarget, MarkerTarget, TexturedPlane)):
+    if not isinstance(target, _TARGETS):
         raise TypeError(
-            f"{name}: expected an imaging.DotTarget, imaging.MarkerTarget or TexturedPlane, "
-            f"got {type(target).__name__}"
+            f"{name}: expected an imaging.DotTarget, imaging.MarkerTarget, TexturedPlane, "
+            f"SegmentTarget or DiscTarget, got {type(target).__name__}"
         )
     return target
 
@@ -44,7 +133,7 @@ def target_points(target) -> np.ndarray:
     """Points (n, 3), object frame, m, that must be in view: dots, marker or plane corners."""
     if isinstance(target, DotTarget):
         return target.points
-    if isinstance(target, MarkerTarget):
+    if isinstance(target, (MarkerTarget, SegmentTarget, DiscTarget)):
         return target.model_points
     hx, hy = 0.5 * target.width, 0.5 * target.height
     return np.array([[-hx, -hy, 0.0], [hx, -hy, 0.0], [hx, hy, 0.0], [-hx, hy, 0.0]])
@@ -131,6 +220,34 @@ def add_target(mujoco, spec, body, target, name: str = "target") -> None:
                 size=[half[0], half[1], 0.0005],
                 pos=[centre[0], centre[1], centre[2] + _PLATE_GAP + 0.0005],
                 rgba=[0.95, 0.95, 0.95, 1.0],
+                contype=0,
+                conaffinity=0,
+            )
+        return
+    if isinstance(target, SegmentTarget):
+        level = target.intensity / 255.0
+        for k, segment in enumerate(target.segments):
+            body.add_geom(
+                name=f"{name}_segment{k}",
+                type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                size=[0.5 * target.width, 0, 0],
+                fromto=segment,
+                rgba=[level, level, level, 1.0],
+                contype=0,
+                conaffinity=0,
+            )
+        return
+    if isinstance(target, DiscTarget):
+        level = target.intensity / 255.0
+        for k, disc in enumerate(target.discs):
+            centre, normal, radius = disc[:3], disc[3:6], disc[6]
+            body.add_geom(
+                name=f"{name}_disc{k}",
+                type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                size=[radius, _DISC_HALF_THICKNESS, 0],
+                pos=centre - _DISC_HALF_THICKNESS * normal,
+                quat=quaternion(_z_to(normal)),
+                rgba=[level, level, level, 1.0],
                 contype=0,
                 conaffinity=0,
             )

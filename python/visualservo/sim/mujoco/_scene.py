@@ -356,7 +356,7 @@ class ArmScene:
         wTe0 = _pose_of(data.site_xpos[site_id], data.site_xmat[site_id])
         if configuration == "eye_in_hand":
             wTc0 = _pose_of(data.xpos[site_body], data.xmat[site_body]) @ mount_T_c
-            wTo = _default_wTo(wTc0) if wTo is None else _checks.pose(wTo, "wTo")
+            wTo = _default_wTo(wTc0, self.target) if wTo is None else _checks.pose(wTo, "wTo")
             parent_T_o = wTo
         else:
             wTo0 = wTe0 @ eTo
@@ -811,12 +811,16 @@ def _translation_z(z: float) -> np.ndarray:
     return T
 
 
-def _default_wTo(wTc: np.ndarray) -> np.ndarray:
-    """The target on the table (z = 0.001) where the optical axis meets it, cRo = I."""
+def _default_wTo(wTc: np.ndarray, target) -> np.ndarray:
+    """The target on the table where the optical axis meets it, cRo = I, raised so that its
+    lowest point (a dot's radius included) is 1 mm above the table top."""
     z_axis, origin = wTc[:3, 2], wTc[:3, 3]
     if z_axis[2] > -1e-3:
         raise ValueError("wTo: the camera does not look down at the table at q0; give wTo")
-    s = (0.001 - origin[2]) / z_axis[2]
+    heights = _targets.target_points(target) @ wTc[:3, :3].T[:, 2]
+    extent = getattr(target, "radius", 0.0)
+    height = 0.001 + max(0.0, -float(heights.min()) + extent)
+    s = (height - origin[2]) / z_axis[2]
     T = wTc.copy()
     T[:3, 3] = origin + s * z_axis
     return T
@@ -898,7 +902,7 @@ class PandaScene(ArmScene):
         Start configuration, rad; default ``PANDA.q_home`` (the hand pointing down).
     wTo : array_like, shape (4, 4), optional
         Eye-in-hand: the target in the world; default on the table where the camera's optical
-        axis meets it at q0, with cRo = I.
+        axis meets it at q0, with cRo = I, its lowest point 1 mm above the table.
     eTo : array_like, shape (4, 4), optional
         Eye-to-hand: the target on the flange; default 6 cm beyond the flange, facing away.
     wTc : array_like, shape (4, 4), optional

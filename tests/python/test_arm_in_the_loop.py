@@ -21,6 +21,16 @@ from visualservo import runtime  # noqa: E402
 from visualservo.imaging import DotTarget, DotTracker, MarkerDetector, MarkerTarget  # noqa: E402
 from visualservo.sim import mujoco as vsm  # noqa: E402
 
+
+@pytest.fixture(autouse=True, scope="module")
+def renders():
+    """Every run renders: skip where no headless OpenGL starts (the message says what to
+    install)."""
+    error = _gl.renderer_error()
+    if error:
+        pytest.skip(error)
+
+
 CAMERA = vs.Camera(300.0, 290.0, 163.0, 118.0, width=320, height=240)
 # An irregular quadrilateral: its dots are told apart by POSIT without a hint.
 DOTS = DotTarget(

@@ -26,6 +26,16 @@ from visualservo.imaging import DotTarget, MarkerDetector, MarkerTarget, detect_
 from visualservo.imaging.render import dot_outline_centroids  # noqa: E402
 from visualservo.sim import mujoco as vsm  # noqa: E402
 
+
+@pytest.fixture(scope="module")
+def renders():
+    """Skip a test that renders where no headless OpenGL starts (the message says what to
+    install); kinematics and bad-input tests still run."""
+    error = _gl.renderer_error()
+    if error:
+        pytest.skip(error)
+
+
 CAMERA = vs.Camera(310.0, 290.0, 171.0, 108.5, width=320, height=240)  # fx != fy, off centre
 SQUARE = DotTarget(
     [[-0.04, -0.04, 0.0], [0.04, -0.04, 0.0], [0.04, 0.04, 0.0], [-0.04, 0.04, 0.0]],
@@ -189,7 +199,7 @@ POINTS_O = np.array(
 )
 
 
-def test_intrinsics_and_axes_to_a_tenth_of_a_pixel():
+def test_intrinsics_and_axes_to_a_tenth_of_a_pixel(renders):
     """Blob centroids of rendered discs against camera.project of their centres (fx != fy,
     principal point off centre), and against the exact centroids of their outlines."""
     scene, target = _dot_scene(CAMERA, POINTS_O)
@@ -205,7 +215,7 @@ def test_intrinsics_and_axes_to_a_tenth_of_a_pixel():
     assert np.ptp(projected[:, 0]) > 100 and np.ptp(projected[:, 1]) > 70
 
 
-def test_distortion_is_applied_to_the_rendered_frames():
+def test_distortion_is_applied_to_the_rendered_frames(renders):
     """With lens distortion the discs land where the distorted model projects them."""
     camera = vs.Camera(
         310.0,
@@ -227,7 +237,7 @@ def test_distortion_is_applied_to_the_rendered_frames():
     np.testing.assert_allclose(camera.undistort(found), pinhole, atol=0.15)
 
 
-def test_marker_texture_is_detected_at_its_projected_corners():
+def test_marker_texture_is_detected_at_its_projected_corners(renders):
     marker = MarkerTarget("DICT_4X4_50", 7, 0.08)
     scene = vsm.PandaScene(CAMERA, marker)
     detection = MarkerDetector("DICT_4X4_50", 7, 0.08, camera=CAMERA).detect(scene.render())
@@ -417,7 +427,7 @@ def test_command_twist_moves_the_end_effector_by_that_twist():
     np.testing.assert_allclose(moved, 0.3 * twist_e[:3], atol=0.1 * 0.3 * 0.04)
 
 
-def test_overview_render_shows_the_arm():
+def test_overview_render_shows_the_arm(renders):
     scene = vsm.PandaScene(CAMERA, SQUARE)
     view = scene.render_view(160, 120)
     assert view.shape == (120, 160, 3) and view.dtype == np.uint8
@@ -428,7 +438,7 @@ def test_overview_render_shows_the_arm():
     assert scene.render().shape == (240, 320, 3)  # renders again after close
 
 
-def test_a_scene_is_a_sensor_a_robot_and_a_clock(panda):
+def test_a_scene_is_a_sensor_a_robot_and_a_clock(panda, renders):
     from visualservo import runtime
 
     assert isinstance(panda, runtime.Sensor)
@@ -528,7 +538,7 @@ def test_headless_backend_falls_back_to_osmesa(monkeypatch):
     assert _gl.choose_backend() == "glfw"
 
 
-def test_segments_are_drawn_where_they_project():
+def test_segments_are_drawn_where_they_project(renders):
     """Dark capsules along three segments: the pixels on their projections are dark, those
     8 px to the side are the light table."""
     segments = np.array(
@@ -556,7 +566,7 @@ def test_segments_are_drawn_where_they_project():
         vsm.SegmentTarget(np.zeros((1, 6)))
 
 
-def test_discs_land_at_their_outline_centroids():
+def test_discs_land_at_their_outline_centroids(renders):
     discs = np.array(
         [
             [-0.06, -0.04, 0.0, 0.0, 0.0, -1.0, 0.012],

@@ -104,3 +104,20 @@ def make_renderer(mujoco, model, height: int, width: int):
         raise RuntimeError(
             f"MuJoCo could not start a headless renderer ({hint}): {error}; {INSTALL_GL}"
         ) from None
+
+
+_RENDERER_ERROR: list = []
+
+
+def renderer_error() -> str | None:
+    """None when a headless renderer starts here, else what went wrong and what to install
+    (tried once per process, on an empty model)."""
+    if not _RENDERER_ERROR:
+        mujoco = import_mujoco()
+        model = mujoco.MjModel.from_xml_string("<mujoco><worldbody/></mujoco>")
+        try:
+            make_renderer(mujoco, model, 8, 8).close()
+            _RENDERER_ERROR.append(None)
+        except RuntimeError as error:
+            _RENDERER_ERROR.append(str(error))
+    return _RENDERER_ERROR[0]

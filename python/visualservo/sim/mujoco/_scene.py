@@ -81,7 +81,7 @@ class ArmScene:
     Attributes
     ----------
     camera : Camera
-    target : DotTarget, MarkerTarget or TexturedPlane
+    target : DotTarget, MarkerTarget, TexturedPlane, SegmentTarget or DiscTarget
     configuration : {'eye_in_hand', 'eye_to_hand'}
     interface : {'position', 'velocity'}
         The joint-velocity interface (module notes).
@@ -126,7 +126,7 @@ class ArmScene:
         camera : Camera
             The camera (no skew); the model's offscreen buffer (``<visual><global offwidth
             offheight>``) must hold its image.
-        target : imaging.DotTarget, imaging.MarkerTarget or TexturedPlane
+        target : imaging.DotTarget, imaging.MarkerTarget, TexturedPlane, SegmentTarget or DiscTarget
         joint_names : sequence of str
             The arm's hinge or slide joints, base to tip (their actuators are replaced by the
             scene's velocity interface; gravity is compensated on the bodies they move).
@@ -301,7 +301,10 @@ class ArmScene:
             spec_body[body_names[b]].gravcomp = 1.0
         for actuator in list(spec.actuators):
             if actuator.target in joint_names:
-                spec.delete(actuator)
+                if hasattr(spec, "delete"):
+                    spec.delete(actuator)
+                else:  # MuJoCo 3.3
+                    actuator.delete()
         spec.visual.global_.offwidth = max(offscreen[0], W)
         spec.visual.global_.offheight = max(offscreen[1], H)
         spec.visual.quality.shadowsize = 4096 if shadows else 0
@@ -349,12 +352,11 @@ class ArmScene:
             target_parent, parent_T_o = spec.worldbody, None
 
         # A first compile with the camera and the target deferred gives the poses at q0.
-        self._joint_ids = joint_ids
         model, data = self._compile(mujoco, spec, joint_names, q0)
         wTe0 = _pose_of(data.site_xpos[site_id], data.site_xmat[site_id])
         if configuration == "eye_in_hand":
             wTc0 = _pose_of(data.xpos[site_body], data.xmat[site_body]) @ mount_T_c
-            wTo = _default_wTo(wTc0) if wTo is None else _checks.pose(wTo, "wTo")
+            wTo = _default_wTo(wTc0, self.target) if wTo is None else _checks.pose(wTo, "wTo")
             parent_T_o = wTo
         else:
             wTo0 = wTe0 @ eTo
@@ -385,6 +387,7 @@ class ArmScene:
         self._site_e = m.site(camera_site).id
         self._site_c = m.site("vs_camera").id
         self._camera_id = m.camera("vs_camera").id
+        _camera.match_intrinsics(mujoco, m, self.data, self._camera_id, self.camera)
         self._target_body = m.body("vs_target").id
         self._base_body = m.body(body_names[base_body]).id
         self._site_body = m.body(body_names[site_body]).id
@@ -810,12 +813,16 @@ def _translation_z(z: float) -> np.ndarray:
     return T
 
 
-def _default_wTo(wTc: np.ndarray) -> np.ndarray:
-    """The target on the table (z = 0.001) where the optical axis meets it, cRo = I."""
+def _default_wTo(wTc: np.ndarray, target) -> np.ndarray:
+    """The target on the table where the optical axis meets it, cRo = I, raised so that its
+    lowest point (a dot's radius included) is 1 mm above the table top."""
     z_axis, origin = wTc[:3, 2], wTc[:3, 3]
     if z_axis[2] > -1e-3:
         raise ValueError("wTo: the camera does not look down at the table at q0; give wTo")
-    s = (0.001 - origin[2]) / z_axis[2]
+    heights = _targets.target_points(target) @ wTc[:3, :3].T[:, 2]
+    extent = getattr(target, "radius", 0.0)
+    height = 0.001 + max(0.0, -float(heights.min()) + extent)
+    s = (height - origin[2]) / z_axis[2]
     T = wTc.copy()
     T[:3, 3] = origin + s * z_axis
     return T
@@ -888,7 +895,7 @@ class PandaScene(ArmScene):
     camera : Camera
         Intrinsics and size of the rendered images (fx != fy and any principal point; no skew);
         a camera with lens distortion gets distorted images.
-    target : imaging.DotTarget, imaging.MarkerTarget or TexturedPlane
+    target : imaging.DotTarget, imaging.MarkerTarget, TexturedPlane, SegmentTarget or DiscTarget
     eTc : array_like, shape (4, 4), optional
         Eye-in-hand: the camera (OpenCV axes) on the flange; default 6 cm along the flange's z,
         just beyond the hand, looking where the flange points.
@@ -897,7 +904,7 @@ class PandaScene(ArmScene):
         Start configuration, rad; default ``PANDA.q_home`` (the hand pointing down).
     wTo : array_like, shape (4, 4), optional
         Eye-in-hand: the target in the world; default on the table where the camera's optical
-        axis meets it at q0, with cRo = I.
+        axis meets it at q0, with cRo = I, its lowest point 1 mm above the table.
     eTo : array_like, shape (4, 4), optional
         Eye-to-hand: the target on the flange; default 6 cm beyond the flange, facing away.
     wTc : array_like, shape (4, 4), optional

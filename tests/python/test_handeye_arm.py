@@ -25,6 +25,16 @@ from visualservo import perception as P  # noqa: E402
 from visualservo import runtime  # noqa: E402
 from visualservo.sim import mujoco as vsm  # noqa: E402
 
+
+@pytest.fixture(autouse=True, scope="module")
+def renders():
+    """Every test renders: skip where no headless OpenGL starts (the message says what to
+    install)."""
+    error = _gl.renderer_error()
+    if error:
+        pytest.skip(error)
+
+
 # 640 x 480: at 320 x 240 the rendered corners' biases (0.08 px RMS without noise) alone
 # leave eTc 0.5 mm off; at 640 x 480 they leave 0.09 mm.
 CAMERA = vs.Camera(600.0, 600.0, 319.5, 239.5, width=640, height=480)
@@ -145,6 +155,13 @@ def test_eye_in_hand_calibration_on_the_arm_finds_the_true_eTc(eye_in_hand):
     print(f"eTc: {1e3 * t:.3f} mm, {math.degrees(r):.4f} deg (linear park "
           f"{1e3 * _error(he.X_linear, true_eTc)[0]:.3f} mm)")  # fmt: skip
     assert t < 1e-3 and r < math.radians(0.1)
+    # The uncertainty the residuals give covers the true error (3 sigma as campaign levels).
+    levels = he.campaign_levels(3.0)
+    print(f"3-sigma levels: {1e3 * levels['hand_eye_translation']:.3f} mm, "
+          f"{levels['hand_eye_rotation']:.4f} deg")  # fmt: skip
+    D = vs.inverse(he.eTc) @ true_eTc
+    assert np.linalg.norm(D[:3, 3]) < levels["hand_eye_translation"]
+    assert math.degrees(np.linalg.norm(vs.thetau(D[:3, :3]))) < levels["hand_eye_rotation"]
     # Every view is explained to the noise: 0.2 px per coordinate is 0.28 px RMS.
     assert np.all(he.per_view_rms_px < 0.5)
 

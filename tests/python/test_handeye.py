@@ -106,6 +106,36 @@ def test_the_estimated_uncertainty_matches_the_spread_of_the_errors():
         r.campaign_levels(0.0)
 
 
+def test_a_campaign_runs_at_the_calibrations_levels():
+    """The calibration's 3-sigma levels as a campaign's hand-eye perturbations (the snippet of
+    docs/perception.md): IBVS on the Table 1 task with a gantry converges at every draw."""
+    from visualservo import campaign as C
+
+    bTe, cTo, pixels = _views("eye_in_hand", seed=7)
+    he = P.calibrate_hand_eye(bTe, cTo, object_points=POINTS, pixels=pixels, camera=CAMERA)
+    levels = he.campaign_levels(3.0)
+    spec = {
+        "campaign": {"name": "hand_eye", "seed": 1, "seeds": 4, "schemes": ["ibvs"]},
+        "options": {"max_time": 20.0, "tolerance_translation": 1e-3},
+        "tasks": {"t1": {"kind": "benchmark", "benchmark": "table1", "robot": "gantry"}},
+        "perturbations": {},
+    }
+    spec["perturbations"]["hand_eye_t"] = {
+        "kind": "hand_eye_translation",
+        "levels": [levels["hand_eye_translation"]],
+    }
+    spec["perturbations"]["hand_eye_r"] = {
+        "kind": "hand_eye_rotation",
+        "levels": [levels["hand_eye_rotation"]],
+    }
+    frame = C.run_campaign(C.Campaign(spec), progress=False)
+    assert len(frame) == 8
+    assert sorted(frame["level"].unique()) == sorted(
+        [levels["hand_eye_translation"], levels["hand_eye_rotation"]]
+    )
+    assert frame["converged"].all(), frame[["perturbation", "status"]]
+
+
 def test_without_pixels_the_linear_estimate_is_returned():
     bTe, cTo, _ = _views("eye_in_hand", n=8, seed=2)
     r = P.calibrate_hand_eye(bTe, cTo, method="park")

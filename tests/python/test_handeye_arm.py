@@ -35,8 +35,8 @@ def renders():
         pytest.skip(error)
 
 
-# 640 x 480: at 320 x 240 the rendered corners' biases (0.08 px RMS without noise) alone
-# leave eTc 0.5 mm off; at 640 x 480 they leave 0.09 mm.
+# 640 x 480: at 320 x 240 the rendered corners' biases (residuals of 0.08 px RMS without noise)
+# alone leave eTc 0.5 mm off; at 640 x 480 they leave 0.09 mm.
 CAMERA = vs.Camera(600.0, 600.0, 319.5, 239.5, width=640, height=480)
 BOARD = P.Board("chessboard", 9, 6, 0.02)
 CENTRE = BOARD.object_points.mean(axis=0)

@@ -45,6 +45,8 @@ _LAZY = {
         "ros_type_name",
     ],
     "_qos": ["PROFILES", "qos_profile"],
+    "_camera_info": ["camera_from_camera_info", "camera_info_from_camera"],
+    "_images": ["ENCODINGS", "image_from_msg", "msg_from_image"],
     "_transport": [
         "LOOPBACK_CONFIG",
         "Participant",

@@ -1,0 +1,102 @@
+"""Latency of a 640 x 480 rgb8 sensor_msgs/Image between two processes over loopback DDS.
+
+    python benchmarks/python/ros2_bench.py [--frames 300] [--rate 30]
+
+The publisher (a child process) writes ``--frames`` images at ``--rate`` Hz on ``/bench/image``
+(ROS 2's default QoS: reliable, keep last 10), each stamped with CLOCK_MONOTONIC, which every
+process of a Linux machine shares; this process takes them and prints the median and 99th
+percentile of receive time minus stamp (ms): serialization, the DDS transport over loopback and
+deserialization into a numpy image. Both ends use the loopback-only Cyclone configuration, inside
+a network namespace of their own (``unshare -n``) when run as root.
+"""
+
+import argparse
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python"))
+
+
+def publish(frames: int, rate: float) -> int:
+    from visualservo import ros2
+
+    ros2.use_loopback_only()
+    node = ros2.Participant(0)
+    pub = node.publisher("/bench/image", ros2.Image)
+    if not pub.wait_for_subscribers(1, timeout=20.0):
+        return 1
+    time.sleep(0.5)
+    image = np.random.default_rng(0).integers(0, 256, (480, 640, 3), dtype=np.uint8)
+    period = 1.0 / rate
+    start = time.monotonic()
+    for i in range(frames):
+        time.sleep(max(0.0, start + i * period - time.monotonic()))
+        msg = ros2.msg_from_image(image, "rgb8", stamp=time.monotonic(), frame_id="camera")
+        pub.write(msg)
+    time.sleep(1.0)
+    return 0
+
+
+def measure(frames: int, rate: float) -> int:
+    from visualservo import ros2
+
+    ros2.use_loopback_only()
+    node = ros2.Participant(0)
+    sub = node.subscription("/bench/image", ros2.Image)
+    child = subprocess.Popen(
+        [sys.executable, __file__, "--publish", "--frames", str(frames), "--rate", str(rate)]
+    )
+    latencies = []
+    deadline = time.monotonic() + 30.0 + frames / rate
+    while len(latencies) < frames and time.monotonic() < deadline:
+        if not sub.wait(0.5):
+            continue
+        for msg in sub.take():
+            ros2.image_from_msg(msg)
+            latencies.append(time.monotonic() - msg.header.stamp.to_sec())
+    child.wait(timeout=30)
+    ms = np.array(latencies) * 1e3
+    print(f"640x480 rgb8 Image over loopback, {len(ms)}/{frames} frames at {rate:g} Hz:")
+    print(
+        f"  latency median {np.median(ms):.2f} ms, p99 {np.percentile(ms, 99):.2f} ms, "
+        f"max {ms.max():.2f} ms"
+    )
+    return 0 if len(ms) == frames else 1
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=300)
+    parser.add_argument("--rate", type=float, default=30.0)
+    parser.add_argument("--publish", action="store_true", help=argparse.SUPPRESS)
+    parser.add_argument("--isolated", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.publish:
+        return publish(args.frames, args.rate)
+    if not args.isolated and os.geteuid() == 0 and shutil.which("unshare"):
+        if subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode == 0:
+            command = [
+                sys.executable,
+                __file__,
+                "--isolated",
+                "--frames",
+                str(args.frames),
+                "--rate",
+                str(args.rate),
+            ]
+            return subprocess.call(
+                ["unshare", "-n", "sh", "-c", f"ip link set lo up && exec {shlex.join(command)}"]
+            )
+    return measure(args.frames, args.rate)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -47,6 +47,7 @@ _LAZY = {
     "_qos": ["PROFILES", "qos_profile"],
     "_camera_info": ["camera_from_camera_info", "camera_info_from_camera"],
     "_images": ["ENCODINGS", "image_from_msg", "msg_from_image"],
+    "_urdf": ["UrdfChain", "arm_urdf", "rpy_from_matrix"],
     "_transport": [
         "LOOPBACK_CONFIG",
         "Participant",

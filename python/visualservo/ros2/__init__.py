@@ -48,6 +48,7 @@ _LAZY = {
     "_camera_info": ["camera_from_camera_info", "camera_info_from_camera"],
     "_images": ["ENCODINGS", "image_from_msg", "msg_from_image"],
     "_urdf": ["UrdfChain", "arm_urdf", "rpy_from_matrix"],
+    "_bag": ["BagMessage", "BagWriter", "read_bag"],
     "_transport": [
         "LOOPBACK_CONFIG",
         "Participant",

@@ -49,6 +49,7 @@ _LAZY = {
     "_images": ["ENCODINGS", "image_from_msg", "msg_from_image"],
     "_urdf": ["UrdfChain", "arm_urdf", "rpy_from_matrix"],
     "_bag": ["BagMessage", "BagWriter", "read_bag"],
+    "_rerun_sink": ["RerunSink"],
     "_transport": [
         "LOOPBACK_CONFIG",
         "Participant",

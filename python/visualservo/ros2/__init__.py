@@ -50,6 +50,7 @@ _LAZY = {
     "_urdf": ["UrdfChain", "arm_urdf", "rpy_from_matrix"],
     "_bag": ["BagMessage", "BagWriter", "read_bag"],
     "_rerun_sink": ["RerunSink"],
+    "_devices": ["Ros2Camera", "Ros2Clock", "Ros2InputError", "Ros2Robot"],
     "_transport": [
         "LOOPBACK_CONFIG",
         "Participant",

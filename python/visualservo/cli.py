@@ -98,7 +98,12 @@ def main(argv: list[str] | None = None) -> int:
     track.add_argument("--out", default="track", help="output folder (default: track)")
     track.add_argument("--gain", type=float, default=0.5, help="lambda (1/s)")
     track.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
+    from .ros2 import _cli as ros2_cli
+
+    ros2_cli.add_parser(commands)
     args = parser.parse_args(argv)
+    if args.command == "ros2":
+        return ros2_cli.main(args)
     if args.command == "demo":
         from . import demo as demo_module
 

@@ -263,7 +263,9 @@ class Subscription:
 
     def take(self) -> list:
         """The messages received since the last take, oldest first (at most the QoS depth)."""
-        return list(self._reader.take(N=max(self._depth, 1)))
+        # state changes (a writer gone) come as samples without data: not messages
+        samples = self._reader.take(N=max(self._depth, 1))
+        return [s for s in samples if isinstance(s, self.message_type)]
 
     def latest(self):
         """The newest message received since the last call, or None."""

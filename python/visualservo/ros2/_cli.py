@@ -1,0 +1,72 @@
+"""``visualservo ros2 servo ...`` and ``visualservo ros2 sim-robot ...``: arguments and dispatch."""
+
+import math
+
+__all__ = ["add_parser", "main"]
+
+
+def add_parser(commands) -> None:
+    """Add the ``ros2`` command (with ``servo`` and ``sim-robot``) to an argparse subparsers."""
+    ros2 = commands.add_parser("ros2", help="servo a ROS 2 robot over DDS; a simulated one")
+    nodes = ros2.add_subparsers(dest="node", required=True)
+    common = dict(type=int, default=0, help="ROS_DOMAIN_ID (default 0)")
+    servo = nodes.add_parser("servo", help="run the servo loop on a ROS 2 camera and robot")
+    servo.add_argument("--scheme", default="ibvs", help="Servo scheme (default ibvs)")
+    servo.add_argument(
+        "--target",
+        default="0.015,-0.01,0.3,0.08,-0.06,0.25",
+        help="desired pose of the target in the camera, x,y,z (m),rx,ry,rz (rad, u theta)",
+    )
+    servo.add_argument("--image-topic", default="/camera/image_raw")
+    servo.add_argument("--camera-info-topic", default="/camera/camera_info")
+    servo.add_argument("--joint-states", default="/joint_states")
+    servo.add_argument("--command-topic", default="/forward_velocity_controller/commands")
+    servo.add_argument("--rate", type=float, default=25.0, help="Hz (default 25)")
+    servo.add_argument("--max-time", type=float, default=60.0, help="s (default 60)")
+    servo.add_argument("--max-image-age", type=float, default=0.2, help="s (default 0.2)")
+    servo.add_argument(
+        "--error-tolerance", type=float, default=0.3, help="converged below ||e|| (default 0.3)"
+    )
+    servo.add_argument("--domain-id", **common)
+    servo.add_argument("--loopback-only", action="store_true", help="DDS on 127.0.0.1 only")
+    sim = nodes.add_parser("sim-robot", help="a MuJoCo arm acting as a ROS 2 robot")
+    sim.add_argument("--arm", choices=["panda", "ur5e"], default="panda")
+    sim.add_argument("--rate", type=float, default=25.0, help="Hz (default 25)")
+    sim.add_argument("--max-time", type=float, default=math.inf, help="s (default: forever)")
+    sim.add_argument("--domain-id", **common)
+    sim.add_argument("--loopback-only", action="store_true", help="DDS on 127.0.0.1 only")
+
+
+def main(args) -> int:
+    """Run the node ``args.node`` with its parsed arguments; the process's exit code."""
+    from ._node import run_servo, run_sim_robot
+
+    if args.node == "sim-robot":
+        return run_sim_robot(
+            args.arm,
+            rate=args.rate,
+            max_time=args.max_time,
+            domain_id=args.domain_id,
+            loopback_only=args.loopback_only,
+        )
+    import visualservo as vs
+
+    values = [float(v) for v in args.target.split(",")]
+    if len(values) != 6:
+        raise ValueError("--target: expected x,y,z,rx,ry,rz")
+    result = run_servo(
+        cdTo=vs.pose(values[:3], values[3:]),
+        scheme=args.scheme,
+        rate=args.rate,
+        max_time=args.max_time,
+        image_topic=args.image_topic,
+        camera_info_topic=args.camera_info_topic,
+        joint_states_topic=args.joint_states,
+        command_topic=args.command_topic,
+        max_image_age=args.max_image_age,
+        error_tolerance=args.error_tolerance,
+        domain_id=args.domain_id,
+        loopback_only=args.loopback_only,
+    )
+    print(f"ros2 servo: {result.status} after {result.iterations} iterations {result.message}")
+    return 0 if result.status == "converged" else 1

@@ -1,10 +1,11 @@
 """The closed loop across processes: ``sim-robot`` and ``ros2 servo`` on loopback DDS.
 
-``python ros2_loop.py SCENARIO`` starts both nodes as child processes and watches the topics
-from this one (``/tf``: the physics' true cTo; the command topic; ``/joint_states``), then prints
-one JSON line of what it saw. Scenarios:
+``python ros2_loop.py SCENARIO [FOLDER]`` starts both nodes as child processes and watches the
+topics from this one (``/tf``: the physics' true cTo; the command topic; ``/joint_states``), then
+prints one JSON line of what it saw. Scenarios:
 
-- ``converge``: the servo runs to its end;
+- ``converge``: the servo runs to its end (recording ``FOLDER/run`` and ``FOLDER/run.rrd``
+  when FOLDER is given);
 - ``kill-sim``: once the arm moves, the sim-robot (the image publisher) is killed;
 - ``term-servo``: once the arm moves, the servo gets SIGTERM;
 - ``kill-servo``: once the arm moves, the servo is SIGKILLed (it cannot send anything).
@@ -23,7 +24,7 @@ import numpy as np
 CDTO = ([0.015, -0.01, 0.3], [0.08, -0.06, 0.25])
 
 
-def main(scenario: str) -> int:
+def main(scenario: str, record: str | None = None) -> int:
     import visualservo as vs
     from visualservo import ros2
     from visualservo.ros2._node import pose_from_tf
@@ -41,7 +42,8 @@ def main(scenario: str) -> int:
     servo = subprocess.Popen(
         # staleness bound 0.5 s: a loaded test machine stalls a process for 0.2 s at times
         [*cli, "servo", "--loopback-only", "--max-time", "30", "--max-image-age", "0.5"]
-        + ["--target", target],
+        + ["--target", target]
+        + ([] if record is None else ["--record", record + "/run", "--rerun", record + "/run.rrd"]),
         env=env,
     )
     seen = {"scenario": scenario, "commands": 0, "moving_commands": 0}
@@ -106,4 +108,4 @@ def main(scenario: str) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    sys.exit(main(sys.argv[1], *sys.argv[2:]))

@@ -21,7 +21,7 @@ pytest.importorskip("mujoco", reason="the simulated robot needs pip install 'vis
 HERE = Path(__file__).resolve().parent
 
 
-def _scenario(name):
+def _scenario(name, *extra):
     from visualservo import ros2
 
     env = dict(os.environ)
@@ -29,7 +29,7 @@ def _scenario(name):
     env["PYTHONPATH"] = os.pathsep.join([root, str(HERE), env.get("PYTHONPATH", "")])
     env.setdefault("MUJOCO_GL", "egl")
     env.pop("CYCLONEDDS_URI", None)
-    command = [sys.executable, str(HERE / "ros2_loop.py"), name]
+    command = [sys.executable, str(HERE / "ros2_loop.py"), name, *map(str, extra)]
     if os.geteuid() == 0 and shutil.which("unshare"):
         if subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode == 0:
             command = [
@@ -44,13 +44,37 @@ def _scenario(name):
     return json.loads(out.stdout.strip().splitlines()[-1]), out.stdout + out.stderr
 
 
-def test_the_arm_converges_on_the_physics_true_pose_and_is_left_at_zero():
-    seen, log = _scenario("converge")
+def test_the_arm_converges_on_the_physics_true_pose_and_is_left_at_zero(tmp_path):
+    seen, log = _scenario("converge", tmp_path)
     assert seen["servo_returncode"] == 0, log
     assert seen["translation_error_m"] < 2e-3, log
     assert seen["rotation_error_deg"] < 0.5, log
     assert seen["moving_commands"] > 10
     assert seen["last_command"] == [0.0] * 7  # the node stops the robot when it ends
+    # the node's bag: what it took and sent, with the types ROS 2 reads
+    from rosbags.rosbag2 import Reader
+    from visualservo import ros2
+
+    with Reader(tmp_path / "run") as reader:
+        types = {c.topic: c.msgtype for c in reader.connections}
+        counts = {c.topic: c.msgcount for c in reader.connections}
+    assert types == {
+        "/camera/image_raw": "sensor_msgs/msg/Image",
+        "/camera/camera_info": "sensor_msgs/msg/CameraInfo",
+        "/joint_states": "sensor_msgs/msg/JointState",
+        "/forward_velocity_controller/commands": "std_msgs/msg/Float64MultiArray",
+        "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
+        "/tf": "tf2_msgs/msg/TFMessage",
+    }
+    assert counts["/forward_velocity_controller/commands"] == seen["commands"]
+    assert counts["/camera/image_raw"] > 10 and counts["/tf"] > 10
+    commands = ros2.read_bag(tmp_path / "run", topics=["/forward_velocity_controller/commands"])
+    assert commands[-1].message.data == [0.0] * 7
+    status = ros2.read_bag(tmp_path / "run", topics=["/diagnostics"])[-1].message.status[0]
+    assert status.message == "converged" and status.level == 0
+    rr = pytest.importorskip("rerun", reason="the Rerun recording needs rerun-sdk")
+    entities = {c.entity_path for c in rr.chunk.RrdReader(tmp_path / "run.rrd").stream()}
+    assert {"/error/norm", "/joints/qdot/0", "/world/camera_path"} <= entities
 
 
 def test_killing_the_image_publisher_makes_the_servo_publish_zero():

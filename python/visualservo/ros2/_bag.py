@@ -82,6 +82,32 @@ class BagWriter:
     def __exit__(self, *exc):
         self.close()
 
+    def declare(self, topic: str, message_type: type) -> None:
+        """Add ``topic`` of ``message_type`` to the bag now (its first write is then quick).
+
+        Raises
+        ------
+        ValueError
+            If ``topic`` is not a ROS 2 topic name, ``message_type`` not a message class of
+            ``visualservo.ros2``, or the topic holds another type.
+        """
+        from ._messages import ros_type_name
+        from ._transport import dds_topic_name
+
+        if self._writer is None:
+            raise ValueError("bag: closed")
+        dds_topic_name(topic)
+        msgtype = ros_type_name(message_type)
+        key = topic if topic.startswith("/") else "/" + topic
+        if key not in self._connections:
+            self._connections[key] = (
+                self._writer.add_connection(key, msgtype, typestore=self._typestore),
+                msgtype,
+            )
+            self.counts[key] = 0
+        elif self._connections[key][1] != msgtype:
+            raise ValueError(f"topic: {key} holds {self._connections[key][1]}, not {msgtype}")
+
     def write(self, topic: str, message, t: float) -> None:
         """Append ``message`` on ``topic`` at time ``t`` (s, >= 0; the bag's log time).
 
@@ -91,26 +117,12 @@ class BagWriter:
             If ``topic`` is not a ROS 2 topic name, ``t`` is negative or not finite, or the topic
             was written before with another message type.
         """
-        from ._messages import ros_type_name
-        from ._transport import dds_topic_name
-
-        if self._writer is None:
-            raise ValueError("bag: closed")
-        dds_topic_name(topic)
         t = float(t)
         if not (t >= 0 and t < 1e11):
             raise ValueError(f"t: expected a finite time >= 0 s, got {t}")
-        msgtype = ros_type_name(type(message))
+        self.declare(topic, type(message))
         key = topic if topic.startswith("/") else "/" + topic
-        if key not in self._connections:
-            self._connections[key] = (
-                self._writer.add_connection(key, msgtype, typestore=self._typestore),
-                msgtype,
-            )
-            self.counts[key] = 0
-        connection, known = self._connections[key]
-        if known != msgtype:
-            raise ValueError(f"topic: {key} holds {known}, not {msgtype}")
+        connection, _ = self._connections[key]
         self._writer.write(connection, round(t * 1e9), message.serialize())
         self.counts[key] += 1
 

@@ -27,6 +27,8 @@ def add_parser(commands) -> None:
     servo.add_argument(
         "--error-tolerance", type=float, default=0.3, help="converged below ||e|| (default 0.3)"
     )
+    servo.add_argument("--record", default=None, help="write a ROS 2 bag (a new directory)")
+    servo.add_argument("--rerun", default=None, help="write a Rerun recording (.rrd)")
     servo.add_argument("--domain-id", **common)
     servo.add_argument("--loopback-only", action="store_true", help="DDS on 127.0.0.1 only")
     sim = nodes.add_parser("sim-robot", help="a MuJoCo arm acting as a ROS 2 robot")
@@ -67,6 +69,8 @@ def main(args) -> int:
         error_tolerance=args.error_tolerance,
         domain_id=args.domain_id,
         loopback_only=args.loopback_only,
+        record=args.record,
+        rerun=args.rerun,
     )
     print(f"ros2 servo: {result.status} after {result.iterations} iterations {result.message}")
     return 0 if result.status == "converged" else 1

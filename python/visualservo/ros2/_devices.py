@@ -13,7 +13,7 @@ now on one clock (or a simulated robot's own time, if it publishes that and ``Ro
 given the same function).
 
 Bad input raises :class:`Ros2InputError` (a ValueError) whose ``status`` names it:
-``bad_image``, ``no_camera_info``, ``missing_joint``, ``bad_joint_state``,
+``bad_image``, ``bad_camera_info``, ``missing_joint``, ``bad_joint_state``,
 ``stale_joint_state``, ``no_joint_state``. Inside ``visualservo.runtime.run`` it ends the run
 with the status 'exception' and that message, and the runtime sends ``stop()``: a zero command.
 """
@@ -74,6 +74,8 @@ class Ros2Camera:
         Colour images in RGB order (see ``image_from_msg``); False keeps BGR for a bgr8 stream.
     clock : Ros2Clock, optional
         Gives ``grab``'s time when no image is new.
+    record : visualservo.ros2.BagWriter, optional
+        Writes every image and camera_info taken (at its stamp, on the same topics).
     """
 
     def __init__(
@@ -84,10 +86,13 @@ class Ros2Camera:
         *,
         rgb: bool = True,
         clock=None,
+        record=None,
     ):
         from ._messages import CameraInfo, Image
 
         self.image_topic = image_topic
+        self.camera_info_topic = camera_info_topic
+        self._record = record
         self._images = participant.subscription(image_topic, Image, "sensor_data")
         self._infos = (
             None
@@ -109,6 +114,8 @@ class Ros2Camera:
             return
         info = self._infos.latest()
         if info is not None:
+            if self._record is not None:
+                self._record.write(self.camera_info_topic, info, info.header.stamp.to_sec())
             try:
                 self.camera = camera_from_camera_info(info)
             except ValueError as error:
@@ -133,6 +140,8 @@ class Ros2Camera:
         msg = self._images.latest()
         if msg is None:
             return None, self._clock.now()
+        if self._record is not None:
+            self._record.write(self.image_topic, msg, msg.header.stamp.to_sec())
         try:
             image = image_from_msg(msg, rgb=self._rgb)
         except ValueError as error:
@@ -163,6 +172,8 @@ class Ros2Robot:
     limits : visualservo.runtime.JointLimits, optional
         Default: the URDF's ranges and speeds, accelerations unbounded.
     clock : Ros2Clock, optional
+    record : visualservo.ros2.BagWriter, optional
+        Writes every joint state accepted and every command sent (commands at ``clock.now()``).
     """
 
     def __init__(
@@ -178,9 +189,14 @@ class Ros2Robot:
         max_state_age: float = 0.1,
         limits=None,
         clock=None,
+        record=None,
     ):
         from ._messages import Float64MultiArray, JointState, TwistStamped
 
+        self.joint_states_topic = joint_states_topic
+        self.command_topic = command_topic
+        self.twist_topic = twist_topic
+        self._record = record
         self.chain = chain
         self.ee_link = ee_link or chain.tip_link
         if self.ee_link not in chain.links:
@@ -255,6 +271,8 @@ class Ros2Robot:
             )
         self._last_stamp = stamp
         self._last = (stamp, q, qdot)
+        if self._record is not None:
+            self._record.write(self.joint_states_topic, msg, stamp)
 
     def state(self):
         """The newest joint state, with ``bTe`` and ``eJe`` of the URDF.
@@ -289,9 +307,12 @@ class Ros2Robot:
         layout = MultiArrayLayout(
             dim=[MultiArrayDimension("joints", self.chain.n, self.chain.n)], data_offset=0
         )
-        self._commands.write(
-            Float64MultiArray(layout=layout, data=[float(qdot[i]) for i in self._to_controller])
+        command = Float64MultiArray(
+            layout=layout, data=[float(qdot[i]) for i in self._to_controller]
         )
+        self._commands.write(command)
+        if self._record is not None:
+            self._record.write(self.command_topic, command, self._clock.now())
         self._kind = "joint"
 
     def command_twist(self, twist_e) -> None:
@@ -303,7 +324,10 @@ class Ros2Robot:
             raise ValueError(f"twist_e: expected (6,) finite values, got {v.shape}")
         header = Header(stamp=Time.from_sec(self._clock.now()), frame_id=self.ee_link)
         twist = Twist(linear=Vector3(*map(float, v[:3])), angular=Vector3(*map(float, v[3:])))
-        self._twists.write(TwistStamped(header=header, twist=twist))
+        command = TwistStamped(header=header, twist=twist)
+        self._twists.write(command)
+        if self._record is not None:
+            self._record.write(self.twist_topic, command, header.stamp.to_sec())
         self._kind = "twist"
 
     def stop(self) -> None:

@@ -179,6 +179,8 @@ def run_servo(
     domain_id: int = 0,
     loopback_only: bool = False,
     wait: float = 30.0,
+    record=None,
+    rerun=None,
 ):
     """Servo a ROS 2 robot on the simulated target's dots until the run ends; stop it.
 
@@ -202,6 +204,11 @@ def run_servo(
     loopback_only : bool, default False
     wait : float, default 30
         How long to wait for the URDF, camera_info, an image and a joint state (s).
+    record : str or os.PathLike, optional
+        A ROS 2 bag (directory, MCAP storage) of the images, camera_info, joint states and
+        commands the node took and sent, its status and ``/tf`` (the simulator's true pose).
+    rerun : str or os.PathLike, optional
+        A Rerun ``.rrd`` of the run (error, joint velocities, the camera's path).
 
     Returns
     -------
@@ -211,8 +218,17 @@ def run_servo(
     from visualservo import runtime
     from visualservo.imaging import DotTracker
 
+    from ._bag import BagWriter
     from ._devices import Ros2Camera, Ros2Clock, Ros2InputError, Ros2Robot
-    from ._messages import DiagnosticArray, DiagnosticStatus, Header, KeyValue, String, Time
+    from ._messages import (
+        DiagnosticArray,
+        DiagnosticStatus,
+        Header,
+        KeyValue,
+        String,
+        TFMessage,
+        Time,
+    )
     from ._transport import Participant
     from ._urdf import UrdfChain
 
@@ -224,11 +240,25 @@ def run_servo(
         raise RuntimeError("run_servo: no /robot_description within the wait")
     chain = UrdfChain(descriptions.latest().data)
     clock = Ros2Clock()
-    camera = Ros2Camera(node, image_topic, camera_info_topic, rgb=False, clock=clock)
+    bag = None if record is None else BagWriter(record)
+    truth = node.subscription("/tf", TFMessage) if bag is not None else None
+    if bag is not None:  # the connections first: the first write of a type is slow
+        from ._messages import CameraInfo, Float64MultiArray, Image, JointState
+
+        for topic, message_type in (
+            (image_topic, Image),
+            (camera_info_topic, CameraInfo),
+            (joint_states_topic, JointState),
+            (command_topic, Float64MultiArray),
+            (status_topic, DiagnosticArray),
+            ("/tf", TFMessage),
+        ):
+            bag.declare(topic, message_type)
+    camera = Ros2Camera(node, image_topic, camera_info_topic, rgb=False, clock=clock, record=bag)
     robot = Ros2Robot(
         node, chain, joint_states_topic=joint_states_topic, command_topic=command_topic,
         ee_link="flange" if "flange" in chain.links else None, clock=clock,
-        max_state_age=max_image_age,
+        max_state_age=max_image_age, record=bag,
     )  # fmt: skip
     deadline = time.monotonic() + wait
     while camera.camera is None and time.monotonic() < deadline:
@@ -259,14 +289,18 @@ def run_servo(
             KeyValue("iteration", str(iteration[0])),
             KeyValue("error_norm", repr(float(error_norm))),
         ]
-        status_pub.write(
-            DiagnosticArray(
-                header=Header(stamp=Time.from_sec(time.time())),
-                status=[
-                    DiagnosticStatus(level=level, name="visualservo", message=status, values=values)
-                ],
-            )
+        stamp = time.time()
+        diagnostic = DiagnosticStatus(
+            level=level, name="visualservo", message=status, values=values
         )
+        message = DiagnosticArray(header=Header(stamp=Time.from_sec(stamp)), status=[diagnostic])
+        status_pub.write(message)
+        if bag is not None:
+            bag.write(status_topic, message, stamp)
+            for tf in truth.take():
+                bag.write(
+                    "/tf", tf, tf.transforms[0].header.stamp.to_sec() if tf.transforms else stamp
+                )
 
     def every_cycle() -> bool:
         iteration[0] += 1
@@ -283,4 +317,15 @@ def run_servo(
     last = next((c.error for c in reversed(result.history) if c.error is not None), None)
     norm = math.nan if last is None else float(np.linalg.norm(last))
     publish_status(result.status, 0 if result.status == "converged" else 2, norm)
+    if bag is not None:
+        bag.close()
+    if rerun is not None:
+        from ._rerun_sink import RerunSink
+
+        with RerunSink(rerun, camera.camera) as sink:
+            sink.log_run(
+                result,
+                wTc=lambda cycle: chain.forward_kinematics(cycle.q),
+                qdot_max=robot.limits.qdot_max,
+            )
     return result

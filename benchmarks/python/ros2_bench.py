@@ -1,6 +1,6 @@
 """Latency of a 640 x 480 rgb8 sensor_msgs/Image between two processes over loopback DDS.
 
-    python benchmarks/python/ros2_bench.py [--frames 300] [--rate 30]
+    python benchmarks/python/ros2_bench.py [--frames 300] [--rate 30] [--bag]
 
 The publisher (a child process) writes ``--frames`` images at ``--rate`` Hz on ``/bench/image``
 (ROS 2's default QoS: reliable, keep last 10), each stamped with CLOCK_MONOTONIC, which every
@@ -8,6 +8,10 @@ process of a Linux machine shares; this process takes them and prints the median
 percentile of receive time minus stamp (ms): serialization, the DDS transport over loopback and
 deserialization into a numpy image. Both ends use the loopback-only Cyclone configuration, inside
 a network namespace of their own (``unshare -n``) when run as root.
+
+``--bag`` times the ROS 2 bag writer instead: images with camera_info and joint states written at
+``--rate``, the cost per frame, the frames that took longer than a period, and the images read
+back.
 """
 
 import argparse
@@ -72,15 +76,52 @@ def measure(frames: int, rate: float) -> int:
     return 0 if len(ms) == frames else 1
 
 
+def bag(frames: int, rate: float) -> None:
+    """Write ``frames`` 640 x 480 rgb8 images (with camera_info and joint states) at ``rate``."""
+    import tempfile
+
+    import visualservo as vs
+    from visualservo import ros2
+
+    image = np.random.default_rng(0).integers(0, 256, (480, 640, 3), dtype=np.uint8)
+    camera = vs.Camera(500.0, 500.0, 320.0, 240.0, width=640, height=480)
+    period, late, costs = 1.0 / rate, 0, []
+    with tempfile.TemporaryDirectory() as folder:
+        with ros2.BagWriter(Path(folder) / "bench") as writer:
+            writer.declare("/camera/image_raw", ros2.Image)
+            start = time.monotonic()
+            for i in range(frames):
+                time.sleep(max(0.0, start + i * period - time.monotonic()))
+                t0 = time.monotonic()
+                t = t0 - start
+                writer.write("/camera/image_raw", ros2.msg_from_image(image, stamp=t), t)
+                info = ros2.camera_info_from_camera(camera, stamp=t)
+                writer.write("/camera/camera_info", info, t)
+                writer.write("/joint_states", ros2.JointState(name=["j1"], position=[t]), t)
+                costs.append(time.monotonic() - t0)
+                late += costs[-1] > period
+        back = len(ros2.read_bag(Path(folder) / "bench", topics=["/camera/image_raw"]))
+    ms = np.array(costs) * 1e3
+    print(f"bag of 640x480 rgb8 images at {rate:g} Hz: {back}/{frames} images in the bag,")
+    print(
+        f"  write per frame median {np.median(ms):.2f} ms, p99 {np.percentile(ms, 99):.2f} ms, "
+        f"{late} frames over the period"
+    )
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--rate", type=float, default=30.0)
+    parser.add_argument("--bag", action="store_true", help="time the bag writer instead")
     parser.add_argument("--publish", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--isolated", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.publish:
         return publish(args.frames, args.rate)
+    if args.bag:
+        bag(args.frames, args.rate)
+        return 0
     if not args.isolated and os.geteuid() == 0 and shutil.which("unshare"):
         if subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode == 0:
             command = [

@@ -169,3 +169,22 @@ def test_bad_writes_are_refused(tmp_path):
     with pytest.raises(ValueError, match="path"):
         ros2.read_bag(tmp_path)
     assert os.path.isdir(tmp_path / "b")
+
+
+def test_bag_camera_replays_the_recorded_images_in_order(tmp_path):
+    import visualservo as vs
+
+    written = _write(tmp_path / "run")
+    sensor = ros2.BagCamera(tmp_path / "run", rgb=False)
+    assert len(sensor) == N
+    np.testing.assert_array_equal(
+        sensor.camera.K, vs.Camera(300.0, 290.0, 160.0, 120.0, width=320, height=240).K
+    )
+    images = [(msg, t) for topic, t, msg in written if topic == "/camera/image_raw"]
+    for msg, t in images:
+        frame, stamp = sensor.grab()
+        np.testing.assert_array_equal(frame, ros2.image_from_msg(msg, rgb=False))
+        assert stamp == pytest.approx(t, abs=1e-9)
+    assert sensor.grab()[0] is None
+    with pytest.raises(ValueError, match="image_topic"):
+        ros2.BagCamera(tmp_path / "run", "/nothing")

@@ -48,7 +48,7 @@ _LAZY = {
     "_camera_info": ["camera_from_camera_info", "camera_info_from_camera"],
     "_images": ["ENCODINGS", "image_from_msg", "msg_from_image"],
     "_urdf": ["UrdfChain", "arm_urdf", "rpy_from_matrix"],
-    "_bag": ["BagMessage", "BagWriter", "read_bag"],
+    "_bag": ["BagCamera", "BagMessage", "BagWriter", "read_bag"],
     "_rerun_sink": ["RerunSink"],
     "_devices": ["Ros2Camera", "Ros2Clock", "Ros2InputError", "Ros2Robot"],
     "_transport": [

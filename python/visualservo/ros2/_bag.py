@@ -16,7 +16,7 @@ import struct
 import warnings
 from pathlib import Path
 
-__all__ = ["BagMessage", "BagWriter", "read_bag"]
+__all__ = ["BagCamera", "BagMessage", "BagWriter", "read_bag"]
 
 
 def _rosbags():
@@ -237,3 +237,65 @@ def read_bag(path, topics=None):
         )
     out.sort(key=lambda m: m.t)
     return out
+
+
+class BagCamera:
+    """The images of a bag as a runtime Sensor: each ``grab()`` gives the next one.
+
+    Replays what a camera recorded (``ros2 servo --record``, ``ros2 bag record``) through a
+    detector and a servo offline, in the recorded order and with the recorded stamps.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The bag (see :func:`read_bag`).
+    image_topic : str, default "/camera/image_raw"
+    camera_info_topic : str or None, default "/camera/camera_info"
+        ``camera`` is the model of the first CameraInfo when there is one.
+    rgb : bool, default True
+        As in ``image_from_msg``.
+
+    Raises
+    ------
+    ValueError
+        If the bag holds no image on ``image_topic``.
+    """
+
+    def __init__(
+        self,
+        path,
+        image_topic: str = "/camera/image_raw",
+        camera_info_topic: str | None = "/camera/camera_info",
+        *,
+        rgb: bool = True,
+    ):
+        from ._camera_info import camera_from_camera_info
+
+        topics = [image_topic] + ([camera_info_topic] if camera_info_topic else [])
+        messages = read_bag(path, topics=topics)
+        key = image_topic if image_topic.startswith("/") else "/" + image_topic
+        self._images = [m.message for m in messages if m.topic == key]
+        if not self._images:
+            raise ValueError(f"image_topic: no {key} images in {path}")
+        infos = [m.message for m in messages if m.topic != key]
+        self.camera = camera_from_camera_info(infos[0]) if infos else None
+        self.path = os.fspath(path)
+        self._rgb = rgb
+        self._next = 0
+
+    def __repr__(self) -> str:
+        return f"BagCamera({self.path!r}, images={len(self._images)}, next={self._next})"
+
+    def __len__(self) -> int:
+        return len(self._images)
+
+    def grab(self):
+        """The next image (numpy, as ``image_from_msg``) and its stamp (s); ``(None, t)`` at
+        the end, t the last stamp."""
+        from ._images import image_from_msg
+
+        if self._next >= len(self._images):
+            return None, self._images[-1].header.stamp.to_sec()
+        msg = self._images[self._next]
+        self._next += 1
+        return image_from_msg(msg, rgb=self._rgb), msg.header.stamp.to_sec()

@@ -281,6 +281,15 @@ def run_servo(
     )  # fmt: skip
     servo.set_desired_pose(np.asarray(cdTo, dtype=np.float64))
     tracker = DotTracker(camera.camera, SIM_TARGET_POINTS)
+    # one detection ahead, so that the first cycle's measurement is not made stale by the
+    # detector's first call (its imports and caches, up to half a second on a loaded machine)
+    frame = None
+    while frame is None and time.monotonic() < deadline:
+        camera.wait_for_image(0.5)
+        frame, _ = camera.grab()
+    if frame is not None:
+        tracker.track(frame)
+        tracker.reset()
     iteration = [0]
 
     def publish_status(status: str, level: int, error_norm: float) -> None:

@@ -210,3 +210,11 @@ def test_camera_gives_the_newest_image_its_stamp_and_model(node):
     assert camera.wait_for_image(5.0)
     with pytest.raises(ros2.Ros2InputError, match="bad_image.*encoding"):
         camera.grab()
+
+
+@pytest.mark.parametrize("points", [np.zeros((3, 3)), np.zeros((4, 2)), np.full((4, 3), np.nan)])
+def test_the_servo_node_refuses_a_bad_target_before_it_starts(points):
+    from visualservo.ros2._node import run_servo
+
+    with pytest.raises(ValueError, match="target_points"):
+        run_servo(cdTo=np.eye(4), target_points=points)

@@ -17,6 +17,11 @@ def add_parser(commands) -> None:
         default="0.015,-0.01,0.3,0.08,-0.06,0.25",
         help="desired pose of the target in the camera, x,y,z (m),rx,ry,rz (rad, u theta)",
     )
+    servo.add_argument(
+        "--dots",
+        default=None,
+        help="the target's dots, (n, 3) metres in a .npy or text file (default: the sim's)",
+    )
     servo.add_argument("--image-topic", default="/camera/image_raw")
     servo.add_argument("--camera-info-topic", default="/camera/camera_info")
     servo.add_argument("--joint-states", default="/joint_states")
@@ -51,8 +56,13 @@ def main(args) -> int:
             domain_id=args.domain_id,
             loopback_only=args.loopback_only,
         )
+    import numpy as np
+
     import visualservo as vs
 
+    dots = None
+    if args.dots is not None:
+        dots = np.load(args.dots) if args.dots.endswith(".npy") else np.loadtxt(args.dots, ndmin=2)
     values = [float(v) for v in args.target.split(",")]
     if len(values) != 6:
         raise ValueError("--target: expected x,y,z,rx,ry,rz")
@@ -71,6 +81,7 @@ def main(args) -> int:
         loopback_only=args.loopback_only,
         record=args.record,
         rerun=args.rerun,
+        target_points=dots,
     )
     print(f"ros2 servo: {result.status} after {result.iterations} iterations {result.message}")
     return 0 if result.status == "converged" else 1

@@ -181,8 +181,9 @@ def run_servo(
     wait: float = 30.0,
     record=None,
     rerun=None,
+    target_points=None,
 ):
-    """Servo a ROS 2 robot on the simulated target's dots until the run ends; stop it.
+    """Servo a ROS 2 robot on a target of dots until the run ends; stop it.
 
     Parameters
     ----------
@@ -209,6 +210,9 @@ def run_servo(
         commands the node took and sent, its status and ``/tf`` (the simulator's true pose).
     rerun : str or os.PathLike, optional
         A Rerun ``.rrd`` of the run (error, joint velocities, the camera's path).
+    target_points : array_like, shape (n, 3), optional
+        The target's dots (m, target frame), tracked by ``DotTracker``; default the simulated
+        target's ``SIM_TARGET_POINTS``.
 
     Returns
     -------
@@ -232,6 +236,14 @@ def run_servo(
     from ._transport import Participant
     from ._urdf import UrdfChain
 
+    points = SIM_TARGET_POINTS if target_points is None else np.asarray(target_points, float)
+    if (
+        points.ndim != 2
+        or points.shape[1] != 3
+        or len(points) < 4
+        or not np.all(np.isfinite(points))
+    ):
+        raise ValueError(f"target_points: expected (n >= 4, 3) finite metres, got {points.shape}")
     _terminate_as_interrupt()
     node = Participant(domain_id, loopback_only=loopback_only)
     descriptions = node.subscription("/robot_description", String, "latched")
@@ -276,11 +288,11 @@ def run_servo(
             time.sleep(0.05)
     eTc = vs.inverse(chain.forward_kinematics(q, robot.ee_link)) @ chain.forward_kinematics(q)
     servo = vs.Servo(
-        scheme, camera=camera.camera, target=SIM_TARGET_POINTS, eTc=eTc, gain=1.0,
+        scheme, camera=camera.camera, target=points, eTc=eTc, gain=1.0,
         three_d="estimated", refine_pose=True,
     )  # fmt: skip
     servo.set_desired_pose(np.asarray(cdTo, dtype=np.float64))
-    tracker = DotTracker(camera.camera, SIM_TARGET_POINTS)
+    tracker = DotTracker(camera.camera, points)
     # one detection ahead, so that the first cycle's measurement is not made stale by the
     # detector's first call (its imports and caches, up to half a second on a loaded machine)
     frame = None

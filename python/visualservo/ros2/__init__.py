@@ -13,8 +13,11 @@ The parts, each in its own private module and imported when first used:
 - ``Participant`` / ``Publisher`` / ``Subscription`` and ``use_loopback_only``;
 - ``camera_from_camera_info`` / ``camera_info_from_camera`` and ``image_from_msg`` /
   ``msg_from_image``;
-- ``UrdfChain`` (serial chains of a URDF: forward kinematics and Jacobians);
-- ``BagWriter`` / ``read_bag`` (ROS 2 bags, MCAP storage) and ``RerunSink``.
+- ``UrdfChain`` (serial chains of a URDF: forward kinematics and Jacobians) and ``arm_urdf``;
+- ``BagWriter`` / ``read_bag`` / ``BagCamera`` (ROS 2 bags, MCAP storage) and ``RerunSink``;
+- ``Ros2Camera`` (a runtime Sensor), ``Ros2Robot`` (a runtime Robot), ``Ros2Clock``.
+
+The nodes ``visualservo ros2 servo`` and ``visualservo ros2 sim-robot`` are in ``_node``.
 """
 
 import importlib

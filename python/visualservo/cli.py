@@ -117,7 +117,12 @@ def main(argv: list[str] | None = None) -> int:
         help="distortion model (default plumb_bob: k1, k2, p1, p2, k3)",
     )
     calibrate.add_argument("--out", default="calibration", help="output folder")
+    from .ros2 import _cli as ros2_cli
+
+    ros2_cli.add_parser(commands)
     args = parser.parse_args(argv)
+    if args.command == "ros2":
+        return ros2_cli.main(args)
     if args.command == "calibrate":
         from .perception._calibrate_command import run_calibrate
 

@@ -269,6 +269,17 @@ py::object view(const py::object& owner, const std::vector<double>& data,
   return std::move(a);
 }
 
+// The simulation, refused while another thread steps it: its history may be reallocated under
+// the reader (a ServoSimulation is not shared by threads that run it).
+const ServoSimulation& idle(const ServoSimulation& s) {
+  if (s.claimed_elsewhere()) {
+    throw std::runtime_error(
+        "ServoSimulation: run() is running on another thread; read the simulation once it "
+        "returns (one ServoSimulation is used by one thread at a time)");
+  }
+  return s;
+}
+
 py::dict metrics_dict(const SimulationMetrics& m) {
   py::dict d;
   d["path_length"] = m.path_length;
@@ -817,24 +828,35 @@ Notes
           "run",
           [](ServoSimulation& s) {
             {
+              // Claimed while the GIL is held: no reader can start between the release and
+              // the first step.
+              const ServoSimulation::Claim claim(s);
               py::gil_scoped_release release;
               s.run();
             }
             return std::make_shared<SimulationResult>(s.result());
           },
           doc::ServoSimulation::run)
-      .def_property_readonly("status", &ServoSimulation::status)
-      .def_property_readonly("time", &ServoSimulation::time, doc::ServoSimulation::time)
-      .def_property_readonly("cTo", &ServoSimulation::cTo, doc::ServoSimulation::cTo)
-      .def_property_readonly("wTc", &ServoSimulation::wTc)
-      .def_property_readonly("twist", &ServoSimulation::twist, doc::ServoSimulation::twist)
+      .def_property_readonly("status", [](const ServoSimulation& s) { return idle(s).status(); })
       .def_property_readonly(
-          "pixels", [](const ServoSimulation& s) { return Points2(s.measurement().pixels); })
+          "time", [](const ServoSimulation& s) { return idle(s).time(); },
+          doc::ServoSimulation::time)
+      .def_property_readonly(
+          "cTo", [](const ServoSimulation& s) { return idle(s).cTo(); }, doc::ServoSimulation::cTo)
+      .def_property_readonly("wTc", [](const ServoSimulation& s) { return idle(s).wTc(); })
+      .def_property_readonly(
+          "twist", [](const ServoSimulation& s) { return idle(s).twist(); },
+          doc::ServoSimulation::twist)
+      .def_property_readonly(
+          "pixels", [](const ServoSimulation& s) { return Points2(idle(s).measurement().pixels); })
       .def_property_readonly(
           "result",
-          [](const ServoSimulation& s) { return std::make_shared<SimulationResult>(s.result()); },
+          [](const ServoSimulation& s) {
+            return std::make_shared<SimulationResult>(idle(s).result());
+          },
           doc::ServoSimulation::result)
       .def("__repr__", [](const ServoSimulation& s) {
+        if (s.claimed_elsewhere()) return std::string("ServoSimulation(running on another thread)");
         return "ServoSimulation(scheme='" + std::string(scheme_name(s.options().scheme)) +
                "', status='" + status_name(s.status()) + "', time=" + std::to_string(s.time()) +
                ")";

@@ -1913,7 +1913,18 @@ a non-finite L or twist (Servo status non_finite), a step whose pose overflows (
 finite state is kept).
 Per step there is no heap allocation once the first step has sized the workspaces (with
 ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
-that the history, reserved for 4096 samples, grows (doubling) in longer runs.)doc";
+that the history, reserved for 4096 samples, grows (doubling) in longer runs.
+
+Threads: one simulation is stepped by one thread at a time. step() and run() claim the
+object for their duration (a Claim) and throw std::logic_error when another thread holds
+it, instead of two loops writing the same history; the readers are safe only while no other
+thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.)doc";
+namespace Claim {
+inline constexpr char doc[] = R"doc(Exclusive use of the simulation by the calling thread until destroyed. Reentrant on the
+thread that holds it (run() inside a Claim, step() inside run()); std::logic_error naming
+the object when another thread holds it. A caller that gives up a lock before it runs the
+simulation (the Python binding, which releases the GIL) takes the Claim first.)doc";
+}  // namespace
 inline constexpr char ctor[] = R"doc(Validates the setup and options (ValueError naming the field) and prepares the
 desired features from the desired pose.)doc";
 inline constexpr char step[] = R"doc(One control step; returns the status (kRunning while the run goes on).)doc";
@@ -1926,6 +1937,7 @@ inline constexpr char servo[] = R"doc(The servo task that computes the twists.)d
 inline constexpr char result[] = R"doc(The result so far (metrics are filled when the run ends).)doc";
 inline constexpr char take_result[] = R"doc(The result moved out, without copying its history (what simulate() returns); the
 simulation is left with an empty one: call it once, after the run.)doc";
+inline constexpr char claimed_elsewhere[] = R"doc(True while a thread other than the caller holds a Claim (runs step() or run()).)doc";
 }  // namespace
 inline constexpr char simulate[] = R"doc(Runs one task to its end (ServoSimulation(setup, options).run()).)doc";
 inline constexpr char simulate_many[] = R"doc(Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i

@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "visualservo/core/all_finite.hpp"
@@ -501,7 +502,28 @@ void ServoSimulation::finish(SimulationStatus status) {
   }
 }
 
+ServoSimulation::Claim::Claim(ServoSimulation& simulation) : simulation_(simulation) {
+  const std::thread::id self = std::this_thread::get_id();
+  std::thread::id free;
+  if (simulation_.owner_.compare_exchange_strong(free, self, std::memory_order_acq_rel)) {
+    owner_ = true;
+  } else if (free != self) {
+    throw std::logic_error(
+        "ServoSimulation: step() or run() is already running on another thread; one "
+        "ServoSimulation is stepped by one thread at a time (make one per thread)");
+  }
+}
+
+ServoSimulation::Claim::~Claim() {
+  if (owner_) simulation_.owner_.store(std::thread::id(), std::memory_order_release);
+}
+
 SimulationStatus ServoSimulation::step() {
+  const Claim claim(*this);
+  return advance();
+}
+
+SimulationStatus ServoSimulation::advance() {
   if (result_.status != SimulationStatus::kRunning) return result_.status;
   const Twist zero = Twist::Zero();
   if (!sense()) {
@@ -577,7 +599,8 @@ SimulationStatus ServoSimulation::step() {
 }
 
 const SimulationResult& ServoSimulation::run() {
-  while (step() == SimulationStatus::kRunning) {
+  const Claim claim(*this);
+  while (advance() == SimulationStatus::kRunning) {
   }
   return result_;
 }

@@ -1,7 +1,9 @@
 #pragma once
 /// The closed servo loop in simulation: sensing, features, control law, robot, history.
 
+#include <atomic>
 #include <memory>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -37,8 +39,29 @@ namespace visualservo {
 /// Per step there is no heap allocation once the first step has sized the workspaces (with
 /// ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
 /// that the history, reserved for 4096 samples, grows (doubling) in longer runs.
+///
+/// Threads: one simulation is stepped by one thread at a time. step() and run() claim the
+/// object for their duration (a Claim) and throw std::logic_error when another thread holds
+/// it, instead of two loops writing the same history; the readers are safe only while no other
+/// thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.
 class ServoSimulation {
  public:
+  /// Exclusive use of the simulation by the calling thread until destroyed. Reentrant on the
+  /// thread that holds it (run() inside a Claim, step() inside run()); std::logic_error naming
+  /// the object when another thread holds it. A caller that gives up a lock before it runs the
+  /// simulation (the Python binding, which releases the GIL) takes the Claim first.
+  class Claim {
+   public:
+    explicit Claim(ServoSimulation& simulation);
+    ~Claim();
+    Claim(const Claim&) = delete;
+    Claim& operator=(const Claim&) = delete;
+
+   private:
+    ServoSimulation& simulation_;
+    bool owner_ = false;
+  };
+
   /// Validates the setup and options (std::invalid_argument naming the field) and prepares the
   /// desired features from the desired pose.
   ServoSimulation(const SimulationSetup& setup, const SimulationOptions& options);
@@ -69,8 +92,15 @@ class ServoSimulation {
   /// simulation is left with an empty one: call it once, after the run.
   SimulationResult take_result() { return std::move(result_); }
   const SimulationOptions& options() const { return options_; }
+  /// True while a thread other than the caller holds a Claim (runs step() or run()).
+  bool claimed_elsewhere() const {
+    const std::thread::id owner = owner_.load(std::memory_order_acquire);
+    return owner != std::thread::id() && owner != std::this_thread::get_id();
+  }
 
  private:
+  SimulationStatus advance();
+
   bool sense();
   bool measure_3d(Measurement& m);
   void record(const Twist& twist);
@@ -102,6 +132,7 @@ class ServoSimulation {
   const Measurement* used_ = &current_;
   Points2 start_pixels_, goal_pixels_;
   SimulationResult result_;
+  std::atomic<std::thread::id> owner_{std::thread::id()};
 };
 
 /// Runs one task to its end (ServoSimulation(setup, options).run()).

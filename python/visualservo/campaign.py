@@ -67,6 +67,8 @@ import os
 import re
 import sys
 import time
+import uuid
+import warnings
 import zlib
 from dataclasses import dataclass
 from pathlib import Path
@@ -134,6 +136,11 @@ RESULT_COLUMNS = (
 #: front. Resuming a folder whose chunks have another format raises a ValueError (a run's
 #: -inf border distance has no format-2 value: converting would mix two definitions).
 CHUNK_FORMAT = 2
+#: The most runs a campaign may have: run numbers are written with 10 digits in chunk names
+#: and a resume marks each run done in one byte (1e9 runs: 1 GB).
+MAX_RUNS = 10**9
+_DIGEST_KEY = b"visualservo.campaign_digest"
+_CHUNK_NAME = re.compile(r"runs-(\d{10})-(\d{10})\.parquet")
 _FORMAT_KEY = b"visualservo.chunk_format"
 _FORMATS = {
     1: "metrics float64 with +inf/-inf where a metric does not apply",
@@ -466,6 +473,13 @@ class Campaign:
             for p in range(len(self.perturbations))
             for level in range(len(self.perturbations[p].levels))
         )
+        if self.n_runs > MAX_RUNS:
+            where.fail(
+                "campaign.seeds",
+                f"gives {self.n_runs:,} runs ({len(self.groups)} scheme x task x level groups x "
+                f"{self.seeds:,} seeds), more than a campaign stores ({MAX_RUNS:,}: chunk names "
+                "hold 10-digit run numbers, and resuming keeps one byte per run)",
+            )
 
     # ----------------------------------------------------------------------------------------
     @classmethod
@@ -570,12 +584,19 @@ class Campaign:
                 where.fail(key, "a baseline error needs a stereo scheme")
 
     def _check_options(self, where):
-        """Run each (scheme, task) for one step with the options, to name a bad option early."""
+        """Set up each (scheme, task) with the options as the runs take them (their real
+        max_time included) and run one step, to name a bad option early."""
         for s in self.schemes:
             for t in range(len(self.tasks)):
                 kwargs, target, cTo, cdTo = self._trial(s, t)
                 try:
-                    core.simulate(benchmarks.parse_scheme(s)[0], target, cTo, cdTo, **kwargs)
+                    scheme = benchmarks.parse_scheme(s)[0]
+                    core.ServoSimulation(scheme, target, cTo, cdTo, **kwargs).step()
+                except TypeError as error:  # a value of the wrong type: name the spec's key
+                    name = str(error).partition(":")[0]
+                    if name in self.options:
+                        where.fail(f"options.{name}", str(error))
+                    raise ValueError(f"options: {error}") from None
                 except ValueError as error:
                     name = str(error).partition(":")[0]
                     if name in self.options or (name == "noise" and "noise_px" in self.options):
@@ -585,7 +606,6 @@ class Campaign:
     def _trial(self, scheme, t):
         task = self.tasks[t]
         kwargs = self._base_kwargs(scheme, task)
-        kwargs["max_time"] = kwargs.get("dt", 0.04)
         kwargs["record_history"] = False
         return kwargs, task.base.target, task.base.cTo, task.base.cdTo
 
@@ -881,26 +901,61 @@ def _chunk_name(first: int, last: int) -> str:
     return f"runs-{first:010d}-{last:010d}.parquet"
 
 
-def _write_chunk(columns: dict, folder: Path, name: str) -> None:
-    """Write a chunk atomically, marked with `CHUNK_FORMAT`. The temporary file's name starts
-    with a dot, so that reading the folder (which skips such names) never sees a partial file
-    left by an interrupted run."""
+def _write_chunk(columns: dict, folder: Path, name: str, digest: str) -> str:
+    """Write a chunk atomically, marked with `CHUNK_FORMAT` and the campaign's spec digest;
+    returns the SHA-256 of the file written. The temporary file's name starts with a dot (the
+    folder's reader skips it) and is unique to this writer (process and call)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     table = pa.Table.from_pandas(_frame(columns), preserve_index=False)
     metadata = dict(table.schema.metadata or {})
     metadata[_FORMAT_KEY] = str(CHUNK_FORMAT).encode()
-    tmp = folder / f".{name}.tmp"
+    metadata[_DIGEST_KEY] = digest.encode()
+    tmp = folder / f".{name}.{os.getpid()}-{uuid.uuid4().hex}.tmp"
+    # A writer stopped midway leaves its temporary file: the next one, under the folder's lock,
+    # removes it.
     pq.write_table(table.replace_schema_metadata(metadata), tmp)
+    checksum = _sha256(tmp)
     os.replace(tmp, folder / name)
+    return checksum
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _own_chunks(folder: Path) -> list:
+    """[(first, last, path)] of the files named as this module names chunks, by first run;
+    any other file (a copy, a temporary file) is never read."""
+    found = []
+    for f in folder.iterdir():
+        match = _CHUNK_NAME.fullmatch(f.name)
+        if match and f.is_file():
+            found.append((int(match.group(1)), int(match.group(2)), f))
+    return sorted(found)
+
+
+def _chunk_metadata(path: Path) -> dict:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    try:
+        return dict(pq.read_schema(path).metadata or {})
+    except (OSError, pa.ArrowException) as error:
+        raise ValueError(
+            f"out: {path} is not a readable Parquet chunk ({error}); delete it to recompute its "
+            "runs"
+        ) from None
 
 
 def _chunk_format(path: Path) -> int:
     """The format of a written chunk (1 when it carries no mark: written before the mark)."""
-    import pyarrow.parquet as pq
-
-    mark = (pq.read_schema(path).metadata or {}).get(_FORMAT_KEY)
+    mark = _chunk_metadata(path).get(_FORMAT_KEY)
     try:
         return int(mark) if mark is not None else 1
     except ValueError:
@@ -910,7 +965,7 @@ def _chunk_format(path: Path) -> int:
 def _check_chunk_formats(root: Path, folder: Path) -> None:
     """Refuse a folder holding chunks of another format than `CHUNK_FORMAT`."""
     found = {}
-    for f in sorted(folder.glob("runs-*.parquet")):
+    for _, _, f in _own_chunks(folder):
         found.setdefault(_chunk_format(f), f)
     others = sorted(k for k in found if k != CHUNK_FORMAT)
     if not others:
@@ -925,14 +980,146 @@ def _check_chunk_formats(root: Path, folder: Path) -> None:
     )
 
 
-def _done_mask(campaign: Campaign, folder: Path) -> np.ndarray:
+class _FolderLock:
+    """An exclusive lock on a campaign folder (``out/.lock``), held while one process writes
+    it: a second writer gets a ValueError at once instead of mixing its chunks in."""
+
+    def __init__(self, root: Path):
+        self.path = root / ".lock"
+        self.file = None
+
+    def __enter__(self):
+        self.file = open(self.path, "a+")  # held until __exit__
+        try:
+            _lock_file(self.file)
+        except OSError:
+            self.file.seek(0)
+            holder = self.file.read().strip() or "unknown"
+            self.file.close()
+            self.file = None
+            raise ValueError(
+                f"out: {self.path.parent} is being written by another process (pid {holder}); "
+                "wait for it to finish, or use another folder"
+            ) from None
+        self.file.seek(0)
+        self.file.truncate()
+        self.file.write(str(os.getpid()))
+        self.file.flush()
+        return self
+
+    def __exit__(self, *exc):
+        if self.file is not None:
+            self.file.close()  # closing the descriptor releases the lock
+            self.file = None
+        return False
+
+
+def _lock_file(file) -> None:
+    """Take an exclusive, non-blocking lock on an open file; OSError if another process has it."""
+    try:
+        import fcntl
+    except ImportError:  # Windows
+        import msvcrt
+
+        file.seek(0)
+        msvcrt.locking(file.fileno(), msvcrt.LK_NBLCK, 1)
+        return
+    fcntl.flock(file.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+
+
+_CHECKSUMS = "chunks.sha256"
+
+
+def _read_checksums(root: Path) -> dict | None:
+    """{chunk name: SHA-256} from ``out/chunks.sha256`` (sha256sum's format, one line appended
+    per chunk written; a torn last line is ignored), or None when the file does not exist."""
+    path = root / _CHECKSUMS
+    if not path.exists():
+        return None
+    sums = {}
+    for line in path.read_text().splitlines():
+        checksum, _, name = line.partition("  ")
+        if len(checksum) == 64 and _CHUNK_NAME.fullmatch(name):
+            sums[name] = checksum
+    return sums
+
+
+def _append_checksum(root: Path, name: str, checksum: str) -> None:
+    with open(root / _CHECKSUMS, "a") as f:
+        f.write(f"{checksum}  {name}\n")
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def _verified_chunks(campaign: Campaign, root: Path, folder: Path, legacy: bool) -> list:
+    """[(first, last, path)] of the chunks whose runs are kept: each named as this module names
+    them, written for this spec (its digest in the chunk) and intact (its SHA-256 as recorded
+    when written). A chunk of another spec or a corrupted one is refused (ValueError naming
+    it); a chunk written but never recorded (the writer killed between the two) is deleted and
+    recomputed, with a warning. `legacy`: the folder predates the checksums (its manifest has
+    the spec's digest): its chunks are taken as they are and recorded now."""
+    sums = _read_checksums(root) or {}
+    kept = []
+    for first, last, path in _own_chunks(folder):
+        mark = _chunk_metadata(path).get(_DIGEST_KEY)
+        if mark is not None and mark.decode(errors="replace") != campaign.digest:
+            raise ValueError(
+                f"out: {path} holds runs of another campaign spec (its digest differs); use a "
+                "new folder, or delete that chunk"
+            )
+        if path.name in sums:
+            if _sha256(path) != sums[path.name]:
+                raise ValueError(
+                    f"out: {path} is corrupted (its SHA-256 differs from the one recorded in "
+                    f"{root / _CHECKSUMS} when it was written); delete it to recompute its runs"
+                )
+        elif legacy and mark is None:
+            _append_checksum(root, path.name, _sha256(path))
+        else:
+            warnings.warn(
+                f"out: {path} was written but its checksum was never recorded (an interrupted "
+                "run); its runs are recomputed",
+                RuntimeWarning,
+                stacklevel=3,
+            )
+            path.unlink()
+            continue
+        if last < first or last >= campaign.n_runs:
+            raise ValueError(
+                f"out: {path} names runs outside this campaign's 0..{campaign.n_runs - 1}"
+            )
+        if kept and first <= kept[-1][1]:
+            raise ValueError(
+                f"out: {path} and {kept[-1][2]} hold the same runs (two writers, or a copy); "
+                "delete one of them"
+            )
+        kept.append((first, last, path))
+    return kept
+
+
+def _done_mask(campaign: Campaign, chunks: list) -> np.ndarray:
     done = np.zeros(campaign.n_runs, bool)
-    for f in folder.glob("runs-*.parquet"):
-        match = re.match(r"runs-(\d+)-(\d+)\.parquet$", f.name)
-        if match:
-            first, last = int(match.group(1)), int(match.group(2))
-            done[first : last + 1] = True
+    for first, last, _ in chunks:
+        done[first : last + 1] = True
     return done
+
+
+def _read_chunks(paths: list):
+    """The runs of the chunks at `paths`, one DataFrame; a file that cannot be read is named."""
+    import pandas as pd
+    import pyarrow as pa
+
+    frames = []
+    for path in paths:
+        try:
+            frames.append(pd.read_parquet(path))
+        except (OSError, pa.ArrowException) as error:
+            raise ValueError(
+                f"out: {path} cannot be read ({error}); delete it to recompute its runs"
+            ) from None
+    if not frames:
+        return _frame({c: [] for c in RESULT_COLUMNS})
+    return pd.concat(frames, ignore_index=True)
 
 
 def _progress_bar(total: int, enabled: bool, initial: int = 0):
@@ -1023,7 +1210,11 @@ def run_campaign(
     out : str or Path, optional
         Folder: each chunk is written to ``out/chunks/runs-FIRST-LAST.parquet`` as soon as it
         is done and runs already written are not recomputed (resume); ``out/campaign.json``
-        records the spec and the `CHUNK_FORMAT`. Without it, results stay in memory.
+        records the spec and the `CHUNK_FORMAT`. Without it, results stay in memory. One
+        process writes a folder at a time (an exclusive lock on ``out/.lock``). Each chunk
+        carries the spec's digest, and its SHA-256 is appended to ``out/chunks.sha256``
+        (``sha256sum -c`` checks it); only files named ``runs-FIRST-LAST.parquet`` are read,
+        each verified against its checksum first.
     client : dask.distributed.Client, optional
         Run the chunks on this Dask cluster.
     scheduler : str, optional
@@ -1045,13 +1236,15 @@ def run_campaign(
     ValueError
         A bad spec (naming the key and its line), `out` holding another campaign, or `out`
         holding chunks of another `CHUNK_FORMAT` (written by another version: e.g. format 1,
-        with inf where a metric does not apply), which are not mixed with this version's.
+        with inf where a metric does not apply), which are not mixed with this version's;
+        `out` written by another process at the moment; a chunk of another spec, corrupted
+        (checksum), unreadable or overlapping another (each named). A chunk written but whose
+        checksum was never recorded (an interrupted run) is recomputed, with a RuntimeWarning.
     ConnectionError
         The scheduler cannot be reached within `timeout`.
     ImportError
         A scheduler or client is given and dask.distributed is not installed.
     """
-    import pandas as pd
 
     if isinstance(spec, Campaign):
         campaign = spec
@@ -1063,44 +1256,92 @@ def run_campaign(
         raise TypeError(f"spec: must be a Campaign, dict or path, not {type(spec).__name__}")
     if workers is not None and (isinstance(workers, bool) or int(workers) < 1):
         raise ValueError(f"workers: must be >= 1, got {workers}")
-    folder = None
+    if out is None:
+        return _run_in(
+            campaign,
+            None,
+            None,
+            client,
+            scheduler,
+            workers,
+            chunk_size,
+            progress,
+            timeout,
+            return_frame,
+        )
+    root = Path(out)
+    if root.exists() and not root.is_dir():
+        raise ValueError(f"out: {root} exists and is not a folder")
+    folder = root / "chunks"
+    folder.mkdir(parents=True, exist_ok=True)
+    with _FolderLock(root):
+        return _run_in(
+            campaign,
+            root,
+            folder,
+            client,
+            scheduler,
+            workers,
+            chunk_size,
+            progress,
+            timeout,
+            return_frame,
+        )
+
+
+def _run_in(
+    campaign, root, folder, client, scheduler, workers, chunk_size, progress, timeout, return_frame
+):
+    """run_campaign's work, in `folder` (held under its lock) or in memory (folder None)."""
+    import pandas as pd
+
     done = None
-    if out is not None:
-        root = Path(out)
-        folder = root / "chunks"
-        folder.mkdir(parents=True, exist_ok=True)
+    kept = []
+    if folder is not None:
         manifest = root / "campaign.json"
-        recorded = json.loads(manifest.read_text()) if manifest.exists() else None
-        if recorded is not None and recorded.get("digest") != campaign.digest:
+        try:
+            recorded = json.loads(manifest.read_text()) if manifest.exists() else None
+        except (json.JSONDecodeError, UnicodeDecodeError) as error:
+            raise ValueError(f"out: {manifest} is not a campaign manifest ({error})") from None
+        if recorded is not None and (
+            not isinstance(recorded, dict) or recorded.get("digest") != campaign.digest
+        ):
             raise ValueError(
                 f"out: {root} holds the results of another campaign spec; use a new folder"
             )
         _check_chunk_formats(root, folder)
-        if recorded is None or recorded.get("chunk_format") != CHUNK_FORMAT:
-            manifest.write_text(
-                json.dumps(
-                    {
-                        "name": campaign.name,
-                        "digest": campaign.digest,
-                        "chunk_format": CHUNK_FORMAT,
-                        "spec": campaign.spec,
-                    },
-                    indent=1,
-                    default=str,
-                )
-            )
-        for stale in folder.glob(".runs-*.parquet.tmp"):  # left by an interrupted run
+        for stale in folder.glob(".runs-*.tmp"):  # under the lock: no writer owns them
             stale.unlink()
-        done = _done_mask(campaign, folder)
+        legacy = recorded is not None and _read_checksums(root) is None
+        kept = _verified_chunks(campaign, root, folder, legacy)
+        if recorded is None or recorded.get("chunk_format") != CHUNK_FORMAT:
+            text = json.dumps(
+                {
+                    "name": campaign.name,
+                    "digest": campaign.digest,
+                    "chunk_format": CHUNK_FORMAT,
+                    "spec": campaign.spec,
+                },
+                indent=1,
+                default=str,
+            )
+            tmp = root / f".campaign.json.{os.getpid()}-{uuid.uuid4().hex}.tmp"
+            tmp.write_text(text)
+            os.replace(tmp, manifest)
+        (root / _CHECKSUMS).touch()
+        done = _done_mask(campaign, kept)
     chunks = campaign.chunks(chunk_size, done)
     initial = int(done.sum()) if done is not None else 0
     bar = _progress_bar(campaign.n_runs, progress, initial)
     frames = []
+    written = [path for _, _, path in kept]
 
     def deliver(g, start, stop, columns):
         if folder is not None:
             first = g * campaign.seeds + start
-            _write_chunk(columns, folder, _chunk_name(first, first + (stop - start) - 1))
+            name = _chunk_name(first, first + (stop - start) - 1)
+            _append_checksum(root, name, _write_chunk(columns, folder, name, campaign.digest))
+            written.append(folder / name)
         elif return_frame:
             frames.append(_frame(columns))
         if bar is not None:
@@ -1145,7 +1386,7 @@ def run_campaign(
     if not return_frame:
         return None
     if folder is not None:
-        frame = pd.read_parquet(folder)
+        frame = _read_chunks(written)
     else:
         frame = (
             pd.concat(frames, ignore_index=True)

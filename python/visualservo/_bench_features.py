@@ -57,7 +57,8 @@ def photometric_rates(repeats: int = 5) -> dict:
 
     camera, plane, cdTo = photometric.camera(), photometric.plane(), photometric.desired_pose()
     cTo = photometric.displaced(cdTo, [0.01, -0.01, 0.02], [0.0, 0.0, 0.02])
-    kwargs = dict(max_iterations=200, tolerance_translation=0.0, tolerance_rotation=0.0)
+    # Tolerances that no run meets (they must be > 0): every run takes its 200 iterations.
+    kwargs = dict(max_iterations=200, tolerance_translation=1e-300, tolerance_rotation=1e-300)
     kwargs["record_history"] = False
     best = float("inf")
     for _ in range(repeats):

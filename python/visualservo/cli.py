@@ -135,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
                 progress=not args.no_progress,
                 chunk_size=args.chunk_size,
             )
-        except (ValueError, ConnectionError, ImportError) as error:
+        except _USER_ERRORS as error:
             print(f"visualservo campaign: error: {error}", file=sys.stderr)
             return 2
         frame = done["frame"]
@@ -158,8 +158,8 @@ def main(argv: list[str] | None = None) -> int:
                 gain=args.gain,
                 max_frames=args.max_frames,
             )
-        except ValueError as exc:
-            parser.error(str(exc))
+        except _USER_ERRORS as error:
+            parser.error(str(error))  # exits 2
         found = sum(1 for r in rows if r["valid"])
         print(
             f"{len(rows)} frames, target found in {found}; wrote {args.out}/track.csv and "
@@ -181,6 +181,11 @@ def main(argv: list[str] | None = None) -> int:
             f"see {args.out}/report.md"
         )
     return 0
+
+
+# What a user's input can cause (a missing or unreadable file, an --out that is a file, a
+# spec value of the wrong type): printed as one line, exit status 2, never a traceback.
+_USER_ERRORS = (ValueError, TypeError, OSError, ConnectionError, ImportError)
 
 
 def _progress(done: int, total: int, message: str) -> None:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import csv
 import math
+import numbers
 import os
 from pathlib import Path
 
@@ -190,6 +191,22 @@ def track_video(
         raise ValueError(
             f"scheme: track follows one camera; use one of {', '.join(_MONOCULAR)}, got {scheme!r}"
         )
+    if fps is not None and (
+        isinstance(fps, bool) or not isinstance(fps, numbers.Real) or not (0 < fps < math.inf)
+    ):
+        raise ValueError(
+            f"fps: must be a finite frame rate > 0 (or None: the video's), got {fps!r}"
+        )
+    if max_frames is not None and (
+        isinstance(max_frames, bool)
+        or not isinstance(max_frames, numbers.Integral)
+        or max_frames < 0
+    ):
+        raise ValueError(
+            f"max_frames: must be an integer >= 0 (or None: every frame), got {max_frames!r}"
+        )
+    if out is not None and Path(out).exists() and not Path(out).is_dir():
+        raise ValueError(f"out: {out} exists and is not a folder")
     if isinstance(camera, (str, os.PathLike)):
         camera = read_camera(camera)
     if not isinstance(camera, core.Camera):
@@ -206,7 +223,7 @@ def track_video(
         raise ValueError(f"video: cannot open {name}")
     rate = fps or capture.get(cv2.CAP_PROP_FPS) or 25.0
     if not (rate > 0 and math.isfinite(rate)):
-        rate = 25.0
+        rate = 25.0  # a video that does not know its rate (given fps was checked above)
     n = len(model)
     servo = None
     writer = None
@@ -218,9 +235,15 @@ def track_video(
         + ["tx", "ty", "tz", "rx", "ry", "rz", "error_norm", "vx", "vy", "vz", "wx", "wy", "wz"]
         + ["status"]
     )
+    table = None
     if out is not None:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
+        # Streamed: each row is written and flushed with its frame, so a capture that fails
+        # midway keeps every row before it.
+        table = open(out / "track.csv", "w", newline="")  # closed below
+        w = csv.DictWriter(table, fieldnames=columns)
+        w.writeheader()
     try:
         k = 0
         while max_frames is None or k < max_frames:
@@ -255,6 +278,9 @@ def track_video(
                 row["error_norm"] = float(result.error_norm)
                 row.update(zip(("vx", "vy", "vz", "wx", "wy", "wz"), map(float, result.twist)))
             rows.append(row)
+            if table is not None:
+                w.writerow(row)
+                table.flush()
             if out is not None:
                 if writer is None:
                     writer = cv2.VideoWriter(
@@ -268,15 +294,12 @@ def track_video(
                 writer.write(_annotate(gray, found, desired_pixels, row))
             k += 1
     finally:
+        if table is not None:
+            table.close()
         if writer is not None:
             writer.release()
         if not isinstance(video, cv2.VideoCapture):
             capture.release()
-    if out is not None:
-        with open(out / "track.csv", "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=columns)
-            w.writeheader()
-            w.writerows(rows)
     return rows
 
 

@@ -118,19 +118,21 @@ Parameters
 gain : AdaptiveGain or float, default 0.5
 singular_threshold : float, default 1e-6
     Singular values <= singular_threshold * sigma_max are treated as zero.
-condition_limit : float, default 1e6
-    Condition number above which the status is 'ill_conditioned'.
+condition_limit : float, default 1e4
+    Condition number above which the status is 'ill_conditioned' (full rank, the twist
+    computed, but large because L is nearly singular). The same defaults as Servo and
+    simulate.
 )doc"))
       .def(py::init<const AdaptiveGain&, double, double>(),
            py::arg_v("gain", AdaptiveGain(0.5), "AdaptiveGain(0.5)"),
-           py::arg("singular_threshold") = 1e-6, py::arg("condition_limit") = 1e6,
-           doc::ControlLaw::ctor)
+           py::arg("singular_threshold") = kDefaultSingularThreshold,
+           py::arg("condition_limit") = kDefaultConditionLimit, doc::ControlLaw::ctor)
       .def(py::init([](double gain, double threshold, double limit) {
              return ControlLaw(renaming({{"lambda", "gain"}}, [&] { return AdaptiveGain(gain); }),
                                threshold, limit);
            }),
-           py::arg("gain"), py::arg("singular_threshold") = 1e-6, py::arg("condition_limit") = 1e6,
-           doc::ControlLaw::ctor)
+           py::arg("gain"), py::arg("singular_threshold") = kDefaultSingularThreshold,
+           py::arg("condition_limit") = kDefaultConditionLimit, doc::ControlLaw::ctor)
       .def("compute", &ControlLaw::compute, py::arg("L"), py::arg("e"), named_errors,
            vs_doc(doc::ControlLaw::compute, R"doc(
 Parameters

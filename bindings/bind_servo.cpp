@@ -352,9 +352,13 @@ three_d : {'true', 'estimated'}, default 'true'
     pixels, the 3D part estimated inside by POSIT (camera) or triangulation (rig), as in
     `simulate`.
 refine_pose : bool, default False
-    Refine POSIT poses by Levenberg-Marquardt.
-singular_threshold, condition_limit : float, default 1e-6, 1e8
-    Pseudo-inverse threshold; condition number of L above which the status is 'singular'.
+    Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
+    unrefined POSIT stops at spurious fixed points on noisy pixels).
+singular_threshold, condition_limit : float, default 1e-6, 1e4
+    Pseudo-inverse threshold (a singular value dropped below it: status 'singular'); condition
+    number of a full-rank L above which the twist is still commanded but
+    ``output.control_status`` is 'ill_conditioned' (the twist is large because L is nearly
+    singular). The same rule and defaults as ControlLaw and simulate.
 max_linear_speed, max_angular_speed : float, default inf
     Twist saturation (m/s, rad/s) of the Cartesian law.
 configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
@@ -561,7 +565,8 @@ has_time : bool
            py::arg("rig") = py::none(), py::arg("target") = py::none(), py::arg("eTc") = py::none(),
            py::arg("gain") = py::float_(0.5), py::arg("interaction") = "current",
            py::arg("three_d") = "true", py::arg("refine_pose") = false,
-           py::arg("singular_threshold") = 1e-6, py::arg("condition_limit") = 1e8,
+           py::arg("singular_threshold") = kDefaultSingularThreshold,
+           py::arg("condition_limit") = kDefaultConditionLimit,
            py::arg("max_linear_speed") = std::numeric_limits<double>::infinity(),
            py::arg("max_angular_speed") = std::numeric_limits<double>::infinity(),
            py::arg("configuration") = "eye_in_hand", py::arg("bTc") = py::none(),

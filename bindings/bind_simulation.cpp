@@ -343,7 +343,8 @@ three_d : {'true', 'estimated'}, default 'true'
     3D data (depths, 3D points, pose) from ground truth, or estimated from the noisy pixels
     (POSIT for a camera, triangulation and a rigid fit for a rig).
 refine_pose : bool, default False
-    Refine POSIT poses by Levenberg-Marquardt.
+    Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
+    unrefined POSIT stops at spurious fixed points on noisy pixels).
 controller_camera, controller_rig, controller_eTc : optional
     The models the controller uses (calibration error); default: the true ones.
 controller_target : array_like (n, 3), optional
@@ -358,8 +359,10 @@ max_linear_speed, max_angular_speed : float, default inf
     Twist saturation (m/s, rad/s).
 divergence_factor : float, default 10
     The run diverges when the target is farther than this times its initial/desired distance.
-singular_threshold, condition_limit : float, default 1e-6, 1e8
-    Pseudo-inverse threshold; condition number above which L counts as singular.
+singular_threshold, condition_limit : float, default 1e-6, 1e4
+    Pseudo-inverse threshold (a singular value dropped below it ends the run 'singular');
+    condition number above which L is ill-conditioned (the run goes on, its samples'
+    ``condition`` say so). The same rule and defaults as ControlLaw and Servo.
 robot_singular_threshold : float, default 1e-3
     Smallest robot-Jacobian singular value that ends the run (robot_singular); 0 disables.
 seed : int, default 0

@@ -212,6 +212,15 @@ inline constexpr char pose_fp_screw[] = R"doc(Eqs. (31)-(32): the camera twist o
 v = -lambda (-c_p_o + d_p_o - [c_p_o]x dRo u theta, -dRo u theta), u theta of dRo^t cRo.
 Equals -lambda L^-1 e of PoseFpFeatures.)doc";
 
+// cpp/include/visualservo/control/conditioning.hpp
+inline constexpr char kDefaultSingularThreshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse (condition numbers above its
+inverse, 1e6, are singular).)doc";
+inline constexpr char kDefaultConditionLimit[] = R"doc(Condition number above which a full-rank L is ill_conditioned. Below 1 / threshold, so the
+status is reachable. 1e4: every converged run of the benchmark tasks with the image-point
+schemes stays below about 3e3 (the mean-interaction IBVS of the 180-degree roll reaches 2e4
+while its L is nearly singular), and the twist of an IBVS law grows with the condition
+number (about 60 times its normal size at 3.3e5, just before the rank drops).)doc";
+
 // cpp/include/visualservo/control/control_law.hpp
 namespace ControlStatus {
 inline constexpr char doc[] = R"doc(Numerical state of the inversion of L in the last compute.
@@ -256,7 +265,8 @@ non-finite input or an error e whose norm overflows; never returns NaN or inf (s
 kOverflow instead, with a zero twist).)doc";
 inline constexpr char ctor[] = R"doc(`singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
 `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-for none). Throws ValueError naming the argument otherwise.)doc";
+for none). Throws ValueError naming the argument otherwise. The defaults are
+those of Servo and simulate (control/conditioning.hpp).)doc";
 inline constexpr char compute[] = R"doc(Twist from L (m x 6) and e (m,).)doc";
 inline constexpr char compute_partitioned[] = R"doc(compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
 (PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
@@ -1798,10 +1808,12 @@ inline constexpr char doc[] = R"doc(How the Servo controls. Every field has a do
 inline constexpr char interaction[] = R"doc(Where image-point interaction matrices are evaluated (ibvs and stereo_ibvs).)doc";
 inline constexpr char gain[] = R"doc(lambda (1/s), constant or adaptive in ||e||.)doc";
 inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse, [0, 1).)doc";
-inline constexpr char condition_limit[] = R"doc(Condition number of L above which the update's status is kSingular (> 1).)doc";
+inline constexpr char condition_limit[] = R"doc(Condition number of L above which the update is ill-conditioned (> 1): the twist is
+commanded, control_status is kIllConditioned (control/conditioning.hpp).)doc";
 inline constexpr char max_linear_speed[] = R"doc(Twist saturation (m/s, rad/s; > 0; +inf: none), direction kept.)doc";
 inline constexpr char three_d[] = R"doc(Source of the 3D data.)doc";
-inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).)doc";
+inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
+model is refined whatever this says (its unrefined POSIT fails on noisy pixels).)doc";
 inline constexpr char smooth_start[] = R"doc(Smooth start (continuous sequencing, Mansard and Chaumette 2007): mu (1/s, >= 0; 0: off).
 v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update: the
 first commanded twist (and joint velocity) is zero and the velocity rises with the time
@@ -1972,7 +1984,8 @@ inline constexpr char rate_3d[] = R"doc(Rate of the 3D data (Hz), e.g. 12.5 Hz f
 inline constexpr char delay[] = R"doc(Use the measurement of the previous sample (one sample of delay).)doc";
 inline constexpr char three_d[] = R"doc(Source of the 3D data (servo/servo_options.hpp): kTrue is the simulator's ground truth,
 kEstimated the Servo's estimate from the noisy pixels.)doc";
-inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).)doc";
+inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
+model is refined whatever this says (its unrefined POSIT fails on noisy pixels).)doc";
 inline constexpr char depth_scale[] = R"doc(Depth error: the 3D data the controller gets (depths, 3D points, the translation of the
 pose; true or estimated) is scaled by this factor (> 0), at the desired pose as at the
 current one (a biased depth sensor); 1: none.)doc";
@@ -1987,8 +2000,10 @@ inline constexpr char tolerance_translation[] = R"doc(Convergence: true translat
 inline constexpr char max_linear_speed[] = R"doc(Twist saturation (m/s, rad/s); +inf: none.)doc";
 inline constexpr char divergence_factor[] = R"doc(The run has diverged when the camera-target distance exceeds this factor times the larger
 of its initial and desired values (> 1).)doc";
-inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse and the condition number above
-which an interaction matrix counts as singular for the run's status.)doc";
+inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse (a dropped singular value ends the
+run kSingular) and the condition number above which an interaction matrix is
+ill-conditioned (the run goes on; the recorded condition says so), as in Servo
+(control/conditioning.hpp).)doc";
 inline constexpr char robot_singular_threshold[] = R"doc(End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
 below this (units of the Jacobian's singular values); 0 disables the check.)doc";
 inline constexpr char joint_space[] = R"doc(Joint-space control (Servo::set_joint_state): qdot = -lambda (L cVe eJe)^+ e, with eJe of

@@ -124,11 +124,17 @@ const ControlOutput& ControlLaw::compute_with_inverse(const Matrix6d& L_inverse,
     out_.used_svd = true;
     svd_.compute(L_inverse);
     const Vector6d& sigma = svd_.singularValues();
-    out_.condition_number =
-        sigma(5) > 0.0 ? sigma(0) / sigma(5) : std::numeric_limits<double>::infinity();
     out_.rank = 0;
-    for (int i = 0; i < 6; ++i) {
-      if (sigma(i) > singular_threshold() * sigma(0) && sigma(i) > 0.0) ++out_.rank;
+    if (svd_.info() != Eigen::Success) {
+      // The SVD refused its input: its singular values are undefined, L^-1 is treated as
+      // singular.
+      out_.condition_number = std::numeric_limits<double>::infinity();
+    } else {
+      out_.condition_number =
+          sigma(5) > 0.0 ? sigma(0) / sigma(5) : std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 6; ++i) {
+        if (sigma(i) > singular_threshold() * sigma(0) && sigma(i) > 0.0) ++out_.rank;
+      }
     }
   }
   if (out_.rank < 6) {

@@ -513,6 +513,9 @@ void PseudoInverse::compute_svd(const Eigen::Ref<const InteractionMatrix>& L) {
   }
   svd_.compute(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   sigma_ = svd_.singularValues();
+  // The SVD refused R (a triangular factor that overflowed): its outputs are undefined, L is
+  // treated as of rank 0 (the zero solution, condition inf) instead of read unchecked.
+  if (svd_.info() != Eigen::Success) sigma_.setZero();
   if (m < 6) sigma_.tail(6 - m).setZero();  // exactly zero: L has only m rows
   const double cutoff = threshold_ * sigma_(0);
   rank_ = 0;
@@ -623,6 +626,11 @@ void PseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Vector6d& 
     c = b_ws_.head<6>();
   } else {
     c.head(rows_) = b;
+  }
+  if (rank_ == 0) {
+    // Nothing to invert (and, after a refused SVD, factors that must not be read).
+    x.setZero();
+    return;
   }
   const Vector6d y = sigma_inverse_.cwiseProduct(svd_.matrixU().transpose() * c);
   x.noalias() = svd_.matrixV() * y;

@@ -258,6 +258,11 @@ Posit::Posit(const Eigen::Ref<const Points3>& object_points, PositMethod method,
   const Points3 centred = object_points.rowwise() - centroid;
   const Eigen::Matrix3d scatter = centred.transpose() * centred;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+  if (eig.info() != Eigen::Success) {
+    // A scatter beyond the range of doubles (require_bounded_coordinates keeps it finite; this
+    // guards what the solver itself refuses): its outputs are undefined.
+    fail_argument("object_points", "has a scatter matrix the eigensolver cannot decompose");
+  }
   // Principal axes, largest extent first; a right-handed frame.
   Eigen::Matrix3d V;
   V << eig.eigenvectors().col(2), eig.eigenvectors().col(1), eig.eigenvectors().col(0);

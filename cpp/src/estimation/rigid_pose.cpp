@@ -1,6 +1,7 @@
 #include "visualservo/estimation/rigid_pose.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -19,30 +20,52 @@ Pose fit_rigid_pose(const Eigen::Ref<const Points3>& model_points_o,
   require_finite(model_points_o, "model_points_o");
   require_finite(measured_points_c, "measured_points_c");
 
-  const Eigen::RowVector3d model_centroid = model_points_o.colwise().mean();
-  const Eigen::RowVector3d measured_centroid = measured_points_c.colwise().mean();
+  // In units of the largest coordinate: the scatter and cross-covariance are sums of products
+  // of coordinates, which overflow beyond about 1e154 m (inf in, undefined SVD out); the
+  // rotation does not depend on the unit and the translation is scaled back.
+  // A power of two, so that the scaling itself is exact.
+  const double largest =
+      std::max(model_points_o.cwiseAbs().maxCoeff(), measured_points_c.cwiseAbs().maxCoeff());
+  if (!(largest > 0.0)) {
+    fail_argument("model_points_o", "is collinear or coincident: the rotation is undetermined");
+  }
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  const double scale = std::ldexp(1.0, exponent - 1);  // in (largest / 2, largest]
+  const Points3 model = model_points_o / scale;
+  const Points3 measured = measured_points_c / scale;
+  const Eigen::RowVector3d model_centroid = model.colwise().mean();
+  const Eigen::RowVector3d measured_centroid = measured.colwise().mean();
   // Cross-covariance C = sum_i (p_i - p_bar)(P_i - P_bar)^t and the model's scatter.
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Vector3d P = (model_points_o.row(i) - model_centroid).transpose();
-    const Eigen::Vector3d p = (measured_points_c.row(i) - measured_centroid).transpose();
+    const Eigen::Vector3d P = (model.row(i) - model_centroid).transpose();
+    const Eigen::Vector3d p = (measured.row(i) - measured_centroid).transpose();
     C.noalias() += p * P.transpose();
     S.noalias() += P * P.transpose();
   }
   // Collinear or coincident model: the rotation about the line is undetermined.
   const Eigen::JacobiSVD<Eigen::Matrix3d> model_svd(S);
   const Eigen::Vector3d extent = model_svd.singularValues();
-  if (!(extent(1) > 1e-12 * extent(0)) || !(extent(0) > 0.0)) {
+  if (model_svd.info() != Eigen::Success || !(extent(1) > 1e-12 * extent(0)) ||
+      !(extent(0) > 0.0)) {
     fail_argument("model_points_o", "is collinear or coincident: the rotation is undetermined");
   }
   // R = U diag(1, 1, det(U V^t)) V^t maximises trace(R^t C) over rotations.
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (svd.info() != Eigen::Success) {
+    fail_argument("measured_points_c", "gives a cross-covariance the SVD cannot decompose");
+  }
   Eigen::Vector3d d(1.0, 1.0, 1.0);
   if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0) d(2) = -1.0;
   Pose cTo = Pose::Identity();
   cTo.linear() = svd.matrixU() * d.asDiagonal() * svd.matrixV().transpose();
-  cTo.translation() = measured_centroid.transpose() - cTo.linear() * model_centroid.transpose();
+  cTo.translation() =
+      scale * (measured_centroid.transpose() - cTo.linear() * model_centroid.transpose());
+  if (!cTo.matrix().allFinite()) {
+    fail_argument("measured_points_c", "gives a translation beyond the range of doubles");
+  }
   return cTo;
 }
 

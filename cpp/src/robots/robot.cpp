@@ -137,6 +137,10 @@ JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
   // v, which is V diag(s / (s^2 + lambda^2)) U^t v. Singular values are accurate to about 1e-8 *
   // s_max, far below any useful singular_threshold.
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(J.transpose() * J);
+  if (eigen.info() != Eigen::Success) {
+    // J^t J overflowed (a Jacobian beyond 1e154): the decomposition's outputs are undefined.
+    fail_argument("J", "is too large: J^t J cannot be decomposed");
+  }
   const Vector6d s2 = eigen.eigenvalues().cwiseMax(0.0);  // s_i^2, increasing
   Vector6d s = s2.cwiseSqrt();
   const double s_max = s(kDof - 1);

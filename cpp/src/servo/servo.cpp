@@ -387,7 +387,12 @@ const Eigen::VectorXd& empty_vector() {
 /// The 3D-data estimator of ThreeDSource::kEstimated with a monocular camera: POSIT.
 class Servo::Estimator {
  public:
-  explicit Estimator(const Points3& target) : posit(target) {}
+  // A coplanar model is always refined: on pixels with detection noise (0.1 px) the unrefined
+  // coplanar POSIT stops at a spurious fixed point on most fronto-parallel views, which would
+  // end a servo that a refined pose (both candidates refined, the better kept) carries on.
+  Estimator(const Points3& target, bool refine) : posit(target) {
+    options.refine = refine || posit.kind() == ModelKind::kCoplanar;
+  }
   Posit posit;
   PositOptions options;
 };
@@ -401,8 +406,7 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
   task_ = make_task(options_.scheme, options_.interaction, camera_, model_.rig, uses_rig_,
                     model_.target, model_.plane);
   if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
-    estimator_ = std::make_unique<Estimator>(model_.target);
-    estimator_->options.refine = options_.refine_pose;
+    estimator_ = std::make_unique<Estimator>(model_.target, options_.refine_pose);
   }
   law_.set_saturation(options_.max_linear_speed, options_.max_angular_speed);
   law_.set_eTc(model_.eTc);
@@ -421,8 +425,7 @@ bool Servo::estimate_3d(Measurement& m) {
   try {
     if (!uses_rig_) {
       if (!estimator_) {
-        estimator_ = std::make_unique<Estimator>(model_.target);
-        estimator_->options.refine = options_.refine_pose;
+        estimator_ = std::make_unique<Estimator>(model_.target, options_.refine_pose);
       }
       const Points2* pixels = &m.pixels;
       if (camera_.has_distortion()) {  // POSIT on undistorted pixels
@@ -633,6 +636,12 @@ void Servo::joint_law(const FeatureBase& f) {
     return;
   }
   svd_.compute(J_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  if (svd_.info() != Eigen::Success) {
+    // Finite J whose SVD still failed: its outputs are undefined.
+    fail(ServoStatus::kNonFinite,
+         output_.has_time ? output_.time : std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   const Eigen::VectorXd& sigma = svd_.singularValues();
   const Eigen::Index k = sigma.size();
   const Eigen::Index full = std::min<Eigen::Index>(k, 6);
@@ -651,7 +660,7 @@ void Servo::joint_law(const FeatureBase& f) {
   output_.control_status = rank < full                            ? ControlStatus::kSingular
                            : condition > options_.condition_limit ? ControlStatus::kIllConditioned
                                                                   : ControlStatus::kOk;
-  if (rank < full || condition > options_.condition_limit) {
+  if (rank < full) {
     fail(ServoStatus::kSingular,
          output_.has_time ? output_.time : std::numeric_limits<double>::quiet_NaN());
     return;
@@ -788,7 +797,7 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     output_.rank = out.rank;
     output_.saturation_scale = out.saturation_scale;
     output_.control_status = out.status;
-    if (out.status == ControlStatus::kSingular || out.condition_number > options_.condition_limit) {
+    if (out.status == ControlStatus::kSingular) {
       fail(ServoStatus::kSingular, t);
     } else if (out.status == ControlStatus::kOverflow || !out.twist.allFinite() ||
                !out.twist_e.allFinite()) {

@@ -23,6 +23,9 @@ namespace visualservo {
 
 namespace {
 
+// Relative to the poses' translations: a straight distance at or below this is round-off.
+constexpr double kRoundOffDistance = 1e-12;
+
 int period_in_steps(double rate, double dt, const char* name) {
   if (rate == 0.0) return 1;
   const double steps = 1.0 / (rate * dt);
@@ -308,8 +311,14 @@ ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationO
     result_.joint_lower.assign(robot_->lower_limits().data(), robot_->lower_limits().data() + 6);
     result_.joint_upper.assign(robot_->upper_limits().data(), robot_->upper_limits().data() + 6);
   }
-  result_.metrics.straight_distance =
-      (moving_goal_.translation() - moving_start_.translation()).norm();
+  // A start and goal that differ by the round-off of composing the poses (a rotation about a
+  // fixed centre, computed through wTo and cdTo) are the same place: the straight distance is
+  // 0 and the path ratio does not apply, instead of a path divided by 1e-17 m.
+  const double straight = (moving_goal_.translation() - moving_start_.translation()).norm();
+  const double pose_scale =
+      std::max({moving_start_.translation().norm(), moving_goal_.translation().norm(),
+                setup_.cTo.translation().norm(), setup_.cdTo.translation().norm()});
+  result_.metrics.straight_distance = straight > kRoundOffDistance * pose_scale ? straight : 0.0;
 }
 
 ServoSimulation::~ServoSimulation() = default;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/conditioning.hpp"
 #include "visualservo/control/pseudo_inverse.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
@@ -81,9 +82,11 @@ class ControlLaw {
  public:
   /// `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
   /// `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-  /// for none). Throws std::invalid_argument naming the argument otherwise.
+  /// for none). Throws std::invalid_argument naming the argument otherwise. The defaults are
+  /// those of Servo and simulate (control/conditioning.hpp).
   explicit ControlLaw(const AdaptiveGain& gain = AdaptiveGain(0.5),
-                      double singular_threshold = 1e-6, double condition_limit = 1e6);
+                      double singular_threshold = kDefaultSingularThreshold,
+                      double condition_limit = kDefaultConditionLimit);
 
   /// Twist from L (m x 6) and e (m,).
   const ControlOutput& compute(const Eigen::Ref<const InteractionMatrix>& L,

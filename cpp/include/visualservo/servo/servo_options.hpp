@@ -10,6 +10,7 @@
 #include "visualservo/camera/stereo_rig.hpp"
 #include "visualservo/camera/textured_plane.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/conditioning.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"
@@ -135,15 +136,17 @@ struct ServoOptions {
   /// lambda (1/s), constant or adaptive in ||e||.
   AdaptiveGain gain = AdaptiveGain(0.5);
   /// Relative singular-value threshold of the pseudo-inverse, [0, 1).
-  double singular_threshold = 1e-6;
-  /// Condition number of L above which the update's status is kSingular (> 1).
-  double condition_limit = 1e8;
+  double singular_threshold = kDefaultSingularThreshold;
+  /// Condition number of L above which the update is ill-conditioned (> 1): the twist is
+  /// commanded, control_status is kIllConditioned (control/conditioning.hpp).
+  double condition_limit = kDefaultConditionLimit;
   /// Twist saturation (m/s, rad/s; > 0; +inf: none), direction kept.
   double max_linear_speed = std::numeric_limits<double>::infinity();
   double max_angular_speed = std::numeric_limits<double>::infinity();
   /// Source of the 3D data.
   ThreeDSource three_d = ThreeDSource::kTrue;
-  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).
+  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
+  /// model is refined whatever this says (its unrefined POSIT fails on noisy pixels).
   bool refine_pose = false;
   /// Smooth start (continuous sequencing, Mansard and Chaumette 2007): mu (1/s, >= 0; 0: off).
   /// v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update: the

@@ -7,6 +7,7 @@
 
 #include "visualservo/camera/pixel_noise.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/conditioning.hpp"
 #include "visualservo/features/feature_base.hpp"
 #include "visualservo/servo/scheme.hpp"
 #include "visualservo/servo/servo_options.hpp"
@@ -30,7 +31,8 @@ struct SensorOptions {
   /// Source of the 3D data (servo/servo_options.hpp): kTrue is the simulator's ground truth,
   /// kEstimated the Servo's estimate from the noisy pixels.
   ThreeDSource three_d = ThreeDSource::kTrue;
-  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).
+  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
+  /// model is refined whatever this says (its unrefined POSIT fails on noisy pixels).
   bool refine_pose = false;
   /// Depth error: the 3D data the controller gets (depths, 3D points, the translation of the
   /// pose; true or estimated) is scaled by this factor (> 0), at the desired pose as at the
@@ -58,10 +60,12 @@ struct SimulationOptions {
   /// The run has diverged when the camera-target distance exceeds this factor times the larger
   /// of its initial and desired values (> 1).
   double divergence_factor = 10.0;
-  /// Relative singular-value threshold of the pseudo-inverse and the condition number above
-  /// which an interaction matrix counts as singular for the run's status.
-  double singular_threshold = 1e-6;
-  double condition_limit = 1e8;
+  /// Relative singular-value threshold of the pseudo-inverse (a dropped singular value ends the
+  /// run kSingular) and the condition number above which an interaction matrix is
+  /// ill-conditioned (the run goes on; the recorded condition says so), as in Servo
+  /// (control/conditioning.hpp).
+  double singular_threshold = kDefaultSingularThreshold;
+  double condition_limit = kDefaultConditionLimit;
   /// End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
   /// below this (units of the Jacobian's singular values); 0 disables the check.
   double robot_singular_threshold = 1e-3;

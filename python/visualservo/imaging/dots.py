@@ -29,6 +29,12 @@ from .images import as_gray
 __all__ = ["DotDetection", "DotTracker", "detect_blobs"]
 
 STATES = ("tracking", "not_found", "missing", "merged", "jumped")
+#: A dot's blob: contrast against its local background at least this many times the
+#: background's standard deviation (blobs of pure sensor noise reach about 3)...
+MIN_CONTRAST_TO_NOISE = 4.0
+#: ...and filling at least this fraction of its bounding box (an ellipse fills pi / 4 whatever
+#: its size; 0.3 keeps one seen at 70 degrees and turned 45 degrees in the image).
+MIN_FILL = 0.3
 
 
 @dataclass(frozen=True)
@@ -57,39 +63,87 @@ class DotDetection:
     areas: np.ndarray | None
 
 
+_NOISE_KERNEL = np.array([[1.0, -2.0, 1.0], [-2.0, 4.0, -2.0], [1.0, -2.0, 1.0]])
+
+
 def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, max_area):
-    """Sub-pixel centroids (m, 2) and areas (m,) of the connected components of `binary`."""
+    """Sub-pixel centroids (m, 2), areas (m,) and contrasts (m,) of the components of `binary`.
+
+    Vectorised over the components (no Python loop per blob): the background of a blob is the
+    mean grey level of the ring 3 to 4 pixels around it (pixels of no component), its
+    foreground its darkest (brightest) pixel, and its centroid the first moments of the
+    intensity weights within 2 pixels of it (1 inside, the antialiased coverage at the edge).
+    A blob without a ring of its own (blobs closer than about 6 pixels) takes the median of the
+    pixels of no blob as its background. Also returned: the contrast over the noise (the larger
+    of the ring's deviation and the image's, a robust Laplacian estimate; a blob of noise has
+    about 3 or less) and the fill of its bounding box (an elliptical dot about pi / 4)."""
     import cv2
 
     count, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8)
     h, w = gray.shape
-    centroids, areas = [], []
-    kernel = np.ones((3, 3), np.uint8)
-    for k in range(1, count):
-        x, y, bw, bh, area = stats[k]
-        if area < min_area or (max_area is not None and area > max_area):
-            continue
-        if x == 0 or y == 0 or x + bw == w or y + bh == h:
-            continue  # cut by the image border: its centroid is not the dot's
-        x0, y0 = max(x - 3, 0), max(y - 3, 0)
-        x1, y1 = min(x + bw + 3, w), min(y + bh + 3, h)
-        roi = gray[y0:y1, x0:x1].astype(np.float64)
-        inside = labels[y0:y1, x0:x1] == k
-        near = cv2.dilate(inside.astype(np.uint8), kernel, iterations=2).astype(bool)
-        ring = ~near & (labels[y0:y1, x0:x1] == 0)
-        background = np.median(roi[ring]) if ring.any() else (roi.max() if dark else roi.min())
-        core = roi[inside]
-        foreground = core.min() if dark else core.max()
-        contrast = background - foreground
-        if abs(contrast) < 1e-9:
-            continue
-        # Intensity weights: 1 inside, the antialiased (partial) coverage at the edge, 0 outside.
-        weight = np.clip((background - roi) / contrast, 0.0, 1.0) * near
-        total = weight.sum()
-        vv, uu = np.mgrid[y0:y1, x0:x1]
-        centroids.append(((weight * uu).sum() / total, (weight * vv).sum() / total))
-        areas.append(float(area))
-    return np.array(centroids, dtype=np.float64).reshape(-1, 2), np.array(areas, dtype=np.float64)
+    x, y, bw, bh, area = (stats[:, j] for j in range(5))
+    keep = (area >= min_area) & (x > 0) & (y > 0) & (x + bw < w) & (y + bh < h)
+    if max_area is not None:
+        keep &= area <= max_area
+    keep[0] = False  # the background component
+    empty = np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0)
+    if not keep.any():
+        return empty
+    # Labels of the kept components only (0 elsewhere), as float32 for the max-filters (exact
+    # up to 2^24 components).
+    relabel = np.where(keep, np.arange(count), 0).astype(np.float32)
+    kept = relabel[labels]
+    near = cv2.dilate(kept, np.ones((5, 5), np.uint8))  # within 2 px: the weights' support
+    outer = cv2.dilate(kept, np.ones((9, 9), np.uint8))  # within 4 px
+    free = labels == 0
+    ring = free & (near == 0) & (outer > 0)
+    g = gray.astype(np.float64)
+    ring_label = outer[ring].astype(np.intp)
+    n_ring = np.bincount(ring_label, minlength=count).astype(np.float64)
+    sum_ring = np.bincount(ring_label, weights=g[ring], minlength=count)
+    sq_ring = np.bincount(ring_label, weights=g[ring] ** 2, minlength=count)
+    inside = kept > 0
+    inside_label = kept[inside].astype(np.intp)
+    if dark:
+        fg = np.full(count, np.inf)
+        np.minimum.at(fg, inside_label, g[inside])
+    else:
+        fg = np.full(count, -np.inf)
+        np.maximum.at(fg, inside_label, g[inside])
+    # A blob without ring pixels of its own (crowded blobs, closer than about 6 px: a ring
+    # pixel counts for the highest-numbered blob near it) takes the median background.
+    fallback = float(np.median(g[free])) if free.any() else float(g.mean())
+    # The image's noise, robust to the sparse edges of dots: the MAD of a Laplacian whose
+    # response to white noise of deviation sigma has deviation 6 sigma (Immerkaer 1996).
+    laplacian = cv2.filter2D(g, cv2.CV_64F, _NOISE_KERNEL)[1:-1, 1:-1]
+    sigma = 1.4826 * float(np.median(np.abs(laplacian))) / 6.0 if laplacian.size else 0.0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        background = np.where(n_ring > 0, sum_ring / n_ring, fallback)
+        spread = np.sqrt(np.maximum(sq_ring / n_ring - (sum_ring / n_ring) ** 2, 0.0))
+        spread = np.where(n_ring > 0, spread, 0.0)
+        contrast = background - fg
+    keep &= np.isfinite(contrast) & (np.abs(contrast) >= 1e-9)
+    # Weights in the 2-pixel neighbourhood of each kept blob (another blob's pixels excluded).
+    support = (near > 0) & (free | inside)
+    k = np.where(inside, kept, near)[support].astype(np.intp)  # a blob's own pixels are its
+    ok = keep[k]
+    k = k[ok]
+    vv, uu = np.nonzero(support)
+    vv, uu = vv[ok], uu[ok]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        weight = np.clip((background[k] - g[support][ok]) / contrast[k], 0.0, 1.0)
+    total = np.bincount(k, weights=weight, minlength=count)
+    su = np.bincount(k, weights=weight * uu, minlength=count)
+    sv = np.bincount(k, weights=weight * vv, minlength=count)
+    keep &= total > 0
+    index = np.nonzero(keep)[0]
+    if len(index) == 0:
+        return empty
+    centroids = np.column_stack([su[index] / total[index], sv[index] / total[index]])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        snr = np.abs(contrast[index]) / np.maximum(np.maximum(spread[index], sigma), 1.0)
+    fill = area[index] / (bw[index] * bh[index]).astype(np.float64)
+    return centroids, area[index].astype(np.float64), snr, fill
 
 
 def _blob_options(polarity, threshold, min_area, max_area):
@@ -128,10 +182,15 @@ def detect_blobs(image, polarity: str = "dark", threshold=None, min_area: int = 
     min_area, max_area : int
         Accepted component areas (pixels).
     """
-    import cv2
-
     gray = as_gray(image, "image")
     polarity, threshold, min_area, max_area = _blob_options(polarity, threshold, min_area, max_area)
+    return _blobs(gray, polarity, threshold, min_area, max_area)[:2]
+
+
+def _blobs(gray, polarity, threshold, min_area, max_area):
+    """detect_blobs on a checked grey image, with each blob's contrast-to-noise and fill."""
+    import cv2
+
     dark = polarity == "dark"
     mode = cv2.THRESH_BINARY_INV if dark else cv2.THRESH_BINARY
     if threshold is None:
@@ -164,7 +223,10 @@ class DotTracker:
         Largest distance (pixels) of a dot from its prediction before it counts as 'jumped';
         default 0.45 times the smallest distance between two dots in the previous frame.
     max_reprojection : float
-        POSIT matching: the best permutation must reproject within this RMS (pixels).
+        POSIT matching: the best permutation must reproject within this RMS (pixels); and in
+        every frame, a detection is valid only if a pose of the model reprojects onto it
+        within this RMS (blobs that happen to lie near the predictions, such as specks or
+        noise, are not the dots).
 
     Notes
     -----
@@ -293,9 +355,13 @@ class DotTracker:
             the camera's. Losing the dots is a state of the result, not an error.
         """
         gray = as_gray(image, "image", self.camera)
-        blobs, areas = detect_blobs(
+        blobs, areas, snr, fill = _blobs(
             gray, self.polarity, self.threshold, self.min_area, self.max_area
         )
+        # Only blobs that look like dots: clear of the local background's noise and compact
+        # (a disc's image fills pi / 4 of its box; a speck of noise or a streak does not pass).
+        dotlike = (snr >= MIN_CONTRAST_TO_NOISE) & (fill >= MIN_FILL)
+        blobs, areas = blobs[dotlike], areas[dotlike]
         n = len(self.model_points)
         if len(blobs) < n:
             if self._last is None:
@@ -327,11 +393,43 @@ class DotTracker:
             if len(set(order.tolist())) < n or np.any(areas[order] > self._merge_area(self._areas)):
                 return self._lost("merged")  # two dots in one blob
             pixels = blobs[order]
+        predicted = self._guess if self._last is None else prediction
+        if predicted is not None and self._ambiguous(predicted, blobs, areas, order):
+            # A second blob as near a prediction as the gate allows: which one is the dot is
+            # unknown (clutter, a field of specks).
+            return self._lost("not_found" if self._last is None else "jumped")
+        if not self._consistent(pixels):
+            # Blobs near the predictions that no pose of the model explains (specks, noise).
+            return self._lost("not_found" if self._last is None else "jumped")
         self._before, self._last = self._last, pixels
         self._areas = areas[order]
         self._guess = None
         self.state = "tracking"
         return DotDetection(pixels.copy(), True, "tracking", areas[order].copy())
+
+    def _ambiguous(self, predicted, blobs, areas, order) -> bool:
+        """True if some dot has, within the gate of its prediction, another blob at least half
+        the size of the one it was given (a speck of noise at a dot's edge does not count)."""
+        gate = self._gate(predicted)
+        d = np.linalg.norm(predicted[:, None, :] - blobs[None, :, :], axis=2)
+        rival = (d <= gate) & (areas[None, :] >= 0.5 * areas[order][:, None])
+        rival[np.arange(len(order)), order] = False
+        return bool(rival.any())
+
+    def _consistent(self, pixels: np.ndarray) -> bool:
+        """True if a pose of the model reprojects onto `pixels` within max_reprojection (RMS,
+        pixels): POSIT refined on the undistorted pixels. Models of 3 points pass."""
+        if len(self.model_points) < 4:
+            return True
+        try:
+            undistorted = self.camera.undistort(pixels)
+            estimate = posit(self.model_points, undistorted, self.camera.pinhole(), refine=True)
+        except ValueError:
+            return False
+        return (
+            estimate.status in ("converged", "max_iterations")
+            and estimate.reprojection_rms <= self.max_reprojection
+        )
 
     @staticmethod
     def _merge_area(area):

@@ -177,8 +177,6 @@ def simulate_images(
         raise ValueError("camera: image sensing needs camera=Camera(...) or rig=StereoRig(...)")
     if three_d not in ("estimated", "true"):
         raise ValueError(f"three_d: unknown '{three_d}'; valid: 'estimated', 'true'")
-    if not (dt > 0 and max_time > 0):
-        raise ValueError("dt, max_time: must be > 0")
     points = np.asarray(target, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:
         raise ValueError(f"target: expected shape (n, 3), got {points.shape}")
@@ -194,6 +192,29 @@ def simulate_images(
             raise ValueError("target: a MarkerTarget's servo target is its model_points")
     elif not isinstance(image_target, DotTarget):
         raise TypeError(f"image_target: expected a DotTarget or MarkerTarget, got {image_target!r}")
+    # The C++ loop's validation and caps on the same keywords (max_time / dt at most 1e7 steps,
+    # finite tolerances, a divergence factor > 1, ...): the same errors as simulate(), before
+    # the first image.
+    kwargs = dict(
+        gain=gain,
+        dt=dt,
+        max_time=max_time,
+        interaction=interaction,
+        three_d=three_d,
+        refine_pose=refine_pose,
+        tolerance_translation=tolerance_translation,
+        tolerance_rotation=tolerance_rotation,
+        max_linear_speed=max_linear_speed,
+        max_angular_speed=max_angular_speed,
+        divergence_factor=divergence_factor,
+        seed=seed,
+        record_history=False,
+    )
+    models = dict(camera=camera, rig=rig, robot=robot, controller_camera=controller_camera)
+    kwargs.update({k: v for k, v in models.items() if v is not None})
+    if eTc is not None:
+        kwargs["eTc"] = eTc
+    core.ServoSimulation(scheme, points, cTo, cdTo, **kwargs)
     render_options = dict(render_options or {})
     render_options.pop("seed", None)
     servo = core.Servo(

@@ -45,9 +45,45 @@ def run(print_fn=print) -> dict:
         "render_marker_640x480_us": _best_us(lambda: renderer.render(cTo, marker), number=50),
         "detect_marker_640x480_us": _best_us(lambda: detector.detect(marker_image), number=20),
     }
+    # A frame of 33,867 specks (1 x 2 pixels on a 3-pixel grid) tracked from a guess: the
+    # per-frame cost of the blob measurements, vectorised (goal <= 20 ms).
+    specks = np.full((480, 640), 230, np.uint8)
+    specks[1:478:3, 1:639:3] = 20
+    specks[2:478:3, 1:639:3] = 20
+    guess = camera.project(core.transform_points(cTo, points))
+    crowd = imaging.DotTracker(camera, points, initial_pixels=guess, min_area=2)
+    figures["blobs_in_specks_frame"] = len(imaging.detect_blobs(specks, min_area=2)[0])
+    figures["track_specks_640x480_ms"] = 1e-3 * _best_us(
+        lambda: (crowd.reset(initial_pixels=guess), crowd.track(specks)), number=3, repeats=3
+    )
+    # First frame of 8 dots without a guess: pose hypotheses from 4 blobs (goal <= 50 ms).
+    eight = np.array(
+        [
+            [-0.06, -0.05, 0.0],
+            [0.06, -0.05, 0.0],
+            [0.05, 0.06, 0.0],
+            [-0.05, 0.05, 0.0],
+            [0.0, -0.02, 0.03],
+            [0.02, 0.02, 0.0],
+            [-0.03, 0.0, 0.02],
+            [0.03, -0.035, 0.01],
+        ]
+    )
+    eight_image = renderer.render(cTo, imaging.DotTarget(eight, 0.006))
+    figures["first_frame_8_dots_ms"] = 1e-3 * _best_us(
+        lambda: imaging.DotTracker(camera, eight).track(eight_image), number=1, repeats=3
+    )
     print_fn("\nImages (640 x 480), microseconds per image")
     print_fn(f"  render, 4 dots (goal <= 1000)   {figures['render_4_dots_640x480_us']:8.0f}")
     print_fn(f"  DotTracker.track, 4 dots        {figures['track_4_dots_640x480_us']:8.0f}")
     print_fn(f"  render, ArUco marker            {figures['render_marker_640x480_us']:8.0f}")
     print_fn(f"  MarkerDetector.detect           {figures['detect_marker_640x480_us']:8.0f}")
+    print_fn(
+        f"  DotTracker.track, {figures['blobs_in_specks_frame']} blobs (goal <= 20 ms): "
+        f"{figures['track_specks_640x480_ms']:.1f} ms"
+    )
+    print_fn(
+        "  DotTracker first frame, 8 dots, no guess (goal <= 50 ms): "
+        f"{figures['first_frame_8_dots_ms']:.1f} ms"
+    )
     return figures

@@ -126,3 +126,38 @@ def test_image_loop_does_not_feed_wrong_detections_to_the_controller(noise):
     fed = r.detected & r.in_front
     assert fed.sum() >= 2
     assert np.abs(r.pixels[fed] - r.true_pixels[fed]).max() < 3.0, r.status
+
+
+def test_first_frame_of_eight_dots_without_a_guess():
+    # 8 dots: the order found from 4-blob pose hypotheses (not 8! POSIT calls), checked against
+    # the rendering's ground truth.
+    model = np.array(
+        [
+            [-0.06, -0.05, 0.0],
+            [0.06, -0.05, 0.0],
+            [0.05, 0.06, 0.0],
+            [-0.05, 0.05, 0.0],
+            [0.0, -0.02, 0.03],
+            [0.02, 0.02, 0.0],
+            [-0.03, 0.0, 0.02],
+            [0.03, -0.035, 0.01],
+        ]
+    )
+    cTo = vs.pose([0.01, -0.02, 0.5], [0.3, -0.4, 0.2])
+    image = im.Renderer(CAMERA).render(cTo, im.DotTarget(model, 0.005))
+    found = im.DotTracker(CAMERA, model).track(image)
+    assert found.valid
+    truth = CAMERA.project(vs.transform_points(cTo, model))
+    assert np.abs(found.pixels - truth).max() < 0.2
+
+
+def test_windowed_and_vectorised_blob_measurements_agree(monkeypatch):
+    from visualservo.imaging import dots
+
+    image = im.Renderer(CAMERA).render(CTO, im.DotTarget(MODEL, 0.006), noise=2.0, seed=4)
+    windowed = dots._blobs(image, "dark", None, 4, None)
+    monkeypatch.setattr(dots, "_FEW_BLOBS", 0)
+    vectorised = dots._blobs(image, "dark", None, 4, None)
+    order = np.lexsort(windowed[0].T), np.lexsort(vectorised[0].T)
+    for a, b in zip(windowed, vectorised):
+        np.testing.assert_allclose(a[order[0]], b[order[1]], rtol=1e-12, atol=1e-9)

@@ -66,6 +66,57 @@ class DotDetection:
 _NOISE_KERNEL = np.array([[1.0, -2.0, 1.0], [-2.0, 4.0, -2.0], [1.0, -2.0, 1.0]])
 
 
+#: Up to this many blobs, each is measured in its own window (cheaper than whole-image arrays).
+_FEW_BLOBS = 64
+
+
+def _few_centroids(gray, labels, stats, index, dark: bool, sigma: float):
+    """_centroids blob by blob in a window around each (the same definitions)."""
+    import cv2
+
+    h, w = gray.shape
+    out = []
+    kernel = np.ones((3, 3), np.uint8)
+    for k in index:
+        x, y, bw, bh, area = stats[k]
+        x0, y0 = max(x - 4, 0), max(y - 4, 0)
+        x1, y1 = min(x + bw + 4, w), min(y + bh + 4, h)
+        roi = gray[y0:y1, x0:x1].astype(np.float64)
+        window = labels[y0:y1, x0:x1]
+        inside = window == k
+        near = cv2.dilate(inside.astype(np.uint8), kernel, iterations=2).astype(bool)
+        outer = cv2.dilate(inside.astype(np.uint8), kernel, iterations=4).astype(bool)
+        ring = outer & ~near & (window == 0)
+        core = roi[inside]
+        foreground = core.min() if dark else core.max()
+        if ring.any():
+            background, spread = roi[ring].mean(), roi[ring].std()
+        else:
+            free = labels == 0
+            background = (
+                float(np.median(gray[::3, ::3][free[::3, ::3]])) if free.any() else roi.mean()
+            )
+            spread = 0.0
+        contrast = background - foreground
+        if abs(contrast) < 1e-9:
+            continue
+        weight = np.clip((background - roi) / contrast, 0.0, 1.0) * (
+            near & ((window == 0) | inside)
+        )
+        total = weight.sum()
+        if not total > 0:
+            continue
+        vv, uu = np.mgrid[y0:y1, x0:x1]
+        snr = abs(contrast) / max(spread, sigma, 1.0)
+        out.append(
+            ((weight * uu).sum() / total, (weight * vv).sum() / total, area, snr, area / (bw * bh))
+        )
+    if not out:
+        return np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0)
+    a = np.array(out, dtype=np.float64)
+    return a[:, :2].copy(), a[:, 2].copy(), a[:, 3].copy(), a[:, 4].copy()
+
+
 def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, max_area):
     """Sub-pixel centroids (m, 2), areas (m,) and contrasts (m,) of the components of `binary`.
 
@@ -89,6 +140,13 @@ def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, 
     empty = np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0)
     if not keep.any():
         return empty
+    # The image's noise, robust to the sparse edges of dots: the MAD of a Laplacian whose
+    # response to white noise of deviation sigma has deviation 6 sigma (Immerkaer 1996), on
+    # every third pixel.
+    laplacian = cv2.filter2D(gray, cv2.CV_32F, _NOISE_KERNEL)[1:-1:3, 1:-1:3]
+    sigma = 1.4826 * float(np.median(np.abs(laplacian))) / 6.0 if laplacian.size else 0.0
+    if np.count_nonzero(keep) <= _FEW_BLOBS:
+        return _few_centroids(gray, labels, stats, np.nonzero(keep)[0], dark, sigma)
     # Labels of the kept components only (0 elsewhere), as float32 for the max-filters (exact
     # up to 2^24 components).
     relabel = np.where(keep, np.arange(count), 0).astype(np.float32)
@@ -112,11 +170,7 @@ def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, 
         np.maximum.at(fg, inside_label, g[inside])
     # A blob without ring pixels of its own (crowded blobs, closer than about 6 px: a ring
     # pixel counts for the highest-numbered blob near it) takes the median background.
-    fallback = float(np.median(g[free])) if free.any() else float(g.mean())
-    # The image's noise, robust to the sparse edges of dots: the MAD of a Laplacian whose
-    # response to white noise of deviation sigma has deviation 6 sigma (Immerkaer 1996).
-    laplacian = cv2.filter2D(g, cv2.CV_64F, _NOISE_KERNEL)[1:-1, 1:-1]
-    sigma = 1.4826 * float(np.median(np.abs(laplacian))) / 6.0 if laplacian.size else 0.0
+    fallback = float(np.median(gray[::3, ::3][free[::3, ::3]])) if free.any() else float(g.mean())
     with np.errstate(invalid="ignore", divide="ignore"):
         background = np.where(n_ring > 0, sum_ring / n_ring, fallback)
         spread = np.sqrt(np.maximum(sq_ring / n_ring - (sum_ring / n_ring) ** 2, 0.0))
@@ -144,6 +198,27 @@ def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, 
         snr = np.abs(contrast[index]) / np.maximum(np.maximum(spread[index], sigma), 1.0)
     fill = area[index] / (bw[index] * bh[index]).astype(np.float64)
     return centroids, area[index].astype(np.float64), snr, fill
+
+
+def _spread_basis(model: np.ndarray) -> list:
+    """Indices of 4 well-spread model points: the farthest from the centroid, the farthest
+    from it, the farthest from their line, then the farthest from their plane (or, for a flat
+    model, from the three chosen)."""
+    centred = model - model.mean(axis=0)
+    a = int(np.argmax(np.linalg.norm(centred, axis=1)))
+    b = int(np.argmax(np.linalg.norm(model - model[a], axis=1)))
+    axis = (model[b] - model[a]) / max(np.linalg.norm(model[b] - model[a]), 1e-300)
+    off = (model - model[a]) - np.outer((model - model[a]) @ axis, axis)
+    c = int(np.argmax(np.linalg.norm(off, axis=1)))
+    normal = np.cross(model[b] - model[a], model[c] - model[a])
+    height = np.abs((model - model[a]) @ normal)
+    if height.max() > 1e-9 * np.linalg.norm(normal) * np.ptp(model, axis=0).max():
+        d = int(np.argmax(height))
+    else:
+        spread = sum(np.linalg.norm(model - model[j], axis=1) for j in (a, b, c))
+        spread[[a, b, c]] = -1.0
+        d = int(np.argmax(spread))
+    return [a, b, c, d]
 
 
 def _blob_options(polarity, threshold, min_area, max_area):
@@ -321,7 +396,12 @@ class DotTracker:
         except ValueError:
             return None
         candidates = []
-        for perm in itertools.permutations(range(m), n):
+        perms = (
+            itertools.permutations(range(m), n)
+            if n <= 5
+            else self._hypotheses(undistorted)  # 8! = 40,320 POSIT calls otherwise
+        )
+        for perm in perms:
             estimate = posit(
                 self.model_points, undistorted[list(perm)], self.camera.pinhole(), refine=True
             )
@@ -344,6 +424,41 @@ class DotTracker:
 
             return np.array(min(near, key=distance)[1])
         return np.array(min(candidates, key=lambda c: c[0])[1])
+
+    def _hypotheses(self, undistorted: np.ndarray, keep_within: float = 3.0) -> list:
+        """Candidate orders of the blobs for a model of 6 or more points: every ordered choice
+        of 4 blobs for 4 well-spread model points gives a pose (unrefined POSIT), which
+        predicts where every dot is; each dot takes its nearest blob. The orders whose
+        prediction is within `keep_within` px RMS of the best are returned (a symmetric model
+        gives several), for the full refined POSIT."""
+        model = self.model_points
+        n, m = len(model), len(undistorted)
+        basis = _spread_basis(model)
+        pinhole = self.camera.pinhole()
+        K = np.asarray(pinhole.K)
+        scored = []
+        for chosen in itertools.permutations(range(m), 4):
+            try:
+                estimate = posit(model[basis], undistorted[list(chosen)], pinhole)
+            except ValueError:
+                continue
+            if estimate.status not in ("converged", "max_iterations"):
+                continue
+            p = model @ estimate.cTo[:3, :3].T + estimate.cTo[:3, 3]
+            if np.any(p[:, 2] <= 0):
+                continue
+            h = p @ K.T
+            predicted = h[:, :2] / h[:, 2:]
+            d = np.linalg.norm(predicted[:, None, :] - undistorted[None, :, :], axis=2)
+            order = np.argmin(d, axis=1)
+            if len(set(order.tolist())) < n:
+                continue
+            rms = float(np.sqrt(np.mean(d[np.arange(n), order] ** 2)))
+            scored.append((rms, tuple(order.tolist())))
+        if not scored:
+            return []
+        best = min(r for r, _ in scored)
+        return sorted({order for r, order in scored if r <= best + keep_within})
 
     def track(self, image) -> DotDetection:
         """Detect and associate the dots of one frame (uint8 grey, BGR or BGRA).

@@ -2118,8 +2118,10 @@ class ControlLaw:
     gain : AdaptiveGain or float, default 0.5
     singular_threshold : float, default 1e-6
         Singular values <= singular_threshold * sigma_max are treated as zero.
-    condition_limit : float, default 1e6
-        Condition number above which the status is 'ill_conditioned'.
+    condition_limit : float, default 1e4
+        Condition number above which the status is 'ill_conditioned' (full rank, the twist
+        computed, but large because L is nearly singular). The same defaults as Servo and
+        simulate.
     """
 
     gain: AdaptiveGain
@@ -2128,24 +2130,26 @@ class ControlLaw:
         self,
         gain: AdaptiveGain = ...,
         singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 1000000.0,
+        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
     ) -> None:
         """
         `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
         `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-        for none). Throws ValueError naming the argument otherwise.
+        for none). Throws ValueError naming the argument otherwise. The defaults are
+        those of Servo and simulate (control/conditioning.hpp).
         """
     @typing.overload
     def __init__(
         self,
         gain: typing.SupportsFloat | typing.SupportsIndex,
         singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 1000000.0,
+        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
     ) -> None:
         """
         `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
         `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-        for none). Throws ValueError naming the argument otherwise.
+        for none). Throws ValueError naming the argument otherwise. The defaults are
+        those of Servo and simulate (control/conditioning.hpp).
         """
     def __repr__(self) -> str: ...
     def compute(self, L: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike) -> ControlOutput:
@@ -3342,9 +3346,13 @@ class Servo:
         pixels, the 3D part estimated inside by POSIT (camera) or triangulation (rig), as in
         `simulate`.
     refine_pose : bool, default False
-        Refine POSIT poses by Levenberg-Marquardt.
-    singular_threshold, condition_limit : float, default 1e-6, 1e8
-        Pseudo-inverse threshold; condition number of L above which the status is 'singular'.
+        Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
+        unrefined POSIT stops at spurious fixed points on noisy pixels).
+    singular_threshold, condition_limit : float, default 1e-6, 1e4
+        Pseudo-inverse threshold (a singular value dropped below it: status 'singular'); condition
+        number of a full-rank L above which the twist is still commanded but
+        ``output.control_status`` is 'ill_conditioned' (the twist is large because L is nearly
+        singular). The same rule and defaults as ControlLaw and simulate.
     max_linear_speed, max_angular_speed : float, default inf
         Twist saturation (m/s, rad/s) of the Cartesian law.
     configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
@@ -3393,7 +3401,7 @@ class Servo:
         three_d: str = "true",
         refine_pose: bool = False,
         singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 100000000.0,
+        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
         max_linear_speed: typing.SupportsFloat | typing.SupportsIndex = ...,
         max_angular_speed: typing.SupportsFloat | typing.SupportsIndex = ...,
         configuration: str = "eye_in_hand",
@@ -3599,6 +3607,11 @@ class ServoSimulation:
     Per step there is no heap allocation once the first step has sized the workspaces (with
     ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
     that the history, reserved for 4096 samples, grows (doubling) in longer runs.
+
+    Threads: one simulation is stepped by one thread at a time. step() and run() claim the
+    object for their duration (a Claim) and throw std::logic_error when another thread holds
+    it, instead of two loops writing the same history; the readers are safe only while no other
+    thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.
 
     Parameters
     ----------
@@ -4366,7 +4379,8 @@ def simulate(
         3D data (depths, 3D points, pose) from ground truth, or estimated from the noisy pixels
         (POSIT for a camera, triangulation and a rigid fit for a rig).
     refine_pose : bool, default False
-        Refine POSIT poses by Levenberg-Marquardt.
+        Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
+        unrefined POSIT stops at spurious fixed points on noisy pixels).
     controller_camera, controller_rig, controller_eTc : optional
         The models the controller uses (calibration error); default: the true ones.
     controller_target : array_like (n, 3), optional
@@ -4381,8 +4395,10 @@ def simulate(
         Twist saturation (m/s, rad/s).
     divergence_factor : float, default 10
         The run diverges when the target is farther than this times its initial/desired distance.
-    singular_threshold, condition_limit : float, default 1e-6, 1e8
-        Pseudo-inverse threshold; condition number above which L counts as singular.
+    singular_threshold, condition_limit : float, default 1e-6, 1e4
+        Pseudo-inverse threshold (a singular value dropped below it ends the run 'singular');
+        condition number above which L is ill-conditioned (the run goes on, its samples'
+        ``condition`` say so). The same rule and defaults as ControlLaw and Servo.
     robot_singular_threshold : float, default 1e-3
         Smallest robot-Jacobian singular value that ends the run (robot_singular); 0 disables.
     seed : int, default 0

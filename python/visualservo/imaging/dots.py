@@ -28,7 +28,7 @@ from .images import as_gray
 
 __all__ = ["DotDetection", "DotTracker", "detect_blobs"]
 
-STATES = ("tracking", "not_found", "missing", "merged", "jumped")
+STATES = ("tracking", "not_found", "missing", "merged", "jumped", "ambiguous")
 #: A dot's blob: contrast against its local background at least this many times the
 #: background's standard deviation (blobs of pure sensor noise reach about 3)...
 MIN_CONTRAST_TO_NOISE = 4.0
@@ -52,7 +52,9 @@ class DotDetection:
     state : str
         'tracking', or why not: 'not_found' (no consistent set of dots), 'missing' (fewer
         blobs than dots), 'merged' (two dots in one blob), 'jumped' (a dot moved farther than
-        the gate from its prediction).
+        the gate from its prediction), 'ambiguous' (a symmetric model matched without a guess
+        or prior: several orders of the dots fit equally, with different poses; give
+        ``initial_pixels`` or ``prior_cTo``).
     areas : numpy.ndarray, shape (n,), or None
         Blob areas (pixels) in model order; None when not valid.
     """
@@ -198,6 +200,15 @@ def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, 
         snr = np.abs(contrast[index]) / np.maximum(np.maximum(spread[index], sigma), 1.0)
     fill = area[index] / (bw[index] * bh[index]).astype(np.float64)
     return centroids, area[index].astype(np.float64), snr, fill
+
+
+def _pose_distance(aTb: np.ndarray, cTd: np.ndarray) -> float:
+    """Rotation angle (rad) between two poses plus their translation difference relative to
+    the first's distance."""
+    dR = aTb[:3, :3].T @ cTd[:3, :3]
+    angle = float(np.arccos(np.clip(0.5 * (np.trace(dR) - 1.0), -1.0, 1.0)))
+    scale = max(float(np.linalg.norm(aTb[:3, 3])), 1e-9)
+    return angle + float(np.linalg.norm(aTb[:3, 3] - cTd[:3, 3])) / scale
 
 
 def _spread_basis(model: np.ndarray) -> list:
@@ -423,6 +434,10 @@ class DotTracker:
                 )
 
             return np.array(min(near, key=distance)[1])
+        if any(_pose_distance(c[2], near[0][2]) > 1e-2 for c in near[1:]):
+            # A symmetric model (a square, a regular tetrahedron): several orders fit as well,
+            # with different poses. Taking one would command a motion toward an arbitrary goal.
+            return "ambiguous"
         return np.array(min(candidates, key=lambda c: c[0])[1])
 
     def _hypotheses(self, undistorted: np.ndarray, keep_within: float = 3.0) -> list:
@@ -492,6 +507,8 @@ class DotTracker:
             )
             if order is None:
                 return self._lost("not_found")
+            if isinstance(order, str):
+                return self._lost(order)
             if len(set(order.tolist())) < n:
                 return self._lost("merged")
             pixels = blobs[order]

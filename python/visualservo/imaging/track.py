@@ -113,6 +113,12 @@ def _desired_pose(desired, camera, detector, model, first_pose):
             found = DotTracker(camera, model).track(image)
         else:
             found = detector.detect(image)
+        if found.state == "ambiguous":
+            raise ValueError(
+                f"desired: the dot model is symmetric, so {path} fits several orders of its "
+                "dots with different poses; use an asymmetric model (or give the desired pose "
+                "as 'x,y,z,rx,ry,rz' or a .npy)"
+            )
         if not found.valid:
             raise ValueError(f"desired: the target is not found in {path} ({found.state})")
         cdTo = _pose(model, found.pixels, camera)

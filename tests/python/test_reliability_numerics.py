@@ -11,7 +11,7 @@ MODEL = RNG.normal(size=(6, 3))
 TRUE = vs.pose([0.3, -0.2, 0.5], [0.4, -0.3, 0.2])
 
 
-@pytest.mark.parametrize("scale", [1e-200, 1e-100, 1.0, 1e100, 1e154, 1e200, 1e250, 1e300])
+@pytest.mark.parametrize("scale", [1e-300, 1e-200, 1e-100, 1e-30, 1.0, 1e30, 1e99])
 def test_fit_rigid_pose_is_exact_at_every_scale(scale):
     # The rotation does not depend on the unit; the translation scales with it.
     model = MODEL * scale
@@ -26,15 +26,25 @@ def test_fit_rigid_pose_is_exact_at_every_scale(scale):
     np.testing.assert_array_equal(fits[1], fits[2])
 
 
-def test_fit_rigid_pose_refuses_a_translation_beyond_doubles():
-    # Both clouds are finite (centroids at +1e308), but the second is the first turned half
-    # about z: the translation that maps one onto the other is 2e308 along x.
-    spread = MODEL * 1e306
-    model = spread + [1e308, 0.0, 0.0]
-    measured = np.column_stack([1e308 - spread[:, 0], -spread[:, 1], spread[:, 2]])
-    assert np.all(np.isfinite(model)) and np.all(np.isfinite(measured))
-    with pytest.raises(ValueError, match="measured_points_c"):
-        vs.fit_rigid_pose(model, measured)
+def test_fit_rigid_pose_units_of_each_cloud_are_independent():
+    # A model in metres, measured points in 1e-200 m units of it: the rotation is the same.
+    measured = (MODEL @ TRUE[:3, :3].T + TRUE[:3, 3]) * 1e-200
+    fit = vs.fit_rigid_pose(MODEL, measured)
+    assert np.all(np.isfinite(fit))
+    np.testing.assert_allclose(fit[:3, :3] @ fit[:3, :3].T, np.eye(3), atol=1e-12)
+
+
+@pytest.mark.parametrize("scale", [1e101, 1e200, 1e300])
+def test_fit_rigid_pose_beyond_the_coordinate_bound_is_refused_every_time(scale):
+    # Coordinates are bounded by 1e100 (docs/conventions.md): beyond, the same clear error on
+    # every call (it was ValueError, a NaN pose, ValueError on three identical calls).
+    model = MODEL * scale
+    measured = model @ TRUE[:3, :3].T
+    for _ in range(3):
+        with pytest.raises(ValueError, match="model_points_o: has coordinates above 1e100"):
+            vs.fit_rigid_pose(model, measured)
+    with pytest.raises(ValueError, match="measured_points_c: has coordinates above 1e100"):
+        vs.fit_rigid_pose(MODEL, measured)
 
 
 def test_path_ratio_does_not_apply_below_round_off_of_the_poses():

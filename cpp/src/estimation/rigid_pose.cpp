@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "visualservo/core/checks.hpp"
 
@@ -20,20 +21,26 @@ Pose fit_rigid_pose(const Eigen::Ref<const Points3>& model_points_o,
   require_finite(model_points_o, "model_points_o");
   require_finite(measured_points_c, "measured_points_c");
 
-  // In units of the largest coordinate: the scatter and cross-covariance are sums of products
-  // of coordinates, which overflow beyond about 1e154 m (inf in, undefined SVD out); the
-  // rotation does not depend on the unit and the translation is scaled back.
-  // A power of two, so that the scaling itself is exact.
-  const double largest =
-      std::max(model_points_o.cwiseAbs().maxCoeff(), measured_points_c.cwiseAbs().maxCoeff());
-  if (!(largest > 0.0)) {
-    fail_argument("model_points_o", "is collinear or coincident: the rotation is undetermined");
+  // Coordinates are bounded by 1e100 m (docs/conventions.md), as in every other function.
+  for (const auto& [points, name] : {std::pair{&model_points_o, "model_points_o"},
+                                     std::pair{&measured_points_c, "measured_points_c"}}) {
+    if (!(points->cwiseAbs().maxCoeff() <= kCoordinateBound)) {
+      fail_argument(name, "has coordinates above 1e100 in magnitude");
+    }
   }
-  int exponent = 0;
-  std::frexp(largest, &exponent);
-  const double scale = std::ldexp(1.0, exponent - 1);  // in (largest / 2, largest]
-  const Points3 model = model_points_o / scale;
-  const Points3 measured = measured_points_c / scale;
+  // Each cloud in units of its largest coordinate (a power of two: exact): the scatter and
+  // cross-covariance are sums of products of coordinates, which underflow below about 1e-154
+  // m (an undefined SVD out); the rotation does not depend on either unit.
+  const auto unit = [](const Eigen::Ref<const Points3>& points) {
+    const double largest = points.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0)) return 1.0;
+    int exponent = 0;
+    std::frexp(largest, &exponent);
+    return std::ldexp(1.0, exponent - 1);  // in (largest / 2, largest]
+  };
+  const double model_scale = unit(model_points_o), measured_scale = unit(measured_points_c);
+  const Points3 model = model_points_o / model_scale;
+  const Points3 measured = measured_points_c / measured_scale;
   const Eigen::RowVector3d model_centroid = model.colwise().mean();
   const Eigen::RowVector3d measured_centroid = measured.colwise().mean();
   // Cross-covariance C = sum_i (p_i - p_bar)(P_i - P_bar)^t and the model's scatter.
@@ -61,8 +68,8 @@ Pose fit_rigid_pose(const Eigen::Ref<const Points3>& model_points_o,
   if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0) d(2) = -1.0;
   Pose cTo = Pose::Identity();
   cTo.linear() = svd.matrixU() * d.asDiagonal() * svd.matrixV().transpose();
-  cTo.translation() =
-      scale * (measured_centroid.transpose() - cTo.linear() * model_centroid.transpose());
+  cTo.translation() = measured_scale * measured_centroid.transpose() -
+                      cTo.linear() * (model_scale * model_centroid.transpose());
   if (!cTo.matrix().allFinite()) {
     fail_argument("measured_points_c", "gives a translation beyond the range of doubles");
   }

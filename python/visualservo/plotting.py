@@ -377,6 +377,9 @@ def plot_camera_trajectories(
     if hasattr(results, "wTc"):
         _require_history(results, "results")
         results = [results]
+    results = list(results)
+    if not results:
+        raise ValueError("results: no run to plot (an empty sequence)")
     for k, r in enumerate(results):
         _require_history(r, f"results[{k}]")
     ax = _axes(ax, projection="3d")

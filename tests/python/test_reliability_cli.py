@@ -76,3 +76,12 @@ def test_track_video_streams_its_rows_and_refuses_bad_rates(tmp_path, monkeypatc
     for bad in (-3, 2.5):
         with pytest.raises(ValueError, match="max_frames"):
             im.track_video(video, camera, spec, "pbvs", max_frames=bad)
+
+
+def test_plot_camera_trajectories_of_no_run_is_a_clear_error():
+    pytest.importorskip("matplotlib", reason="plotting needs matplotlib")
+    from visualservo import plotting
+
+    for empty in ([], ()):
+        with pytest.raises(ValueError, match="results: no run"):
+            plotting.plot_camera_trajectories(empty)

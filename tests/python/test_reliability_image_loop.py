@@ -41,3 +41,19 @@ def test_image_loop_still_runs():
     r = vs.simulate("ibvs", SQUARE, CTO, CDTO, camera=CAMERA, sensing="image", max_time=0.4)
     assert r.status == "max_time" and len(r.t) == 11
     assert np.all(np.isfinite(r.velocity))
+
+
+@pytest.mark.parametrize("gradient", [(1e300, 0.0), (0.0, -3.0), (1.5, 1.5)])
+def test_render_refuses_a_gradient_that_makes_the_gain_negative(gradient):
+    from visualservo import imaging as im
+
+    with pytest.raises(ValueError, match="gradient"):
+        im.Renderer(CAMERA).render(CTO, im.DotTarget(SQUARE, 0.006), gradient=gradient)
+
+
+def test_render_with_the_largest_gradient_stays_in_range():
+    from visualservo import imaging as im
+
+    image = im.Renderer(CAMERA).render(CTO, im.DotTarget(SQUARE, 0.006), gradient=(2.0, 0.0))
+    # The gain runs from 0 at the left edge to 2 at the right: dark at u = 0, saturated at W.
+    assert image[:, 0].max() <= 2 and image[:, -1].min() == 255

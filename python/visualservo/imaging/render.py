@@ -488,7 +488,8 @@ class Renderer:
             Standard deviation (grey levels, >= 0) of additive Gaussian sensor noise.
         gradient : (float, float)
             Illumination gain change across the image along u and v: the gain is
-            ``1 + gu (u / W - 0.5) + gv (v / H - 0.5)``.
+            ``1 + gu (u / W - 0.5) + gv (v / H - 0.5)``, with ``|gu| + |gv| <= 2`` (a gain
+            that stays >= 0).
         clutter : int
             Number of random light rectangles and lines in the background (>= 0), drawn
             lighter than ``(background + 255) / 2 - 40`` so that they never look like dots.
@@ -509,6 +510,11 @@ class Renderer:
         noise = _checks.real_number(noise, "noise", minimum=0.0, maximum=1e6)
         clutter = _checks.integer(clutter, "clutter", minimum=0, maximum=10_000)
         gu, gv = _checks.real_array(gradient, "gradient", (2,))
+        if abs(gu) + abs(gv) > 2.0:
+            # Beyond, the gain is negative in a corner (and 1e300 overflows the grey levels).
+            raise ValueError(
+                f"gradient: |gu| + |gv| must be <= 2 (a gain >= 0 everywhere), got ({gu}, {gv})"
+            )
         seed = _checks.integer(seed, "seed", minimum=0)
         targets = list(target) if isinstance(target, (list, tuple)) else [target]
         for t in targets:

@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "visualservo/core/all_finite.hpp"
@@ -21,6 +22,9 @@
 namespace visualservo {
 
 namespace {
+
+// Relative to the poses' translations: a straight distance at or below this is round-off.
+constexpr double kRoundOffDistance = 1e-12;
 
 int period_in_steps(double rate, double dt, const char* name) {
   if (rate == 0.0) return 1;
@@ -307,8 +311,14 @@ ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationO
     result_.joint_lower.assign(robot_->lower_limits().data(), robot_->lower_limits().data() + 6);
     result_.joint_upper.assign(robot_->upper_limits().data(), robot_->upper_limits().data() + 6);
   }
-  result_.metrics.straight_distance =
-      (moving_goal_.translation() - moving_start_.translation()).norm();
+  // A start and goal that differ by the round-off of composing the poses (a rotation about a
+  // fixed centre, computed through wTo and cdTo) are the same place: the straight distance is
+  // 0 and the path ratio does not apply, instead of a path divided by 1e-17 m.
+  const double straight = (moving_goal_.translation() - moving_start_.translation()).norm();
+  const double pose_scale =
+      std::max({moving_start_.translation().norm(), moving_goal_.translation().norm(),
+                setup_.cTo.translation().norm(), setup_.cdTo.translation().norm()});
+  result_.metrics.straight_distance = straight > kRoundOffDistance * pose_scale ? straight : 0.0;
 }
 
 ServoSimulation::~ServoSimulation() = default;
@@ -501,7 +511,28 @@ void ServoSimulation::finish(SimulationStatus status) {
   }
 }
 
+ServoSimulation::Claim::Claim(ServoSimulation& simulation) : simulation_(simulation) {
+  const std::thread::id self = std::this_thread::get_id();
+  std::thread::id free;
+  if (simulation_.owner_.compare_exchange_strong(free, self, std::memory_order_acq_rel)) {
+    owner_ = true;
+  } else if (free != self) {
+    throw std::logic_error(
+        "ServoSimulation: step() or run() is already running on another thread; one "
+        "ServoSimulation is stepped by one thread at a time (make one per thread)");
+  }
+}
+
+ServoSimulation::Claim::~Claim() {
+  if (owner_) simulation_.owner_.store(std::thread::id(), std::memory_order_release);
+}
+
 SimulationStatus ServoSimulation::step() {
+  const Claim claim(*this);
+  return advance();
+}
+
+SimulationStatus ServoSimulation::advance() {
   if (result_.status != SimulationStatus::kRunning) return result_.status;
   const Twist zero = Twist::Zero();
   if (!sense()) {
@@ -577,7 +608,8 @@ SimulationStatus ServoSimulation::step() {
 }
 
 const SimulationResult& ServoSimulation::run() {
-  while (step() == SimulationStatus::kRunning) {
+  const Claim claim(*this);
+  while (advance() == SimulationStatus::kRunning) {
   }
   return result_;
 }

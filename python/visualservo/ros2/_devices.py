@@ -14,8 +14,9 @@ given the same function).
 
 Bad input raises :class:`Ros2InputError` (a ValueError) whose ``status`` names it:
 ``bad_image``, ``bad_camera_info``, ``missing_joint``, ``bad_joint_state``,
-``stale_joint_state``, ``no_joint_state``. Inside ``visualservo.runtime.run`` it ends the run
-with the status 'exception' and that message, and the runtime sends ``stop()``: a zero command.
+``stale_joint_state``, ``no_joint_state``: a ``visualservo.runtime.InputError``, so that
+``visualservo.runtime.run`` ends the run with that status (and the message), and the runtime
+sends ``stop()``: a zero command.
 """
 
 import math
@@ -23,15 +24,13 @@ import time
 
 import numpy as np
 
+from ..runtime.protocols import InputError
+
 __all__ = ["Ros2Camera", "Ros2Clock", "Ros2InputError", "Ros2Robot"]
 
 
-class Ros2InputError(ValueError):
-    """Bad ROS 2 input, with ``status`` its name (module notes)."""
-
-    def __init__(self, status: str, message: str):
-        super().__init__(f"{status}: {message}")
-        self.status = status
+class Ros2InputError(InputError):
+    """Bad ROS 2 input, with ``status`` its name (module notes): a runtime ``InputError``."""
 
 
 class Ros2Clock:
@@ -224,6 +223,11 @@ class Ros2Robot:
 
     def __repr__(self) -> str:
         return f"Ros2Robot({self.chain.robot_name!r}, joints={self.chain.joint_names})"
+
+    @property
+    def joint_names(self) -> list:
+        """The joints of ``state().q``, in the chain's order (what a recording names them)."""
+        return list(self.chain.joint_names)
 
     @property
     def limits(self):

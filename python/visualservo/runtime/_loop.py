@@ -12,7 +12,7 @@ from ._latency import LatencyBuffer, predict
 from ._measurement import TrackingLost, copy_measurement, detect, update_servo
 from ._result import Cycle, RunResult
 from ._safety import limit_joint_velocities, limit_twist
-from .protocols import Clock, JointLimits, Robot, WallClock
+from .protocols import Clock, InputError, JointLimits, Robot, WallClock
 
 __all__ = ["run"]
 
@@ -168,7 +168,9 @@ def run(
     latency_depth : float, optional
         Depth (m) of the points for the compensation of pixels given without depths.
     record : str or path, optional
-        Write every cycle to this Parquet file (``replay`` reads it).
+        Write every cycle to this file, by its suffix: ``.parquet`` (any other suffix too), a
+        Parquet file; ``.mcap``, a ROS 2 bag (the directory ``run/`` of ``run.mcap``, the ros2
+        extra); ``.rrd``, a Rerun recording (rerun-sdk). ``replay`` reads the first two.
     stop : callable, optional
         ``stop() -> bool`` called every cycle: True ends the run 'stopped'.
 
@@ -176,8 +178,9 @@ def run(
     -------
     RunResult
         ``status`` (``RUN_STATUSES``), ``iterations``, ``history`` (a ``Cycle`` per cycle) and
-        ``metrics``. A KeyboardInterrupt ends the run 'stopped'; any other exception
-        'exception', with ``message`` naming it; the history up to it is kept.
+        ``metrics``. A KeyboardInterrupt ends the run 'stopped'; an ``InputError`` of the sensor
+        or robot (bad input, named) ends it with its ``status`` (``INPUT_STATUSES``); any other
+        exception 'exception', with ``message`` naming it; the history up to it is kept.
 
     Raises
     ------
@@ -250,10 +253,16 @@ def run(
 
     recorder = None
     if record is not None:
-        from ._recording import Recorder
+        from ._recording import open_recorder
 
-        recorder = Recorder(
-            record, servo=servo, rate=rate, joint_space=joint_space, configuration=configuration
+        recorder = open_recorder(
+            record,
+            servo=servo,
+            rate=rate,
+            joint_space=joint_space,
+            configuration=configuration,
+            sensor=sensor,
+            robot=robot,
         )
 
     history: list[Cycle] = []
@@ -267,10 +276,14 @@ def run(
     slot = 0  # its period: k plus the periods skipped after overruns
     missed = 0
 
+    frame = stamp = None
+
     def add(cycle: Cycle) -> None:
         history.append(cycle)
         if recorder is not None:
-            recorder.append(cycle)
+            recorder.append(
+                cycle, frame=frame, frame_stamp=None if stamp is None else stamp - t_start
+            )
 
     try:
         while True:
@@ -422,6 +435,8 @@ def run(
             clock.wait_until(t_start + slot * period)
     except KeyboardInterrupt:
         status, message = "stopped", "KeyboardInterrupt"
+    except InputError as error:  # bad input a sensor or robot names: a status of its own
+        status, message = error.status, str(error)
     except Exception as error:  # a failure of the detector, servo or driver is a status
         status, message = "exception", f"{type(error).__name__}: {error}"
     finally:

@@ -17,7 +17,7 @@ import numpy as np
 from ._measurement import update_servo
 from ._result import Cycle
 
-__all__ = ["Recorder", "read_recording", "replay"]
+__all__ = ["Recorder", "open_recorder", "read_recording", "replay"]
 
 _KEY = b"visualservo.runtime"
 _FORMAT = 1
@@ -125,7 +125,8 @@ class Recorder:
     def __repr__(self) -> str:
         return f"Recorder('{self.path}')"
 
-    def append(self, cycle: Cycle) -> None:
+    def append(self, cycle: Cycle, frame=None, frame_stamp=None) -> None:
+        """Write one cycle (the frame is not kept: the measurement is)."""
         kind, names, shapes, values = _encode(cycle.measurement)
         self._rows.append(
             {
@@ -174,6 +175,51 @@ class Recorder:
             self._writer.close()
 
 
+def _suffix(path) -> str:
+    return os.path.splitext(os.fspath(path))[1].lower()
+
+
+def open_recorder(path, *, servo, rate, joint_space, configuration, sensor=None, robot=None):
+    """The recorder of ``run(..., record=path)``, by the suffix of `path`.
+
+    ``.mcap``: a ROS 2 bag (the ros2 extra); ``.rrd``: a Rerun recording (rerun-sdk, in the
+    ros2 extra); any other (``.parquet``): the Parquet recording. The sensor's ``camera`` and
+    the robot's ``joint_names``, when they have them, go in the bag and the Rerun file.
+    """
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"record: expected a path, got {type(path).__name__}")
+    from .. import _core as core
+
+    camera = getattr(sensor, "camera", None)
+    camera = camera if isinstance(camera, core.Camera) else None
+    suffix = _suffix(path)
+    if suffix == ".mcap":
+        from ._bag_recording import BagRecorder
+
+        return BagRecorder(
+            path,
+            servo=servo,
+            rate=rate,
+            joint_space=joint_space,
+            configuration=configuration,
+            camera=camera,
+            joint_names=getattr(robot, "joint_names", None),
+        )
+    if suffix == ".rrd":
+        from ._rerun_recording import RerunRecorder
+
+        limits = getattr(robot, "limits", None)
+        return RerunRecorder(
+            path,
+            eTc=None if configuration == "eye_to_hand" else np.asarray(servo.law.eTc),
+            camera=camera,
+            qdot_max=getattr(limits, "qdot_max", None),
+        )
+    return Recorder(
+        path, servo=servo, rate=rate, joint_space=joint_space, configuration=configuration
+    )
+
+
 def _read(path):
     """The table and settings of a recording; ValueError naming `path` otherwise."""
     import pyarrow as pa
@@ -214,7 +260,8 @@ def read_recording(path) -> tuple[list[Cycle], dict]:
     Parameters
     ----------
     path : str or os.PathLike
-        A file written by ``run(..., record=path)``.
+        A file written by ``run(..., record=path)``: ``.parquet`` or ``.mcap`` (the ROS 2 bag,
+        read through the ros2 extra).
 
     Returns
     -------
@@ -229,6 +276,15 @@ def read_recording(path) -> tuple[list[Cycle], dict]:
     ValueError
         `path` is not a readable recording (a damaged or foreign file), naming it.
     """
+    if isinstance(path, (str, os.PathLike)) and _suffix(path) in (".mcap", ".rrd"):
+        if _suffix(path) == ".rrd":
+            raise ValueError(
+                f"path: '{os.fspath(path)}' is a Rerun recording, for viewing (rerun "
+                f"{os.fspath(path)}); record to '.parquet' or '.mcap' to replay"
+            )
+        from ._bag_recording import read_bag_recording
+
+        return read_bag_recording(path)
     import pyarrow.parquet as pq
 
     name, table, settings = _read(path)
@@ -286,7 +342,7 @@ def replay(path, servo) -> list:
     Parameters
     ----------
     path : str or os.PathLike
-        A file written by ``run(..., record=path)``.
+        A file written by ``run(..., record=path)``: ``.parquet`` or ``.mcap``.
     servo : Servo
         A fresh servo, built and given its desired state as the run's was.
 

@@ -6,6 +6,8 @@ import dataclasses
 
 import numpy as np
 
+from .protocols import INPUT_STATUSES
+
 __all__ = ["Cycle", "RunResult", "RUN_STATUSES"]
 
 # The statuses of ``simulate`` that a runtime run can end with, and its own.
@@ -22,7 +24,7 @@ RUN_STATUSES = (
     "stale_measurement",
     "stopped",
     "exception",
-)
+) + INPUT_STATUSES
 
 
 @dataclasses.dataclass(repr=False)
@@ -105,7 +107,8 @@ class RunResult:
     ----------
     status : str
         Why the run ended: one of ``RUN_STATUSES`` (the names of ``simulation_statuses()``
-        plus 'stale_measurement', 'stopped' and 'exception').
+        plus 'stale_measurement', 'stopped' and 'exception', and the named bad inputs of
+        ``INPUT_STATUSES``).
     iterations : int
         Commands sent that were not a stop (cycles in which the robot was driven).
     history : list of Cycle

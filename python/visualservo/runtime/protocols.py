@@ -11,6 +11,11 @@ Ground truth is optional: a sensor or robot that knows the true pose of the targ
 camera frame has ``true_cTo() -> (4, 4)``, and the runtime then judges convergence on it; a
 sensor that knows whether the whole target is in the image has ``true_in_view() -> bool``, and
 the runtime ends a run 'left_field_of_view' when it is not (docs/runtime.md).
+
+Bad input is named: a sensor's ``grab`` or a robot's ``state`` that receives data it cannot use
+(an image of an unknown encoding, joint states missing a joint, NaN, an old stamp) raises
+``InputError`` with one of ``INPUT_STATUSES``; the runtime ends the run with that status and a
+zero command, where any other exception is the status 'exception'.
 """
 
 from __future__ import annotations
@@ -20,7 +25,53 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-__all__ = ["Clock", "JointLimits", "Robot", "RobotState", "Sensor", "WallClock"]
+__all__ = [
+    "INPUT_STATUSES",
+    "Clock",
+    "InputError",
+    "JointLimits",
+    "Robot",
+    "RobotState",
+    "Sensor",
+    "WallClock",
+]
+
+# The named bad inputs a sensor or robot may end a run with.
+INPUT_STATUSES = (
+    "bad_image",
+    "bad_camera_info",
+    "no_camera_info",
+    "missing_joint",
+    "bad_joint_state",
+    "stale_joint_state",
+    "no_joint_state",
+)
+
+
+class InputError(ValueError):
+    """Bad input a sensor or robot received, with ``status`` (one of ``INPUT_STATUSES``) its name.
+
+    Parameters
+    ----------
+    status : str
+        One of ``INPUT_STATUSES``.
+    message : str
+        What was wrong (the message is ``"<status>: <message>"``).
+
+    Raises
+    ------
+    ValueError
+        If `status` is not one of ``INPUT_STATUSES``.
+    """
+
+    def __init__(self, status: str, message: str):
+        if status not in INPUT_STATUSES:
+            raise ValueError(f"status: unknown '{status}'; valid: {', '.join(INPUT_STATUSES)}")
+        super().__init__(f"{status}: {message}")
+        self.status = status
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.status!r}, {str(self)!r})"
 
 
 @dataclasses.dataclass(frozen=True)

@@ -240,8 +240,15 @@ def run(
     if stop is not None and not callable(stop):
         raise TypeError("stop: expected a callable returning bool")
 
-    state = robot.state()
-    n = int(np.asarray(state.q).shape[0])
+    bad_start = None
+    try:
+        n = int(np.asarray(robot.state().q).shape[0])
+    except InputError as error:
+        # Bad input from the start (a driver may take the bad sample when it reports it): the
+        # loop raises it again at once, to end the run with its status and a zero command; the
+        # joints are counted by the limits.
+        bad_start = error
+        n = int(np.asarray((robot.limits if limits is None else limits).q_min).shape[0])
     limits = _check_limits(robot.limits if limits is None else limits, n)
     truth_source = next((s for s in (sensor, robot) if hasattr(s, "true_cTo")), None)
     view_source = sensor if hasattr(sensor, "true_in_view") else None
@@ -286,6 +293,8 @@ def run(
             )
 
     try:
+        if bad_start is not None:
+            raise bad_start
         while True:
             t = clock.now() - t_start
             q, qdot_measured, bTe, eJe = _read_state(robot, n)

@@ -8,9 +8,9 @@ import pytest
 
 pytest.importorskip("cyclonedds", reason="the ROS 2 bridge needs pip install 'visualservo[ros2]'")
 
-import visualservo as vs  # noqa: E402
-from visualservo import ros2  # noqa: E402
-from visualservo import runtime as rt  # noqa: E402
+import visualservo as vs
+from visualservo import ros2
+from visualservo import runtime as rt
 
 URDF = """<robot name="two">
 <link name="base"/><link name="a"/><link name="tool"/>

@@ -8,7 +8,8 @@ prints one JSON line of what it saw. Scenarios:
   when FOLDER is given);
 - ``kill-sim``: once the arm moves, the sim-robot (the image publisher) is killed;
 - ``term-servo``: once the arm moves, the servo gets SIGTERM;
-- ``kill-servo``: once the arm moves, the servo is SIGKILLed (it cannot send anything).
+- ``kill-servo``: once the arm moves, the servo is SIGKILLed (it cannot send anything);
+- ``converge-twist``: as ``converge``, the servo sending the flange's twist (TwistStamped).
 """
 
 import json
@@ -24,6 +25,14 @@ import numpy as np
 CDTO = ([0.015, -0.01, 0.3], [0.08, -0.06, 0.25])
 
 
+def _values(msg) -> np.ndarray:
+    """A command's numbers: the joint velocities, or the twist (v, omega)."""
+    if hasattr(msg, "twist"):
+        v, w = msg.twist.linear, msg.twist.angular
+        return np.array([v.x, v.y, v.z, w.x, w.y, w.z])
+    return np.asarray(msg.data)
+
+
 def main(scenario: str, record: str | None = None) -> int:
     import visualservo as vs
     from visualservo import ros2
@@ -32,7 +41,13 @@ def main(scenario: str, record: str | None = None) -> int:
     ros2.use_loopback_only()
     node = ros2.Participant(0)
     tf = node.subscription("/tf", ros2.TFMessage)
-    commands = node.subscription("/forward_velocity_controller/commands", ros2.Float64MultiArray)
+    twist = scenario.endswith("-twist")
+    if twist:
+        commands = node.subscription("/servo_node/delta_twist_cmds", ros2.TwistStamped)
+    else:
+        commands = node.subscription(
+            "/forward_velocity_controller/commands", ros2.Float64MultiArray
+        )
     joints = node.subscription("/joint_states", ros2.JointState)
     env = dict(os.environ)
     env.pop("CYCLONEDDS_URI", None)
@@ -43,6 +58,7 @@ def main(scenario: str, record: str | None = None) -> int:
         # staleness bound 0.5 s: a loaded test machine stalls a process for 0.2 s at times
         [*cli, "servo", "--loopback-only", "--max-time", "30", "--max-image-age", "0.5"]
         + ["--target", target]
+        + (["--command", "twist"] if twist else [])
         + ([] if record is None else ["--record", record + "/run", "--rerun", record + "/run.rrd"]),
         env=env,
     )
@@ -57,13 +73,13 @@ def main(scenario: str, record: str | None = None) -> int:
             for msg in joints.take():
                 last_qdot = np.asarray(msg.velocity)
             for msg in commands.take():
-                last_command = np.asarray(msg.data)
+                last_command = _values(msg)
                 seen["commands"] += 1
                 moving = bool(np.any(last_command != 0))
                 seen["moving_commands"] += moving
                 if event_at is not None and not moving and zero_after_event is None:
                     zero_after_event = time.monotonic() - event_at
-            if event_at is None and seen["moving_commands"] >= 10 and scenario != "converge":
+            if event_at is None and seen["moving_commands"] >= 10 and "converge" not in scenario:
                 event_at = time.monotonic()
                 if scenario == "kill-sim":
                     sim.kill()
@@ -79,7 +95,7 @@ def main(scenario: str, record: str | None = None) -> int:
             time.sleep(0.005)
         time.sleep(0.3)
         for msg in commands.take():
-            last_command = np.asarray(msg.data)
+            last_command = _values(msg)
         for msg in joints.take():
             last_qdot = np.asarray(msg.velocity)
         for msg in tf.take():

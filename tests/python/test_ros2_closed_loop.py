@@ -77,6 +77,18 @@ def test_the_arm_converges_on_the_physics_true_pose_and_is_left_at_zero(tmp_path
     assert {"/error/norm", "/joints/qdot/0", "/world/camera_path"} <= entities
 
 
+def test_the_arm_converges_on_twist_commands_and_is_left_at_zero():
+    # --command twist: the servo sends the flange's TwistStamped (MoveIt Servo's input), the
+    # simulator executes it through the physics' Jacobian.
+    seen, log = _scenario("converge-twist")
+    assert seen["servo_returncode"] == 0, log
+    assert seen["translation_error_m"] < 2e-3, log
+    assert seen["rotation_error_deg"] < 0.5, log
+    assert seen["moving_commands"] > 10
+    assert seen["last_command"] == [0.0] * 6
+    assert seen["last_qdot"] is not None and max(map(abs, seen["last_qdot"])) < 1e-9
+
+
 def test_killing_the_image_publisher_makes_the_servo_publish_zero():
     seen, log = _scenario("kill-sim")
     assert seen["zero_after_event_s"] is not None, log

@@ -93,6 +93,12 @@ def run_sim_robot(
     -------
     int
         0.
+
+    Notes
+    -----
+    It executes joint velocities (``/forward_velocity_controller/commands``) and twists of the
+    flange in the flange's frame (``/servo_node/delta_twist_cmds``, through the Jacobian at
+    each step), the newest of either.
     """
     import visualservo as vs
     from visualservo.imaging import DotTarget
@@ -100,7 +106,16 @@ def run_sim_robot(
 
     from ._camera_info import camera_info_from_camera
     from ._images import msg_from_image
-    from ._messages import Float64MultiArray, Header, Image, JointState, String, TFMessage, Time
+    from ._messages import (
+        Float64MultiArray,
+        Header,
+        Image,
+        JointState,
+        String,
+        TFMessage,
+        Time,
+        TwistStamped,
+    )
     from ._transport import Participant
     from ._urdf import arm_urdf
 
@@ -127,9 +142,10 @@ def run_sim_robot(
     commands = node.subscription(
         f"{prefix}/forward_velocity_controller/commands", Float64MultiArray
     )
+    twists = node.subscription(f"{prefix}/servo_node/delta_twist_cmds", TwistStamped)
     names = [f"joint{i + 1}" for i in range(description.n)]
     period = 1.0 / rate
-    qdot, commanded_at = np.zeros(description.n), -math.inf
+    qdot, twist_e, commanded_at = np.zeros(description.n), None, -math.inf
     start = time.monotonic()
     k = 0
     try:
@@ -137,9 +153,18 @@ def run_sim_robot(
             for msg in commands.take():
                 data = np.asarray(msg.data, dtype=np.float64)
                 if data.shape == (description.n,) and np.all(np.isfinite(data)):
-                    qdot, commanded_at = data, time.monotonic()
+                    qdot, twist_e, commanded_at = data, None, time.monotonic()
+            for msg in twists.take():
+                v, w = msg.twist.linear, msg.twist.angular
+                data = np.array([v.x, v.y, v.z, w.x, w.y, w.z], dtype=np.float64)
+                if np.all(np.isfinite(data)):
+                    twist_e, commanded_at = data, time.monotonic()
+            if twist_e is not None:
+                # A Cartesian controller (MoveIt Servo's part): the flange's twist through the
+                # current Jacobian, every step.
+                qdot = np.linalg.lstsq(scene.eJe(), twist_e, rcond=None)[0]
             if time.monotonic() - commanded_at > command_timeout:
-                qdot = np.zeros(description.n)
+                qdot, twist_e = np.zeros(description.n), None
             scene.step(qdot, period)
             stamp = time.time()
             header = Header(stamp=Time.from_sec(stamp), frame_id="camera_optical_frame")
@@ -182,6 +207,11 @@ def run_servo(
     record=None,
     rerun=None,
     target_points=None,
+    target=None,
+    command: str = "joint",
+    twist_topic: str = "/servo_node/delta_twist_cmds",
+    max_linear_speed: float = 0.1,
+    max_angular_speed: float = 0.5,
 ):
     """Servo a ROS 2 robot on a target of dots until the run ends; stop it.
 
@@ -213,6 +243,17 @@ def run_servo(
     target_points : array_like, shape (n, 3), optional
         The target's dots (m, target frame), tracked by ``DotTracker``; default the simulated
         target's ``SIM_TARGET_POINTS``.
+    target : str, optional
+        The target as ``visualservo track`` names it (``imaging.track.parse_target``):
+        ``aruco:DICT:ID:SIDE`` (a marker's four corners, ``MarkerDetector``) or ``dots:FILE``;
+        instead of `target_points`.
+    command : {"joint", "twist"}, default "joint"
+        Joint velocities (``Float64MultiArray`` on `command_topic`, a ros2_control velocity
+        controller) or the flange's twist (``TwistStamped`` in the flange's frame on
+        `twist_topic`, MoveIt Servo's input).
+    twist_topic : str, default "/servo_node/delta_twist_cmds"
+    max_linear_speed, max_angular_speed : float, default 0.1 m/s, 0.5 rad/s
+        Twist commands: the speed limits (one common scale keeps the screw axis).
 
     Returns
     -------
@@ -236,6 +277,12 @@ def run_servo(
     from ._transport import Participant
     from ._urdf import UrdfChain
 
+    if command not in ("joint", "twist"):
+        raise ValueError(f"command: expected 'joint' or 'twist', got {command!r}")
+    if target is not None and target_points is not None:
+        raise ValueError("target: give target or target_points, not both")
+    if target is not None and not isinstance(target, str):
+        raise TypeError(f"target: expected a str like 'aruco:DICT:ID:SIDE', got {type(target)}")
     points = SIM_TARGET_POINTS if target_points is None else np.asarray(target_points, float)
     if (
         points.ndim != 2
@@ -255,13 +302,15 @@ def run_servo(
     bag = None if record is None else BagWriter(record)
     truth = node.subscription("/tf", TFMessage) if bag is not None else None
     if bag is not None:  # the connections first: the first write of a type is slow
-        from ._messages import CameraInfo, Float64MultiArray, Image, JointState
+        from ._messages import CameraInfo, Float64MultiArray, Image, JointState, TwistStamped
 
         for topic, message_type in (
             (image_topic, Image),
             (camera_info_topic, CameraInfo),
             (joint_states_topic, JointState),
-            (command_topic, Float64MultiArray),
+            (command_topic, Float64MultiArray)
+            if command == "joint"
+            else (twist_topic, TwistStamped),
             (status_topic, DiagnosticArray),
             ("/tf", TFMessage),
         ):
@@ -269,8 +318,8 @@ def run_servo(
     camera = Ros2Camera(node, image_topic, camera_info_topic, rgb=False, clock=clock, record=bag)
     robot = Ros2Robot(
         node, chain, joint_states_topic=joint_states_topic, command_topic=command_topic,
-        ee_link="flange" if "flange" in chain.links else None, clock=clock,
-        max_state_age=max_image_age, record=bag,
+        twist_topic=twist_topic, ee_link="flange" if "flange" in chain.links else None,
+        clock=clock, max_state_age=max_image_age, record=bag,
     )  # fmt: skip
     deadline = time.monotonic() + wait
     while camera.camera is None and time.monotonic() < deadline:
@@ -287,12 +336,17 @@ def run_servo(
                 raise
             time.sleep(0.05)
     eTc = vs.inverse(chain.forward_kinematics(q, robot.ee_link)) @ chain.forward_kinematics(q)
+    if target is None:
+        tracker = DotTracker(camera.camera, points)
+    else:
+        from visualservo.imaging.track import parse_target
+
+        tracker, points = parse_target(target, camera.camera)
     servo = vs.Servo(
         scheme, camera=camera.camera, target=points, eTc=eTc, gain=1.0,
         three_d="estimated", refine_pose=True,
     )  # fmt: skip
     servo.set_desired_pose(np.asarray(cdTo, dtype=np.float64))
-    tracker = DotTracker(camera.camera, points)
     # one detection ahead, so that the first cycle's measurement is not made stale by the
     # detector's first call (its imports and caches, up to half a second on a loaded machine)
     frame = None
@@ -300,8 +354,11 @@ def run_servo(
         camera.wait_for_image(0.5)
         frame, _ = camera.grab()
     if frame is not None:
-        tracker.track(frame)
-        tracker.reset()
+        if hasattr(tracker, "reset"):
+            tracker.track(frame)
+            tracker.reset()
+        else:
+            tracker.detect(frame)
     iteration = [0]
 
     def publish_status(status: str, level: int, error_norm: float) -> None:
@@ -332,6 +389,8 @@ def run_servo(
         result = runtime.run(
             servo, camera, robot, tracker, rate=rate, max_time=max_time, clock=clock,
             max_measurement_age=max_image_age, error_tolerance=error_tolerance, stop=every_cycle,
+            joint_space=command == "joint", max_linear_speed=max_linear_speed,
+            max_angular_speed=max_angular_speed,
         )  # fmt: skip
     finally:
         robot.stop()

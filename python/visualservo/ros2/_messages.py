@@ -16,11 +16,13 @@ in discovery, as ROS 2 does) but read and written as ``bytes`` (:func:`_as_octet
 a uint32 length then the octets, without a Python integer per byte.
 """
 
+import struct
 from dataclasses import dataclass, field
 
 try:
     from cyclonedds.idl import IdlStruct
     from cyclonedds.idl import types as t
+    from cyclonedds.idl._support import Endianness
 except ImportError as exc:  # pragma: no cover - depends on the environment
     raise ImportError(
         "visualservo.ros2 needs Cyclone DDS's Python binding: pip install 'visualservo[ros2]'"
@@ -276,6 +278,81 @@ def _as_octets(cls, name: str) -> None:
 
 
 _as_octets(Image, "data")
+
+_CDR_LE = b"\x00\x01\x00\x00"  # XCDR1, little endian: what ROS 2 writes
+
+
+def _cdr_string(text: str) -> bytes:
+    """A CDR string at a 4-aligned offset: uint32 length (with the NUL), the UTF-8, the NUL."""
+    raw = text.encode("utf-8") + b"\0"
+    return struct.pack("<I", len(raw)) + raw
+
+
+def _image_serialize(self, buffer=None, endianness=None, use_version_2=None) -> bytes:
+    """The CDR of an Image in one copy of its pixels (the generic machine makes five).
+
+    The byte string is the generic machine's (and ROS 2's): the header's stamp and frame_id,
+    height, width, encoding, is_bigendian, step, then data's length and octets, each field at
+    its CDR alignment from the start of the payload. Other endiannesses, XCDR2 and a given
+    buffer go to the generic machine.
+    """
+    if buffer is not None or use_version_2 or endianness not in (None, Endianness.Little):
+        return IdlStruct.serialize(self, buffer, endianness, use_version_2)
+    head = [
+        struct.pack("<iI", self.header.stamp.sec, self.header.stamp.nanosec),
+        _cdr_string(self.header.frame_id),
+    ]
+    at = sum(len(b) for b in head)
+    head.append(b"\0" * (-at % 4))
+    head.append(struct.pack("<II", self.height, self.width))
+    head.append(_cdr_string(self.encoding))
+    head.append(struct.pack("<B", self.is_bigendian))  # an octet: no alignment
+    at = sum(len(b) for b in head)
+    head.append(b"\0" * (-at % 4))
+    data = self.data if isinstance(self.data, (bytes, bytearray, memoryview)) else bytes(self.data)
+    head.append(struct.pack("<II", self.step, len(data)))
+    return b"".join([_CDR_LE, *head, data])
+
+
+def _image_deserialize(cls, data, has_header: bool = True, use_version_2=None):
+    """An Image of its CDR (little endian XCDR1) with one copy of the pixels; other encodings go
+    to the generic machine."""
+    if not has_header or use_version_2 or bytes(data[:4]) != _CDR_LE:
+        return IdlStruct.deserialize.__func__(cls, data, has_header, use_version_2)
+    view = memoryview(data)[4:]
+
+    def string(at):
+        at += -at % 4
+        (n,) = struct.unpack_from("<I", view, at)
+        if n == 0 or at + 4 + n > len(view):
+            raise ValueError("Image: a string runs past the data")
+        return bytes(view[at + 4 : at + 3 + n]).decode("utf-8"), at + 4 + n
+
+    sec, nanosec = struct.unpack_from("<iI", view, 0)
+    frame_id, at = string(8)
+    at += -at % 4
+    height, width = struct.unpack_from("<II", view, at)
+    encoding, at = string(at + 8)
+    (is_bigendian,) = struct.unpack_from("<B", view, at)
+    at += 1
+    at += -at % 4
+    step, n = struct.unpack_from("<II", view, at)
+    at += 8
+    if at + n > len(view):
+        raise ValueError(f"Image: data of {n} bytes runs past the message")
+    return cls(
+        header=Header(stamp=Time(sec=sec, nanosec=nanosec), frame_id=frame_id),
+        height=height,
+        width=width,
+        encoding=encoding,
+        is_bigendian=is_bigendian,
+        step=step,
+        data=bytes(view[at : at + n]),
+    )
+
+
+Image.serialize = _image_serialize
+Image.deserialize = classmethod(_image_deserialize)
 
 #: ROS 2 type name (``pkg/msg/Type``) of every message class above.
 MESSAGE_TYPES: dict[str, type] = {

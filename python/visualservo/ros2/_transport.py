@@ -44,6 +44,10 @@ def loopback_config(trace_file: str | None = None) -> str:
     Discovery then goes by unicast to the peer 127.0.0.1 only (on the ports of participant
     indices 0 to 30), and no packet leaves the machine.
 
+    Loopback's MTU is 64 KiB: messages and fragments of up to 65000 / 64000 bytes (Cyclone's
+    defaults, 14720 / 1344, are an Ethernet's) cut a 640 x 480 rgb8 image in 15 datagrams
+    instead of about 700, which takes the reassembly out of its latency.
+
     Parameters
     ----------
     trace_file : str, optional
@@ -65,7 +69,8 @@ def loopback_config(trace_file: str | None = None) -> str:
         '<CycloneDDS xmlns="https://cdds.io/config"><Domain Id="any">'
         "<General><Interfaces>"
         '<NetworkInterface name="lo" multicast="false"/>'
-        "</Interfaces><AllowMulticast>false</AllowMulticast></General>"
+        "</Interfaces><AllowMulticast>false</AllowMulticast>"
+        "<MaxMessageSize>65000B</MaxMessageSize><FragmentSize>64000B</FragmentSize></General>"
         "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
         "<MaxAutoParticipantIndex>30</MaxAutoParticipantIndex>"
         '<Peers><Peer address="127.0.0.1"/></Peers></Discovery>'

@@ -9,6 +9,13 @@ percentile of receive time minus stamp (ms): serialization, the DDS transport ov
 deserialization into a numpy image. Both ends use the loopback-only Cyclone configuration, inside
 a network namespace of their own (``unshare -n``) when run as root.
 
+``--loop`` runs the closed loop across processes at ``--rate`` Hz: ``visualservo ros2 sim-robot``
+(the MuJoCo Panda, rendering 320 x 240 images) as a child process, ``run_servo`` (the runtime
+on ``Ros2Camera`` and ``Ros2Robot``) in this one, and prints the age of the image each cycle
+fed to the servo (the loop's time minus the image's capture stamp). The in-process runtime
+feeds the frame it grabs in the same cycle (age 0), so that age is the latency the processes
+add; the goal is at most one frame (a period).
+
 ``--bag`` times the ROS 2 bag writer instead: images with camera_info and joint states written at
 ``--rate``, the cost per frame, the frames that took longer than a period, and the images read
 back.
@@ -109,11 +116,52 @@ def bag(frames: int, rate: float) -> None:
     )
 
 
+def loop(frames: int, rate: float) -> int:
+    """The cross-process loop: the age of the images the servo used, against a period."""
+    import visualservo as vs
+    from visualservo import ros2
+    from visualservo.ros2._node import run_servo
+
+    ros2.use_loopback_only()
+    env = dict(os.environ)
+    env.pop("CYCLONEDDS_URI", None)
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "python"), env.get("PYTHONPATH", "")])
+    env.setdefault("MUJOCO_GL", "egl")
+    cli = [sys.executable, "-m", "visualservo", "ros2", "sim-robot", "--loopback-only"]
+    sim = subprocess.Popen([*cli, "--rate", str(rate)], env=env)
+    try:
+        result = run_servo(
+            cdTo=vs.pose([0.015, -0.01, 0.3], [0.08, -0.06, 0.25]),
+            rate=rate,
+            max_time=frames / rate,
+            max_image_age=0.5,
+            error_tolerance=1e-9,  # run the whole time
+            loopback_only=True,
+        )
+    finally:
+        sim.terminate()
+        sim.wait(timeout=30)
+    ages = np.array([c.t - c.stamp for c in result.history if c.updated]) * 1e3
+    period = 1e3 / rate
+    print(
+        f"closed loop across processes at {rate:g} Hz ({result.status}, {len(ages)} updates, "
+        f"{result.metrics['missed_periods']} periods missed):"
+    )
+    print(
+        f"  image age when used: median {np.median(ages):.1f} ms, p99 "
+        f"{np.percentile(ages, 99):.1f} ms, max {ages.max():.1f} ms = "
+        f"{np.median(ages) / period:.2f} / {np.percentile(ages, 99) / period:.2f} / "
+        f"{ages.max() / period:.2f} frames (in-process: 0; goal <= 1 frame, {period:.1f} ms)"
+    )
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--rate", type=float, default=30.0)
     parser.add_argument("--bag", action="store_true", help="time the bag writer instead")
+    parser.add_argument("--loop", action="store_true", help="the closed loop across processes")
     parser.add_argument("--publish", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--isolated", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -132,11 +180,11 @@ def main() -> int:
                 str(args.frames),
                 "--rate",
                 str(args.rate),
-            ]
+            ] + (["--loop"] if args.loop else [])
             return subprocess.call(
                 ["unshare", "-n", "sh", "-c", f"ip link set lo up && exec {shlex.join(command)}"]
             )
-    return measure(args.frames, args.rate)
+    return loop(args.frames, args.rate) if args.loop else measure(args.frames, args.rate)
 
 
 if __name__ == "__main__":

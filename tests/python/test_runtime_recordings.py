@@ -150,6 +150,21 @@ def test_a_run_recorded_to_mcap_opens_with_rosbags_and_replays_bit_for_bit(tmp_p
     _assert_replays(path, result)
 
 
+def test_a_bag_cut_short_replays_up_to_its_last_complete_cycle_with_a_warning(tmp_path):
+    pytest.importorskip("cyclonedds", reason="ROS 2 bags need pip install 'visualservo[ros2]'")
+    pytest.importorskip("rosbags", reason="needs 'visualservo[ros2]'")
+    path, result, _ = _run(tmp_path, "run.mcap")
+    storage = tmp_path / "run" / "run.mcap"
+    data = storage.read_bytes()
+    storage.write_bytes(data[: len(data) * 6 // 10])  # a crash part way
+    with pytest.warns(UserWarning, match="run.mcap: the file is cut short"):
+        outputs = rt.replay(path, make_servo())
+    updated = [c for c in result.history if c.updated]
+    assert 5 < len(outputs) < len(updated)
+    for c, out in zip(updated, outputs):
+        assert np.array_equal(out.qdot, c.qdot)
+
+
 def test_an_existing_bag_is_refused_before_the_robot_moves(tmp_path):
     pytest.importorskip("cyclonedds", reason="ROS 2 bags need pip install 'visualservo[ros2]'")
     pytest.importorskip("rosbags", reason="needs 'visualservo[ros2]'")

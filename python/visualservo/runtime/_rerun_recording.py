@@ -48,6 +48,7 @@ class RerunRecorder:
         self.path = os.fspath(path)
         self._eTc = None if eTc is None else np.asarray(eTc, dtype=np.float64)
         self._qdot_max = None if qdot_max is None else np.asarray(qdot_max, dtype=np.float64)
+        self._t = 0.0
 
     def __repr__(self) -> str:
         return f"RerunRecorder('{self.path}')"
@@ -57,6 +58,7 @@ class RerunRecorder:
         from ._bag_recording import _is_image
         from ._loop import _pixels
 
+        self._t = float(cycle.t)
         wTc = cycle.bTe if self._eTc is None else cycle.bTe @ self._eTc
         joint = cycle.command_kind == "joint"
         self._sink.log_cycle(
@@ -73,7 +75,6 @@ class RerunRecorder:
     def close(self, *, status, message="", metrics=None) -> None:
         """Log the final status and close the file."""
         try:
-            if self._sink.cycles:
-                self._sink._stream.log("status", self._sink._rr.TextLog(f"{status} {message}"))
+            self._sink.log_cycle(self._t, status=f"{status} {message}".strip())
         finally:
             self._sink.close()

@@ -14,6 +14,7 @@
 #include "bind_areas.hpp"
 #include "casters.hpp"
 #include "fast_function.hpp"
+#include "scheme_docs.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/servo/servo.hpp"
 #include "vs_doc.hpp"
@@ -330,9 +331,8 @@ const std::string kServoSections =
 Parameters
 ----------
 scheme : str
-    One of the names of `simulate` ('ibvs', 'ibvs_depth', 'points3d', 'stereo_ibvs',
-    'stereo_disparity', 'pose_fp', 'pbvs', 'pbvs_object').
-camera : Camera, optional
+    One of the names of the scheme registry (`schemes`):
+)doc") + scheme_entries(false) + R"doc(camera : Camera, optional
     The camera model (monocular schemes). With lens distortion, give the pixels as the image
     shows them: they are undistorted by this model before POSIT and the features.
 rig : StereoRig, optional
@@ -404,7 +404,95 @@ JointLimitAvoidance joint_limit_avoidance_from(const py::handle& obj) {
   throw py::type_error("joint_limit_avoidance: must be a bool or a JointLimitAvoidance");
 }
 
+void bind_schemes(py::module_& m) {
+  py::class_<SchemeTraits>(m, "SchemeTraits", vs_doc(doc::SchemeTraits::doc, R"doc(
+Attributes
+----------
+name : str
+    The scheme's name, as `simulate` and `Servo` take it.
+monocular, stereo, pose, interaction, needs_model, simulated : bool
+    See above.
+measurement : {'pixels_and_depths', 'stereo_pixels', 'pose', 'image_and_pose'}
+summary : str
+)doc"))
+      .def_property_readonly("name", [](const SchemeTraits& t) { return std::string(t.name); })
+      .def_readonly("monocular", &SchemeTraits::monocular)
+      .def_readonly("stereo", &SchemeTraits::stereo)
+      .def_readonly("pose", &SchemeTraits::pose)
+      .def_readonly("interaction", &SchemeTraits::interaction)
+      .def_readonly("needs_model", &SchemeTraits::needs_model)
+      .def_readonly("simulated", &SchemeTraits::simulated)
+      .def_property_readonly(
+          "measurement",
+          [](const SchemeTraits& t) { return std::string(measurement_kind_name(t.measurement)); })
+      .def_property_readonly("summary",
+                             [](const SchemeTraits& t) { return std::string(t.summary); })
+      .def("__eq__", [](const SchemeTraits& a,
+                        const SchemeTraits& b) { return a.value == b.value; })
+      .def("__hash__", [](const SchemeTraits& t) { return static_cast<int>(t.value); })
+      .def("__reduce__",
+           [](const SchemeTraits& t) {
+             // A registry entry travels by name: unpickled, it is this library's entry.
+             return py::make_tuple(py::module_::import("visualservo._core").attr("scheme"),
+                                   py::make_tuple(std::string(t.name)));
+           })
+      .def("__deepcopy__", [](const SchemeTraits& t, const py::object&) { return t; })
+      .def("__copy__", [](const SchemeTraits& t) { return t; })
+      .def("__repr__", [](const SchemeTraits& t) {
+        auto b = [](bool v) { return v ? "True" : "False"; };
+        std::ostringstream os;
+        os << "SchemeTraits(name='" << t.name << "', monocular=" << b(t.monocular)
+           << ", stereo=" << b(t.stereo) << ", pose=" << b(t.pose)
+           << ", interaction=" << b(t.interaction) << ", needs_model=" << b(t.needs_model)
+           << ", simulated=" << b(t.simulated) << ", measurement='"
+           << measurement_kind_name(t.measurement) << "')";
+        return os.str();
+      });
+  m.def(
+      "schemes",
+      []() {
+        py::list out;
+        for (const SchemeTraits& t : EnumNames<Scheme>::table) out.append(py::cast(t));
+        return out;
+      },
+      R"doc(The scheme registry: every scheme's `SchemeTraits`, in a fixed order.
+
+Every list of schemes in the package (the docstrings of `simulate` and `Servo`, the benchmark
+suite, campaigns, the image loop) is read from it.
+
+Returns
+-------
+list of SchemeTraits
+    One entry per scheme name that `Servo` takes; those with ``simulated`` run in `simulate`.
+
+Examples
+--------
+>>> import visualservo as vs
+>>> [s.name for s in vs.schemes() if s.stereo and not s.monocular]
+['stereo_ibvs', 'stereo_disparity']
+)doc");
+  m.def(
+      "scheme", [](const std::string& name) { return scheme_traits(scheme_from_name(name)); },
+      py::arg("name"), named_errors, R"doc(The registry entry of one scheme.
+
+Parameters
+----------
+name : str
+    A scheme name (see `schemes`).
+
+Returns
+-------
+SchemeTraits
+
+Raises
+------
+ValueError
+    For an unknown name (the message lists the valid ones).
+)doc");
+}
+
 void bind_servo(py::module_& m) {
+  bind_schemes(m);
   py::class_<JointLimitAvoidance>(m, "JointLimitAvoidance",
                                   vs_doc(doc::JointLimitAvoidance::doc, std::string(R"doc(
 Parameters

@@ -15,6 +15,7 @@
 #include "visualservo/core/checks.hpp"
 #include "visualservo/simulation/photometric_simulation.hpp"
 #include "visualservo/simulation/servo_simulation.hpp"
+#include "scheme_docs.hpp"
 #include "vs_doc.hpp"
 
 namespace visualservo::bindings {
@@ -287,14 +288,9 @@ const std::string kSimulateSections = std::string(R"doc(
 Parameters
 ----------
 scheme : str
-    'ibvs' (image points; see `interaction`), 'ibvs_depth' (points with depth, eq. 4),
-    'points3d' (3D points, eq. 16), 'stereo_ibvs' (left and right image points),
-    'stereo_disparity' (eq. 12), 'pose_fp' (object pose in F_p, eqs. 21-32), 'pbvs' (classic
-    camera-pose PBVS, straight camera path), 'pbvs_object' (object pose in the camera frame,
-    eq. 29), '2.5d' (2 1/2 D visual servoing, Malis, Chaumette and Boudet 1999: image point and
-    log-depth of the target centroid, u theta of c*Rc).
-target : array_like, shape (n, 3)
-)doc") + vs_entry(doc::SimulationSetup::target) +
+    A scheme of the registry (`schemes`) with ``simulated``:
+)doc") + scheme_entries(true) + R"doc(target : array_like, shape (n, 3)
+)doc" + vs_entry(doc::SimulationSetup::target) +
                                       R"doc(cTo, cdTo : array_like, shape (4, 4)
     Initial and desired poses of the object in the controlled frame (camera, or the rig's
     cyclopean frame for stereo).

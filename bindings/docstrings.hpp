@@ -1600,7 +1600,7 @@ namespace Measurement {
 inline constexpr char doc[] = R"doc(One sample of the sensor, in the controlled frame c (the camera, or a stereo rig's
 cyclopean frame; docs/conventions.md). Which fields a scheme reads:
 
-- ibvs: pixels (n, 2) and depths (n,) (depths only enter L; for InteractionChoice::kDesired
+- ibvs: pixels (n, 2) and depths (n,) (depths only enter L; for interaction='desired'
   they are not used but must still be positive);
 - ibvs_depth, points3d (monocular): pixels and depths;
 - points3d with a stereo rig: points (n, 3);
@@ -1609,7 +1609,7 @@ cyclopean frame; docs/conventions.md). Which fields a scheme reads:
 - photometric: image (height x width of the camera, intensities) and cTo, the pose of the
   textured plane (its depth enters L).
 
-With ThreeDSource::kEstimated only the pixels (and right pixels) are needed: Servo fills the
+With three_d='estimated' only the pixels (and right pixels) are needed: Servo fills the
 3D part (depths, points, cTo) by POSIT or stereo triangulation.)doc";
 inline constexpr char pixels[] = R"doc(Pixels (n, 2) of the target points (left image for a stereo rig).)doc";
 inline constexpr char right[] = R"doc(Right-image pixels (n, 2) (stereo rig only).)doc";
@@ -1621,33 +1621,37 @@ inline constexpr char image[] = R"doc(The camera image (rows = height, cols = wi
 
 // cpp/include/visualservo/servo/scheme.hpp
 namespace Scheme {
-inline constexpr char doc[] = R"doc(kIbvs: image points, eq. (2). kIbvsDepth: points with depth, eq. (4). kPoints3d: 3D points,
-eq. (16). kStereoIbvs: left and right image points. kStereoDisparity: eq. (12).
-kPoseFp: object pose in the frame F_p, eqs. (21)-(32). kPbvs: classic camera-pose PBVS
-(straight camera path). kPbvsObject: object pose in the camera frame, eq. (29).
-kTwoAndHalfD: 2 1/2 D visual servoing (Malis, Chaumette and Boudet 1999): image point and
-log-depth of the target centroid and u theta of c*Rc (features/two_and_half_d_features.hpp).
-Issue 11 (features-a): kPolar: polar image points (rho, theta). kPartitioned: partitioned
-IBVS of Corke and Hutchinson 2001 (its partitioned law in Cartesian control; joint-space
-control applies the plain task law to its L and e). kMoments: discrete image moments of the
-points (Tahri and Chaumette 2005).)doc";
-inline constexpr char kLines[] = R"doc(kLines: the image lines (rho, theta) of the target polygon's edges (point i to i + 1,
-closed), LineFeatures. kEllipses: the image ellipses of the circles through consecutive
-point triples (0, 1, 2) and (1, 2, 3) (one circle for 3 points), EllipseFeatures.)doc";
-inline constexpr char kPhotometric[] = R"doc(kPhotometric: the image intensities themselves (Collewet and Marchand 2011,
-PhotometricFeatures on the pixels inside a 2-pixel border), measured as an image of a
-textured plane with the plane's pose cTo (its depth enters L); the law is Gauss-Newton,
-v = -lambda (L^t L)^-1 L^t e (simulate_photometric with mu = 0). Servo only: simulate and
-ServoSimulation sense points, simulate_photometric runs the closed loop on rendered images.)doc";
+inline constexpr char doc[] = R"doc(The servo schemes; each one's name, summary and traits are its entry of the registry
+below (EnumNames<Scheme>::table, bound as visualservo.schemes()). kPartitioned runs its
+partitioned law (Corke and Hutchinson 2001) in Cartesian and joint space; kPhotometric is
+Servo only (simulate_photometric runs the closed loop on rendered images).)doc";
 }  // namespace
-inline constexpr char scheme_name[] = R"doc("ibvs", "ibvs_depth", "points3d", "stereo_ibvs", "stereo_disparity", "pose_fp", "pbvs",
-"pbvs_object", "2.5d"; "polar", "partitioned", "moments" (features-a); "lines", "ellipses"
-(features-b).)doc";
+namespace MeasurementKind {
+inline constexpr char doc[] = R"doc(How a scheme's measurement is given (Measurement's fields): kPixelsAndDepths the pixels
+(n, 2) and depths (n,) of one camera (the 3D points (n, 3) with a rig); kStereoPixels the
+left and right pixels; kPose the pose cTo of the object; kImageAndPose an image and the
+plane's pose cTo.)doc";
+}  // namespace
+namespace SchemeTraits {
+inline constexpr char doc[] = R"doc(One scheme's entry in the registry: its name and what it needs. `monocular`: runs with one
+camera; `stereo`: runs with a stereo rig (the controlled frame is then its cyclopean frame;
+a scheme that is stereo only needs the rig); `pose`: its feature is
+a pose (it needs a pose estimate, not only pixels); `interaction`: takes the choice of where
+interaction matrices are evaluated; `needs_model`: its features need the camera (or rig)
+model, not only the measurement; `simulated`: simulate() and ServoSimulation run it (the
+others only through Servo); `measurement`: how its measurement is given; `summary`: one
+line for docstrings and listings.)doc";
+}  // namespace
+inline constexpr char scheme_traits[] = R"doc(The registry entry of `scheme`.)doc";
+inline constexpr char measurement_kind_name[] = R"doc(The name of a measurement kind ("pixels_and_depths", "stereo_pixels", "pose",
+"image_and_pose").)doc";
+inline constexpr char scheme_name[] = R"doc(The name of `scheme` (its registry entry's name).)doc";
 inline constexpr char scheme_from_name[] = R"doc(The scheme of a name; throws ValueError listing the valid names otherwise.)doc";
 inline constexpr char scheme_names[] = R"doc(The valid names, comma separated, for messages.)doc";
-inline constexpr char is_stereo[] = R"doc(True for the schemes that need a stereo rig.)doc";
-inline constexpr char is_pose_scheme[] = R"doc(True for the schemes whose feature is a pose (they need a pose estimate, not only pixels).)doc";
-inline constexpr char is_monocular_image_scheme[] = R"doc(True for the schemes measured by one camera's pixels (and depths) only: they need a camera.)doc";
+inline constexpr char is_stereo[] = R"doc(True for the schemes that need a stereo rig (the registry's `stereo`).)doc";
+inline constexpr char is_pose_scheme[] = R"doc(True for the schemes whose feature is a pose (the registry's `pose`).)doc";
+inline constexpr char is_monocular_image_scheme[] = R"doc(True for the schemes measured by one camera's pixels (and depths) only: they need a camera
+(points3d, lines and ellipses run with a rig as well; the pose schemes need only a pose).)doc";
 
 // cpp/include/visualservo/servo/servo.hpp
 namespace ServoOutput {
@@ -1664,7 +1668,7 @@ inline constexpr char qdot[] = R"doc(Joint velocities (n,) when a robot Jacobian
 qdot = -lambda (L cVe eJe)^+ e + P g (A and b of the partitioned and photometric laws in
 place of L and e), and the secondary part P g alone.)doc";
 inline constexpr char qdot_secondary[] = R"doc(The projected secondary part P g of qdot (n,), else None.)doc";
-inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).)doc";
+inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (projector='norm'; 0 otherwise).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
 }  // namespace
 namespace Servo {
@@ -1676,7 +1680,7 @@ The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the clos
 inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
 partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
 form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
-(Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+(configuration='eye_to_hand', set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
 end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
 the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
 -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
@@ -1684,7 +1688,7 @@ in place of L and e where the scheme's law has them, so that the camera twist of
 independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
 joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
 velocities produce. The twist saturation applies to the Cartesian law only. With
-ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
+three_d='estimated' the 3D part of each measurement (depths, 3D points, pose) is estimated
 from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
 status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
 non-positive depths, update before a desired state) throws ValueError naming the
@@ -1695,18 +1699,18 @@ Pixels are given as the image shows them: with a model camera that has lens dist
 features, which work on undistorted pixels; without distortion they are used as given.
 
 Per update there is no heap allocation once the first update has sized the workspaces
-(ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).)doc";
+(three_d='true' or POSIT; the stereo rigid fit allocates small temporaries).)doc";
 inline constexpr char ctor[] = R"doc(Validates the model and options (ValueError naming the field).)doc";
 inline constexpr char set_desired_pose[] = R"doc(s* from the desired pose cdTo of the object in the desired controlled frame, measured
 through the models (the target model is required; every point must be in front of the
 camera).)doc";
 inline constexpr char set_desired_measurement[] = R"doc(s* taught by showing: the measurement at the goal (its 3D part estimated from the pixels
-with ThreeDSource::kEstimated; ValueError naming "measurement" if that fails).)doc";
+with three_d='estimated'; ValueError naming "measurement" if that fails).)doc";
 inline constexpr char set_desired_measurement_with_3d[] = R"doc(s* from a measurement whose 3D part is used as given, whatever the ThreeDSource.)doc";
 inline constexpr char estimate_3d[] = R"doc(Fills the 3D part (points, depths, cTo) of `m` from its pixels, by POSIT (model camera)
 or the rig (triangulation and rigid fit). False if the estimate failed or put a point at
 or behind the camera. Requires the target model (n >= 4).)doc";
-inline constexpr char update[] = R"doc(One control sample at time t (s; NaN: none). With ThreeDSource::kEstimated the 3D part of
+inline constexpr char update[] = R"doc(One control sample at time t (s; NaN: none). With three_d='estimated' the 3D part of
 `m` is estimated from its pixels first (a failure is the status kEstimationFailed).)doc";
 inline constexpr char update_with_3d[] = R"doc(One control sample whose 3D part is used as given (simulate() uses it to hold the 3D data
 between samples of a slower 3D rate).)doc";
@@ -1772,7 +1776,7 @@ h(q) = 1/2 sum_i (q_i - u_i)^2 [q_i > u_i] + (q_i - l_i)^2 [q_i < l_i] is zero i
 of the range and grows near the limits; the secondary joint velocity g = -gain grad h is
 projected in the null space of the main task (Projector) and added to it. With the classical
 projector it acts only where the task leaves free joints (never with 6 independent features
-on 6 joints); with Projector::kNorm (Marey and Chaumette 2010) it has n - 1 free directions.)doc";
+on 6 joints); with projector='norm' (Marey and Chaumette 2010) it has n - 1 free directions.)doc";
 inline constexpr char activation[] = R"doc(Fraction rho of each joint's range, at each end, where the cost is active, (0, 0.5).)doc";
 inline constexpr char gain[] = R"doc(kappa (1/s) of g = -kappa grad h, > 0.)doc";
 }  // namespace
@@ -1784,7 +1788,7 @@ inline constexpr char camera[] = R"doc(The monocular camera (monocular schemes; 
 rig unless a camera is given).)doc";
 inline constexpr char rig[] = R"doc(The stereo rig (stereo schemes).)doc";
 inline constexpr char target[] = R"doc(Target points (n, 3) in the object frame, metres: needed by set_desired_pose and by
-ThreeDSource::kEstimated (n >= 4); may be empty otherwise.)doc";
+three_d='estimated' (n >= 4); may be empty otherwise.)doc";
 inline constexpr char eTc[] = R"doc(Pose of the controlled frame in the end-effector frame (eye-in-hand).)doc";
 inline constexpr char configuration[] = R"doc(Eye-in-hand or eye-to-hand.)doc";
 inline constexpr char bTc[] = R"doc(Pose of the fixed camera (controlled frame) in the robot base frame (eye-to-hand).)doc";
@@ -1815,7 +1819,7 @@ inline constexpr char validate_servo_options[] = R"doc(Throws ValueError, naming
 inline constexpr char servo_uses_rig[] = R"doc(True if the servo of `options` measures with the model's rig: stereo schemes, or no camera.)doc";
 inline constexpr char validate_servo_model[] = R"doc(Throws ValueError, naming the field, if the model cannot serve the scheme: no
 camera or rig, a stereo scheme without a rig, a non-finite target, fewer than 4 target points
-for ThreeDSource::kEstimated, a non-rigid eTc.)doc";
+for three_d='estimated', a non-rigid eTc.)doc";
 
 // cpp/include/visualservo/servo/servo_status.hpp
 namespace ServoStatus {
@@ -1912,7 +1916,7 @@ a measurement that noise or quantization made non-finite (the true pixels are re
 a non-finite L or twist (Servo status non_finite), a step whose pose overflows (the last
 finite state is kept).
 Per step there is no heap allocation once the first step has sized the workspaces (with
-ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
+three_d='true' or POSIT; the stereo rigid fit allocates small temporaries), except
 that the history, reserved for 4096 samples, grows (doubling) in longer runs.)doc";
 inline constexpr char ctor[] = R"doc(Validates the setup and options (ValueError naming the field) and prepares the
 desired features from the desired pose.)doc";
@@ -2043,7 +2047,7 @@ inline constexpr char eTc[] = R"doc(Pose of the controlled frame in the end-effe
 believes (default: the true one).)doc";
 inline constexpr char controller_target[] = R"doc(The target model the controller believes in (model error), same number of points as
 `target`; default: the true one. It acts where the model is used: the 3D estimates of
-ThreeDSource::kEstimated (POSIT, the rigid fit of the rig).)doc";
+three_d='estimated' (POSIT, the rigid fit of the rig).)doc";
 inline constexpr char eTo[] = R"doc(Eye-to-hand: pose of the object in the end-effector frame.)doc";
 }  // namespace
 inline constexpr char kMaxHistoryBytes[] = R"doc(Throws ValueError, naming the field, if the setup cannot run the scheme of

@@ -297,9 +297,38 @@ _BARS = re.compile(
 _TRAILING_UNDERSCORE = re.compile(r"(?<![`\w])(\w+_)(?=$|[\s.,;:!?)\]}'\"/-])")
 
 
+_ENUM_BLOCK = re.compile(r"struct EnumNames<(\w+)>\s*\{(.*?)\n\};", re.S)
+_ENUM_ARGUMENT = re.compile(r'argument = "(\w+)"')
+_ENUM_ENTRY = re.compile(r'\{\s*(\w+)::(k\w+),\s*"([^"]+)"')
+
+
+def _enum_python_names() -> dict[str, str]:
+    """'ThreeDSource::kEstimated' -> "three_d='estimated'": every value of the EnumNames tables
+    (core/enum_names.hpp), as a Python caller writes it (the argument and the name)."""
+    names: dict[str, str] = {}
+    for path in sorted(HEADERS.rglob("*.hpp")):
+        for block in _ENUM_BLOCK.finditer(path.read_text()):
+            argument = _ENUM_ARGUMENT.search(block.group(2))
+            for enum, value, name in _ENUM_ENTRY.findall(block.group(2)):
+                if enum == block.group(1):
+                    names[f"{enum}::{value}"] = (
+                        f"{argument.group(1)}='{name}'" if argument else f"'{name}'"
+                    )
+    return names
+
+
+_ENUM_NAMES: dict[str, str] | None = None
+_CPP_ENUMERATOR = re.compile(r"\b[A-Z]\w*::k[A-Z]\w*\b")
+
+
 def _python_wording(text: str) -> str:
+    global _ENUM_NAMES
+    if _ENUM_NAMES is None:
+        _ENUM_NAMES = _enum_python_names()
     for pattern, replacement in PYTHON_WORDING:
         text = pattern.sub(replacement, text)
+    # C++ enumerators read as the Python names that select them.
+    text = _CPP_ENUMERATOR.sub(lambda m: _ENUM_NAMES.get(m.group(0), m.group(0)), text)
     text = _BARS.sub(lambda m: f"``|{m.group(1)}|{m.group(2) or ''}``", text)
     return _TRAILING_UNDERSCORE.sub(r"``\1``", text)
 

@@ -31,17 +31,8 @@ except ImportError:
 # The issue-11 families against 4-point image points (2 lines, 1 ellipse): see _bench_features.
 issue11_control_ratios = _bench_features.control_ratios
 
-SCHEMES = (
-    "ibvs",
-    "ibvs_depth",
-    "points3d",
-    "pose_fp",
-    "pbvs",
-    "pbvs_object",
-    "2.5d",
-    "stereo_ibvs",
-    "stereo_disparity",
-    # features-a (issue 11, items 1-3)
+#: The schemes `simulate` runs, from the registry (`visualservo.schemes`).
+SCHEMES = tuple(t.name for t in core.schemes() if t.simulated)
     "polar",
     "partitioned",
     "moments",
@@ -65,7 +56,7 @@ def _target(n_points: int) -> np.ndarray:
 
 
 def _task(scheme: str, n_points: int, iterations: int) -> tuple:
-    stereo = scheme.startswith("stereo")
+    stereo = not core.scheme(scheme).monocular
     dt = 0.04
     kwargs = dict(
         dt=dt,
@@ -95,6 +86,17 @@ def loop_iteration_us(
     return 1e6 * _best(lambda: core.simulate(*args, **kwargs), repeats) / iterations
 
 
+#: The feature classes the Python control path times directly (the other schemes run through
+#: their Servo).
+_FEATURE_CLASSES = {
+    "ibvs": core.ImagePointFeatures,
+    "ibvs_depth": core.PointsWithDepthFeatures,
+    "points3d": core.Points3DFeatures,
+    "stereo_ibvs": core.StereoImagePointFeatures,
+    "stereo_disparity": core.StereoDisparityFeatures,
+}
+
+
 def _control_path(scheme: str, n_points: int):
     """A feature family, a control law and two alternating measurements for `scheme`."""
     camera = core.Camera(800.0, 800.0, 320.0, 240.0, width=640, height=480)
@@ -113,31 +115,22 @@ def _control_path(scheme: str, n_points: int):
         "pbvs": core.PbvsCameraPoseFeatures,
         "pbvs_object": core.PbvsObjectPoseFeatures,
     }
-    if scheme == "2.5d":  # no feature class of its own in Python: its Servo, same path
+    if scheme not in pose_features and scheme not in _FEATURE_CLASSES:
+        # No feature class of its own in Python (2.5d, the issue-11 families): its Servo, the
+        # same path.
         servo = core.Servo(scheme, camera=camera, target=model, gain=0.5)
         servo.set_desired_pose(dTo)
-        return servo, None, [(T,) for T in poses], None
-    if scheme in ("polar", "partitioned", "moments", "lines", "ellipses"):  # through their Servo
-        servo = core.Servo(scheme, camera=camera, target=model, gain=0.5)
-        servo.set_desired_pose(dTo)
+        if core.scheme(scheme).measurement == "pose":
+            return servo, None, [(T,) for T in poses], None
         return servo, None, [((camera.project(p), p[:, 2].copy()),) for p in points], None
     if scheme in pose_features:
         f = pose_features[scheme](dTo)
         return f, law, [(T,) for T in poses], True
-    if scheme.startswith("stereo"):
-        cls = (
-            core.StereoImagePointFeatures
-            if scheme == "stereo_ibvs"
-            else core.StereoDisparityFeatures
-        )
+    cls = _FEATURE_CLASSES[scheme]
+    if core.scheme(scheme).measurement == "stereo_pixels":
         f = cls(rig)
         measurements = [rig.project(p) for p in points]
     else:
-        cls = {
-            "ibvs": core.ImagePointFeatures,
-            "ibvs_depth": core.PointsWithDepthFeatures,
-            "points3d": core.Points3DFeatures,
-        }[scheme]
         f = cls(camera)
         measurements = [(camera.project(p), p[:, 2].copy()) for p in points]
     f.set_desired_from_points(core.transform_points(dTo, model))
@@ -198,7 +191,7 @@ def servo_update_us(scheme: str = "ibvs", iterations: int = 2000, repeats: int =
     servo.set_desired_pose(cdTo)
     points = core.transform_points(cTo, target)
     measurement = (camera.project(points), points[:, 2])
-    if scheme in ("pose_fp", "pbvs", "pbvs_object", "2.5d"):
+    if core.scheme(scheme).pose:
         measurement = cTo
 
     def updates():

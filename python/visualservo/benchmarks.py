@@ -115,26 +115,18 @@ def parse_scheme(name: str) -> tuple:
         raise ValueError(f"scheme: unknown scheme '{name}'; valid: {', '.join(valid)}")
     if not choice:
         return base, {}
-    if base not in ("ibvs", "stereo_ibvs") or choice not in ("current", "desired", "mean"):
+    takes = [t.name for t in core.schemes() if t.simulated and t.interaction]
+    if base not in takes or choice not in ("current", "desired", "mean"):
         raise ValueError(
-            f"scheme: '{name}': only ibvs and stereo_ibvs take ':current', ':desired' or ':mean'"
+            f"scheme: '{name}': only {', '.join(takes)} take ':current', ':desired' or ':mean'"
         )
     return base, {"interaction": choice}
 
 
 def core_scheme_names() -> tuple:
-    """The scheme names of `visualservo.simulate`."""
-    return (
-        "ibvs",
-        "ibvs_depth",
-        "points3d",
-        "stereo_ibvs",
-        "stereo_disparity",
-        "pose_fp",
-        "pbvs",
-        "pbvs_object",
-        "moments",
-    )
+    """The scheme names of `visualservo.simulate`: the registry's (`visualservo.schemes`)
+    schemes with ``simulated``, in its order."""
+    return tuple(t.name for t in core.schemes() if t.simulated)
 
 
 @dataclass(frozen=True)
@@ -238,7 +230,7 @@ class BenchmarkTask:
         kwargs = dict(DEFAULT_OPTIONS)
         kwargs.update(extra)
         kwargs.update(options)
-        if base.startswith("stereo") or self.sensor == "rig":
+        if not core.scheme(base).monocular or self.sensor == "rig":
             kwargs["rig"] = self.rig()
         else:
             kwargs["camera"] = self.camera

@@ -565,7 +565,7 @@ class Campaign:
             if p.kind.startswith("hand_eye") and all(t.robot == "free" for t in self.tasks):
                 where.fail(key, "a hand-eye error needs a task with a robot (robot = 'gantry')")
             if p.kind == "stereo_baseline" and not any(
-                benchmarks.parse_scheme(s)[0].startswith("stereo") for s in self.schemes
+                core.scheme(benchmarks.parse_scheme(s)[0]).stereo for s in self.schemes
             ):
                 where.fail(key, "a baseline error needs a stereo scheme")
 

@@ -33,331 +33,11 @@
 #include "visualservo/geometry/rotation.hpp"
 #include "visualservo/geometry/targets.hpp"
 #include "visualservo/geometry/twist_transform.hpp"
+#include "visualservo/servo/task_feature.hpp"
 
 namespace visualservo {
 
-/// The features of one scheme, fed from a Measurement (the fields of measurement.hpp).
-class Servo::Task {
- public:
-  virtual ~Task() = default;
-  virtual void set_desired(const Measurement& d) = 0;
-  virtual void update(const Measurement& m) = 0;
-  /// The feature family (valid once set_desired was called).
-  virtual const FeatureBase* features() const = 0;
-  /// The closed-form inverse of L (pose schemes), else nullptr.
-  virtual const Matrix6d* interaction_matrix_inverse() const { return nullptr; }
-  /// A scheme whose law is v = -lambda A^+ b with a task matrix A and vector b other than L
-  /// and e (the partitioned law): A, else nullptr (then the law uses L and e).
-  virtual const InteractionMatrix* control_matrix() const { return nullptr; }
-  virtual const Eigen::VectorXd* control_error() const { return nullptr; }
-  /// True if A is of the partitioned law's block form (ControlLaw::compute_partitioned).
-  virtual bool partitioned_law() const { return false; }
-};
-
 namespace {
-
-// Features measured from pixels and depths (image points, points with depth, 3D points).
-template <class Features>
-class PixelDepthTask final : public Servo::Task {
- public:
-  template <class... Args>
-  explicit PixelDepthTask(Args&&... args) : f_(std::forward<Args>(args)...) {}
-  void set_desired(const Measurement& d) override { f_.set_desired(d.pixels, d.depths); }
-  void update(const Measurement& m) override { f_.update(m.pixels, m.depths); }
-  const FeatureBase* features() const override { return &f_; }
-
- private:
-  Features f_;
-};
-
-// 3D points triangulated by a stereo rig.
-class StereoPointsTask final : public Servo::Task {
- public:
-  explicit StereoPointsTask(const Camera& camera) : f_(camera) {}
-  void set_desired(const Measurement& d) override { f_.set_desired_from_points(d.points); }
-  void update(const Measurement& m) override { f_.update_from_points(m.points); }
-  const FeatureBase* features() const override { return &f_; }
-
- private:
-  Points3DFeatures f_;
-};
-
-// Features measured from left and right pixels.
-template <class Features>
-class StereoPixelTask final : public Servo::Task {
- public:
-  template <class... Args>
-  explicit StereoPixelTask(Args&&... args) : f_(std::forward<Args>(args)...) {}
-  void set_desired(const Measurement& d) override { f_.set_desired(d.pixels, d.right); }
-  void update(const Measurement& m) override { f_.update(m.pixels, m.right); }
-  const FeatureBase* features() const override { return &f_; }
-
- private:
-  Features f_;
-};
-
-// Pose features with their closed-form inverse interaction matrix, eq. (72).
-template <class Features>
-class PoseTask final : public Servo::Task {
- public:
-  void set_desired(const Measurement& d) override { f_.emplace(d.cTo); }
-  void update(const Measurement& m) override { f_->update(m.cTo); }
-  const FeatureBase* features() const override { return f_ ? &*f_ : nullptr; }
-  const Matrix6d* interaction_matrix_inverse() const override {
-    return &f_->interaction_matrix_inverse();
-  }
-
- private:
-  std::optional<Features> f_;
-};
-
-// 2 1/2 D: the reference point is the centroid of the target model (the origin without one).
-class TwoAndHalfDTask final : public Servo::Task {
- public:
-  explicit TwoAndHalfDTask(const Eigen::Vector3d& reference_o) : reference_o_(reference_o) {}
-  void set_desired(const Measurement& d) override { f_.emplace(d.cTo, reference_o_); }
-  void update(const Measurement& m) override { f_->update(m.cTo); }
-  const FeatureBase* features() const override { return f_ ? &*f_ : nullptr; }
-  const Matrix6d* interaction_matrix_inverse() const override {
-    return &f_->interaction_matrix_inverse();
-  }
-
- private:
-  Eigen::Vector3d reference_o_;
-  std::optional<TwoAndHalfDFeatures> f_;
-};
-
-// features-a: partitioned IBVS, its law on control_matrix() / control_error().
-class PartitionedTask final : public Servo::Task {
- public:
-  explicit PartitionedTask(const Camera& camera) : f_(camera) {}
-  void set_desired(const Measurement& d) override { f_.set_desired(d.pixels, d.depths); }
-  void update(const Measurement& m) override { f_.update(m.pixels, m.depths); }
-  const FeatureBase* features() const override { return &f_; }
-  const InteractionMatrix* control_matrix() const override { return &f_.control_matrix(); }
-  const Eigen::VectorXd* control_error() const override { return &f_.control_error(); }
-  bool partitioned_law() const override { return true; }
-
- private:
-  PartitionedIbvsFeatures f_;
-};
-
-// --- features-b (issue 11): lines and ellipses of the target points ---
-
-// The 3D points of a measurement in the controlled frame: back-projected from the measured
-// pixels and depths (monocular), or the measured points (rig). No allocation once sized.
-void measured_points(const Measurement& m, const Camera& camera, bool uses_rig, Points3& out) {
-  if (uses_rig) {
-    out = m.points;
-    return;
-  }
-  if (out.rows() != m.pixels.rows()) out.resize(m.pixels.rows(), 3);
-  for (Eigen::Index i = 0; i < m.pixels.rows(); ++i) {
-    const double y = (m.pixels(i, 1) - camera.cy()) / camera.fy();
-    const double x = (m.pixels(i, 0) - camera.cx() - camera.skew() * y) / camera.fx();
-    const double Z = m.depths(i);
-    out.row(i) << x * Z, y * Z, Z;
-  }
-}
-
-// Image lines of the target polygon's edges (point i to point i + 1, closed).
-class LineTask final : public Servo::Task {
- public:
-  LineTask(const Camera& camera, InteractionChoice choice, bool uses_rig)
-      : camera_(camera), uses_rig_(uses_rig), f_(choice) {}
-  void set_desired(const Measurement& d) override {
-    points(d);
-    f_.set_desired_from_lines(lines_);
-  }
-  void update(const Measurement& m) override {
-    points(m);
-    if (m.depths.size() != lines_.rows() && !uses_rig_) {
-      fail_argument("depths", "must have one depth per target point");
-    }
-    if (!try_project_lines(lines_, rt_, planes_)) {
-      fail_degenerate("pixels, depths",
-                      "an edge of the target passes through the optical centre: its image is a "
-                      "point, not a line");
-    }
-    f_.update(rt_, planes_);
-  }
-  const FeatureBase* features() const override { return &f_; }
-
- private:
-  void points(const Measurement& m) {
-    require_all_finite(m.pixels, "pixels");
-    if (!uses_rig_) require_positive_depths(m.depths, "depths");
-    if (!uses_rig_ && m.depths.size() != m.pixels.rows()) {
-      fail_argument("depths", "must have one depth per pixel");
-    }
-    measured_points(m, camera_, uses_rig_, p_);
-    const Eigen::Index n = p_.rows();
-    if (lines_.rows() != n) lines_.resize(n, 6);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      lines_.row(i) << p_.row(i), p_.row((i + 1) % n);
-    }
-  }
-  Camera camera_;
-  bool uses_rig_;
-  LineFeatures f_;
-  Points3 p_;
-  Lines3 lines_;
-  Points2 rt_;
-  Planes4 planes_;
-};
-
-// Image ellipses of the circles through the point triples (0, 1, 2) and (1, 2, 3).
-class EllipseTask final : public Servo::Task {
- public:
-  EllipseTask(const Camera& camera, InteractionChoice choice, bool uses_rig)
-      : camera_(camera), uses_rig_(uses_rig), f_(choice) {}
-  void set_desired(const Measurement& d) override {
-    if (!circles(d)) fail_argument("measurement", "three consecutive target points are collinear");
-    f_.set_desired_from_circles(circles_);
-  }
-  void update(const Measurement& m) override {
-    if (!circles(m)) {
-      fail_degenerate("pixels", "three consecutive target points are collinear: no circle");
-    }
-    if (!try_project_circles(circles_, ellipses_, planes_)) {
-      fail_degenerate("pixels, depths", "a circle of the target is seen edge-on");
-    }
-    f_.update(ellipses_, planes_);  // nearly edge-on: DegenerateFeature too
-  }
-  const FeatureBase* features() const override { return &f_; }
-
- private:
-  bool circles(const Measurement& m) {
-    require_all_finite(m.pixels, "pixels");
-    if (!uses_rig_) require_positive_depths(m.depths, "depths");
-    if (!uses_rig_ && m.depths.size() != m.pixels.rows()) {
-      fail_argument("depths", "must have one depth per pixel");
-    }
-    measured_points(m, camera_, uses_rig_, p_);
-    const Eigen::Index k = std::min<Eigen::Index>(2, p_.rows() - 2);
-    if (k < 1) fail_argument("pixels", "the ellipses scheme needs at least 3 points");
-    if (circles_.rows() != k) circles_.resize(k, 7);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      Eigen::Matrix<double, 1, 7> c;
-      if (!try_circumcircle(p_.row(i).transpose(), p_.row(i + 1).transpose(),
-                            p_.row(i + 2).transpose(), c)) {
-        return false;
-      }
-      circles_.row(i) = c;
-    }
-    return true;
-  }
-  Camera camera_;
-  bool uses_rig_;
-  EllipseFeatures f_;
-  Points3 p_;
-  Circles3 circles_;
-  Ellipses ellipses_;
-  InverseDepthPlanes planes_;
-};
-
-// --- end features-b ---
-
-// Photometric servoing (Collewet and Marchand 2011): s = the image, L from its gradient and the
-// plane's depth (from the measured cTo). The law v = -lambda H^-1 L^t e (H = L^t L, their eq. 18
-// with mu = 0) through the control-matrix mechanism: A = U with U^t U = H (Cholesky) and
-// b = U^-t L^t e, so that A^+ b = H^-1 L^t e exactly and A's condition number is that of L.
-class PhotometricTask final : public Servo::Task {
- public:
-  PhotometricTask(const Camera& camera, InteractionChoice choice,
-                  const std::optional<TexturedPlane>& plane)
-      : camera_(camera), plane_(plane), f_(camera, 2, choice) {}
-  void set_desired(const Measurement& d) override {
-    if (d.image.size() == 0) {
-      if (!plane_) {
-        fail_argument("plane",
-                      "set_desired_pose of the photometric scheme renders the desired "
-                      "image: give the textured plane (or show the desired image)");
-      }
-      f_.set_desired(plane_->render(camera_, d.cTo), TexturedPlane::inverse_depth_plane(d.cTo));
-    } else {
-      f_.set_desired(d.image, plane_of(d.cTo, "cTo"));
-    }
-    A_.setZero(6, 6);
-    b_.setZero(6);
-  }
-  void update(const Measurement& m) override {
-    f_.update(m.image, plane_of(m.cTo, "cTo"));
-    llt_.compute(f_.normal_matrix());
-    if (llt_.info() != Eigen::Success) {
-      fail_degenerate("image", "the photometric normal matrix L^t L is singular");
-    }
-    A_ = llt_.matrixU();
-    Vector6d b = f_.projected_error();
-    llt_.matrixU().transpose().solveInPlace(b);
-    b_ = b;
-  }
-  const FeatureBase* features() const override { return &f_; }
-  const InteractionMatrix* control_matrix() const override { return &A_; }
-  const Eigen::VectorXd* control_error() const override { return &b_; }
-
- private:
-  // (A, B, C) with 1/Z = A x + B y + C of the plane z_o = 0 at the pose cTo; the optical centre
-  // must not lie in it.
-  static Eigen::Vector3d plane_of(const Pose& cTo, const char* name) {
-    require_finite(cTo.matrix(), name);
-    const Eigen::Vector3d n = cTo.linear().col(2);
-    const double d = n.dot(cTo.translation());
-    if (!(std::abs(d) > 1e-12)) fail_degenerate(name, "the optical centre lies in the plane");
-    return n / d;
-  }
-  Camera camera_;
-  std::optional<TexturedPlane> plane_;
-  PhotometricFeatures f_;
-  Eigen::LLT<Matrix6d> llt_;
-  InteractionMatrix A_;
-  Eigen::VectorXd b_;
-};
-
-std::unique_ptr<Servo::Task> make_task(Scheme scheme, InteractionChoice interaction,
-                                       const Camera& camera, const std::optional<StereoRig>& rig,
-                                       bool uses_rig, const Points3& target,
-                                       const std::optional<TexturedPlane>& plane) {
-  switch (scheme) {
-    case Scheme::kIbvs:
-      return std::make_unique<PixelDepthTask<ImagePointFeatures>>(camera, interaction);
-    case Scheme::kIbvsDepth:
-      return std::make_unique<PixelDepthTask<PointsWithDepthFeatures>>(camera);
-    case Scheme::kPoints3d:
-      if (uses_rig) return std::make_unique<StereoPointsTask>(camera);
-      return std::make_unique<PixelDepthTask<Points3DFeatures>>(camera);
-    case Scheme::kStereoIbvs:
-      return std::make_unique<StereoPixelTask<StereoImagePointFeatures>>(*rig, interaction);
-    case Scheme::kStereoDisparity:
-      return std::make_unique<StereoPixelTask<StereoDisparityFeatures>>(*rig);
-    case Scheme::kPoseFp:
-      return std::make_unique<PoseTask<PoseFpFeatures>>();
-    case Scheme::kPbvs:
-      return std::make_unique<PoseTask<PbvsCameraPoseFeatures>>();
-    case Scheme::kPbvsObject:
-      return std::make_unique<PoseTask<PbvsObjectPoseFeatures>>();
-    case Scheme::kTwoAndHalfD:
-      return std::make_unique<TwoAndHalfDTask>(
-          target.rows() > 0 ? Eigen::Vector3d(target.colwise().mean().transpose())
-                            : Eigen::Vector3d::Zero());
-    // features-a (issue 11, items 1-3)
-    case Scheme::kPolar:
-      return std::make_unique<PixelDepthTask<PolarPointFeatures>>(camera, interaction);
-    case Scheme::kPartitioned:
-      return std::make_unique<PartitionedTask>(camera);
-    case Scheme::kMoments:
-      return std::make_unique<PixelDepthTask<PointMomentFeatures>>(camera);
-    // --- features-b ---
-    case Scheme::kLines:
-      return std::make_unique<LineTask>(camera, interaction, uses_rig);
-    case Scheme::kEllipses:
-      return std::make_unique<EllipseTask>(camera, interaction, uses_rig);
-      // --- end features-b ---
-    case Scheme::kPhotometric:
-      return std::make_unique<PhotometricTask>(camera, interaction, plane);
-  }
-  return nullptr;
-}
 
 const Camera& controlled_camera(const ServoModel& model, const ServoOptions& options) {
   validate_servo_options(options);
@@ -398,8 +78,8 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
       camera_(controlled_camera(model, options)),
       law_(options.gain, options.singular_threshold, options.condition_limit) {
   uses_rig_ = servo_uses_rig(model_, options_);
-  task_ = make_task(options_.scheme, options_.interaction, camera_, model_.rig, uses_rig_,
-                    model_.target, model_.plane);
+  task_ = make_scheme_feature(options_.scheme, options_.interaction, camera_, model_.rig,
+                              uses_rig_, model_.target, model_.plane);
   if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
     estimator_ = std::make_unique<Estimator>(model_.target);
     estimator_->options.refine = options_.refine_pose;
@@ -408,6 +88,109 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
   law_.set_eTc(model_.eTc);
   V_ce_ = twist_transform(inverse(model_.eTc));
   V_ec_eth_ = Matrix6d::Identity();
+}
+
+namespace {
+// The scheme a feature stack is validated as: one that runs with a camera or a rig and has
+// no checks of its own.
+ServoOptions stack_options(const ServoOptions& options) {
+  ServoOptions o = options;
+  o.scheme = Scheme::kPoints3d;
+  return o;
+}
+}  // namespace
+
+Servo::Servo(const ServoModel& model, const ServoOptions& options, FeatureStack features)
+    : model_(model),
+      options_(stack_options(options)),
+      camera_(controlled_camera(model, options_)),
+      law_(options.gain, options.singular_threshold, options.condition_limit) {
+  if (features.size() == 0) fail_argument("features", "a task needs at least one feature");
+  uses_rig_ = !model_.camera;
+  stacked_ = true;
+  task_ = std::make_unique<FeatureStack>(std::move(features));
+  if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
+    estimator_ = std::make_unique<Estimator>(model_.target);
+    estimator_->options.refine = options_.refine_pose;
+  }
+  law_.set_saturation(options_.max_linear_speed, options_.max_angular_speed);
+  law_.set_eTc(model_.eTc);
+  V_ce_ = twist_transform(inverse(model_.eTc));
+  V_ec_eth_ = Matrix6d::Identity();
+}
+
+const FeatureStack& Servo::feature_stack() const {
+  if (!stacked_) fail_argument("features", "this servo runs a named scheme, not a stack");
+  return static_cast<const FeatureStack&>(*task_);
+}
+
+void Servo::set_controlled_dof(const std::array<bool, 6>& dof) {
+  int count = 0;
+  for (bool b : dof) count += b ? 1 : 0;
+  if (count == 0) fail_argument("dof", "the task must control at least one camera DoF");
+  dof_ = dof;
+  all_dof_ = count == 6;
+}
+
+void Servo::masked_law(const FeatureBase& f, double t) {
+  // v_k = -lambda (L S)^+ e on the controlled columns; the others zero.
+  const InteractionMatrix& L = f.interaction_matrix();
+  const Eigen::VectorXd& e = f.error();
+  Eigen::Index k = 0;
+  for (bool b : dof_) k += b ? 1 : 0;
+  if (J_dof_.rows() != L.rows() || J_dof_.cols() != k) J_dof_.resize(L.rows(), k);
+  for (Eigen::Index c = 0, j = 0; c < 6; ++c) {
+    if (dof_[c]) J_dof_.col(j++) = L.col(c);
+  }
+  const double error_norm = e.norm();
+  output_.error_norm = error_norm;
+  svd_dof_.compute(J_dof_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sigma = svd_dof_.singularValues();
+  const Eigen::Index n = sigma.size();
+  const Eigen::Index full = std::min<Eigen::Index>(n, k);
+  int rank = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (sigma(i) > options_.singular_threshold * sigma(0) && sigma(i) > 0.0) ++rank;
+  }
+  const double condition =
+      sigma(full - 1) > 0.0 ? sigma(0) / sigma(full - 1) : std::numeric_limits<double>::infinity();
+  const double lambda = options_.gain.value(error_norm);
+  output_.gain = lambda;
+  output_.rank = rank;
+  output_.condition_number = condition;
+  output_.control_status = rank < full                            ? ControlStatus::kSingular
+                           : condition > options_.condition_limit ? ControlStatus::kIllConditioned
+                                                                  : ControlStatus::kOk;
+  if (rank < full || condition > options_.condition_limit) {
+    fail(ServoStatus::kSingular, t);
+    return;
+  }
+  u_dof_.noalias() = svd_dof_.matrixU().transpose() * e;
+  for (Eigen::Index i = 0; i < n; ++i) u_dof_(i) = i < rank ? u_dof_(i) / sigma(i) : 0.0;
+  Twist twist = Twist::Zero();
+  {
+    Eigen::Index j = 0;
+    for (Eigen::Index c = 0; c < 6; ++c) {
+      if (dof_[c]) twist(c) = -lambda * svd_dof_.matrixV().row(j++).dot(u_dof_);
+    }
+  }
+  double scale = 1.0;
+  const double vn = twist.head<3>().norm(), wn = twist.tail<3>().norm();
+  if (vn > options_.max_linear_speed) scale = std::min(scale, options_.max_linear_speed / vn);
+  if (wn > options_.max_angular_speed) scale = std::min(scale, options_.max_angular_speed / wn);
+  twist *= scale;
+  output_.saturation_scale = scale;
+  if (!twist.allFinite()) {
+    fail(ServoStatus::kNonFinite, t);
+    return;
+  }
+  output_.status = ServoStatus::kOk;
+  output_.twist = twist;
+  if (model_.configuration == Configuration::kEyeToHand) {
+    output_.twist_e.noalias() = -V_ec_eth_ * twist;
+  } else {
+    output_.twist_e.noalias() = twist_transform(model_.eTc) * twist;
+  }
 }
 
 Servo::~Servo() = default;
@@ -453,7 +236,7 @@ bool Servo::estimate_3d(Measurement& m) {
 void Servo::set_desired_pose(const Pose& cdTo) {
   require_finite(cdTo.matrix(), "cdTo");
   require_rotation(cdTo.linear(), "cdTo");
-  if (options_.scheme == Scheme::kPhotometric) {  // the desired image rendered of the plane
+  if (!stacked_ && options_.scheme == Scheme::kPhotometric) {  // the desired image rendered
     Measurement d;
     d.cTo = cdTo;
     set_desired_measurement_with_3d(d);
@@ -772,7 +555,10 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
   copy_same_size(f.error(), output_.error);
   copy_same_size(f.interaction_matrix(), output_.interaction_matrix);
   if (first_error_norm_ < 0.0) first_error_norm_ = f.error().norm();
-  if (joint_space_) {
+  if (!all_dof_) {
+    if (joint_space_) fail_argument("dof", "a DoF mask applies to the Cartesian law only");
+    masked_law(f, t);
+  } else if (joint_space_) {
     joint_law(f);
   } else {
     const Matrix6d* L_inverse = task_->interaction_matrix_inverse();
@@ -853,7 +639,12 @@ Eigen::Index Servo::feature_dimension() const {
 
 std::string Servo::repr() const {
   std::ostringstream os;
-  os << "Servo(scheme='" << scheme_name(options_.scheme) << "', gain=" << law_.gain().repr()
+  if (stacked_) {
+    os << "Servo(features='" << task_->name() << "'";
+  } else {
+    os << "Servo(scheme='" << scheme_name(options_.scheme) << "'";
+  }
+  os << ", gain=" << law_.gain().repr()
      << ", three_d='" << three_d_source_name(options_.three_d)
      << "', features=" << feature_dimension() << ", status='" << servo_status_name(status())
      << "')";

@@ -170,7 +170,13 @@ def simulate_images(
     from the true projections of the first and the desired images, as a user would click the
     dots; from then on they track frame to frame.
     """
-    stereo = scheme in ("stereo_ibvs", "stereo_disparity") or (camera is None and rig is not None)
+    traits = core.scheme(scheme)  # ValueError naming `scheme` for an unknown name
+    if not traits.simulated:
+        raise ValueError(
+            f"scheme: '{scheme}' does not sense target points: run it with its own loop "
+            "(simulate_photometric for 'photometric')"
+        )
+    stereo = not traits.monocular or (camera is None and rig is not None)
     if stereo and rig is None:
         raise ValueError(f"rig: scheme '{scheme}' needs a stereo rig (rig=StereoRig(...))")
     if not stereo and camera is None:
@@ -247,7 +253,7 @@ def simulate_images(
         if three_d == "estimated":
             return (found[0].pixels, found[1].pixels) if stereo else found[0].pixels
         p = core.transform_points(T, points)
-        if scheme in ("pose_fp", "pbvs", "pbvs_object"):
+        if traits.pose:
             return {"cTo": T}
         if stereo and scheme == "points3d":
             return {"points": p}

@@ -34,7 +34,16 @@ from .markers import MarkerDetector
 __all__ = ["parse_target", "track_video"]
 
 _IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm")
-_MONOCULAR = ("ibvs", "ibvs_depth", "points3d", "pose_fp", "pbvs", "pbvs_object")
+
+
+def _monocular() -> tuple:
+    """The schemes track can run: the registry's monocular ones measured from one camera's
+    pixels (their 3D part estimated) or a pose."""
+    return tuple(
+        t.name
+        for t in core.schemes()
+        if t.monocular and t.measurement in ("pixels_and_depths", "pose")
+    )
 
 
 def parse_target(spec: str, camera):
@@ -157,7 +166,8 @@ def track_video(
     target : str or (detector, model_points)
         ``aruco:DICT:ID:SIDE`` or ``dots:FILE`` (see ``parse_target``).
     scheme : str
-        A monocular scheme: 'ibvs', 'ibvs_depth', 'points3d', 'pose_fp', 'pbvs', 'pbvs_object'.
+        A monocular scheme of the registry (`visualservo.schemes`, ``monocular``) measured
+        from pixels or a pose: every one but 'photometric'.
     desired : None, str, path-like or array_like (4, 4)
         The desired pose cdTo: an image of the target at the goal, a ``.npy`` pose, a string
         'x,y,z,rx,ry,rz' (metres, u theta in radians), or None for the first detected pose.
@@ -186,9 +196,10 @@ def track_video(
     """
     import cv2
 
-    if scheme not in _MONOCULAR:
+    monocular = _monocular()
+    if scheme not in monocular:
         raise ValueError(
-            f"scheme: track follows one camera; use one of {', '.join(_MONOCULAR)}, got {scheme!r}"
+            f"scheme: track follows one camera; use one of {', '.join(monocular)}, got {scheme!r}"
         )
     if isinstance(camera, (str, os.PathLike)):
         camera = read_camera(camera)

@@ -4,10 +4,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
+#include <array>
 #include <memory>
 #include <string>
 
 #include "visualservo/control/control_law.hpp"
+#include "visualservo/servo/feature_stack.hpp"
 #include "visualservo/servo/measurement.hpp"
 #include "visualservo/servo/servo_options.hpp"
 #include "visualservo/servo/servo_status.hpp"
@@ -80,6 +82,13 @@ class Servo {
  public:
   /// Validates the model and options (std::invalid_argument naming the field).
   Servo(const ServoModel& model, const ServoOptions& options);
+  /// A task built from a stack of features instead of options.scheme (which it ignores): the
+  /// same law, gains, saturation, joint space, secondary tasks, joint-limit avoidance, smooth
+  /// start, eye-to-hand, 3D estimation and statuses as a named scheme. A stack of one member
+  /// without selection or given desired value runs that member's own law (a named scheme's
+  /// feature: its closed-form inverse, its partitioned law). std::invalid_argument for an empty
+  /// stack.
+  Servo(const ServoModel& model, const ServoOptions& options, FeatureStack features);
   ~Servo();
   Servo(Servo&&) noexcept;
   Servo& operator=(Servo&&) noexcept;
@@ -123,6 +132,16 @@ class Servo {
   void set_secondary_task(const Eigen::Ref<const Eigen::VectorXd>& g);
   /// Eye-to-hand: the current end-effector pose bTe in the robot base frame (every sample).
   void set_end_effector_pose(const Pose& bTe);
+  /// The camera DoF the task controls (ViSP's setCameraDoF): mask (v_x, v_y, v_z, omega_x,
+  /// omega_y, omega_z); the others get a zero twist, and the law is v_k = -lambda (L S)^+ e
+  /// on the columns S of the controlled ones (Cartesian law only). std::invalid_argument
+  /// naming "dof" for a mask with no DoF.
+  void set_controlled_dof(const std::array<bool, 6>& dof);
+  const std::array<bool, 6>& controlled_dof() const { return dof_; }
+  /// True for a task built from a stack of features (no scheme).
+  bool stacked() const { return stacked_; }
+  /// The task's feature stack (stacked() only; std::invalid_argument otherwise).
+  const FeatureStack& feature_stack() const;
   /// Restart the smooth start at the next update (e.g. after a stop).
   void restart();
   /// The projector P of the last joint-space update (n x n; allocates).
@@ -155,9 +174,8 @@ class Servo {
   const Camera& camera() const { return camera_; }
   std::string repr() const;
 
-  class Task;
-
  private:
+  void masked_law(const FeatureBase& f, double t);
   void size_output();
   /// `m` itself without lens distortion; otherwise a copy (workspace undistorted_) whose pixels
   /// are undistorted by the model camera (nullptr if that fails): the features and POSIT work
@@ -171,7 +189,13 @@ class Servo {
   bool uses_rig_ = false;
   Camera camera_;
   ControlLaw law_;
-  std::unique_ptr<Task> task_;
+  std::unique_ptr<TaskFeature> task_;
+  bool stacked_ = false;
+  std::array<bool, 6> dof_ = {true, true, true, true, true, true};
+  bool all_dof_ = true;
+  Eigen::MatrixXd J_dof_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_dof_;
+  Eigen::VectorXd u_dof_;
   class Estimator;
   std::unique_ptr<Estimator> estimator_;
   Measurement work_;

@@ -15,6 +15,7 @@
 #include "casters.hpp"
 #include "fast_function.hpp"
 #include "scheme_docs.hpp"
+#include "task_features.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/servo/servo.hpp"
 #include "vs_doc.hpp"
@@ -131,7 +132,7 @@ Measurement measurement_from(const Servo& servo, const py::object& measurement,
     fail_argument("cTo", "scheme '" + std::string(scheme_name(scheme)) + "' needs the pose cTo");
   }
   if (!estimated && !is_pose_scheme(scheme) && !is_stereo(scheme) && !rig &&
-      scheme != Scheme::kPhotometric) {
+      scheme != Scheme::kPhotometric && !servo.stacked()) {
     if (!kwargs.contains("depths")) fail_argument("depths", "this scheme needs depths");
   }
   return m;
@@ -171,6 +172,14 @@ double time_from(py::handle t) {
 class BoundServo : public Servo {
  public:
   BoundServo(const ServoModel& model, const ServoOptions& options) : Servo(model, options) {
+    init_reads();
+  }
+  BoundServo(const ServoModel& model, const ServoOptions& options, FeatureStack stack)
+      : Servo(model, options, std::move(stack)) {
+    init_reads();
+  }
+  void init_reads() {
+    const ServoOptions& options = this->options();
     const Scheme scheme = options.scheme;
     const bool estimated = options.three_d == ThreeDSource::kEstimated;
     if (scheme == Scheme::kPhotometric || uses_rig()) {
@@ -330,9 +339,19 @@ const std::string kServoSections =
     std::string(R"doc(
 Parameters
 ----------
-scheme : str
+scheme : str or list
     One of the names of the scheme registry (`schemes`):
-)doc") + scheme_entries(false) + R"doc(camera : Camera, optional
+)doc") + scheme_entries(false) + R"doc(
+    Or a list of features, stacked into one task (e = (e_1, ...), L = (L_1; ...)): each a
+    `TaskFeature` (`image_point_task_feature`, `target_line_task_feature`,
+    `centroid_depth_task_feature`, ...), a feature family measured as pixels and depths
+    (`ImagePointFeatures`, `PointsWithDepthFeatures`, `Points3DFeatures`, `PolarPointFeatures`,
+    `PointMomentFeatures`: its camera must be `camera`), a `CentroidDepthFeature`, or a user's
+    object with ``update(measurement) -> (s, L)`` (measurement: a dict of the sample's fields
+    'pixels', 'depths', 'right', 'points', 'cTo', 'image'; s (m,), L (m, 6)) and optionally
+    ``desired`` (m,) and ``name``. More with `add_feature`. A stack is measured as
+    ``(pixels, depths)`` (or keywords) and runs every option below as a named scheme does.
+camera : Camera, optional
     The camera model (monocular schemes). With lens distortion, give the pixels as the image
     shows them: they are undistorted by this model before POSIT and the features.
 rig : StereoRig, optional
@@ -342,7 +361,7 @@ target : array_like (n, 3), optional
     Target model in the object frame, metres: needed by `set_desired_pose` and by
     ``three_d='estimated'`` (n >= 4).
 eTc : array_like (4, 4), default identity
-)doc") +
+)doc" +
     vs_entry(doc::ServoModel::eTc) + R"doc(gain : float, tuple or AdaptiveGain, default 0.5
     lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero).
 interaction : {'current', 'desired', 'mean'}, default 'current'
@@ -375,6 +394,9 @@ joint_limit_avoidance : bool or JointLimitAvoidance, optional
 plane : TexturedPlane, optional
     Scheme 'photometric': the textured plane (its frame is the object frame), from which
     `set_desired_pose` renders the desired image.
+dof : sequence of 6 bool, optional
+    The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
+    the law is on L's controlled columns (Cartesian law only). Default all six.
 
 Notes
 -----
@@ -493,6 +515,7 @@ ValueError
 
 void bind_servo(py::module_& m) {
   bind_schemes(m);
+  bind_task_features(m);
   py::class_<JointLimitAvoidance>(m, "JointLimitAvoidance",
                                   vs_doc(doc::JointLimitAvoidance::doc, std::string(R"doc(
 Parameters
@@ -592,17 +615,23 @@ has_time : bool
 
   py::class_<BoundServo> servo(m, "Servo", vs_doc(doc::Servo::doc, kServoSections));
   servo
-      .def(py::init([](const std::string& scheme, const py::object& camera, const py::object& rig,
+      .def(py::init([](const py::object& scheme, const py::object& camera, const py::object& rig,
                        const py::object& target, const py::object& eTc, const py::object& gain,
                        const std::string& interaction, const std::string& three_d, bool refine_pose,
                        double singular_threshold, double condition_limit, double max_linear_speed,
                        double max_angular_speed, const std::string& configuration,
                        const py::object& bTc, const py::object& joint_limits, double smooth_start,
                        const std::string& projector, double norm_switch,
-                       const py::object& joint_limit_avoidance, const py::object& plane) {
+                       const py::object& joint_limit_avoidance, const py::object& plane,
+                       const py::object& dof) {
              ServoModel model;
              ServoOptions o;
-             o.scheme = scheme_from_name(scheme);
+             const bool named = py::isinstance<py::str>(scheme);
+             if (named) {
+               o.scheme = scheme_from_name(scheme.cast<std::string>());
+             } else if (!py::isinstance<py::list>(scheme) && !py::isinstance<py::tuple>(scheme)) {
+               throw py::type_error("scheme: must be a scheme name or a list of features");
+             }
              if (!camera.is_none()) {
                if (!py::isinstance<Camera>(camera))
                  throw py::type_error("camera: must be a Camera");
@@ -643,7 +672,30 @@ has_time : bool
              if (!joint_limit_avoidance.is_none()) {
                o.joint_limit_avoidance = joint_limit_avoidance_from(joint_limit_avoidance);
              }
-             return std::make_unique<BoundServo>(model, o);
+             std::unique_ptr<BoundServo> servo;
+             if (named) {
+               servo = std::make_unique<BoundServo>(model, o);
+             } else {
+               if (py::len(scheme) == 0) {
+                 fail_argument("features", "a task needs at least one feature");
+               }
+               if (!model.camera && !model.rig) {
+                 fail_argument("camera", "a camera or a stereo rig is required");
+               }
+               const Camera& camera = model.camera ? *model.camera : model.rig->camera();
+               servo = std::make_unique<BoundServo>(
+                   model, o, feature_stack_from(scheme, camera, !model.camera));
+             }
+             if (!dof.is_none()) {
+               const auto mask = dof.cast<std::vector<bool>>();
+               if (mask.size() != 6) {
+                 fail_argument("dof", "must hold 6 booleans (vx, vy, vz, wx, wy, wz)");
+               }
+               std::array<bool, 6> a{};
+               std::copy(mask.begin(), mask.end(), a.begin());
+               servo->set_controlled_dof(a);
+             }
+             return servo;
            }),
            py::arg("scheme"), py::kw_only(), py::arg("camera") = py::none(),
            py::arg("rig") = py::none(), py::arg("target") = py::none(), py::arg("eTc") = py::none(),
@@ -656,7 +708,57 @@ has_time : bool
            py::arg("joint_limits") = py::none(), py::arg("smooth_start") = 0.0,
            py::arg("projector") = "classical", py::arg("norm_switch") = 0.1,
            py::arg("joint_limit_avoidance") = py::none(), py::arg("plane") = py::none(),
-           doc::Servo::ctor)
+           py::arg("dof") = py::none(), doc::Servo::ctor)
+      .def(
+          "add_feature",
+          [](BoundServo& s, const py::object& feature, const py::object& select,
+             const py::object& desired) {
+            const std::string where = "feature";
+            auto member = task_feature_from(feature, s.camera(), s.uses_rig(), where);
+            const std::string name = member->name();
+            Eigen::VectorXd d;
+            if (!desired.is_none()) d = as_depths(desired, "desired");
+            s.add_feature(std::move(member), selection_from(select, "select of '" + name + "'"),
+                          d);
+          },
+          py::arg("feature"), py::kw_only(), py::arg("select") = py::none(),
+          py::arg("desired") = py::none(), R"doc(Append a feature to the task's stack.
+
+The desired state is cleared: set it again (`set_desired_pose` or `set_desired_measurement`).
+
+Parameters
+----------
+feature : TaskFeature, feature family or object with ``update(measurement) -> (s, L)``
+    As the items of the list `Servo` takes.
+select : sequence of int or of bool, optional
+    The components of the feature that enter the task (indices, or a mask); default all.
+desired : array_like (m,), optional
+    The feature's desired value (its whole dimension m); default measured at the goal.
+
+Raises
+------
+ValueError
+    A servo built from a scheme name, a selection that leaves no component, a desired value of
+    the wrong size (at the next ``set_desired_*``), a feature of another camera.
+)doc")
+      .def_property_readonly("stacked", &Servo::stacked)
+      .def_property_readonly(
+          "controlled_dof",
+          [](const Servo& s) {
+            py::tuple t(6);
+            for (int i = 0; i < 6; ++i) t[i] = py::bool_(s.controlled_dof()[i]);
+            return t;
+          })
+      .def_property_readonly("feature_names",
+                             [](const Servo& s) {
+                               py::list names;
+                               if (!s.stacked()) return names;
+                               const FeatureStack& st = s.feature_stack();
+                               for (std::size_t k = 0; k < st.size(); ++k) {
+                                 names.append(st.member(k).name());
+                               }
+                               return names;
+                             })
       .def("set_desired_pose", &Servo::set_desired_pose, py::arg("cdTo"), named_errors,
            doc::Servo::set_desired_pose)
       .def(
@@ -685,7 +787,10 @@ has_time : bool
       .def_property_readonly("feature_dimension", &Servo::feature_dimension,
                              doc::Servo::feature_dimension)
       .def_property_readonly("scheme",
-                             [](const BoundServo& s) { return scheme_name(s.options().scheme); })
+                             [](const BoundServo& s) -> py::object {
+                               if (s.stacked()) return py::none();
+                               return py::str(scheme_name(s.options().scheme));
+                             })
       .def_property_readonly(
           "three_d", [](const BoundServo& s) { return three_d_source_name(s.options().three_d); })
       .def_property_readonly("law", &Servo::law, py::return_value_policy::reference_internal,

@@ -623,6 +623,20 @@ weighs the poorly measured depth correctly. Throws ValueError for bad input
 inline constexpr char wrap_angle[] = R"doc(The angle a wrapped into (-period / 2, period / 2] (period 2 pi for directed angles, pi for
 axis orientations such as the moment orientation alpha). No validation (hot path).)doc";
 
+// cpp/include/visualservo/features/centroid_depth_feature.hpp
+namespace CentroidDepthFeature {
+inline constexpr char doc[] = R"doc(s = ln Z_g for the centroid P_g = (X_g, Y_g, Z_g) of points (n, 3) in the camera frame
+(metres). The centroid moves as a point of the object, P_g_dot = -v + [P_g]x omega, so
+
+::
+
+    L = (0, 0, -1, -Y_g, X_g, 0) / Z_g
+
+(the depth row of eq. 4 divided by Z_g). No heap allocation per update once sized.)doc";
+inline constexpr char set_desired_from_points[] = R"doc(s* from the points (n >= 1, finite, centroid Z_g > 0) in the desired camera frame.)doc";
+inline constexpr char update_from_points[] = R"doc(s and L from the points (n, 3) in the current camera frame (finite, Z_g > 0).)doc";
+}  // namespace
+
 // cpp/include/visualservo/features/choice_feature_base.hpp
 namespace ChoiceFeatureBase {
 inline constexpr char doc[] = R"doc(Base of the features whose interaction matrix follows an InteractionChoice.
@@ -750,6 +764,16 @@ type kept (DegenerateFeature, FeatureOverflow, or ValueError). The forms that ta
 another argument than the measurement (update_from_points(points_c), ...) call the
 measurement form through it, so that their errors name what the caller wrote
 (docs/conventions.md, "Bad input").)doc";
+
+// cpp/include/visualservo/features/generic_feature.hpp
+namespace GenericFeature {
+inline constexpr char doc[] = R"doc(s, s* and L given from outside. Every value is checked: finite, and L of shape (m, 6) for
+the m = s*.size() coordinates; a failing check throws ValueError naming the
+feature (`name`) and the argument.)doc";
+inline constexpr char set_desired[] = R"doc(The desired value s* (m >= 1, finite).)doc";
+inline constexpr char update[] = R"doc(The current value s (m,) and its interaction matrix L (m, 6); no heap allocation once
+sized.)doc";
+}  // namespace
 
 // cpp/include/visualservo/features/image_point_features.hpp
 namespace ImagePointFeatures {
@@ -1595,6 +1619,28 @@ inline constexpr char require_finite_q[] = R"doc(Throws ValueError naming `name`
 inline constexpr char damped_inverse[] = R"doc(The damped least-squares inversion of a given Jacobian (shared by the models).)doc";
 }  // namespace
 
+// cpp/include/visualservo/servo/feature_stack.hpp
+namespace FeatureStack {
+inline constexpr char doc[] = R"doc(The stacked features of a task; itself a TaskFeature, so that Servo runs it like a named
+scheme. No heap allocation per update once set_desired has sized the workspaces (the
+members' own updates are those of their families).)doc";
+inline constexpr char add[] = R"doc(Appends a member. `select`: the indices of its components that enter the task (each
+in [0, its dimension), checked at set_desired; empty: all). `desired`: its desired
+value s* (its whole dimension), replacing the one set_desired measures (empty: measured).
+ValueError naming the member for a null feature or a negative index. The
+stack then has no desired value until the next set_desired.)doc";
+inline constexpr char size[] = R"doc(Number of members.)doc";
+inline constexpr char member[] = R"doc(The member `k` (0-based).)doc";
+inline constexpr char first_row[] = R"doc(The rows of the stacked task that member `k` fills, [first, first + count).)doc";
+inline constexpr char set_desired[] = R"doc(Every member's s* (from `desired`, or its given value), then the stacked s*; throws
+ValueError naming the member for a selection index out of range or a given
+desired value of the wrong size.)doc";
+inline constexpr char update[] = R"doc(Every member's update, then the stacked s, e and L; ValueError naming the
+member if its dimension changed.)doc";
+inline constexpr char interaction_matrix_inverse[] = R"doc(A single member without selection or given desired value: its own law's matrices (the
+stack is then that member exactly), else nullptr.)doc";
+}  // namespace
+
 // cpp/include/visualservo/servo/measurement.hpp
 namespace Measurement {
 inline constexpr char doc[] = R"doc(One sample of the sensor, in the controlled frame c (the camera, or a stereo rig's
@@ -1701,6 +1747,12 @@ features, which work on undistorted pixels; without distortion they are used as 
 Per update there is no heap allocation once the first update has sized the workspaces
 (three_d='true' or POSIT; the stereo rigid fit allocates small temporaries).)doc";
 inline constexpr char ctor[] = R"doc(Validates the model and options (ValueError naming the field).)doc";
+inline constexpr char ctor_2[] = R"doc(A task built from a stack of features instead of options.scheme (which it ignores): the
+same law, gains, saturation, joint space, secondary tasks, joint-limit avoidance, smooth
+start, eye-to-hand, 3D estimation and statuses as a named scheme. A stack of one member
+without selection or given desired value runs that member's own law (a named scheme's
+feature: its closed-form inverse, its partitioned law). ValueError for an empty
+stack.)doc";
 inline constexpr char set_desired_pose[] = R"doc(s* from the desired pose cdTo of the object in the desired controlled frame, measured
 through the models (the target model is required; every point must be in front of the
 camera).)doc";
@@ -1721,6 +1773,14 @@ inline constexpr char clear_joint_state[] = R"doc(Back to the Cartesian law (no 
 inline constexpr char set_secondary_task[] = R"doc(A secondary joint velocity g (n,) projected in the null space of the task and added at
 every update (empty: none).)doc";
 inline constexpr char set_end_effector_pose[] = R"doc(Eye-to-hand: the current end-effector pose bTe in the robot base frame (every sample).)doc";
+inline constexpr char set_controlled_dof[] = R"doc(The camera DoF the task controls (ViSP's setCameraDoF): mask (v_x, v_y, v_z, omega_x,
+omega_y, omega_z); the others get a zero twist, and the law is v_k = -lambda (L S)^+ e
+on the columns S of the controlled ones (Cartesian law only). ValueError
+naming "dof" for a mask with no DoF.)doc";
+inline constexpr char add_feature[] = R"doc(Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+cleared, set it again (set_desired_*).)doc";
+inline constexpr char stacked[] = R"doc(True for a task built from a stack of features (no scheme).)doc";
+inline constexpr char feature_stack[] = R"doc(The task's feature stack (stacked() only; ValueError otherwise).)doc";
 inline constexpr char restart[] = R"doc(Restart the smooth start at the next update (e.g. after a stop).)doc";
 inline constexpr char projector[] = R"doc(The projector P of the last joint-space update (n x n; allocates).)doc";
 inline constexpr char has_value[] = R"doc(True once an update has computed s, e and L (false again after set_desired_*).)doc";
@@ -1835,6 +1895,40 @@ On every status but kOk the commanded twist and joint velocities are zero (stop 
 the next good update recovers.)doc";
 }  // namespace
 inline constexpr char servo_status_name[] = R"doc("ok", "singular", "estimation_failed", "non_finite".)doc";
+
+// cpp/include/visualservo/servo/task_feature.hpp
+namespace TaskFeature {
+inline constexpr char doc[] = R"doc(A feature family fed from a Measurement. Built-in members keep their family's
+allocation-free update; a member may offer its law's own matrices (the closed-form inverse
+of the pose features, the partitioned law's A and b), which Servo uses when the member is
+the whole task.)doc";
+inline constexpr char name[] = R"doc(The member's name in error messages ("image_points", "centroid_depth", a user's class).)doc";
+inline constexpr char set_desired[] = R"doc(s* from a measurement at the goal.)doc";
+inline constexpr char update[] = R"doc(s, e and L from a measurement (no heap allocation for the built-in members once sized).)doc";
+inline constexpr char features[] = R"doc(The feature state (valid once set_desired was called; nullptr before for some members).)doc";
+inline constexpr char interaction_matrix_inverse[] = R"doc(The closed-form inverse of L (pose schemes), else nullptr.)doc";
+inline constexpr char control_matrix[] = R"doc(A law v = -lambda A^+ b on a task matrix A and vector b other than L and e (the
+partitioned and photometric laws): A and b, else nullptr (then the law uses L and e).)doc";
+inline constexpr char partitioned_law[] = R"doc(True if A is of the partitioned law's block form (ControlLaw::compute_partitioned).)doc";
+}  // namespace
+namespace PixelDepthMember {
+inline constexpr char doc[] = R"doc(A member of a family measured as one camera's pixels (n, 2) and depths (n,) (image,
+polar, moment points, points with depth, 3D points): the family's update(pixels, depths)
+and set_desired(pixels, depths) on the measurement's fields. Built from the family's
+constructor arguments, or from a copy of a family object (its camera and options).)doc";
+}  // namespace
+inline constexpr char make_scheme_feature[] = R"doc(The features of a named scheme: the single member whose law simulate() and Servo(scheme)
+run. `uses_rig`: the controlled frame is the rig's cyclopean frame (points3d, lines and
+ellipses then read the measured 3D points); `target`: the model (2.5d's reference point is
+its centroid); `plane`: photometric's textured plane (may be empty).)doc";
+inline constexpr char image_point_task_feature[] = R"doc(Image points (eq. 2) of one camera, from the measured pixels and depths.)doc";
+inline constexpr char points_with_depth_task_feature[] = R"doc(Points with depth (eq. 4) of one camera, from the measured pixels and depths.)doc";
+inline constexpr char points_3d_task_feature[] = R"doc(3D points (eq. 16) back-projected from one camera's pixels and depths.)doc";
+inline constexpr char target_line_task_feature[] = R"doc(The image line (rho, theta) through target points i and j (LineFeatures), from the measured
+pixels and depths (the points with a rig).)doc";
+inline constexpr char centroid_depth_task_feature[] = R"doc(s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from
+pixels and depths, or the rig's points): L = (0, 0, -1, -Y_g, X_g, 0) / Z_g (P_g moves as a
+point of the object, p_dot = -v + [p]x omega).)doc";
 
 // cpp/include/visualservo/simulation/photometric_simulation.hpp
 namespace PhotometricOptions {

@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
   visualservo::bindings::bind_robots(m);
   visualservo::bindings::bind_servo(m);
   visualservo::bindings::bind_simulation(m);
+  visualservo::bindings::bind_pickling(m);
 }

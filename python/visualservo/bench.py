@@ -33,12 +33,6 @@ issue11_control_ratios = _bench_features.control_ratios
 
 #: The schemes `simulate` runs, from the registry (`visualservo.schemes`).
 SCHEMES = tuple(t.name for t in core.schemes() if t.simulated)
-    "polar",
-    "partitioned",
-    "moments",
-    "lines",
-    "ellipses",
-)
 
 
 def _moment_target() -> np.ndarray:

@@ -232,6 +232,38 @@ TEST_F(AllocationFreeIteration, ServoUpdate) {
   }
 }
 
+// Servo::update of a stack of built-in members (image points with a selection, a line, the
+// centroid's depth, points with depth), Cartesian, with a DoF mask, and in joint space: no
+// allocation, as a named scheme.
+TEST_F(AllocationFreeIteration, ServoUpdateFeatureStack) {
+  const vs::Camera camera(500, 500, 320, 240, 0, 640, 480);
+  const vs::Points3 target = vs::tetrahedron(0.1);
+  vs::Measurement m = start_measurement(target);
+  camera.try_project(m.points, m.pixels);
+  const Eigen::MatrixXd eJe = Eigen::MatrixXd::Identity(6, 6);
+  const Eigen::VectorXd q;
+  for (int variant = 0; variant < 3; ++variant) {
+    vs::ServoModel model;
+    model.camera = camera;
+    model.target = target;
+    vs::ServoOptions options;
+    options.max_linear_speed = 0.05;
+    vs::FeatureStack stack;
+    stack.add(vs::image_point_task_feature(camera, vs::InteractionChoice::kMean), {0, 1, 2, 3, 6});
+    stack.add(vs::target_line_task_feature(camera, 0, 1, vs::InteractionChoice::kCurrent, false));
+    stack.add(vs::centroid_depth_task_feature(camera, false));
+    stack.add(vs::points_with_depth_task_feature(camera));
+    vs::Servo servo(model, options, std::move(stack));
+    if (variant == 1) servo.set_controlled_dof({true, true, true, false, true, true});
+    servo.set_desired_pose(desired_cTo());
+    const long n = allocations_of([&](int i) {
+      if (variant == 2) servo.set_joint_state(eJe, q);
+      EXPECT_EQ(servo.update(m, 0.04 * i).status, vs::ServoStatus::kOk);
+    });
+    EXPECT_EQ(n, 0) << "variant " << variant;
+  }
+}
+
 // Servo::update in joint space (7 joints, joint-limit avoidance, norm projector), eye-to-hand and
 // with the smooth start.
 TEST_F(AllocationFreeIteration, ServoUpdateJointSpaceEyeToHandSmoothStart) {

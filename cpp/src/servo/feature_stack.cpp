@@ -41,6 +41,7 @@ void FeatureStack::add(std::unique_ptr<TaskFeature> feature, std::vector<Eigen::
   m.select = std::move(select);
   m.desired = std::move(desired);
   members_.push_back(std::move(m));
+  stacked_ = std::make_unique<Stacked>();  // a new task: its desired state is to be set
 }
 
 Eigen::Index FeatureStack::row_count(std::size_t k) const {

@@ -34,22 +34,8 @@ namespace visualservo {
 
 namespace {
 
-// Features measured from pixels and depths (image points, points with depth, 3D points).
 template <class Features>
-class PixelDepthTask final : public TaskFeature {
- public:
-  template <class... Args>
-  explicit PixelDepthTask(const char* name, Args&&... args)
-      : name_(name), f_(std::forward<Args>(args)...) {}
-  std::string name() const override { return name_; }
-  void set_desired(const Measurement& d) override { f_.set_desired(d.pixels, d.depths); }
-  void update(const Measurement& m) override { f_.update(m.pixels, m.depths); }
-  const FeatureBase* features() const override { return &f_; }
-
- private:
-  const char* name_;
-  Features f_;
-};
+using PixelDepthTask = PixelDepthMember<Features>;
 
 // 3D points triangulated by a stereo rig.
 class StereoPointsTask final : public TaskFeature {
@@ -331,10 +317,10 @@ class TargetLineTask final : public TaskFeature {
   void points(const Measurement& m) {
     const Eigen::Index n = uses_rig_ ? m.points.rows() : m.pixels.rows();
     if (i_ >= n || j_ >= n) {
-      fail_argument(name().c_str(), ("needs target points " + std::to_string(i_) + " and " +
-                                     std::to_string(j_) + "; the measurement has " +
-                                     std::to_string(n))
-                                        .c_str());
+      fail_argument(name().c_str(),
+                    ("needs target points " + std::to_string(i_) + " and " + std::to_string(j_) +
+                     "; the measurement has " + std::to_string(n))
+                        .c_str());
     }
     require_all_finite(m.pixels, "pixels");
     if (!uses_rig_) {
@@ -392,8 +378,8 @@ class CentroidDepthTask final : public TaskFeature {
 
 std::unique_ptr<TaskFeature> make_scheme_feature(Scheme scheme, InteractionChoice interaction,
                                                  const Camera& camera,
-                                                 const std::optional<StereoRig>& rig,
-                                                 bool uses_rig, const Points3& target,
+                                                 const std::optional<StereoRig>& rig, bool uses_rig,
+                                                 const Points3& target,
                                                  const std::optional<TexturedPlane>& plane) {
   switch (scheme) {
     case Scheme::kIbvs:
@@ -405,7 +391,7 @@ std::unique_ptr<TaskFeature> make_scheme_feature(Scheme scheme, InteractionChoic
       return std::make_unique<PixelDepthTask<Points3DFeatures>>("points3d", camera);
     case Scheme::kStereoIbvs:
       return std::make_unique<StereoPixelTask<StereoImagePointFeatures>>("stereo_ibvs", *rig,
-                                                                     interaction);
+                                                                         interaction);
     case Scheme::kStereoDisparity:
       return std::make_unique<StereoPixelTask<StereoDisparityFeatures>>("stereo_disparity", *rig);
     case Scheme::kPoseFp:
@@ -434,11 +420,9 @@ std::unique_ptr<TaskFeature> make_scheme_feature(Scheme scheme, InteractionChoic
   return nullptr;
 }
 
-
 std::unique_ptr<TaskFeature> image_point_task_feature(const Camera& camera,
                                                       InteractionChoice interaction) {
-  return std::make_unique<PixelDepthTask<ImagePointFeatures>>("image_points", camera,
-                                                              interaction);
+  return std::make_unique<PixelDepthTask<ImagePointFeatures>>("image_points", camera, interaction);
 }
 
 std::unique_ptr<TaskFeature> points_with_depth_task_feature(const Camera& camera) {
@@ -450,8 +434,7 @@ std::unique_ptr<TaskFeature> points_3d_task_feature(const Camera& camera) {
 }
 
 std::unique_ptr<TaskFeature> target_line_task_feature(const Camera& camera, Eigen::Index i,
-                                                      Eigen::Index j,
-                                                      InteractionChoice interaction,
+                                                      Eigen::Index j, InteractionChoice interaction,
                                                       bool uses_rig) {
   if (i < 0 || j < 0 || i == j) {
     fail_argument("points", "a line needs two different target point indices >= 0, got " +

@@ -78,8 +78,8 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
       camera_(controlled_camera(model, options)),
       law_(options.gain, options.singular_threshold, options.condition_limit) {
   uses_rig_ = servo_uses_rig(model_, options_);
-  task_ = make_scheme_feature(options_.scheme, options_.interaction, camera_, model_.rig,
-                              uses_rig_, model_.target, model_.plane);
+  task_ = make_scheme_feature(options_.scheme, options_.interaction, camera_, model_.rig, uses_rig_,
+                              model_.target, model_.plane);
   if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
     estimator_ = std::make_unique<Estimator>(model_.target);
     estimator_->options.refine = options_.refine_pose;
@@ -122,6 +122,17 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options, FeatureStack 
 const FeatureStack& Servo::feature_stack() const {
   if (!stacked_) fail_argument("features", "this servo runs a named scheme, not a stack");
   return static_cast<const FeatureStack&>(*task_);
+}
+
+void Servo::add_feature(std::unique_ptr<TaskFeature> feature, std::vector<Eigen::Index> select,
+                        Eigen::VectorXd desired) {
+  if (!stacked_) {
+    fail_argument("feature", "this servo runs a named scheme: build it from a list of features");
+  }
+  static_cast<FeatureStack&>(*task_).add(std::move(feature), std::move(select), std::move(desired));
+  size_output();
+  first_error_norm_ = -1.0;
+  started_ = false;
 }
 
 void Servo::set_controlled_dof(const std::array<bool, 6>& dof) {
@@ -644,8 +655,7 @@ std::string Servo::repr() const {
   } else {
     os << "Servo(scheme='" << scheme_name(options_.scheme) << "'";
   }
-  os << ", gain=" << law_.gain().repr()
-     << ", three_d='" << three_d_source_name(options_.three_d)
+  os << ", gain=" << law_.gain().repr() << ", three_d='" << three_d_source_name(options_.three_d)
      << "', features=" << feature_dimension() << ", status='" << servo_status_name(status())
      << "')";
   return os.str();

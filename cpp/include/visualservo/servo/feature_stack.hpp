@@ -25,7 +25,8 @@ class FeatureStack final : public TaskFeature {
   /// Appends a member. `select`: the indices of its components that enter the task (each
   /// in [0, its dimension), checked at set_desired; empty: all). `desired`: its desired
   /// value s* (its whole dimension), replacing the one set_desired measures (empty: measured).
-  /// std::invalid_argument naming the member for a null feature or a negative index.
+  /// std::invalid_argument naming the member for a null feature or a negative index. The
+  /// stack then has no desired value until the next set_desired.
   void add(std::unique_ptr<TaskFeature> feature, std::vector<Eigen::Index> select = {},
            Eigen::VectorXd desired = Eigen::VectorXd());
   /// Number of members.

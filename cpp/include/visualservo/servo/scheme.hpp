@@ -80,8 +80,7 @@ struct EnumNames<Scheme> {
   static constexpr MeasurementKind kPo = MeasurementKind::kPose;
   // value, name, monocular, stereo, pose, interaction, needs_model, simulated, measurement
   static constexpr SchemeTraits table[] = {
-      {Scheme::kIbvs, "ibvs", true, false, false, true, true, true, kPd,
-       "image points, eq. (2)"},
+      {Scheme::kIbvs, "ibvs", true, false, false, true, true, true, kPd, "image points, eq. (2)"},
       {Scheme::kIbvsDepth, "ibvs_depth", true, false, false, false, true, true, kPd,
        "image points with their depths, eq. (4)"},
       {Scheme::kPoints3d, "points3d", true, true, false, false, true, true, kPd,

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "visualservo/control/control_law.hpp"
 #include "visualservo/servo/feature_stack.hpp"
@@ -138,6 +139,10 @@ class Servo {
   /// naming "dof" for a mask with no DoF.
   void set_controlled_dof(const std::array<bool, 6>& dof);
   const std::array<bool, 6>& controlled_dof() const { return dof_; }
+  /// Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+  /// cleared, set it again (set_desired_*).
+  void add_feature(std::unique_ptr<TaskFeature> feature, std::vector<Eigen::Index> select = {},
+                   Eigen::VectorXd desired = Eigen::VectorXd());
   /// True for a task built from a stack of features (no scheme).
   bool stacked() const { return stacked_; }
   /// The task's feature stack (stacked() only; std::invalid_argument otherwise).

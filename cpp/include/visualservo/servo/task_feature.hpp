@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "visualservo/camera/stereo_rig.hpp"
 #include "visualservo/camera/textured_plane.hpp"
@@ -42,14 +43,35 @@ class TaskFeature {
   virtual bool partitioned_law() const { return false; }
 };
 
+/// A member of a family measured as one camera's pixels (n, 2) and depths (n,) (image,
+/// polar, moment points, points with depth, 3D points): the family's update(pixels, depths)
+/// and set_desired(pixels, depths) on the measurement's fields. Built from the family's
+/// constructor arguments, or from a copy of a family object (its camera and options).
+template <class Features>
+class PixelDepthMember final : public TaskFeature {
+ public:
+  template <class... Args>
+  explicit PixelDepthMember(const char* name, Args&&... args)
+      : name_(name), f_(std::forward<Args>(args)...) {}
+  std::string name() const override { return name_; }
+  void set_desired(const Measurement& d) override { f_.set_desired(d.pixels, d.depths); }
+  void update(const Measurement& m) override { f_.update(m.pixels, m.depths); }
+  const FeatureBase* features() const override { return &f_; }
+  const Features& family() const { return f_; }
+
+ private:
+  const char* name_;
+  Features f_;
+};
+
 /// The features of a named scheme: the single member whose law simulate() and Servo(scheme)
 /// run. `uses_rig`: the controlled frame is the rig's cyclopean frame (points3d, lines and
 /// ellipses then read the measured 3D points); `target`: the model (2.5d's reference point is
 /// its centroid); `plane`: photometric's textured plane (may be empty).
 std::unique_ptr<TaskFeature> make_scheme_feature(Scheme scheme, InteractionChoice interaction,
                                                  const Camera& camera,
-                                                 const std::optional<StereoRig>& rig,
-                                                 bool uses_rig, const Points3& target,
+                                                 const std::optional<StereoRig>& rig, bool uses_rig,
+                                                 const Points3& target,
                                                  const std::optional<TexturedPlane>& plane);
 
 /// Image points (eq. 2) of one camera, from the measured pixels and depths.
@@ -65,8 +87,7 @@ std::unique_ptr<TaskFeature> points_3d_task_feature(const Camera& camera);
 /// The image line (rho, theta) through target points i and j (LineFeatures), from the measured
 /// pixels and depths (the points with a rig).
 std::unique_ptr<TaskFeature> target_line_task_feature(const Camera& camera, Eigen::Index i,
-                                                      Eigen::Index j,
-                                                      InteractionChoice interaction,
+                                                      Eigen::Index j, InteractionChoice interaction,
                                                       bool uses_rig);
 
 /// s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from

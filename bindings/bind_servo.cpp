@@ -341,7 +341,8 @@ Parameters
 ----------
 scheme : str or list
     One of the names of the scheme registry (`schemes`):
-)doc") + scheme_entries(false) + R"doc(
+)doc") +
+    scheme_entries(false) + R"doc(
     Or a list of features, stacked into one task (e = (e_1, ...), L = (L_1; ...)): each a
     `TaskFeature` (`image_point_task_feature`, `target_line_task_feature`,
     `centroid_depth_task_feature`, ...), a feature family measured as pixels and depths
@@ -449,8 +450,8 @@ summary : str
           [](const SchemeTraits& t) { return std::string(measurement_kind_name(t.measurement)); })
       .def_property_readonly("summary",
                              [](const SchemeTraits& t) { return std::string(t.summary); })
-      .def("__eq__", [](const SchemeTraits& a,
-                        const SchemeTraits& b) { return a.value == b.value; })
+      .def("__eq__",
+           [](const SchemeTraits& a, const SchemeTraits& b) { return a.value == b.value; })
       .def("__hash__", [](const SchemeTraits& t) { return static_cast<int>(t.value); })
       .def("__reduce__",
            [](const SchemeTraits& t) {
@@ -718,8 +719,7 @@ has_time : bool
             const std::string name = member->name();
             Eigen::VectorXd d;
             if (!desired.is_none()) d = as_depths(desired, "desired");
-            s.add_feature(std::move(member), selection_from(select, "select of '" + name + "'"),
-                          d);
+            s.add_feature(std::move(member), selection_from(select, "select of '" + name + "'"), d);
           },
           py::arg("feature"), py::kw_only(), py::arg("select") = py::none(),
           py::arg("desired") = py::none(), R"doc(Append a feature to the task's stack.
@@ -742,15 +742,14 @@ ValueError
     the wrong size (at the next ``set_desired_*``), a feature of another camera.
 )doc")
       .def_property_readonly("stacked", &Servo::stacked)
-      .def_property_readonly(
-          "controlled_dof",
-          [](const Servo& s) {
-            py::tuple t(6);
-            for (int i = 0; i < 6; ++i) t[i] = py::bool_(s.controlled_dof()[i]);
-            return t;
-          })
+      .def_property_readonly("controlled_dof",
+                             [](const BoundServo& s) {
+                               py::tuple t(6);
+                               for (int i = 0; i < 6; ++i) t[i] = py::bool_(s.controlled_dof()[i]);
+                               return t;
+                             })
       .def_property_readonly("feature_names",
-                             [](const Servo& s) {
+                             [](const BoundServo& s) {
                                py::list names;
                                if (!s.stacked()) return names;
                                const FeatureStack& st = s.feature_stack();

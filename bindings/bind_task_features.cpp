@@ -110,9 +110,9 @@ std::unique_ptr<TaskFeature> family_member(const py::handle& item, const Camera&
                                            const char* name, const std::string& where) {
   const Features& f = item.cast<const Features&>();
   if (!same_camera(f.camera(), camera)) {
-    fail_argument(where, std::string("(") + name +
-                             "): its camera differs from the servo's camera; a task's "
-                             "features must see through the camera it controls");
+    fail_argument(where + " (" + name + ")",
+                  "its camera differs from the servo's camera; a task's features must see "
+                  "through the camera it controls");
   }
   return std::make_unique<PixelDepthMember<Features>>(name, f);
 }

@@ -54,10 +54,12 @@ def test_image_points_a_line_and_the_centroid_depth_converge():
     servo.set_desired_pose(cdTo)
     assert servo.feature_dimension == 8 + 2 + 1
     assert servo.feature_names == ["image_points", "line(0, 1)", "centroid_depth"]
+    first = servo.update(measure(cTo0)).error_norm
     cTo = run(servo, cTo0)
     assert np.linalg.norm(cTo[:3, 3] - cdTo[:3, 3]) < 1e-5
     assert np.linalg.norm(cTo[:3, :3] - cdTo[:3, :3]) < 1e-5
-    assert servo.output.error_norm < 1e-6
+    # Near the goal e decays as exp(-lambda t): 16 s at 0.8 1/s is a factor of 2.8e-6.
+    assert servo.output.error_norm < 1e-5 * first
 
 
 def test_a_python_feature_equal_to_a_built_in_one_gives_the_same_twist():

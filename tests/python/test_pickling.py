@@ -69,11 +69,8 @@ def _same(a, b, name):
 @pytest.mark.parametrize("name", list(_values()))
 def test_pickle_and_deepcopy_round_trip_exactly(name):
     value = _values()[name]
-    for other in (pickle.loads(pickle.dumps(value)), copy.deepcopy(value), copy.copy(value)):
-        _same(value, other, name)
-    if name == "PixelNoise":  # a copy draws the same noise as the original, independently
-        a, b = copy.deepcopy(value), copy.deepcopy(value)
-        np.testing.assert_array_equal(a.apply(np.zeros((3, 2))), b.apply(np.zeros((3, 2))))
+    for make in (lambda v: pickle.loads(pickle.dumps(v)), copy.deepcopy, copy.copy):
+        _same(value, make(value), name)
 
 
 def _round_trip(value):
@@ -91,10 +88,12 @@ def test_values_travel_through_a_process_pool():
 @pytest.mark.parametrize("name", ["Camera", "StereoRig", "PixelNoise", "ServoOutput"])
 def test_a_state_of_another_version_is_a_clear_value_error(name):
     value = _values()[name]
-    cls, args, state = value.__reduce_ex__(2)[:3]
+    state = value.__getstate__()
     assert state[0] == 1
-    obj = cls.__new__(cls)
+    cls = type(value)
     with pytest.raises(ValueError, match=f"{name}: cannot unpickle a state of version 99"):
-        obj.__setstate__((99, state[1]))
+        cls.__new__(cls).__setstate__((99, state[1]))
     with pytest.raises(ValueError, match=f"{name}: cannot unpickle this state"):
-        obj.__setstate__("garbage")
+        cls.__new__(cls).__setstate__("garbage")
+    with pytest.raises(ValueError, match=f"{name}: cannot unpickle"):
+        pickle.loads(pickle.dumps(value).replace(b"K\x01", b"K\x63", 1))

@@ -14,6 +14,7 @@
 #include "bind_areas.hpp"
 #include "casters.hpp"
 #include "fast_function.hpp"
+#include "pickling.hpp"
 #include "scheme_docs.hpp"
 #include "task_features.hpp"
 #include "visualservo/core/checks.hpp"
@@ -453,12 +454,13 @@ summary : str
       .def("__eq__",
            [](const SchemeTraits& a, const SchemeTraits& b) { return a.value == b.value; })
       .def("__hash__", [](const SchemeTraits& t) { return static_cast<int>(t.value); })
-      .def("__reduce__",
-           [](const SchemeTraits& t) {
-             // A registry entry travels by name: unpickled, it is this library's entry.
-             return py::make_tuple(py::module_::import("visualservo._core").attr("scheme"),
-                                   py::make_tuple(std::string(t.name)));
-           })
+      .def(py::pickle(
+          // A registry entry travels by name: unpickled, it is this library's entry.
+          [](const SchemeTraits& t) { return versioned_state(py::str(t.name)); },
+          [](const py::object& state) {
+            return scheme_traits(
+                scheme_from_name(state_payload(state, "SchemeTraits").cast<std::string>()));
+          }))
       .def("__deepcopy__", [](const SchemeTraits& t, const py::object&) { return t; })
       .def("__copy__", [](const SchemeTraits& t) { return t; })
       .def("__repr__", [](const SchemeTraits& t) {
@@ -722,10 +724,7 @@ has_time : bool
             s.add_feature(std::move(member), selection_from(select, "select of '" + name + "'"), d);
           },
           py::arg("feature"), py::kw_only(), py::arg("select") = py::none(),
-          py::arg("desired") = py::none(), R"doc(Append a feature to the task's stack.
-
-The desired state is cleared: set it again (`set_desired_pose` or `set_desired_measurement`).
-
+          py::arg("desired") = py::none(), vs_doc(doc::Servo::add_feature, R"doc(
 Parameters
 ----------
 feature : TaskFeature, feature family or object with ``update(measurement) -> (s, L)``
@@ -740,8 +739,8 @@ Raises
 ValueError
     A servo built from a scheme name, a selection that leaves no component, a desired value of
     the wrong size (at the next ``set_desired_*``), a feature of another camera.
-)doc")
-      .def_property_readonly("stacked", &Servo::stacked)
+)doc"))
+      .def_property_readonly("stacked", &Servo::stacked, doc::Servo::stacked)
       .def_property_readonly("controlled_dof",
                              [](const BoundServo& s) {
                                py::tuple t(6);

@@ -225,17 +225,17 @@ points_c : array_like (n, 3)
                std::string(f.has_desired() ? "True" : "False") + ")";
       });
 
-  py::class_<TaskFeatureRecipe>(m, "TaskFeature", R"doc(A built-in member of a task stack.
-
-Made by `image_point_task_feature`, `target_line_task_feature`, `centroid_depth_task_feature`,
-`points_with_depth_task_feature` or `points_3d_task_feature`; each `Servo` built from it gets its own member, made with the servo's camera.
+  py::class_<TaskFeatureRecipe>(m, "TaskFeature", vs_doc(doc::TaskFeature::doc, R"doc(
+In Python, a built-in member is made by `image_point_task_feature`,
+`target_line_task_feature`, `centroid_depth_task_feature`, `points_with_depth_task_feature` or
+`points_3d_task_feature`; each `Servo` built from it gets its own member, made with the servo's
+camera.
 
 Attributes
 ----------
 name : str
-    The member's name in error messages.
-)doc")
-      .def_readonly("name", &TaskFeatureRecipe::name)
+)doc" + vs_entry(doc::TaskFeature::name)))
+      .def_readonly("name", &TaskFeatureRecipe::name, doc::TaskFeature::name)
       .def("__repr__",
            [](const TaskFeatureRecipe& r) { return "TaskFeature(name='" + r.name + "')"; });
 
@@ -247,9 +247,7 @@ name : str
                                    return image_point_task_feature(camera, c);
                                  }};
       },
-      py::arg("interaction") = "current", named_errors,
-      R"doc(Image points (eq. 2), from the measured pixels and depths.
-
+      py::arg("interaction") = "current", named_errors, vs_doc(doc::image_point_task_feature, R"doc(
 Parameters
 ----------
 interaction : {'current', 'desired', 'mean'}, default 'current'
@@ -258,7 +256,7 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
 Returns
 -------
 TaskFeature
-)doc");
+)doc"));
   m.def(
       "points_with_depth_task_feature",
       []() {
@@ -266,24 +264,22 @@ TaskFeature
                                    return points_with_depth_task_feature(camera);
                                  }};
       },
-      R"doc(Points with depth (eq. 4), from the measured pixels and depths.
-
+      vs_doc(doc::points_with_depth_task_feature, R"doc(
 Returns
 -------
 TaskFeature
-)doc");
+)doc"));
   m.def(
       "points_3d_task_feature",
       []() {
         return TaskFeatureRecipe{
             "points_3d", [](const Camera& camera, bool) { return points_3d_task_feature(camera); }};
       },
-      R"doc(3D points (eq. 16), back-projected from the measured pixels and depths.
-
+      vs_doc(doc::points_3d_task_feature, R"doc(
 Returns
 -------
 TaskFeature
-)doc");
+)doc"));
   m.def(
       "centroid_depth_task_feature",
       []() {

@@ -8,10 +8,10 @@
 
 namespace visualservo::bindings {
 
-/// One numpydoc-indented line per scheme ("    'ibvs': image points, eq. (2)."), the schemes
-/// simulate() runs only when `simulated_only`.
+/// A blank line, then one numpydoc-indented line per scheme ("    'ibvs': image points, eq. (2)."),
+/// the schemes simulate() runs only when `simulated_only`.
 inline std::string scheme_entries(bool simulated_only) {
-  std::string out;
+  std::string out = "\n";  // reStructuredText: a blank line before the list
   for (const SchemeTraits& t : EnumNames<Scheme>::table) {
     if (simulated_only && !t.simulated) continue;
     std::string line = std::string("    - '") + t.name + "': " + t.summary;

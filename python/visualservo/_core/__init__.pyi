@@ -15,6 +15,7 @@ __all__: list[str] = [
     "AdaptiveGain",
     "Camera",
     "CartesianGantry",
+    "CentroidDepthFeature",
     "ControlLaw",
     "ControlOutput",
     "DegenerateFeature",
@@ -46,6 +47,7 @@ __all__: list[str] = [
     "PoseFpFeatures",
     "Posit",
     "Robot",
+    "SchemeTraits",
     "Servo",
     "ServoOutput",
     "ServoSimulation",
@@ -55,14 +57,17 @@ __all__: list[str] = [
     "StereoImagePointFeatures",
     "StereoPoseEstimate",
     "StereoRig",
+    "TaskFeature",
     "TexturedPlane",
     "TwoAndHalfDFeatures",
+    "centroid_depth_task_feature",
     "centroid_velocity",
     "compose",
     "depth_moment_matrix",
     "exact_screw",
     "exp_twist",
     "fit_rigid_pose",
+    "image_point_task_feature",
     "inverse",
     "is_isotropic_target",
     "is_rotation",
@@ -74,7 +79,9 @@ __all__: list[str] = [
     "plane_inverse_depth",
     "point_depths",
     "points_3d_pseudo_inverse",
+    "points_3d_task_feature",
     "points_with_depth_pseudo_inverse",
+    "points_with_depth_task_feature",
     "polar_point_interaction",
     "pose",
     "pose_fp_screw",
@@ -95,6 +102,8 @@ __all__: list[str] = [
     "refine_pose",
     "reprojection_rms",
     "rotation",
+    "scheme",
+    "schemes",
     "simulate",
     "simulate_many",
     "simulate_photometric",
@@ -103,6 +112,7 @@ __all__: list[str] = [
     "skew",
     "small_rotation_screw",
     "stereo_pose",
+    "target_line_task_feature",
     "target_moment_matrix",
     "targets",
     "thetau",
@@ -175,6 +185,9 @@ class Camera:
         -------
         Camera
         """
+    def __copy__(self) -> Camera: ...
+    def __deepcopy__(self, memo: typing.Any) -> Camera: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         fx: typing.SupportsFloat | typing.SupportsIndex,
@@ -193,6 +206,7 @@ class Camera:
         or intrinsics whose K^-1 overflows (denormal focal lengths).
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def all_in_view(
         self,
         pixels: numpy.typing.ArrayLike,
@@ -382,6 +396,9 @@ class PixelNoise:
         """
         Uniform noise in [-half_width, half_width) on u and v (pixels).
         """
+    def __copy__(self) -> PixelNoise: ...
+    def __deepcopy__(self, memo: typing.Any) -> PixelNoise: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         kind: str,
@@ -393,6 +410,7 @@ class PixelNoise:
         amplitude_u, amplitude_v in pixels (>= 0): half-width (uniform) or sigma (Gaussian).
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def apply(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Noisy copy of `pixels` (n, 2).
@@ -424,6 +442,9 @@ class StereoRig:
     baseline : float
         b, metres (> 0).
     """
+    def __copy__(self) -> StereoRig: ...
+    def __deepcopy__(self, memo: typing.Any) -> StereoRig: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self, camera: Camera, baseline: typing.SupportsFloat | typing.SupportsIndex
     ) -> None:
@@ -431,6 +452,7 @@ class StereoRig:
         `baseline` b in metres, > 0.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def disparity_features(
         self, left: numpy.typing.ArrayLike, right: numpy.typing.ArrayLike
     ) -> numpy.typing.NDArray[numpy.float64]:
@@ -2018,11 +2040,15 @@ class AdaptiveGain:
         lambda(error_norm), error_norm >= 0 (+inf gives gain_at_infinity). Throws
         ValueError naming "error_norm" for NaN or a negative value.
         """
+    def __copy__(self) -> AdaptiveGain: ...
+    def __deepcopy__(self, memo: typing.Any) -> AdaptiveGain: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(self, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         """
         A constant gain lambda > 0.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def gain_at_infinity(self) -> float: ...
     @property
@@ -3151,6 +3177,119 @@ class EyeInHand:
         eVc = [[eRc, [e_t_c]x eRc], [0, eRc]] (6 x 6).
         """
 
+class SchemeTraits:
+    """
+    One scheme's entry in the registry: its name and what it needs. `monocular`: runs with one
+    camera; `stereo`: runs with a stereo rig (the controlled frame is then its cyclopean frame;
+    a scheme that is stereo only needs the rig); `pose`: its feature is
+    a pose (it needs a pose estimate, not only pixels); `interaction`: takes the choice of where
+    interaction matrices are evaluated; `needs_model`: its features need the camera (or rig)
+    model, not only the measurement; `simulated`: simulate() and ServoSimulation run it (the
+    others only through Servo); `measurement`: how its measurement is given; `summary`: one
+    line for docstrings and listings.
+
+    Attributes
+    ----------
+    name : str
+        The scheme's name, as `simulate` and `Servo` take it.
+    monocular, stereo, pose, interaction, needs_model, simulated : bool
+        See above.
+    measurement : {'pixels_and_depths', 'stereo_pixels', 'pose', 'image_and_pose'}
+    summary : str
+    """
+    def __copy__(self) -> SchemeTraits: ...
+    def __deepcopy__(self, arg0: typing.Any) -> SchemeTraits: ...
+    def __eq__(self, arg0: SchemeTraits) -> bool: ...
+    def __getstate__(self) -> tuple: ...
+    def __hash__(self) -> int: ...
+    def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
+    @property
+    def interaction(self) -> bool: ...
+    @property
+    def measurement(self) -> str: ...
+    @property
+    def monocular(self) -> bool: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def needs_model(self) -> bool: ...
+    @property
+    def pose(self) -> bool: ...
+    @property
+    def simulated(self) -> bool: ...
+    @property
+    def stereo(self) -> bool: ...
+    @property
+    def summary(self) -> str: ...
+
+class CentroidDepthFeature:
+    """
+    s = ln Z_g for the centroid P_g = (X_g, Y_g, Z_g) of points (n, 3) in the camera frame
+    (metres). The centroid moves as a point of the object, P_g_dot = -v + [P_g]x omega, so
+
+    ::
+
+        L = (0, 0, -1, -Y_g, X_g, 0) / Z_g
+
+    (the depth row of eq. 4 divided by Z_g). No heap allocation per update once sized.
+
+    As a member of a `Servo` task (``Servo([..., CentroidDepthFeature()])``) it is measured from the
+    pixels and depths of the servo's camera (or the rig's 3D points).
+    """
+    def __init__(self) -> None: ...
+    def __repr__(self) -> str: ...
+    def set_desired_from_points(self, points_d: numpy.typing.ArrayLike) -> None:
+        """
+        s* from the points (n >= 1, finite, centroid Z_g > 0) in the desired camera frame.
+
+        Parameters
+        ----------
+        points_d : array_like (n, 3)
+            Points in the desired camera frame, metres.
+        """
+    def update_from_points(self, points_c: numpy.typing.ArrayLike) -> None:
+        """
+        s and L from the points (n, 3) in the current camera frame (finite, Z_g > 0).
+
+        Parameters
+        ----------
+        points_c : array_like (n, 3)
+            Points in the current camera frame, metres.
+        """
+    @property
+    def desired(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def error(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def interaction_matrix(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def value(self) -> numpy.typing.NDArray[numpy.float64]: ...
+
+class TaskFeature:
+    """
+    A feature family fed from a Measurement. Built-in members keep their family's
+    allocation-free update; a member may offer its law's own matrices (the closed-form inverse
+    of the pose features, the partitioned law's A and b), which Servo uses when the member is
+    the whole task.
+
+    In Python, a built-in member is made by `image_point_task_feature`,
+    `target_line_task_feature`, `centroid_depth_task_feature`, `points_with_depth_task_feature` or
+    `points_3d_task_feature`; each `Servo` built from it gets its own member, made with the servo's
+    camera.
+
+    Attributes
+    ----------
+    name : str
+        The member's name in error messages ("image_points", "centroid_depth", a user's class).
+    """
+    def __repr__(self) -> str: ...
+    @property
+    def name(self) -> str:
+        """
+        The member's name in error messages ("image_points", "centroid_depth", a user's class).
+        """
+
 class JointLimitAvoidance:
     """
     Joint-limit avoidance as a secondary task (Chaumette and Marchand 2001, "A redundancy-based
@@ -3161,7 +3300,7 @@ class JointLimitAvoidance:
     of the range and grows near the limits; the secondary joint velocity g = -gain grad h is
     projected in the null space of the main task (Projector) and added to it. With the classical
     projector it acts only where the task leaves free joints (never with 6 independent features
-    on 6 joints); with Projector::kNorm (Marey and Chaumette 2010) it has n - 1 free directions.
+    on 6 joints); with projector='norm' (Marey and Chaumette 2010) it has n - 1 free directions.
 
     Parameters
     ----------
@@ -3170,12 +3309,16 @@ class JointLimitAvoidance:
     gain : float, default 2.0
         kappa (1/s).
     """
+    def __copy__(self) -> JointLimitAvoidance: ...
+    def __deepcopy__(self, memo: typing.Any) -> JointLimitAvoidance: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         activation: typing.SupportsFloat | typing.SupportsIndex = 0.1,
         gain: typing.SupportsFloat | typing.SupportsIndex = 2.0,
     ) -> None: ...
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def activation(self) -> float:
         """
@@ -3221,7 +3364,11 @@ class ServoOutput:
     has_time : bool
         Whether the update was given a time.
     """
+    def __copy__(self) -> ServoOutput: ...
+    def __deepcopy__(self, memo: typing.Any) -> ServoOutput: ...
+    def __getstate__(self) -> tuple: ...
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def condition_number(self) -> float: ...
     @property
@@ -3249,7 +3396,7 @@ class ServoOutput:
     @property
     def norm_weight(self) -> float:
         """
-        Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).
+        Weight in [0, 1] of the norm law and projector (projector='norm'; 0 otherwise).
         """
     @property
     def qdot(self) -> typing.Any:
@@ -3296,7 +3443,7 @@ class Servo:
     inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
     partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
     form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
-    (Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+    (configuration='eye_to_hand', set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
     end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
     the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
     -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
@@ -3304,7 +3451,7 @@ class Servo:
     independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
     joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
     velocities produce. The twist saturation applies to the Cartesian law only. With
-    ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
+    three_d='estimated' the 3D part of each measurement (depths, 3D points, pose) is estimated
     from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
     status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
     non-positive depths, update before a desired state) throws ValueError naming the
@@ -3315,13 +3462,42 @@ class Servo:
     features, which work on undistorted pixels; without distortion they are used as given.
 
     Per update there is no heap allocation once the first update has sized the workspaces
-    (ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).
+    (three_d='true' or POSIT; the stereo rigid fit allocates small temporaries).
 
     Parameters
     ----------
-    scheme : str
-        One of the names of `simulate` ('ibvs', 'ibvs_depth', 'points3d', 'stereo_ibvs',
-        'stereo_disparity', 'pose_fp', 'pbvs', 'pbvs_object').
+    scheme : str or list
+        One of the names of the scheme registry (`schemes`):
+
+        - 'ibvs': image points, eq. (2) (takes `interaction`).
+        - 'ibvs_depth': image points with their depths, eq. (4).
+        - 'points3d': 3D points, eq. (16) (triangulated by a rig, or back-projected pixels and
+          depths).
+        - 'stereo_ibvs': left and right image points (stereo rig) (takes `interaction`).
+        - 'stereo_disparity': stereo points (u, v, disparity), eq. (12) (stereo rig).
+        - 'pose_fp': object pose in the frame F_p, eqs. (21)-(32).
+        - 'pbvs': classic camera-pose PBVS (straight camera path).
+        - 'pbvs_object': object pose in the camera frame, eq. (29).
+        - '2.5d': 2 1/2 D (Malis, Chaumette and Boudet 1999): image point and log-depth of the
+          target centroid, u theta of c*Rc.
+        - 'polar': polar image points (rho, theta) (takes `interaction`).
+        - 'partitioned': partitioned IBVS (Corke and Hutchinson 2001), its partitioned law.
+        - 'moments': discrete image moments of the points (Tahri and Chaumette 2005).
+        - 'lines': image lines (rho, theta) of the target polygon's edges (takes `interaction`).
+        - 'ellipses': image ellipses of the circles through consecutive point triples (takes
+          `interaction`).
+        - 'photometric': the image intensities (Collewet and Marchand 2011), Gauss-Newton law (takes
+          `interaction`).
+
+        Or a list of features, stacked into one task (e = (e_1, ...), L = (L_1; ...)): each a
+        `TaskFeature` (`image_point_task_feature`, `target_line_task_feature`,
+        `centroid_depth_task_feature`, ...), a feature family measured as pixels and depths
+        (`ImagePointFeatures`, `PointsWithDepthFeatures`, `Points3DFeatures`, `PolarPointFeatures`,
+        `PointMomentFeatures`: its camera must be `camera`), a `CentroidDepthFeature`, or a user's
+        object with ``update(measurement) -> (s, L)`` (measurement: a dict of the sample's fields
+        'pixels', 'depths', 'right', 'points', 'cTo', 'image'; s (m,), L (m, 6)) and optionally
+        ``desired`` (m,) and ``name``. More with `add_feature`. A stack is measured as
+        ``(pixels, depths)`` (or keywords) and runs every option below as a named scheme does.
     camera : Camera, optional
         The camera model (monocular schemes). With lens distortion, give the pixels as the image
         shows them: they are undistorted by this model before POSIT and the features.
@@ -3364,6 +3540,9 @@ class Servo:
     plane : TexturedPlane, optional
         Scheme 'photometric': the textured plane (its frame is the object frame), from which
         `set_desired_pose` renders the desired image.
+    dof : sequence of 6 bool, optional
+        The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
+        the law is on L's controlled columns (Cartesian law only). Default all six.
 
     Notes
     -----
@@ -3382,7 +3561,7 @@ class Servo:
     """
     def __init__(
         self,
-        scheme: str,
+        scheme: typing.Any,
         *,
         camera: typing.Any = None,
         rig: typing.Any = None,
@@ -3404,11 +3583,34 @@ class Servo:
         norm_switch: typing.SupportsFloat | typing.SupportsIndex = 0.1,
         joint_limit_avoidance: typing.Any = None,
         plane: typing.Any = None,
+        dof: typing.Any = None,
     ) -> None:
         """
         Validates the model and options (ValueError naming the field).
         """
     def __repr__(self) -> str: ...
+    def add_feature(
+        self, feature: typing.Any, *, select: typing.Any = None, desired: typing.Any = None
+    ) -> None:
+        """
+        Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+        cleared, set it again (set_desired_*).
+
+        Parameters
+        ----------
+        feature : TaskFeature, feature family or object with ``update(measurement) -> (s, L)``
+            As the items of the list `Servo` takes.
+        select : sequence of int or of bool, optional
+            The components of the feature that enter the task (indices, or a mask); default all.
+        desired : array_like (m,), optional
+            The feature's desired value (its whole dimension m); default measured at the goal.
+
+        Raises
+        ------
+        ValueError
+            A servo built from a scheme name, a selection that leaves no component, a desired value of
+            the wrong size (at the next ``set_desired_*``), a feature of another camera.
+        """
     def clear_joint_state(self) -> None:
         """
         Back to the Cartesian law (no joint velocities).
@@ -3424,7 +3626,7 @@ class Servo:
     def set_desired_measurement(self, measurement: typing.Any = None, **kwargs) -> None:
         """
         s* taught by showing: the measurement at the goal (its 3D part estimated from the pixels
-        with ThreeDSource::kEstimated; ValueError naming "measurement" if that fails).
+        with three_d='estimated'; ValueError naming "measurement" if that fails).
         """
     def set_desired_pose(self, cdTo: numpy.typing.ArrayLike) -> None:
         """
@@ -3447,7 +3649,7 @@ class Servo:
         **kwargs,
     ) -> ServoOutput:
         """
-        One control sample at time t (s; NaN: none). With ThreeDSource::kEstimated the 3D part of
+        One control sample at time t (s; NaN: none). With three_d='estimated' the 3D part of
         `m` is estimated from its pixels first (a failure is the status kEstimationFailed).
 
         Returns
@@ -3457,6 +3659,8 @@ class Servo:
             Later updates never change an output the caller keeps; an output nothing
             refers to any more (no name, container or weak reference) is recycled.
         """
+    @property
+    def controlled_dof(self) -> tuple: ...
     @property
     def desired(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -3472,6 +3676,8 @@ class Servo:
         """
         Number of feature coordinates m (0 before a desired state).
         """
+    @property
+    def feature_names(self) -> list: ...
     @property
     def has_desired(self) -> bool: ...
     @property
@@ -3490,7 +3696,12 @@ class Servo:
         The output of the last update.
         """
     @property
-    def scheme(self) -> str: ...
+    def scheme(self) -> typing.Any: ...
+    @property
+    def stacked(self) -> bool:
+        """
+        True for a task built from a stack of features (no scheme).
+        """
     @property
     def status(self) -> str: ...
     @property
@@ -3597,7 +3808,7 @@ class ServoSimulation:
     a non-finite L or twist (Servo status non_finite), a step whose pose overflows (the last
     finite state is kept).
     Per step there is no heap allocation once the first step has sized the workspaces (with
-    ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
+    three_d='true' or POSIT; the stereo rigid fit allocates small temporaries), except
     that the history, reserved for 4096 samples, grows (doubling) in longer runs.
 
     Parameters
@@ -3710,6 +3921,17 @@ def _checked_pose(T: typing.Any, name: str) -> numpy.typing.NDArray[numpy.float6
     T as a validated (4, 4) pose (the pose caster's check; errors name `name`).
     """
 
+def centroid_depth_task_feature() -> TaskFeature:
+    """
+    s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from
+    pixels and depths, or the rig's points): L = (0, 0, -1, -Y_g, X_g, 0) / Z_g (P_g moves as a
+    point of the object, p_dot = -v + [p]x omega).
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def centroid_velocity(
     points_c: numpy.typing.ArrayLike, twist: numpy.typing.ArrayLike
 ) -> numpy.typing.NDArray[numpy.float64]:
@@ -3789,6 +4011,20 @@ def fit_rigid_pose(
     -------
     numpy.ndarray, shape (4, 4)
         cTo, a proper rigid transform (never a reflection).
+    """
+
+def image_point_task_feature(interaction: str = "current") -> TaskFeature:
+    """
+    Image points (eq. 2) of one camera, from the measured pixels and depths.
+
+    Parameters
+    ----------
+    interaction : {'current', 'desired', 'mean'}, default 'current'
+        Where the interaction matrices are evaluated.
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def inverse(T: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -3936,6 +4172,15 @@ def points_3d_pseudo_inverse(
     A = I, T_i = R M^-1 [b_i]x R^t.
     """
 
+def points_3d_task_feature() -> TaskFeature:
+    """
+    3D points (eq. 16) back-projected from one camera's pixels and depths.
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def points_with_depth_pseudo_inverse(
     K: numpy.typing.ArrayLike, cTo: numpy.typing.ArrayLike, points_o: numpy.typing.ArrayLike
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, n]"]:
@@ -3946,6 +4191,15 @@ def points_with_depth_pseudo_inverse(
     ValueError for < 3 points, collinear points, non-finite input, a K that is not an
     intrinsic matrix (require_camera_matrix), a cTo whose rotation block is not a rotation, or a
     result that overflows.
+    """
+
+def points_with_depth_task_feature() -> TaskFeature:
+    """
+    Points with depth (eq. 4) of one camera, from the measured pixels and depths.
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def polar_point_interaction(
@@ -4312,6 +4566,44 @@ def rotation(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float
     numpy.ndarray, shape (3, 3)
     """
 
+def scheme(name: str) -> SchemeTraits:
+    """
+    The registry entry of one scheme.
+
+    Parameters
+    ----------
+    name : str
+        A scheme name (see `schemes`).
+
+    Returns
+    -------
+    SchemeTraits
+
+    Raises
+    ------
+    ValueError
+        For an unknown name (the message lists the valid ones).
+    """
+
+def schemes() -> list:
+    """
+    The scheme registry: every scheme's `SchemeTraits`, in a fixed order.
+
+    Every list of schemes in the package (the docstrings of `simulate` and `Servo`, the benchmark
+    suite, campaigns, the image loop) is read from it.
+
+    Returns
+    -------
+    list of SchemeTraits
+        One entry per scheme name that `Servo` takes; those with ``simulated`` run in `simulate`.
+
+    Examples
+    --------
+    >>> import visualservo as vs
+    >>> [s.name for s in vs.schemes() if s.stereo and not s.monocular]
+    ['stereo_ibvs', 'stereo_disparity']
+    """
+
 def simulate(
     scheme: typing.Any, target: typing.Any, cTo: typing.Any, cdTo: typing.Any, **kwargs
 ) -> SimulationResult:
@@ -4321,12 +4613,25 @@ def simulate(
     Parameters
     ----------
     scheme : str
-        'ibvs' (image points; see `interaction`), 'ibvs_depth' (points with depth, eq. 4),
-        'points3d' (3D points, eq. 16), 'stereo_ibvs' (left and right image points),
-        'stereo_disparity' (eq. 12), 'pose_fp' (object pose in F_p, eqs. 21-32), 'pbvs' (classic
-        camera-pose PBVS, straight camera path), 'pbvs_object' (object pose in the camera frame,
-        eq. 29), '2.5d' (2 1/2 D visual servoing, Malis, Chaumette and Boudet 1999: image point and
-        log-depth of the target centroid, u theta of c*Rc).
+        A scheme of the registry (`schemes`) with ``simulated``:
+
+        - 'ibvs': image points, eq. (2) (takes `interaction`).
+        - 'ibvs_depth': image points with their depths, eq. (4).
+        - 'points3d': 3D points, eq. (16) (triangulated by a rig, or back-projected pixels and
+          depths).
+        - 'stereo_ibvs': left and right image points (stereo rig) (takes `interaction`).
+        - 'stereo_disparity': stereo points (u, v, disparity), eq. (12) (stereo rig).
+        - 'pose_fp': object pose in the frame F_p, eqs. (21)-(32).
+        - 'pbvs': classic camera-pose PBVS (straight camera path).
+        - 'pbvs_object': object pose in the camera frame, eq. (29).
+        - '2.5d': 2 1/2 D (Malis, Chaumette and Boudet 1999): image point and log-depth of the
+          target centroid, u theta of c*Rc.
+        - 'polar': polar image points (rho, theta) (takes `interaction`).
+        - 'partitioned': partitioned IBVS (Corke and Hutchinson 2001), its partitioned law.
+        - 'moments': discrete image moments of the points (Tahri and Chaumette 2005).
+        - 'lines': image lines (rho, theta) of the target polygon's edges (takes `interaction`).
+        - 'ellipses': image ellipses of the circles through consecutive point triples (takes
+          `interaction`).
     target : array_like, shape (n, 3)
         Target points (n, 3) in the object frame o, metres.
     cTo, cdTo : array_like, shape (4, 4)
@@ -4591,6 +4896,26 @@ def stereo_pose(
     Returns
     -------
     StereoPoseEstimate
+    """
+
+def target_line_task_feature(
+    i: typing.SupportsInt | typing.SupportsIndex,
+    j: typing.SupportsInt | typing.SupportsIndex,
+    interaction: str = "current",
+) -> TaskFeature:
+    """
+    The image line (rho, theta) through target points i and j (LineFeatures), from the measured
+    pixels and depths (the points with a rig).
+
+    Parameters
+    ----------
+    i, j : int
+        Indices of the two target points (rows of the measured pixels), different, >= 0.
+    interaction : {'current', 'desired', 'mean'}, default 'current'
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def target_moment_matrix(points_o: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:

@@ -497,12 +497,12 @@ Examples
 ['stereo_ibvs', 'stereo_disparity']
 )doc");
   m.def(
-      "scheme", [](const std::string& name) { return scheme_traits(scheme_from_name(name)); },
-      py::arg("name"), named_errors, R"doc(The registry entry of one scheme.
+      "scheme", [](const std::string& scheme) { return scheme_traits(scheme_from_name(scheme)); },
+      py::arg("scheme"), named_errors, R"doc(The registry entry of one scheme.
 
 Parameters
 ----------
-name : str
+scheme : str
     A scheme name (see `schemes`).
 
 Returns

@@ -637,9 +637,34 @@ for _i, _name in enumerate(["CartesianGantry", "Pa10Arm", "FreeFlyingCamera"]):
             Entry("FreeFlyingCamera.q", lambda obj, q: setattr(obj, "q", q), {"q": V6}, make=_make)
         )
 
+# The scheme registry and the members of a task stack.
+ENTRIES += [
+    fn("scheme", vs.scheme, scheme="ibvs"),
+    fn("image_point_task_feature", vs.image_point_task_feature, interaction="mean"),
+    fn("target_line_task_feature", vs.target_line_task_feature, i=0, j=1),
+    method(
+        "CentroidDepthFeature.set_desired_from_points",
+        vs.CentroidDepthFeature,
+        "set_desired_from_points",
+        points_d=PD,
+    ),
+    method(
+        "CentroidDepthFeature.update_from_points",
+        _with_desired(vs.CentroidDepthFeature, "set_desired_from_points", PD),
+        "update_from_points",
+        points_c=PC,
+    ),
+]
+
 # Names whose bad inputs are covered elsewhere (tests/python/test_simulation.py covers the
 # keywords of simulate and ServoSimulation; the benchmarks only time valid calls).
 COVERED_ELSEWHERE = {
+    # No arguments: a registry listing and recipes of task-stack members (their bad stacks:
+    # test_feature_stack.py).
+    "schemes",
+    "centroid_depth_task_feature",
+    "points_3d_task_feature",
+    "points_with_depth_task_feature",
     "simulate",
     "simulate_many",
     "ServoSimulation",
@@ -649,6 +674,8 @@ COVERED_ELSEWHERE = {
 }
 # Result and base types: no constructor of their own, checked through the outputs above.
 RESULT_TYPES = {
+    "SchemeTraits",
+    "TaskFeature",
     "DegenerateFeature",
     "PhotometricResult",
     "ControlOutput",

@@ -4566,13 +4566,13 @@ def rotation(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float
     numpy.ndarray, shape (3, 3)
     """
 
-def scheme(name: str) -> SchemeTraits:
+def scheme(scheme: str) -> SchemeTraits:
     """
     The registry entry of one scheme.
 
     Parameters
     ----------
-    name : str
+    scheme : str
         A scheme name (see `schemes`).
 
     Returns

@@ -212,15 +212,6 @@ inline constexpr char pose_fp_screw[] = R"doc(Eqs. (31)-(32): the camera twist o
 v = -lambda (-c_p_o + d_p_o - [c_p_o]x dRo u theta, -dRo u theta), u theta of dRo^t cRo.
 Equals -lambda L^-1 e of PoseFpFeatures.)doc";
 
-// cpp/include/visualservo/control/conditioning.hpp
-inline constexpr char kDefaultSingularThreshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse (condition numbers above its
-inverse, 1e6, are singular).)doc";
-inline constexpr char kDefaultConditionLimit[] = R"doc(Condition number above which a full-rank L is ill_conditioned. Below 1 / threshold, so the
-status is reachable. 1e4: every converged run of the benchmark tasks with the image-point
-schemes stays below about 3e3 (the mean-interaction IBVS of the 180-degree roll reaches 2e4
-while its L is nearly singular), and the twist of an IBVS law grows with the condition
-number (about 60 times its normal size at 3.3e5, just before the rank drops).)doc";
-
 // cpp/include/visualservo/control/control_law.hpp
 namespace ControlStatus {
 inline constexpr char doc[] = R"doc(Numerical state of the inversion of L in the last compute.
@@ -265,8 +256,7 @@ non-finite input or an error e whose norm overflows; never returns NaN or inf (s
 kOverflow instead, with a zero twist).)doc";
 inline constexpr char ctor[] = R"doc(`singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
 `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-for none). Throws ValueError naming the argument otherwise. The defaults are
-those of Servo and simulate (control/conditioning.hpp).)doc";
+for none). Throws ValueError naming the argument otherwise.)doc";
 inline constexpr char compute[] = R"doc(Twist from L (m x 6) and e (m,).)doc";
 inline constexpr char compute_partitioned[] = R"doc(compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
 (PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
@@ -633,6 +623,20 @@ weighs the poorly measured depth correctly. Throws ValueError for bad input
 inline constexpr char wrap_angle[] = R"doc(The angle a wrapped into (-period / 2, period / 2] (period 2 pi for directed angles, pi for
 axis orientations such as the moment orientation alpha). No validation (hot path).)doc";
 
+// cpp/include/visualservo/features/centroid_depth_feature.hpp
+namespace CentroidDepthFeature {
+inline constexpr char doc[] = R"doc(s = ln Z_g for the centroid P_g = (X_g, Y_g, Z_g) of points (n, 3) in the camera frame
+(metres). The centroid moves as a point of the object, P_g_dot = -v + [P_g]x omega, so
+
+::
+
+    L = (0, 0, -1, -Y_g, X_g, 0) / Z_g
+
+(the depth row of eq. 4 divided by Z_g). No heap allocation per update once sized.)doc";
+inline constexpr char set_desired_from_points[] = R"doc(s* from the points (n >= 1, finite, centroid Z_g > 0) in the desired camera frame.)doc";
+inline constexpr char update_from_points[] = R"doc(s and L from the points (n, 3) in the current camera frame (finite, Z_g > 0).)doc";
+}  // namespace
+
 // cpp/include/visualservo/features/choice_feature_base.hpp
 namespace ChoiceFeatureBase {
 inline constexpr char doc[] = R"doc(Base of the features whose interaction matrix follows an InteractionChoice.
@@ -760,6 +764,16 @@ type kept (DegenerateFeature, FeatureOverflow, or ValueError). The forms that ta
 another argument than the measurement (update_from_points(points_c), ...) call the
 measurement form through it, so that their errors name what the caller wrote
 (docs/conventions.md, "Bad input").)doc";
+
+// cpp/include/visualservo/features/generic_feature.hpp
+namespace GenericFeature {
+inline constexpr char doc[] = R"doc(s, s* and L given from outside. Every value is checked: finite, and L of shape (m, 6) for
+the m = s*.size() coordinates; a failing check throws ValueError naming the
+feature (`name`) and the argument.)doc";
+inline constexpr char set_desired[] = R"doc(The desired value s* (m >= 1, finite).)doc";
+inline constexpr char update[] = R"doc(The current value s (m,) and its interaction matrix L (m, 6); no heap allocation once
+sized.)doc";
+}  // namespace
 
 // cpp/include/visualservo/features/image_point_features.hpp
 namespace ImagePointFeatures {
@@ -1605,12 +1619,34 @@ inline constexpr char require_finite_q[] = R"doc(Throws ValueError naming `name`
 inline constexpr char damped_inverse[] = R"doc(The damped least-squares inversion of a given Jacobian (shared by the models).)doc";
 }  // namespace
 
+// cpp/include/visualservo/servo/feature_stack.hpp
+namespace FeatureStack {
+inline constexpr char doc[] = R"doc(The stacked features of a task; itself a TaskFeature, so that Servo runs it like a named
+scheme. No heap allocation per update once set_desired has sized the workspaces (the
+members' own updates are those of their families).)doc";
+inline constexpr char add[] = R"doc(Appends a member. `select`: the indices of its components that enter the task (each
+in [0, its dimension), checked at set_desired; empty: all). `desired`: its desired
+value s* (its whole dimension), replacing the one set_desired measures (empty: measured).
+ValueError naming the member for a null feature or a negative index. The
+stack then has no desired value until the next set_desired.)doc";
+inline constexpr char size[] = R"doc(Number of members.)doc";
+inline constexpr char member[] = R"doc(The member `k` (0-based).)doc";
+inline constexpr char first_row[] = R"doc(The rows of the stacked task that member `k` fills, [first, first + count).)doc";
+inline constexpr char set_desired[] = R"doc(Every member's s* (from `desired`, or its given value), then the stacked s*; throws
+ValueError naming the member for a selection index out of range or a given
+desired value of the wrong size.)doc";
+inline constexpr char update[] = R"doc(Every member's update, then the stacked s, e and L; ValueError naming the
+member if its dimension changed.)doc";
+inline constexpr char interaction_matrix_inverse[] = R"doc(A single member without selection or given desired value: its own law's matrices (the
+stack is then that member exactly), else nullptr.)doc";
+}  // namespace
+
 // cpp/include/visualservo/servo/measurement.hpp
 namespace Measurement {
 inline constexpr char doc[] = R"doc(One sample of the sensor, in the controlled frame c (the camera, or a stereo rig's
 cyclopean frame; docs/conventions.md). Which fields a scheme reads:
 
-- ibvs: pixels (n, 2) and depths (n,) (depths only enter L; for InteractionChoice::kDesired
+- ibvs: pixels (n, 2) and depths (n,) (depths only enter L; for interaction='desired'
   they are not used but must still be positive);
 - ibvs_depth, points3d (monocular): pixels and depths;
 - points3d with a stereo rig: points (n, 3);
@@ -1619,7 +1655,7 @@ cyclopean frame; docs/conventions.md). Which fields a scheme reads:
 - photometric: image (height x width of the camera, intensities) and cTo, the pose of the
   textured plane (its depth enters L).
 
-With ThreeDSource::kEstimated only the pixels (and right pixels) are needed: Servo fills the
+With three_d='estimated' only the pixels (and right pixels) are needed: Servo fills the
 3D part (depths, points, cTo) by POSIT or stereo triangulation.)doc";
 inline constexpr char pixels[] = R"doc(Pixels (n, 2) of the target points (left image for a stereo rig).)doc";
 inline constexpr char right[] = R"doc(Right-image pixels (n, 2) (stereo rig only).)doc";
@@ -1631,33 +1667,37 @@ inline constexpr char image[] = R"doc(The camera image (rows = height, cols = wi
 
 // cpp/include/visualservo/servo/scheme.hpp
 namespace Scheme {
-inline constexpr char doc[] = R"doc(kIbvs: image points, eq. (2). kIbvsDepth: points with depth, eq. (4). kPoints3d: 3D points,
-eq. (16). kStereoIbvs: left and right image points. kStereoDisparity: eq. (12).
-kPoseFp: object pose in the frame F_p, eqs. (21)-(32). kPbvs: classic camera-pose PBVS
-(straight camera path). kPbvsObject: object pose in the camera frame, eq. (29).
-kTwoAndHalfD: 2 1/2 D visual servoing (Malis, Chaumette and Boudet 1999): image point and
-log-depth of the target centroid and u theta of c*Rc (features/two_and_half_d_features.hpp).
-Issue 11 (features-a): kPolar: polar image points (rho, theta). kPartitioned: partitioned
-IBVS of Corke and Hutchinson 2001 (its partitioned law in Cartesian control; joint-space
-control applies the plain task law to its L and e). kMoments: discrete image moments of the
-points (Tahri and Chaumette 2005).)doc";
-inline constexpr char kLines[] = R"doc(kLines: the image lines (rho, theta) of the target polygon's edges (point i to i + 1,
-closed), LineFeatures. kEllipses: the image ellipses of the circles through consecutive
-point triples (0, 1, 2) and (1, 2, 3) (one circle for 3 points), EllipseFeatures.)doc";
-inline constexpr char kPhotometric[] = R"doc(kPhotometric: the image intensities themselves (Collewet and Marchand 2011,
-PhotometricFeatures on the pixels inside a 2-pixel border), measured as an image of a
-textured plane with the plane's pose cTo (its depth enters L); the law is Gauss-Newton,
-v = -lambda (L^t L)^-1 L^t e (simulate_photometric with mu = 0). Servo only: simulate and
-ServoSimulation sense points, simulate_photometric runs the closed loop on rendered images.)doc";
+inline constexpr char doc[] = R"doc(The servo schemes; each one's name, summary and traits are its entry of the registry
+below (EnumNames<Scheme>::table, bound as visualservo.schemes()). kPartitioned runs its
+partitioned law (Corke and Hutchinson 2001) in Cartesian and joint space; kPhotometric is
+Servo only (simulate_photometric runs the closed loop on rendered images).)doc";
 }  // namespace
-inline constexpr char scheme_name[] = R"doc("ibvs", "ibvs_depth", "points3d", "stereo_ibvs", "stereo_disparity", "pose_fp", "pbvs",
-"pbvs_object", "2.5d"; "polar", "partitioned", "moments" (features-a); "lines", "ellipses"
-(features-b).)doc";
+namespace MeasurementKind {
+inline constexpr char doc[] = R"doc(How a scheme's measurement is given (Measurement's fields): kPixelsAndDepths the pixels
+(n, 2) and depths (n,) of one camera (the 3D points (n, 3) with a rig); kStereoPixels the
+left and right pixels; kPose the pose cTo of the object; kImageAndPose an image and the
+plane's pose cTo.)doc";
+}  // namespace
+namespace SchemeTraits {
+inline constexpr char doc[] = R"doc(One scheme's entry in the registry: its name and what it needs. `monocular`: runs with one
+camera; `stereo`: runs with a stereo rig (the controlled frame is then its cyclopean frame;
+a scheme that is stereo only needs the rig); `pose`: its feature is
+a pose (it needs a pose estimate, not only pixels); `interaction`: takes the choice of where
+interaction matrices are evaluated; `needs_model`: its features need the camera (or rig)
+model, not only the measurement; `simulated`: simulate() and ServoSimulation run it (the
+others only through Servo); `measurement`: how its measurement is given; `summary`: one
+line for docstrings and listings.)doc";
+}  // namespace
+inline constexpr char scheme_traits[] = R"doc(The registry entry of `scheme`.)doc";
+inline constexpr char measurement_kind_name[] = R"doc(The name of a measurement kind ("pixels_and_depths", "stereo_pixels", "pose",
+"image_and_pose").)doc";
+inline constexpr char scheme_name[] = R"doc(The name of `scheme` (its registry entry's name).)doc";
 inline constexpr char scheme_from_name[] = R"doc(The scheme of a name; throws ValueError listing the valid names otherwise.)doc";
 inline constexpr char scheme_names[] = R"doc(The valid names, comma separated, for messages.)doc";
-inline constexpr char is_stereo[] = R"doc(True for the schemes that need a stereo rig.)doc";
-inline constexpr char is_pose_scheme[] = R"doc(True for the schemes whose feature is a pose (they need a pose estimate, not only pixels).)doc";
-inline constexpr char is_monocular_image_scheme[] = R"doc(True for the schemes measured by one camera's pixels (and depths) only: they need a camera.)doc";
+inline constexpr char is_stereo[] = R"doc(True for the schemes that need a stereo rig (the registry's `stereo`).)doc";
+inline constexpr char is_pose_scheme[] = R"doc(True for the schemes whose feature is a pose (the registry's `pose`).)doc";
+inline constexpr char is_monocular_image_scheme[] = R"doc(True for the schemes measured by one camera's pixels (and depths) only: they need a camera
+(points3d, lines and ellipses run with a rig as well; the pose schemes need only a pose).)doc";
 
 // cpp/include/visualservo/servo/servo.hpp
 namespace ServoOutput {
@@ -1674,7 +1714,7 @@ inline constexpr char qdot[] = R"doc(Joint velocities (n,) when a robot Jacobian
 qdot = -lambda (L cVe eJe)^+ e + P g (A and b of the partitioned and photometric laws in
 place of L and e), and the secondary part P g alone.)doc";
 inline constexpr char qdot_secondary[] = R"doc(The projected secondary part P g of qdot (n,), else None.)doc";
-inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).)doc";
+inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (projector='norm'; 0 otherwise).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
 }  // namespace
 namespace Servo {
@@ -1686,7 +1726,7 @@ The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the clos
 inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
 partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
 form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
-(Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+(configuration='eye_to_hand', set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
 end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
 the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
 -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
@@ -1694,7 +1734,7 @@ in place of L and e where the scheme's law has them, so that the camera twist of
 independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
 joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
 velocities produce. The twist saturation applies to the Cartesian law only. With
-ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
+three_d='estimated' the 3D part of each measurement (depths, 3D points, pose) is estimated
 from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
 status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
 non-positive depths, update before a desired state) throws ValueError naming the
@@ -1705,18 +1745,24 @@ Pixels are given as the image shows them: with a model camera that has lens dist
 features, which work on undistorted pixels; without distortion they are used as given.
 
 Per update there is no heap allocation once the first update has sized the workspaces
-(ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).)doc";
+(three_d='true' or POSIT; the stereo rigid fit allocates small temporaries).)doc";
 inline constexpr char ctor[] = R"doc(Validates the model and options (ValueError naming the field).)doc";
+inline constexpr char ctor_2[] = R"doc(A task built from a stack of features instead of options.scheme (which it ignores): the
+same law, gains, saturation, joint space, secondary tasks, joint-limit avoidance, smooth
+start, eye-to-hand, 3D estimation and statuses as a named scheme. A stack of one member
+without selection or given desired value runs that member's own law (a named scheme's
+feature: its closed-form inverse, its partitioned law). ValueError for an empty
+stack.)doc";
 inline constexpr char set_desired_pose[] = R"doc(s* from the desired pose cdTo of the object in the desired controlled frame, measured
 through the models (the target model is required; every point must be in front of the
 camera).)doc";
 inline constexpr char set_desired_measurement[] = R"doc(s* taught by showing: the measurement at the goal (its 3D part estimated from the pixels
-with ThreeDSource::kEstimated; ValueError naming "measurement" if that fails).)doc";
+with three_d='estimated'; ValueError naming "measurement" if that fails).)doc";
 inline constexpr char set_desired_measurement_with_3d[] = R"doc(s* from a measurement whose 3D part is used as given, whatever the ThreeDSource.)doc";
 inline constexpr char estimate_3d[] = R"doc(Fills the 3D part (points, depths, cTo) of `m` from its pixels, by POSIT (model camera)
 or the rig (triangulation and rigid fit). False if the estimate failed or put a point at
 or behind the camera. Requires the target model (n >= 4).)doc";
-inline constexpr char update[] = R"doc(One control sample at time t (s; NaN: none). With ThreeDSource::kEstimated the 3D part of
+inline constexpr char update[] = R"doc(One control sample at time t (s; NaN: none). With three_d='estimated' the 3D part of
 `m` is estimated from its pixels first (a failure is the status kEstimationFailed).)doc";
 inline constexpr char update_with_3d[] = R"doc(One control sample whose 3D part is used as given (simulate() uses it to hold the 3D data
 between samples of a slower 3D rate).)doc";
@@ -1727,6 +1773,14 @@ inline constexpr char clear_joint_state[] = R"doc(Back to the Cartesian law (no 
 inline constexpr char set_secondary_task[] = R"doc(A secondary joint velocity g (n,) projected in the null space of the task and added at
 every update (empty: none).)doc";
 inline constexpr char set_end_effector_pose[] = R"doc(Eye-to-hand: the current end-effector pose bTe in the robot base frame (every sample).)doc";
+inline constexpr char set_controlled_dof[] = R"doc(The camera DoF the task controls (ViSP's setCameraDoF): mask (v_x, v_y, v_z, omega_x,
+omega_y, omega_z); the others get a zero twist, and the law is v_k = -lambda (L S)^+ e
+on the columns S of the controlled ones (Cartesian law only). ValueError
+naming "dof" for a mask with no DoF.)doc";
+inline constexpr char add_feature[] = R"doc(Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+cleared, set it again (set_desired_*).)doc";
+inline constexpr char stacked[] = R"doc(True for a task built from a stack of features (no scheme).)doc";
+inline constexpr char feature_stack[] = R"doc(The task's feature stack (stacked() only; ValueError otherwise).)doc";
 inline constexpr char restart[] = R"doc(Restart the smooth start at the next update (e.g. after a stop).)doc";
 inline constexpr char projector[] = R"doc(The projector P of the last joint-space update (n x n; allocates).)doc";
 inline constexpr char has_value[] = R"doc(True once an update has computed s, e and L (false again after set_desired_*).)doc";
@@ -1782,7 +1836,7 @@ h(q) = 1/2 sum_i (q_i - u_i)^2 [q_i > u_i] + (q_i - l_i)^2 [q_i < l_i] is zero i
 of the range and grows near the limits; the secondary joint velocity g = -gain grad h is
 projected in the null space of the main task (Projector) and added to it. With the classical
 projector it acts only where the task leaves free joints (never with 6 independent features
-on 6 joints); with Projector::kNorm (Marey and Chaumette 2010) it has n - 1 free directions.)doc";
+on 6 joints); with projector='norm' (Marey and Chaumette 2010) it has n - 1 free directions.)doc";
 inline constexpr char activation[] = R"doc(Fraction rho of each joint's range, at each end, where the cost is active, (0, 0.5).)doc";
 inline constexpr char gain[] = R"doc(kappa (1/s) of g = -kappa grad h, > 0.)doc";
 }  // namespace
@@ -1794,7 +1848,7 @@ inline constexpr char camera[] = R"doc(The monocular camera (monocular schemes; 
 rig unless a camera is given).)doc";
 inline constexpr char rig[] = R"doc(The stereo rig (stereo schemes).)doc";
 inline constexpr char target[] = R"doc(Target points (n, 3) in the object frame, metres: needed by set_desired_pose and by
-ThreeDSource::kEstimated (n >= 4); may be empty otherwise.)doc";
+three_d='estimated' (n >= 4); may be empty otherwise.)doc";
 inline constexpr char eTc[] = R"doc(Pose of the controlled frame in the end-effector frame (eye-in-hand).)doc";
 inline constexpr char configuration[] = R"doc(Eye-in-hand or eye-to-hand.)doc";
 inline constexpr char bTc[] = R"doc(Pose of the fixed camera (controlled frame) in the robot base frame (eye-to-hand).)doc";
@@ -1808,12 +1862,10 @@ inline constexpr char doc[] = R"doc(How the Servo controls. Every field has a do
 inline constexpr char interaction[] = R"doc(Where image-point interaction matrices are evaluated (ibvs and stereo_ibvs).)doc";
 inline constexpr char gain[] = R"doc(lambda (1/s), constant or adaptive in ||e||.)doc";
 inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse, [0, 1).)doc";
-inline constexpr char condition_limit[] = R"doc(Condition number of L above which the update is ill-conditioned (> 1): the twist is
-commanded, control_status is kIllConditioned (control/conditioning.hpp).)doc";
+inline constexpr char condition_limit[] = R"doc(Condition number of L above which the update's status is kSingular (> 1).)doc";
 inline constexpr char max_linear_speed[] = R"doc(Twist saturation (m/s, rad/s; > 0; +inf: none), direction kept.)doc";
 inline constexpr char three_d[] = R"doc(Source of the 3D data.)doc";
-inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-model is refined whatever this says (its unrefined POSIT fails on noisy pixels).)doc";
+inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).)doc";
 inline constexpr char smooth_start[] = R"doc(Smooth start (continuous sequencing, Mansard and Chaumette 2007): mu (1/s, >= 0; 0: off).
 v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update: the
 first commanded twist (and joint velocity) is zero and the velocity rises with the time
@@ -1827,7 +1879,7 @@ inline constexpr char validate_servo_options[] = R"doc(Throws ValueError, naming
 inline constexpr char servo_uses_rig[] = R"doc(True if the servo of `options` measures with the model's rig: stereo schemes, or no camera.)doc";
 inline constexpr char validate_servo_model[] = R"doc(Throws ValueError, naming the field, if the model cannot serve the scheme: no
 camera or rig, a stereo scheme without a rig, a non-finite target, fewer than 4 target points
-for ThreeDSource::kEstimated, a non-rigid eTc.)doc";
+for three_d='estimated', a non-rigid eTc.)doc";
 
 // cpp/include/visualservo/servo/servo_status.hpp
 namespace ServoStatus {
@@ -1843,6 +1895,40 @@ On every status but kOk the commanded twist and joint velocities are zero (stop 
 the next good update recovers.)doc";
 }  // namespace
 inline constexpr char servo_status_name[] = R"doc("ok", "singular", "estimation_failed", "non_finite".)doc";
+
+// cpp/include/visualservo/servo/task_feature.hpp
+namespace TaskFeature {
+inline constexpr char doc[] = R"doc(A feature family fed from a Measurement. Built-in members keep their family's
+allocation-free update; a member may offer its law's own matrices (the closed-form inverse
+of the pose features, the partitioned law's A and b), which Servo uses when the member is
+the whole task.)doc";
+inline constexpr char name[] = R"doc(The member's name in error messages ("image_points", "centroid_depth", a user's class).)doc";
+inline constexpr char set_desired[] = R"doc(s* from a measurement at the goal.)doc";
+inline constexpr char update[] = R"doc(s, e and L from a measurement (no heap allocation for the built-in members once sized).)doc";
+inline constexpr char features[] = R"doc(The feature state (valid once set_desired was called; nullptr before for some members).)doc";
+inline constexpr char interaction_matrix_inverse[] = R"doc(The closed-form inverse of L (pose schemes), else nullptr.)doc";
+inline constexpr char control_matrix[] = R"doc(A law v = -lambda A^+ b on a task matrix A and vector b other than L and e (the
+partitioned and photometric laws): A and b, else nullptr (then the law uses L and e).)doc";
+inline constexpr char partitioned_law[] = R"doc(True if A is of the partitioned law's block form (ControlLaw::compute_partitioned).)doc";
+}  // namespace
+namespace PixelDepthMember {
+inline constexpr char doc[] = R"doc(A member of a family measured as one camera's pixels (n, 2) and depths (n,) (image,
+polar, moment points, points with depth, 3D points): the family's update(pixels, depths)
+and set_desired(pixels, depths) on the measurement's fields. Built from the family's
+constructor arguments, or from a copy of a family object (its camera and options).)doc";
+}  // namespace
+inline constexpr char make_scheme_feature[] = R"doc(The features of a named scheme: the single member whose law simulate() and Servo(scheme)
+run. `uses_rig`: the controlled frame is the rig's cyclopean frame (points3d, lines and
+ellipses then read the measured 3D points); `target`: the model (2.5d's reference point is
+its centroid); `plane`: photometric's textured plane (may be empty).)doc";
+inline constexpr char image_point_task_feature[] = R"doc(Image points (eq. 2) of one camera, from the measured pixels and depths.)doc";
+inline constexpr char points_with_depth_task_feature[] = R"doc(Points with depth (eq. 4) of one camera, from the measured pixels and depths.)doc";
+inline constexpr char points_3d_task_feature[] = R"doc(3D points (eq. 16) back-projected from one camera's pixels and depths.)doc";
+inline constexpr char target_line_task_feature[] = R"doc(The image line (rho, theta) through target points i and j (LineFeatures), from the measured
+pixels and depths (the points with a rig).)doc";
+inline constexpr char centroid_depth_task_feature[] = R"doc(s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from
+pixels and depths, or the rig's points): L = (0, 0, -1, -Y_g, X_g, 0) / Z_g (P_g moves as a
+point of the object, p_dot = -v + [p]x omega).)doc";
 
 // cpp/include/visualservo/simulation/photometric_simulation.hpp
 namespace PhotometricOptions {
@@ -1924,19 +2010,8 @@ a measurement that noise or quantization made non-finite (the true pixels are re
 a non-finite L or twist (Servo status non_finite), a step whose pose overflows (the last
 finite state is kept).
 Per step there is no heap allocation once the first step has sized the workspaces (with
-ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
-that the history, reserved for 4096 samples, grows (doubling) in longer runs.
-
-Threads: one simulation is stepped by one thread at a time. step() and run() claim the
-object for their duration (a Claim) and throw std::logic_error when another thread holds
-it, instead of two loops writing the same history; the readers are safe only while no other
-thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.)doc";
-namespace Claim {
-inline constexpr char doc[] = R"doc(Exclusive use of the simulation by the calling thread until destroyed. Reentrant on the
-thread that holds it (run() inside a Claim, step() inside run()); std::logic_error naming
-the object when another thread holds it. A caller that gives up a lock before it runs the
-simulation (the Python binding, which releases the GIL) takes the Claim first.)doc";
-}  // namespace
+three_d='true' or POSIT; the stereo rigid fit allocates small temporaries), except
+that the history, reserved for 4096 samples, grows (doubling) in longer runs.)doc";
 inline constexpr char ctor[] = R"doc(Validates the setup and options (ValueError naming the field) and prepares the
 desired features from the desired pose.)doc";
 inline constexpr char step[] = R"doc(One control step; returns the status (kRunning while the run goes on).)doc";
@@ -1949,7 +2024,6 @@ inline constexpr char servo[] = R"doc(The servo task that computes the twists.)d
 inline constexpr char result[] = R"doc(The result so far (metrics are filled when the run ends).)doc";
 inline constexpr char take_result[] = R"doc(The result moved out, without copying its history (what simulate() returns); the
 simulation is left with an empty one: call it once, after the run.)doc";
-inline constexpr char claimed_elsewhere[] = R"doc(True while a thread other than the caller holds a Claim (runs step() or run()).)doc";
 }  // namespace
 inline constexpr char simulate[] = R"doc(Runs one task to its end (ServoSimulation(setup, options).run()).)doc";
 inline constexpr char simulate_many[] = R"doc(Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i
@@ -1984,8 +2058,7 @@ inline constexpr char rate_3d[] = R"doc(Rate of the 3D data (Hz), e.g. 12.5 Hz f
 inline constexpr char delay[] = R"doc(Use the measurement of the previous sample (one sample of delay).)doc";
 inline constexpr char three_d[] = R"doc(Source of the 3D data (servo/servo_options.hpp): kTrue is the simulator's ground truth,
 kEstimated the Servo's estimate from the noisy pixels.)doc";
-inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-model is refined whatever this says (its unrefined POSIT fails on noisy pixels).)doc";
+inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only).)doc";
 inline constexpr char depth_scale[] = R"doc(Depth error: the 3D data the controller gets (depths, 3D points, the translation of the
 pose; true or estimated) is scaled by this factor (> 0), at the desired pose as at the
 current one (a biased depth sensor); 1: none.)doc";
@@ -2000,10 +2073,8 @@ inline constexpr char tolerance_translation[] = R"doc(Convergence: true translat
 inline constexpr char max_linear_speed[] = R"doc(Twist saturation (m/s, rad/s); +inf: none.)doc";
 inline constexpr char divergence_factor[] = R"doc(The run has diverged when the camera-target distance exceeds this factor times the larger
 of its initial and desired values (> 1).)doc";
-inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse (a dropped singular value ends the
-run kSingular) and the condition number above which an interaction matrix is
-ill-conditioned (the run goes on; the recorded condition says so), as in Servo
-(control/conditioning.hpp).)doc";
+inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse and the condition number above
+which an interaction matrix counts as singular for the run's status.)doc";
 inline constexpr char robot_singular_threshold[] = R"doc(End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
 below this (units of the Jacobian's singular values); 0 disables the check.)doc";
 inline constexpr char joint_space[] = R"doc(Joint-space control (Servo::set_joint_state): qdot = -lambda (L cVe eJe)^+ e, with eJe of
@@ -2070,7 +2141,7 @@ inline constexpr char eTc[] = R"doc(Pose of the controlled frame in the end-effe
 believes (default: the true one).)doc";
 inline constexpr char controller_target[] = R"doc(The target model the controller believes in (model error), same number of points as
 `target`; default: the true one. It acts where the model is used: the 3D estimates of
-ThreeDSource::kEstimated (POSIT, the rigid fit of the rig).)doc";
+three_d='estimated' (POSIT, the rigid fit of the rig).)doc";
 inline constexpr char eTo[] = R"doc(Eye-to-hand: pose of the object in the end-effector frame.)doc";
 }  // namespace
 inline constexpr char kMaxHistoryBytes[] = R"doc(Throws ValueError, naming the field, if the setup cannot run the scheme of

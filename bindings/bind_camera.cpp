@@ -63,35 +63,46 @@ width, height : int, keyword-only
     Image size in pixels.
 distortion : array_like, optional, keyword-only
     OpenCV's coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2, s3, s4[, tau_x, tau_y]]]])
-    (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none.
+    (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none. For ``model="fisheye"`` the 4
+    coefficients (k1, k2, k3, k4) of ``cv2.fisheye`` (default zeros: the equidistant model).
+model : {'pinhole', 'fisheye'}, default 'pinhole', keyword-only
+    The lens model: OpenCV's standard one, or its fisheye (Kannala-Brandt) model, whose
+    ``cv2.fisheye`` alpha is skew / fx.
 )doc"))
       .def(py::init([](double fx, double fy, double cx, double cy, double skew, int width,
-                       int height, const py::object& distortion) {
-             return Camera(fx, fy, cx, cy, skew, width, height,
-                           distortion_from_python(distortion, "distortion"));
+                       int height, const py::object& distortion, LensModel model) {
+             Eigen::VectorXd d = distortion_from_python(distortion, "distortion");
+             if (model == LensModel::kFisheye && distortion.is_none()) d = Eigen::VectorXd::Zero(4);
+             return Camera(fx, fy, cx, cy, skew, width, height, d, model);
            }),
            py::arg("fx"), py::arg("fy"), py::arg("cx"), py::arg("cy"), py::arg("skew") = 0.0,
            py::kw_only(), py::arg("width"), py::arg("height"), py::arg("distortion") = py::none(),
-           doc::Camera::ctor)
+           py::arg("model") = LensModel::kPinhole, doc::Camera::ctor)
       .def_static(
           "from_opencv",
-          [](const Eigen::Matrix3d& K, const py::object& dist, const py::object& image_size) {
+          [](const Eigen::Matrix3d& K, const py::object& dist, const py::object& image_size,
+             LensModel model) {
             const auto [width, height] = image_size_from_python(image_size, "image_size");
-            const Eigen::VectorXd d = distortion_from_python(dist, "dist");
+            Eigen::VectorXd d = distortion_from_python(dist, "dist");
+            if (model == LensModel::kFisheye && dist.is_none()) d = Eigen::VectorXd::Zero(4);
             return renaming(
                 {{"width", "image_size"}, {"height", "image_size"}, {"distortion", "dist"}},
-                [&] { return Camera::from_opencv(K, d, width, height); });
+                [&] { return Camera::from_opencv(K, d, width, height, model); });
           },
-          py::arg("K"), py::arg("dist"), py::arg("image_size"), named_errors,
+          py::arg("K"), py::arg("dist"), py::arg("image_size"),
+          py::arg("model") = LensModel::kPinhole, named_errors,
           vs_doc(doc::Camera::from_opencv, R"doc(
 Parameters
 ----------
 K : array_like, shape (3, 3)
     Camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]], pixels.
 dist : array_like, shape (n,), (1, n) or (n, 1), or None
-    Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0).
+    Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0); for
+    ``model="fisheye"`` the 4 of ``cv2.fisheye`` (k1, k2, k3, k4).
 image_size : (int, int)
     (width, height) in pixels, OpenCV's order.
+model : {'pinhole', 'fisheye'}, default 'pinhole'
+    The lens model (``cv2`` or ``cv2.fisheye``).
 
 Returns
 -------
@@ -105,6 +116,64 @@ Camera
           R"doc(OpenCV's (K (3, 3), dist (5,), (8,) or (12,), (width, height)) of this camera.
 
 The inverse of from_opencv: cv2.projectPoints(points, rvec, tvec, K, dist) gives project's pixels.
+For a fisheye camera dist is (4,) and cv2.fisheye.projectPoints(points, rvec, tvec, K, dist,
+alpha=K[0, 1] / K[0, 0]) gives them (cv2.fisheye reads the skew from alpha, not from K).
+)doc")
+      .def_property_readonly("model", &Camera::model, doc::Camera::model)
+      .def_property_readonly("max_angle", &Camera::max_angle, doc::Camera::max_angle)
+      .def(
+          "distortion_jacobian",
+          [](const Camera& c, const Eigen::Ref<const Points2>& normalized) {
+            const py::array a = py::cast(c.distortion_jacobian(normalized));
+            return a.attr("reshape")(normalized.rows(), 2, 2);
+          },
+          py::arg("normalized"), named_errors, R"doc(Jacobian of the distortion.
+
+Parameters
+----------
+normalized : array_like, shape (n, 2)
+    Undistorted normalized coordinates (x, y).
+
+Returns
+-------
+numpy.ndarray, shape (n, 2, 2)
+    d(xd, yd)/d(x, y) per point (the identity without distortion).
+)doc")
+      .def(
+          "normalize_jacobian",
+          [](const Camera& c, const Eigen::Ref<const Points2>& pixels) {
+            const py::array a = py::cast(c.normalize_jacobian(pixels));
+            return a.attr("reshape")(pixels.rows(), 2, 2);
+          },
+          py::arg("pixels"), named_errors, R"doc(Jacobian of normalize.
+
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels as the image shows them.
+
+Returns
+-------
+numpy.ndarray, shape (n, 2, 2)
+    d(x, y)/d(u, v) per pixel, 1/pixels.
+)doc")
+      .def(
+          "project_jacobian",
+          [](const Camera& c, const Eigen::Ref<const Points3>& points_c) {
+            const py::array a = py::cast(c.project_jacobian(points_c));
+            return a.attr("reshape")(points_c.rows(), 2, 3);
+          },
+          py::arg("points_c"), named_errors, R"doc(Jacobian of project.
+
+Parameters
+----------
+points_c : array_like, shape (n, 3)
+    Metres, camera frame, Z > 0.
+
+Returns
+-------
+numpy.ndarray, shape (n, 2, 3)
+    d(u, v)/d(X, Y, Z) per point, pixels per metre.
 )doc")
       .def_property_readonly("distortion", &Camera::distortion, doc::Camera::distortion)
       .def_property_readonly("has_distortion", &Camera::has_distortion, doc::Camera::has_distortion)

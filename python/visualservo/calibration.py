@@ -5,8 +5,10 @@ keys with ``cv2.FileStorage``): ``camera_matrix`` (3, 3), ``distortion_coefficie
 8, 12 or 14 values), ``image_width``, ``image_height``. ROS ``camera_info`` YAML (as written
 by ``camera_calibration`` and read by ``camera_info_manager``) has the same key names with
 matrices as ``{rows, cols, data}`` maps and a ``distortion_model`` (``plumb_bob`` or
-``rational_polynomial``); its rectification and projection matrices are not used (a
-``Camera`` is the raw, unrectified camera).
+``rational_polynomial``, or ``equidistant`` for OpenCV's fisheye model, 4 coefficients k1..k4);
+its rectification and projection matrices are not used (a ``Camera`` is the raw, unrectified
+camera). A fisheye camera's OpenCV file carries the same ``distortion_model: equidistant`` key
+(``fisheye`` is read as a synonym); a file without the key is of the pinhole model.
 
 >>> camera = read_camera("calib.yaml")  # doctest: +SKIP
 >>> write_camera(camera, "camera_info.yaml", format="ros")  # doctest: +SKIP
@@ -23,7 +25,13 @@ from ._core import Camera
 
 __all__ = ["read_camera", "write_camera"]
 
-_ROS_MODELS = {"plumb_bob": (4, 5), "rational_polynomial": (8, 12, 14)}
+_ROS_MODELS = {
+    "plumb_bob": (4, 5),
+    "rational_polynomial": (8, 12, 14),
+    "equidistant": (4,),
+    "fisheye": (4,),
+}
+_FISHEYE_MODELS = ("equidistant", "fisheye")
 
 
 def _cv2():
@@ -80,7 +88,8 @@ def read_camera(path: str | os.PathLike) -> Camera:
     Returns
     -------
     Camera
-        K, distortion in OpenCV's order, and the image size of the file.
+        K, distortion in OpenCV's order, the image size and the lens model (``'fisheye'`` for a
+        ``distortion_model`` ``equidistant``) of the file.
 
     Raises
     ------
@@ -110,6 +119,7 @@ def read_camera(path: str | os.PathLike) -> Camera:
         width = _integer(fs.getNode("image_width"), "image_width", path)
         height = _integer(fs.getNode("image_height"), "image_height", path)
         model_node = fs.getNode("distortion_model")
+        lens = "pinhole"
         if not model_node.empty():
             model = model_node.string()
             if model not in _ROS_MODELS:
@@ -120,11 +130,14 @@ def read_camera(path: str | os.PathLike) -> Camera:
             if dist.size not in _ROS_MODELS[model] and dist.size != 0:
                 raise ValueError(
                     f"path: distortion_model '{model}' of {path} has {dist.size} coefficients"
+                    + (" (expected 4: k1, k2, k3, k4)" if model in _FISHEYE_MODELS else "")
                 )
+            if model in _FISHEYE_MODELS:
+                lens = "fisheye"
     finally:
         fs.release()
     try:
-        return Camera.from_opencv(K, dist if dist.size else None, (width, height))
+        return Camera.from_opencv(K, dist if dist.size else None, (width, height), model=lens)
     except ValueError as exc:
         raise ValueError(f"path: {path}: {exc}") from None
 
@@ -166,11 +179,16 @@ def write_camera(camera: Camera, path: str | os.PathLike, format: str = "opencv"
         fs.write("image_height", int(height))
         fs.write("camera_matrix", K)
         fs.write("distortion_coefficients", dist.reshape(-1, 1))
+        if camera.model == "fisheye":
+            fs.write("distortion_model", "equidistant")
         fs.release()
     elif format == "ros":
         if path.suffix.lower() not in (".yaml", ".yml"):
             raise ValueError(f"path: a ROS camera_info file is .yaml or .yml, got '{path.name}'")
-        model = "plumb_bob" if dist.size <= 5 else "rational_polynomial"
+        if camera.model == "fisheye":
+            model = "equidistant"
+        else:
+            model = "plumb_bob" if dist.size <= 5 else "rational_polynomial"
         P = np.hstack([K, np.zeros((3, 1))])
 
         def block(name, m):

@@ -9,6 +9,16 @@
 
 namespace visualservo {
 
+namespace {
+
+[[noreturn]] void fail_undistortion_at(const std::string& name, Eigen::Index i) {
+  fail_argument(name, "pixel " + std::to_string(i) +
+                          " lies where the distortion model cannot be inverted (outside the "
+                          "region the calibration covers, or beyond the lens model's field)");
+}
+
+}  // namespace
+
 Camera::Camera(double fx, double fy, double cx, double cy, double skew, int width, int height)
     : fx_(fx), fy_(fy), cx_(cx), cy_(cy), skew_(skew), width_(width), height_(height) {
   require_positive(fx, "fx");
@@ -29,6 +39,10 @@ Camera::Camera(double fx, double fy, double cx, double cy, double skew, int widt
 Camera::Camera(double fx, double fy, double cx, double cy, double skew, int width, int height,
                const Eigen::Ref<const Eigen::VectorXd>& distortion)
     : Camera(fx, fy, cx, cy, skew, width, height) {
+  set_distortion(distortion);
+}
+
+void Camera::set_distortion(const Eigen::Ref<const Eigen::VectorXd>& distortion) {
   const Eigen::Index n = distortion.size();
   if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
     fail_argument("distortion",
@@ -45,15 +59,233 @@ Camera::Camera(double fx, double fy, double cx, double cy, double skew, int widt
   distorted_ = (dist_.array() != 0.0).any();
 }
 
+Camera::Camera(double fx, double fy, double cx, double cy, double skew, int width, int height,
+               const Eigen::Ref<const Eigen::VectorXd>& distortion, LensModel model)
+    : Camera(fx, fy, cx, cy, skew, width, height) {
+  if (model == LensModel::kPinhole) {
+    set_distortion(distortion);
+    return;
+  }
+  if (model != LensModel::kFisheye) fail_argument("model", "unknown lens model");
+  if (distortion.size() != 4) {
+    fail_argument("distortion", "a fisheye camera takes 4 coefficients (k1, k2, k3, k4), got " +
+                                    std::to_string(distortion.size()));
+  }
+  require_finite(distortion, "distortion");
+  set_up_fisheye(distortion);
+}
+
+const char* lens_model_name(LensModel model) { return enum_name(model); }
+
+double Camera::fisheye_theta_d(double theta, double* derivative) const {
+  const Eigen::Vector4d& k = fisheye_k_;
+  const double t = theta * theta;
+  if (derivative) {
+    *derivative = 1.0 + t * (3.0 * k(0) + t * (5.0 * k(1) + t * (7.0 * k(2) + t * 9.0 * k(3))));
+  }
+  return theta * (1.0 + t * (k(0) + t * (k(1) + t * (k(2) + t * k(3)))));
+}
+
+void Camera::set_up_fisheye(const Eigen::Ref<const Eigen::VectorXd>& k) {
+  model_ = LensModel::kFisheye;
+  fisheye_k_ = k;
+  distorted_ = true;
+  // The first angle in (0, pi/2] where d theta_d / d theta reaches 0: a dense scan, then
+  // bisection on the sign change. The derivative is 1 at theta = 0.
+  constexpr double half_pi = 1.5707963267948966;
+  constexpr int samples = 4096;
+  max_angle_ = half_pi;
+  double previous = 0.0;
+  for (int i = 1; i <= samples; ++i) {
+    const double theta = half_pi * i / samples;
+    double slope;
+    fisheye_theta_d(theta, &slope);
+    if (!(slope > 0.0)) {
+      double lo = previous, hi = theta;
+      for (int it = 0; it < 80; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        fisheye_theta_d(mid, &slope);
+        (slope > 0.0 ? lo : hi) = mid;
+      }
+      max_angle_ = lo;
+      break;
+    }
+    previous = theta;
+  }
+  max_theta_d_ = fisheye_theta_d(max_angle_);
+  // The image corners' distorted radius: the model must still grow there, unless the corners
+  // look beyond 90 deg (a lens whose field exceeds the model's; those pixels have no ray).
+  double corner_radius = 0.0;
+  for (const double u : {0.0, static_cast<double>(width_)}) {
+    for (const double v : {0.0, static_cast<double>(height_)}) {
+      const double yd = (v - cy_) / fy_;
+      const double xd = (u - cx_ - skew_ * yd) / fx_;
+      corner_radius = std::max(corner_radius, std::hypot(xd, yd));
+    }
+  }
+  if (max_angle_ < half_pi && corner_radius > max_theta_d_) {
+    std::ostringstream os;
+    os << "the fisheye model is not monotonic in the image: theta_d(theta) = theta (1 + k1 "
+          "theta^2 + ... + k4 theta^8) stops growing at theta = "
+       << max_angle_ * 180.0 / 3.141592653589793 << " deg (theta_d = " << max_theta_d_
+       << "), before the image corners (theta_d up to " << corner_radius << ")";
+    fail_argument("distortion", os.str());
+  }
+}
+
+bool Camera::fisheye_distort(double x, double y, double& xd, double& yd, Eigen::Matrix2d* J) const {
+  const double r2 = x * x + y * y;
+  const double r = std::sqrt(r2);
+  if (!std::isfinite(r)) return false;
+  const double theta = std::atan(r);
+  if (theta > max_angle_) return false;
+  double slope;
+  const double theta_d = fisheye_theta_d(theta, &slope);
+  // Below r = 1e-8 the scale theta_d / r is 1 to rounding (cv::fisheye's threshold).
+  const bool tiny = !(r > 1e-8);
+  const double scale = tiny ? 1.0 : theta_d / r;
+  xd = scale * x;
+  yd = scale * y;
+  if (J) {
+    // (xd, yd) = s(r) (x, y): J = s I + (s'(r) / r) (x, y)^t (x, y), with
+    // s'(r) = (theta_d'(theta) / (1 + r^2) - s) / r; its limit at r = 0 is 2 (k1 - 1/3).
+    const double g = tiny ? 2.0 * (fisheye_k_(0) - 1.0 / 3.0) : (slope / (1.0 + r2) - scale) / r2;
+    (*J)(0, 0) = scale + g * x * x;
+    (*J)(0, 1) = g * x * y;
+    (*J)(1, 0) = g * x * y;
+    (*J)(1, 1) = scale + g * y * y;
+    if (!J->allFinite()) return false;
+  }
+  return std::isfinite(xd) && std::isfinite(yd);
+}
+
+bool Camera::fisheye_project(double X, double Y, double Z, double& xd, double& yd) const {
+  const double x = X / Z, y = Y / Z;
+  if (std::isfinite(x * x + y * y)) return fisheye_distort(x, y, xd, yd, nullptr);
+  // X / Z overflows (Z tiny): the angle from the point itself, finite up to 90 deg.
+  const double rho = std::hypot(X, Y);
+  const double theta = std::atan2(rho, Z);
+  if (!(theta <= max_angle_)) return false;
+  const double theta_d = fisheye_theta_d(theta);
+  xd = theta_d * (X / rho);
+  yd = theta_d * (Y / rho);
+  return std::isfinite(xd) && std::isfinite(yd);
+}
+
+bool Camera::fisheye_undistort(double xd, double yd, double& x, double& y) const {
+  if (!std::isfinite(xd) || !std::isfinite(yd)) return false;
+  const double rd = std::hypot(xd, yd);
+  if (!(rd <= max_theta_d_)) return false;  // beyond the largest angle the model reaches
+  if (!(rd > 1e-8)) {
+    x = xd;
+    y = yd;
+    return true;
+  }
+  // Newton's method on theta_d(theta) = rd from theta = rd (cv::fisheye's start), kept inside
+  // the bracket [lo, hi] of the increasing theta_d by bisection when a step leaves it.
+  double lo = 0.0, hi = max_angle_, theta = std::min(rd, max_angle_);
+  bool converged = false;
+  for (int it = 0; it < 100; ++it) {
+    double slope;
+    const double f = fisheye_theta_d(theta, &slope) - rd;
+    if (f == 0.0) {
+      converged = true;
+      break;
+    }
+    (f > 0.0 ? hi : lo) = theta;
+    double next = theta - f / slope;
+    if (!(slope > 0.0) || !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const double step = std::abs(next - theta);
+    theta = next;
+    if (step <= 4e-16 * theta) {
+      converged = true;
+      break;
+    }
+  }
+  if (!converged) return false;
+  const double scale = std::tan(theta) / rd;
+  x = xd * scale;
+  y = yd * scale;
+  return std::isfinite(x) && std::isfinite(y);
+}
+
+bool Camera::distortion_jacobian_at(double x, double y, Eigen::Matrix2d& J) const {
+  if (!distorted_) {
+    J.setIdentity();
+    return true;
+  }
+  double xd, yd;
+  return distort_normalized(x, y, xd, yd, &J) && J.allFinite();
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> Camera::distortion_jacobian(
+    const Eigen::Ref<const Points2>& normalized) const {
+  require_finite(normalized, "normalized");
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> out(normalized.rows(), 4);
+  for (Eigen::Index i = 0; i < normalized.rows(); ++i) {
+    Eigen::Matrix2d J;
+    if (!distortion_jacobian_at(normalized(i, 0), normalized(i, 1), J)) {
+      fail_argument("normalized",
+                    "point " + std::to_string(i) + " lies where the distortion model is undefined");
+    }
+    out.row(i) << J(0, 0), J(0, 1), J(1, 0), J(1, 1);
+  }
+  return out;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> Camera::normalize_jacobian(
+    const Eigen::Ref<const Points2>& pixels) const {
+  const Points2 xy = normalize(pixels);
+  Eigen::Matrix2d K_inv;  // d(xd, yd)/d(u, v)
+  K_inv << 1.0 / fx_, -skew_ / (fx_ * fy_), 0.0, 1.0 / fy_;
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> out(pixels.rows(), 4);
+  for (Eigen::Index i = 0; i < pixels.rows(); ++i) {
+    Eigen::Matrix2d J;
+    const double det = distortion_jacobian_at(xy(i, 0), xy(i, 1), J) ? J.determinant() : 0.0;
+    if (!(det > 0.0) || !std::isfinite(det)) fail_undistortion_at("pixels", i);
+    const Eigen::Matrix2d D = J.inverse() * K_inv;
+    out.row(i) << D(0, 0), D(0, 1), D(1, 0), D(1, 1);
+  }
+  return out;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> Camera::project_jacobian(
+    const Eigen::Ref<const Points3>& points_c) const {
+  Points2 pixels(points_c.rows(), 2);
+  project(points_c, pixels);      // the same checks and errors
+  Eigen::Matrix<double, 2, 2> F;  // d(u, v)/d(xd, yd)
+  F << fx_, skew_, 0.0, fy_;
+  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> out(points_c.rows(), 6);
+  for (Eigen::Index i = 0; i < points_c.rows(); ++i) {
+    const double X = points_c(i, 0), Y = points_c(i, 1), Z = points_c(i, 2);
+    const double x = X / Z, y = Y / Z;
+    Eigen::Matrix<double, 2, 3> P;  // d(x, y)/d(X, Y, Z)
+    P << 1.0 / Z, 0.0, -x / Z, 0.0, 1.0 / Z, -y / Z;
+    Eigen::Matrix2d J;
+    if (!distortion_jacobian_at(x, y, J)) {
+      fail_argument("points_c",
+                    "point " + std::to_string(i) + " lies where the distortion model is undefined");
+    }
+    const Eigen::Matrix<double, 2, 3> D = F * J * P;
+    if (!D.allFinite()) {
+      fail_argument("points_c", "point " + std::to_string(i) +
+                                    ": the Jacobian overflows (a point too close to Z = 0)");
+    }
+    out.row(i) << D(0, 0), D(0, 1), D(0, 2), D(1, 0), D(1, 1), D(1, 2);
+  }
+  return out;
+}
+
 Camera Camera::from_opencv(const Eigen::Matrix3d& K,
                            const Eigen::Ref<const Eigen::VectorXd>& distortion, int width,
-                           int height) {
+                           int height, LensModel model) {
   const Camera pinhole = from_matrix(K, width, height);
   return Camera(pinhole.fx_, pinhole.fy_, pinhole.cx_, pinhole.cy_, pinhole.skew_, width, height,
-                distortion);
+                distortion, model);
 }
 
 Eigen::VectorXd Camera::distortion() const {
+  if (model_ == LensModel::kFisheye) return fisheye_k_;
   Eigen::Index n = 5;
   if ((dist_.segment<3>(5).array() != 0.0).any()) n = 8;
   if ((dist_.tail<4>().array() != 0.0).any()) n = 12;
@@ -64,6 +296,7 @@ Camera Camera::pinhole() const { return Camera(fx_, fy_, cx_, cy_, skew_, width_
 
 bool Camera::distort_normalized(double x, double y, double& xd, double& yd,
                                 Eigen::Matrix2d* jacobian) const {
+  if (model_ == LensModel::kFisheye) return fisheye_distort(x, y, xd, yd, jacobian);
   const Distortion& k = dist_;
   const double r2 = x * x + y * y;
   const double num = 1.0 + r2 * (k(0) + r2 * (k(1) + r2 * k(4)));
@@ -93,6 +326,7 @@ bool Camera::undistort_normalized(double xd, double yd, double& x, double& y) co
     y = yd;
     return true;
   }
+  if (model_ == LensModel::kFisheye) return fisheye_undistort(xd, yd, x, y);
   if (!std::isfinite(xd) || !std::isfinite(yd)) return false;
   // Newton's method on D(x, y) = (xd, yd), from cv::undistortPoints' start x = xd, y = yd, with
   // the step halved while the residual grows (a damped step keeps it inside the model's domain).
@@ -186,7 +420,9 @@ bool Camera::project_rows(const Eigen::Ref<const Points3>& points_c, Pixels& pix
     double x = X / Z, y = Y / Z;
     if (distorted_) {
       double xd, yd;
-      if (!distort_normalized(x, y, xd, yd)) return false;
+      if (model_ == LensModel::kFisheye ? !fisheye_project(X, Y, Z, xd, yd)
+                                        : !distort_normalized(x, y, xd, yd))
+        return false;
       x = xd;
       y = yd;
     }
@@ -215,13 +451,21 @@ void Camera::project(const Eigen::Ref<const Points3>& points_c, Eigen::Ref<Point
     if (!(points_c(i, 2) > 0.0)) {
       std::ostringstream os;
       os << "point " << i << " has Z = " << points_c(i, 2)
-         << " <= 0: it is at or behind the camera and cannot be projected";
+         << " <= 0: it is at or behind the camera (at or beyond 90 deg off the optical axis) and "
+            "cannot be projected";
       fail_argument("points_c", os.str());
     }
   }
   if (pixels.rows() != points_c.rows())
     fail_argument("pixels", "must have as many rows as points_c");
   if (!project_rows(points_c, pixels)) {
+    if (model_ == LensModel::kFisheye) {
+      std::ostringstream os;
+      os << "a point lies beyond the fisheye model's field: more than "
+         << max_angle_ * 180.0 / 3.141592653589793
+         << " deg off the optical axis, where theta_d stops growing";
+      fail_argument("points_c", os.str());
+    }
     fail_argument("points_c", "a pixel overflows (a point too close to the plane Z = 0)");
   }
 }
@@ -229,9 +473,7 @@ void Camera::project(const Eigen::Ref<const Points3>& points_c, Eigen::Ref<Point
 namespace {
 
 [[noreturn]] void fail_undistortion(const std::string& name, Eigen::Index i) {
-  fail_argument(name, "pixel " + std::to_string(i) +
-                          " lies where the distortion model cannot be inverted (outside the "
-                          "region the calibration covers)");
+  fail_undistortion_at(name, i);
 }
 
 [[noreturn]] void fail_distortion(const std::string& name, Eigen::Index i) {
@@ -362,7 +604,9 @@ Eigen::Array<bool, Eigen::Dynamic, 1> Camera::sees(const Eigen::Ref<const Points
     double x = points_c(i, 0) / Z, y = points_c(i, 1) / Z;
     if (distorted_) {
       double xd, yd;
-      if (!distort_normalized(x, y, xd, yd)) {
+      if (model_ == LensModel::kFisheye
+              ? !fisheye_project(points_c(i, 0), points_c(i, 1), Z, xd, yd)
+              : !distort_normalized(x, y, xd, yd)) {
         visible(i) = false;
         continue;
       }
@@ -376,11 +620,23 @@ Eigen::Array<bool, Eigen::Dynamic, 1> Camera::sees(const Eigen::Ref<const Points
 }
 
 double Camera::horizontal_fov() const {
+  if (model_ == LensModel::kFisheye)
+    return fisheye_angle(cx_ / fx_) + fisheye_angle((width_ - cx_) / fx_);
   return std::atan2(cx_, fx_) + std::atan2(width_ - cx_, fx_);
 }
 
 double Camera::vertical_fov() const {
+  if (model_ == LensModel::kFisheye)
+    return fisheye_angle(cy_ / fy_) + fisheye_angle((height_ - cy_) / fy_);
   return std::atan2(cy_, fy_) + std::atan2(height_ - cy_, fy_);
+}
+
+double Camera::fisheye_angle(double radius) const {
+  radius = std::abs(radius);
+  if (!(radius < max_theta_d_)) return max_angle_;
+  double x, y;
+  if (!fisheye_undistort(radius, 0.0, x, y)) return max_angle_;
+  return std::atan(x);
 }
 
 std::string Camera::repr() const {
@@ -393,6 +649,7 @@ std::string Camera::repr() const {
     for (Eigen::Index i = 0; i < d.size(); ++i) os << (i ? ", " : "") << d(i);
     os << "]";
   }
+  if (model_ == LensModel::kFisheye) os << ", model='fisheye'";
   os << ")";
   return os.str();
 }

@@ -1,14 +1,33 @@
 #pragma once
 /// A pinhole camera (intrinsics K, the paper's A of eq. 3, and image size) with OpenCV's lens
 /// distortion model (radial k1, k2, k3, tangential p1, p2, rational k4, k5, k6, thin prism
-/// s1-s4), so that pixels measured by a calibrated camera can be fed to the controllers.
+/// s1-s4), or OpenCV's fisheye model (equidistant, Kannala-Brandt, k1..k4), so that pixels
+/// measured by a calibrated camera can be fed to the controllers.
 
 #include <Eigen/Core>
 #include <string>
 
+#include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 
 namespace visualservo {
+
+/// The lens model. kPinhole: OpenCV's standard model (cv::projectPoints), the pinhole with
+/// optional radial, tangential, rational and thin-prism distortion. kFisheye: OpenCV's fisheye
+/// model (cv::fisheye::projectPoints; ROS camera_info "equidistant"): with theta the angle of the
+/// ray off the optical axis, the image radius is
+/// theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8).
+enum class LensModel { kPinhole, kFisheye };
+
+template <>
+struct EnumNames<LensModel> {
+  static constexpr const char* noun = "lens model";
+  static constexpr const char* argument = "model";
+  static constexpr EnumName<LensModel> table[] = {
+      {LensModel::kPinhole, "pinhole"},
+      {LensModel::kFisheye, "fisheye"},
+  };
+};
 
 /// Pinhole camera with OpenCV's lens distortion model.
 ///
@@ -20,6 +39,14 @@ namespace visualservo {
 ///   u = fx xd + skew yd + cx, v = fy yd + cy.
 /// Without distortion (all coefficients zero) xd = x, yd = y: the paper's pinhole, eq. (3).
 /// The image covers 0 <= u <= width, 0 <= v <= height.
+///
+/// With LensModel::kFisheye (OpenCV's cv::fisheye), for a point (X, Y, Z), Z > 0:
+///   r = sqrt(x^2 + y^2), theta = atan(r) (the angle off the optical axis, below 90 deg),
+///   theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+///   xd = (theta_d / r) x, yd = (theta_d / r) y, and u, v as above (OpenCV's alpha = skew / fx).
+/// The model must grow with theta inside the image (the constructor refuses coefficients whose
+/// theta_d turns back before it reaches the image corners); a ray beyond the angle where it
+/// turns back (at most 90 deg) projects nowhere: try_project is false, project throws.
 ///
 /// The controllers work on undistorted coordinates: `normalize` and `undistort` invert the
 /// distortion (by Newton iteration from cv::undistortPoints' start), and the features and pose
@@ -41,6 +68,13 @@ class Camera {
   Camera(double fx, double fy, double cx, double cy, double skew, int width, int height,
          const Eigen::Ref<const Eigen::VectorXd>& distortion);
 
+  /// The same with a lens model: for kPinhole as above; for kFisheye exactly 4 coefficients
+  /// (k1, k2, k3, k4) of cv::fisheye. Throws std::invalid_argument naming "distortion" for
+  /// another count, non-finite coefficients, or fisheye coefficients with which theta_d is not
+  /// increasing over the angles that the image covers (the model would fold inside the image).
+  Camera(double fx, double fy, double cx, double cy, double skew, int width, int height,
+         const Eigen::Ref<const Eigen::VectorXd>& distortion, LensModel model);
+
   /// From an OpenCV-style camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]; errors in K
   /// name "K".
   static Camera from_matrix(const Eigen::Matrix3d& K, int width, int height);
@@ -48,7 +82,7 @@ class Camera {
   /// From OpenCV's calibration: camera matrix K, distortion coefficients (as above) and size.
   static Camera from_opencv(const Eigen::Matrix3d& K,
                             const Eigen::Ref<const Eigen::VectorXd>& distortion, int width,
-                            int height);
+                            int height, LensModel model = LensModel::kPinhole);
 
   double fx() const { return fx_; }
   double fy() const { return fy_; }
@@ -59,12 +93,20 @@ class Camera {
   int height() const { return height_; }
 
   /// Distortion coefficients in OpenCV's order, as many as the model uses: 5 (k1, k2, p1, p2, k3)
-  /// unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera.
+  /// unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera. For a fisheye
+  /// camera its 4 coefficients k1..k4.
   Eigen::VectorXd distortion() const;
-  /// All 12 coefficients (k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4).
+  /// All 12 coefficients (k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4) of the pinhole model
+  /// (zeros for a fisheye camera).
   const Distortion& distortion_coefficients() const { return dist_; }
-  /// True if any distortion coefficient is non-zero.
+  /// True if any distortion coefficient is non-zero, and always for a fisheye camera (its image
+  /// radius is theta_d, not tan theta, even with k = 0).
   bool has_distortion() const { return distorted_; }
+  /// The lens model.
+  LensModel model() const { return model_; }
+  /// The largest angle off the optical axis (radians, at most pi/2) up to which the fisheye
+  /// model's theta_d grows: rays beyond it project nowhere. pi/2 for the pinhole model.
+  double max_angle() const { return max_angle_; }
   /// The same intrinsics and size without distortion: the model of undistorted pixels.
   Camera pinhole() const;
 
@@ -119,6 +161,22 @@ class Camera {
   /// False (x, y unspecified) if it does not converge within 50 steps.
   bool undistort_normalized(double xd, double yd, double& x, double& y) const;
 
+  /// d(xd, yd)/d(x, y) per point (n, 4), rows (dxd/dx, dxd/dy, dyd/dx, dyd/dy), of undistorted
+  /// normalized coordinates (n, 2): the Jacobian of the distortion. Throws std::invalid_argument
+  /// naming "normalized" where the model is undefined.
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> distortion_jacobian(
+      const Eigen::Ref<const Points2>& normalized) const;
+
+  /// d(x, y)/d(u, v) per pixel (n, 4), rows (dx/du, dx/dv, dy/du, dy/dv): the Jacobian of
+  /// normalize. Throws std::invalid_argument naming "pixels" as normalize does.
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> normalize_jacobian(
+      const Eigen::Ref<const Points2>& pixels) const;
+
+  /// d(u, v)/d(X, Y, Z) per point (n, 6), rows (du/dX, du/dY, du/dZ, dv/dX, dv/dY, dv/dZ): the
+  /// Jacobian of project. Throws std::invalid_argument naming "points_c" as project does.
+  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> project_jacobian(
+      const Eigen::Ref<const Points3>& points_c) const;
+
   /// Per point: margin <= u <= width - margin and margin <= v <= height - margin (false for a
   /// NaN or inf pixel). Throws std::invalid_argument for a non-finite margin.
   Eigen::Array<bool, Eigen::Dynamic, 1> in_view(const Eigen::Ref<const Points2>& pixels,
@@ -137,7 +195,8 @@ class Camera {
   Eigen::Array<bool, Eigen::Dynamic, 1> sees(const Eigen::Ref<const Points3>& points_c,
                                              double margin = 0.0) const;
 
-  /// Full horizontal and vertical fields of view (radians), for zero skew.
+  /// Full horizontal and vertical fields of view (radians), for zero skew (a fisheye camera's
+  /// through its model, each half at most max_angle()).
   double horizontal_fov() const;
   /// Full vertical field of view, radians.
   double vertical_fov() const;
@@ -149,11 +208,35 @@ class Camera {
   template <typename Pixels>
   bool project_rows(const Eigen::Ref<const Points3>& points_c, Pixels& pixels) const;
 
+  // The fisheye model: pixels' distorted normalized coordinates of a point (X, Y, Z), Z > 0, from
+  // its angle off axis (finite even where X / Z overflows); false beyond max_angle_.
+  bool fisheye_project(double X, double Y, double Z, double& xd, double& yd) const;
+  // theta_d(theta) and its derivative.
+  double fisheye_theta_d(double theta, double* derivative = nullptr) const;
+  // The fisheye distortion of normalized (x, y), optionally with its Jacobian.
+  bool fisheye_distort(double x, double y, double& xd, double& yd, Eigen::Matrix2d* J) const;
+  bool fisheye_undistort(double xd, double yd, double& x, double& y) const;
+  // The angle off axis (radians) of a distorted normalized radius (max_angle_ beyond it).
+  double fisheye_angle(double radius) const;
+  // The pinhole model's coefficients (checked as the constructor documents).
+  void set_distortion(const Eigen::Ref<const Eigen::VectorXd>& distortion);
+  // max_angle_ from the coefficients, and the check that the model grows over the image.
+  void set_up_fisheye(const Eigen::Ref<const Eigen::VectorXd>& k);
+  // The Jacobian of the distortion at (x, y) (the identity without it); false where undefined.
+  bool distortion_jacobian_at(double x, double y, Eigen::Matrix2d& J) const;
+
   double fx_, fy_, cx_, cy_, skew_;
   int width_, height_;
   Distortion dist_ = Distortion::Zero();
   bool distorted_ = false;
+  LensModel model_ = LensModel::kPinhole;
+  Eigen::Vector4d fisheye_k_ = Eigen::Vector4d::Zero();
+  double max_angle_ = 1.5707963267948966;
+  double max_theta_d_ = 1.5707963267948966;  // theta_d(max_angle_)
 };
+
+/// "pinhole", "fisheye".
+const char* lens_model_name(LensModel model);
 
 /// Throws std::invalid_argument naming `name` unless K is a valid intrinsic matrix
 /// [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what

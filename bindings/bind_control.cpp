@@ -166,6 +166,33 @@ Raises
 ValueError
     Mismatched sizes or NaN/inf.
 )doc"))
+      .def(
+          "compute_weighted",
+          [](ControlLaw& law, const Eigen::Ref<const InteractionMatrix>& L,
+             const Eigen::Ref<const Eigen::VectorXd>& e, const py::object& active) {
+            if (active.is_none())
+              return law.compute_weighted(L, e, Eigen::VectorXd::Ones(e.size()));
+            const Eigen::VectorXd mask = py::cast<Eigen::VectorXd>(active);
+            return law.compute_weighted(L, e, mask);
+          },
+          py::arg("L"), py::arg("e"), py::arg("active") = py::none(), named_errors,
+          vs_doc(doc::ControlLaw::compute_weighted, R"doc(
+Parameters
+----------
+L : array_like, shape (m, 6)
+e : array_like, shape (m,)
+active : array_like, shape (m,), optional
+    Rows that enter the law (non-zero); default all.
+
+Returns
+-------
+ControlOutput
+)doc"))
+      .def_property("robust", &ControlLaw::robust, &ControlLaw::set_robust,
+                    "The M-estimator (RobustWeights) of compute_weighted.")
+      .def_property_readonly(
+          "weights", [](const ControlLaw& law) { return Eigen::VectorXd(law.weights()); },
+          "Row weights w (m,) of the last compute_weighted.")
       .def("compute_with_inverse", &ControlLaw::compute_with_inverse, py::arg("L_inverse"),
            py::arg("e"), named_errors, doc::ControlLaw::compute_with_inverse)
       .def("set_saturation", &ControlLaw::set_saturation, py::arg("max_linear_speed"),
@@ -182,6 +209,46 @@ ValueError
           [](const ControlLaw& law) { return Vector6d(law.pseudo_inverse().singular_values()); },
           "Singular values (6,) of L in the last compute().")
       .def("__repr__", &ControlLaw::repr);
+
+  py::class_<RobustWeights>(m, "RobustWeights", vs_doc(doc::RobustWeights::doc, R"doc(
+Parameters
+----------
+kind : {'none', 'huber', 'tukey'}, default 'none'
+tuning : float, default 0
+    c > 0 of the M-estimator (0: 1.345 for Huber, 4.6851 for Tukey), in units of the scale.
+min_scale : float, default 1e-6
+    Floor of the scale sigma, in the residuals' units.
+)doc"))
+      .def(py::init<RobustKind, double, double>(), py::arg("kind") = RobustKind::kNone,
+           py::arg("tuning") = 0.0, py::arg("min_scale") = 1e-6, named_errors,
+           doc::RobustWeights::ctor)
+      .def(
+          "compute",
+          [](RobustWeights& r, const Eigen::Ref<const Eigen::VectorXd>& residuals,
+             const py::object& active) {
+            if (active.is_none()) return Eigen::VectorXd(r.compute(residuals));
+            const Eigen::VectorXd mask = py::cast<Eigen::VectorXd>(active);
+            return Eigen::VectorXd(r.compute(residuals, mask));
+          },
+          py::arg("residuals"), py::arg("active") = py::none(), named_errors,
+          vs_doc(doc::RobustWeights::compute, R"doc(
+Parameters
+----------
+residuals : array_like, shape (m,)
+active : array_like, shape (m,), optional
+    Rows taken into account (non-zero); the others weigh 0. Default all.
+
+Returns
+-------
+numpy.ndarray, shape (m,)
+    The weights in [0, 1].
+)doc"))
+      .def_property_readonly("kind", &RobustWeights::kind)
+      .def_property_readonly("tuning", &RobustWeights::tuning)
+      .def_property_readonly("min_scale", &RobustWeights::min_scale)
+      .def_property_readonly("scale", &RobustWeights::scale, doc::RobustWeights::scale)
+      .def_property_readonly("median", &RobustWeights::median)
+      .def("__repr__", &RobustWeights::repr);
 
   m.def("pseudo_inverse", &pseudo_inverse, py::arg("L"), py::arg("relative_threshold") = 1e-6,
         named_errors, doc::pseudo_inverse);

@@ -56,16 +56,37 @@ GrayImage as_image(const py::handle& obj, const char* name) {
   return EigenArray<GrayImage>::from_python(obj, name);
 }
 
+/// Matched points' ids: a 1-D array_like of integers (k,).
+Eigen::VectorXi ids_from_python(const py::handle& obj) {
+  const py::array a = py::array::ensure(obj);
+  if (!a || a.ndim() != 1) throw py::value_error("ids: expected a 1-D array of integers (k,)");
+  if (a.size() == 0) throw py::value_error("ids: no ids (give at least the law's minimum)");
+  if (!py::isinstance<py::array_t<std::int64_t>>(a) && a.dtype().kind() != 'i' &&
+      a.dtype().kind() != 'u') {
+    throw py::type_error("ids: must be integers, got dtype " + std::string(py::str(a.dtype())));
+  }
+  const auto v = py::array_t<std::int64_t, py::array::forcecast>::ensure(a);
+  Eigen::VectorXi ids(v.size());
+  for (Eigen::Index j = 0; j < ids.size(); ++j) {
+    const std::int64_t id = v.at(j);
+    if (id < 0 || id > std::numeric_limits<int>::max()) {
+      throw py::value_error("ids: id " + std::to_string(id) + " is not a point's index");
+    }
+    ids(j) = static_cast<int>(id);
+  }
+  return ids;
+}
+
 Measurement measurement_from(const Servo& servo, const py::object& measurement,
                              const py::kwargs& kwargs) {
-  static const std::set<std::string> known = {"pixels", "depths", "right",
-                                              "points", "cTo",    "image"};
+  static const std::set<std::string> known = {"pixels", "depths", "right", "points",
+                                              "cTo",    "image",  "ids"};
   for (const auto& item : kwargs) {
     const std::string key = py::str(item.first);
     if (!known.count(key)) {
       fail_argument(key,
                     "unknown keyword; valid: measurement, pixels, depths, right, points, cTo, "
-                    "image, t");
+                    "image, ids, t");
     }
   }
   Measurement m;
@@ -123,6 +144,7 @@ Measurement measurement_from(const Servo& servo, const py::object& measurement,
   if (kwargs.contains("points")) m.points = as_points3(kwargs["points"], "points");
   if (kwargs.contains("cTo")) m.cTo = pose_from_python(kwargs["cTo"], "cTo");
   if (kwargs.contains("image")) m.image = as_image(kwargs["image"], "image");
+  if (kwargs.contains("ids")) m.ids = ids_from_python(kwargs["ids"]);
   if (scheme == Scheme::kPhotometric && (!kwargs.contains("image") || !kwargs.contains("cTo"))) {
     fail_argument("image", "scheme 'photometric' needs the image and the plane's pose cTo");
   }
@@ -131,7 +153,9 @@ Measurement measurement_from(const Servo& servo, const py::object& measurement,
   }
   if (!estimated && !is_pose_scheme(scheme) && !is_stereo(scheme) && !rig &&
       scheme != Scheme::kPhotometric) {
-    if (!kwargs.contains("depths")) fail_argument("depths", "this scheme needs depths");
+    if (!kwargs.contains("depths") && m.ids.size() == 0) {
+      fail_argument("depths", "this scheme needs depths");
+    }
   }
   return m;
 }
@@ -375,6 +399,17 @@ joint_limit_avoidance : bool or JointLimitAvoidance, optional
 plane : TexturedPlane, optional
     Scheme 'photometric': the textured plane (its frame is the object frame), from which
     `set_desired_pose` renders the desired image.
+robust : {'none', 'huber', 'tukey'}, default 'none'
+    The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
+    absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
+    iterated (IRLS), for the laws on a stacked L and e.
+robust_tuning : float, default 0
+    Tuning constant c (0: 1.345 for Huber, 4.6851 for Tukey).
+robust_min_scale : float, default 1e-6
+    Floor of the robust scale, in the units of e (pixels for 'ibvs').
+min_points : int, default 0
+    Matched points (``ids=``): the fewest for an update, else the status 'too_few_points'
+    (0: enough for 6 rows of L).
 
 Notes
 -----
@@ -387,7 +422,13 @@ pixels alone (or ``(left, right)``); ``(image, cTo)`` for 'photometric' (the cam
 v = -lambda (L^t L)^-1 L^t e, Collewet and Marchand 2011). Or by keywords: ``pixels=``,
 ``depths=``, ``right=``, ``points=``, ``cTo=``, ``image=``.
 
-A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite'),
+Matched points ('ibvs', 'ibvs_depth', 'polar', monocular 'points3d'; ``three_d='true'``):
+``update(pixels=..., ids=..., depths=...)`` with the (k, 2) pixels of the desired points
+``ids`` (k,) (distinct indices into the desired points, any k) and their depths (k,), or no
+depths (the desired ones): only the matched rows of L and e enter the law.
+
+A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite',
+'too_few_points'),
 with a zero twist; the next good update recovers. Bad input raises ValueError naming the
 argument.
 )doc";
@@ -462,6 +503,10 @@ time : float
     Time of the update, s (0 if none was given).
 has_time : bool
     Whether the update was given a time.
+weights : numpy.ndarray (m,) or None
+    Row weights of the robust or matched-points law (0 on unmatched points' rows).
+matched_points : int
+    Points that entered the law (all n without ``ids``).
 )doc"))
       .def_readonly("status", &ServoOutput::status)
       .def_readonly("twist", &ServoOutput::twist, doc::ServoOutput::twist)
@@ -492,6 +537,14 @@ has_time : bool
           },
           doc::ServoOutput::qdot_secondary)
       .def_readonly("norm_weight", &ServoOutput::norm_weight, doc::ServoOutput::norm_weight)
+      .def_property_readonly(
+          "weights",
+          [](const ServoOutput& o) -> py::object {
+            if (o.weights.size() == 0) return py::none();
+            return py::cast(Eigen::VectorXd(o.weights));
+          },
+          doc::ServoOutput::weights)
+      .def_readonly("matched_points", &ServoOutput::matched_points)
       .def("__repr__", &output_repr);
   // What a Python loop reads of every output, without pybind11's dispatcher (issue 14).
   const py::object output_class = m.attr("ServoOutput");
@@ -511,7 +564,9 @@ has_time : bool
                        double max_angular_speed, const std::string& configuration,
                        const py::object& bTc, const py::object& joint_limits, double smooth_start,
                        const std::string& projector, double norm_switch,
-                       const py::object& joint_limit_avoidance, const py::object& plane) {
+                       const py::object& joint_limit_avoidance, const py::object& plane,
+                       RobustKind robust, double robust_tuning, double robust_min_scale,
+                       int min_points) {
              ServoModel model;
              ServoOptions o;
              o.scheme = scheme_from_name(scheme);
@@ -555,6 +610,10 @@ has_time : bool
              if (!joint_limit_avoidance.is_none()) {
                o.joint_limit_avoidance = joint_limit_avoidance_from(joint_limit_avoidance);
              }
+             o.robust = robust;
+             o.robust_tuning = robust_tuning;
+             o.robust_min_scale = robust_min_scale;
+             o.min_points = min_points;
              return std::make_unique<BoundServo>(model, o);
            }),
            py::arg("scheme"), py::kw_only(), py::arg("camera") = py::none(),
@@ -568,7 +627,8 @@ has_time : bool
            py::arg("joint_limits") = py::none(), py::arg("smooth_start") = 0.0,
            py::arg("projector") = "classical", py::arg("norm_switch") = 0.1,
            py::arg("joint_limit_avoidance") = py::none(), py::arg("plane") = py::none(),
-           doc::Servo::ctor)
+           py::arg("robust") = RobustKind::kNone, py::arg("robust_tuning") = 0.0,
+           py::arg("robust_min_scale") = 1e-6, py::arg("min_points") = 0, doc::Servo::ctor)
       .def("set_desired_pose", &Servo::set_desired_pose, py::arg("cdTo"), named_errors,
            doc::Servo::set_desired_pose)
       .def(

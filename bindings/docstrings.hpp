@@ -9,6 +9,13 @@
 namespace visualservo::doc {
 
 // cpp/include/visualservo/camera/camera.hpp
+namespace LensModel {
+inline constexpr char doc[] = R"doc(The lens model. kPinhole: OpenCV's standard model (cv::projectPoints), the pinhole with
+optional radial, tangential, rational and thin-prism distortion. kFisheye: OpenCV's fisheye
+model (cv::fisheye::projectPoints; ROS camera_info "equidistant"): with theta the angle of the
+ray off the optical axis, the image radius is
+theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8).)doc";
+}  // namespace
 namespace Camera {
 inline constexpr char doc[] = R"doc(Pinhole camera with OpenCV's lens distortion model.
 
@@ -23,6 +30,16 @@ with r^2 = x^2 + y^2 and OpenCV's model (cv::projectPoints), ::
 Without distortion (all coefficients zero) xd = x, yd = y: the paper's pinhole, eq. (3).
 The image covers 0 <= u <= width, 0 <= v <= height.
 
+With LensModel::kFisheye (OpenCV's cv::fisheye), for a point (X, Y, Z), Z > 0::
+
+    r = sqrt(x^2 + y^2), theta = atan(r) (the angle off the optical axis, below 90 deg),
+    theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+    xd = (theta_d / r) x, yd = (theta_d / r) y, and u, v as above (OpenCV's alpha = skew / fx).
+
+The model must grow with theta inside the image (the constructor refuses coefficients whose
+theta_d turns back before it reaches the image corners); a ray beyond the angle where it
+turns back (at most 90 deg) projects nowhere: try_project is false, project throws.
+
 The controllers work on undistorted coordinates: `normalize` and `undistort` invert the
 distortion (by Newton iteration from cv::undistortPoints' start), and the features and pose
 estimators use the camera's `pinhole()` part on undistorted pixels. With the right model the
@@ -34,13 +51,23 @@ or intrinsics whose K^-1 overflows (denormal focal lengths).)doc";
 inline constexpr char ctor_2[] = R"doc(The same with distortion coefficients in OpenCV's order and count: 0 (none), 4 (k1, k2, p1,
 p2), 5 (+ k3), 8 (+ k4, k5, k6), 12 (+ s1..s4) or 14 (+ tau_x, tau_y, which must be 0: the
 tilted sensor is not modelled). Throws ValueError naming "distortion" otherwise.)doc";
+inline constexpr char ctor_3[] = R"doc(The same with a lens model: for kPinhole as above; for kFisheye exactly 4 coefficients
+(k1, k2, k3, k4) of cv::fisheye. Throws ValueError naming "distortion" for
+another count, non-finite coefficients, or fisheye coefficients with which theta_d is not
+increasing over the angles that the image covers (the model would fold inside the image).)doc";
 inline constexpr char from_matrix[] = R"doc(From an OpenCV-style camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]; errors in K
 name "K".)doc";
 inline constexpr char from_opencv[] = R"doc(From OpenCV's calibration: camera matrix K, distortion coefficients (as above) and size.)doc";
 inline constexpr char distortion[] = R"doc(Distortion coefficients in OpenCV's order, as many as the model uses: 5 (k1, k2, p1, p2, k3)
-unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera.)doc";
-inline constexpr char distortion_coefficients[] = R"doc(All 12 coefficients (k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4).)doc";
-inline constexpr char has_distortion[] = R"doc(True if any distortion coefficient is non-zero.)doc";
+unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera. For a fisheye
+camera its 4 coefficients k1..k4.)doc";
+inline constexpr char distortion_coefficients[] = R"doc(All 12 coefficients (k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4) of the pinhole model
+(zeros for a fisheye camera).)doc";
+inline constexpr char has_distortion[] = R"doc(True if any distortion coefficient is non-zero, and always for a fisheye camera (its image
+radius is theta_d, not tan theta, even with k = 0).)doc";
+inline constexpr char model[] = R"doc(The lens model.)doc";
+inline constexpr char max_angle[] = R"doc(The largest angle off the optical axis (radians, at most pi/2) up to which the fisheye
+model's theta_d grows: rays beyond it project nowhere. pi/2 for the pinhole model.)doc";
 inline constexpr char pinhole[] = R"doc(The same intrinsics and size without distortion: the model of undistorted pixels.)doc";
 inline constexpr char K[] = R"doc(The intrinsic matrix K = A of eq. (3).)doc";
 inline constexpr char K_inverse[] = R"doc(K^-1 in closed form.)doc";
@@ -69,6 +96,13 @@ d(xd, yd)/d(x, y) if `jacobian` is not null. False if the rational denominator i
 inline constexpr char undistort_normalized[] = R"doc(Undistorted normalized coordinates of distorted ones: Newton's method on the distortion
 map, started at OpenCV's fixed-point iterate; converged when the residual is below 1e-15.
 False (x, y unspecified) if it does not converge within 50 steps.)doc";
+inline constexpr char distortion_jacobian[] = R"doc(d(xd, yd)/d(x, y) per point (n, 4), rows (dxd/dx, dxd/dy, dyd/dx, dyd/dy), of undistorted
+normalized coordinates (n, 2): the Jacobian of the distortion. Throws ValueError
+naming "normalized" where the model is undefined.)doc";
+inline constexpr char normalize_jacobian[] = R"doc(d(x, y)/d(u, v) per pixel (n, 4), rows (dx/du, dx/dv, dy/du, dy/dv): the Jacobian of
+normalize. Throws ValueError naming "pixels" as normalize does.)doc";
+inline constexpr char project_jacobian[] = R"doc(d(u, v)/d(X, Y, Z) per point (n, 6), rows (du/dX, du/dY, du/dZ, dv/dX, dv/dY, dv/dZ): the
+Jacobian of project. Throws ValueError naming "points_c" as project does.)doc";
 inline constexpr char in_view[] = R"doc(Per point: margin <= u <= width - margin and margin <= v <= height - margin (false for a
 NaN or inf pixel). Throws ValueError for a non-finite margin.)doc";
 inline constexpr char all_in_view[] = R"doc(True if every pixel is in view (with `margin`).)doc";
@@ -77,9 +111,11 @@ inside, negative outside. Throws ValueError naming "pixels" for no pixels (no
 distance: never +inf, docs/conventions.md) or a NaN or inf coordinate.)doc";
 inline constexpr char sees[] = R"doc(Per point in the camera frame: in front of the camera (Z > 0) and projecting into the image
 (false for a non-finite point). Throws ValueError for a non-finite margin.)doc";
-inline constexpr char horizontal_fov[] = R"doc(Full horizontal and vertical fields of view (radians), for zero skew.)doc";
+inline constexpr char horizontal_fov[] = R"doc(Full horizontal and vertical fields of view (radians), for zero skew (a fisheye camera's
+through its model, each half at most max_angle()).)doc";
 inline constexpr char vertical_fov[] = R"doc(Full vertical field of view, radians.)doc";
 }  // namespace
+inline constexpr char lens_model_name[] = R"doc("pinhole", "fisheye".)doc";
 inline constexpr char require_camera_matrix[] = R"doc(Throws ValueError naming `name` unless K is a valid intrinsic matrix
 [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
 Camera::from_matrix accepts.)doc";
@@ -265,10 +301,22 @@ the least squares of the 4 columns of J_xy alone (4 x 4 normal equations instead
 6 x 6). The same twist, status, rank and condition number as compute(L, e), to rounding,
 for any L and e (a matrix not of the partitioned form takes compute's path), and the same
 errors.)doc";
+inline constexpr char compute_weighted[] = R"doc(The robust law v = -lambda (W L)^+ W e: W = diag(w) with w the M-estimator weights
+(set_robust) over the rows i with active(i) != 0; the other rows weigh 0 (so that the twist
+is that of the active rows of L and e alone). The weights are those of iteratively
+reweighted least squares on e ~ L x: from the plain fit of the active rows, 5 times
+x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
+keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
+error_norm is ||W e||, the norm the gain and a convergence test see. With RobustKind::kNone,
+w is the active mask: the plain law on the active rows. No heap allocation once sized.
+Throws ValueError as compute does, and naming "active" if its size is not that
+of e.)doc";
 inline constexpr char compute_with_inverse[] = R"doc(Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
 (equal to that of L): Frobenius-norm bound, or exact SVD above the fast limit.)doc";
 inline constexpr char set_saturation[] = R"doc(Saturation limits (m/s, rad/s; > 0, +inf = none).)doc";
 inline constexpr char set_eTc[] = R"doc(Pose of the camera in the end-effector frame (default identity).)doc";
+inline constexpr char set_robust[] = R"doc(The M-estimator of compute_weighted (default RobustKind::kNone).)doc";
+inline constexpr char weights[] = R"doc(The row weights w (m,) of the last compute_weighted.)doc";
 inline constexpr char eTc[] = R"doc(Pose (4, 4) of the camera in the end-effector frame (default identity).)doc";
 inline constexpr char last[] = R"doc(The output of the last compute.)doc";
 inline constexpr char pseudo_inverse[] = R"doc(The pseudo-inverse of the last compute (singular values, rank).)doc";
@@ -347,6 +395,40 @@ inline constexpr char rank[] = R"doc(Number of singular values above the thresho
 inline constexpr char condition_number[] = R"doc(sigma_max / sigma_min over all 6 singular values (+inf if sigma_min = 0).)doc";
 }  // namespace
 inline constexpr char pseudo_inverse[] = R"doc(The pseudo-inverse (6 x m) of L (m x 6) with the relative singular-value threshold.)doc";
+
+// cpp/include/visualservo/control/robust_weights.hpp
+namespace RobustKind {
+inline constexpr char doc[] = R"doc(The M-estimator. kNone: every weight 1 (the plain law). kHuber: w = 1 for ``|u|`` <= c, c / ``|u|``
+beyond (c = 1.345 by default: 95 % efficiency on Gaussian residuals). kTukey (biweight):
+w = (1 - (u / c)^2)^2 for ``|u|`` <= c, 0 beyond (c = 4.6851, the same efficiency): gross
+outliers get no weight at all. u is the residual's deviation from the median in units of the
+scale (RobustWeights).)doc";
+}  // namespace
+inline constexpr char robust_kind_name[] = R"doc("none", "huber", "tukey".)doc";
+namespace RobustWeights {
+inline constexpr char doc[] = R"doc(Iteratively reweighted least squares weights of one residual vector r (m,):
+
+::
+
+    med = median(r_i), MAD = median |r_i - med|, sigma = max(1.4826 MAD, min_scale),
+    u_i = (r_i - med) / sigma, w_i = rho'(u_i) / u_i of the M-estimator (RobustKind),
+
+over the active rows only (a mask; the others get w = 0). 1.4826 MAD is the standard
+deviation of Gaussian residuals, estimated with a 50 % breakdown point; min_scale keeps the
+weights defined when the residuals vanish (at convergence), in the residuals' units. (This is
+the scheme of ViSP's vpRobust, written from its documentation.)
+
+No heap allocation once the workspaces have seen the number of rows.)doc";
+inline constexpr char ctor[] = R"doc(`tuning` c > 0 (0: the kind's default, 1.345 Huber, 4.6851 Tukey); `min_scale` >= 0.
+Throws ValueError naming the argument otherwise.)doc";
+inline constexpr char compute[] = R"doc(Weights (m,) of the residuals r (m,), all rows active. Throws ValueError naming
+"residuals" for NaN or inf.)doc";
+inline constexpr char compute_2[] = R"doc(The same over the rows i with active(i) != 0 (the others weigh 0). Throws
+ValueError naming "active" if its size is not m.)doc";
+inline constexpr char weights[] = R"doc(The weights of the last compute (m,).)doc";
+inline constexpr char scale[] = R"doc(sigma and med of the last compute.)doc";
+}  // namespace
+inline constexpr char median_in_place[] = R"doc(The median of the first n entries of `values`, reordered in place (n > 0).)doc";
 
 // cpp/include/visualservo/core/all_finite.hpp
 inline constexpr char all_finite[] = R"doc(True if every coefficient of `m` is finite: the answer of Eigen's allFinite(), computed as
@@ -1595,6 +1677,30 @@ inline constexpr char require_finite_q[] = R"doc(Throws ValueError naming `name`
 inline constexpr char damped_inverse[] = R"doc(The damped least-squares inversion of a given Jacobian (shared by the models).)doc";
 }  // namespace
 
+// cpp/include/visualservo/servo/matched_points.hpp
+inline constexpr char scheme_takes_matched_points[] = R"doc(The point schemes measured per point (rows of L and e grouped by point, in the points'
+order): kIbvs, kIbvsDepth, kPolar, and kPoints3d with a monocular camera.)doc";
+namespace Servo {
+inline constexpr char doc[] = R"doc(Servo's workspace for matched points (Measurement::ids).
+
+expand(m) returns the measurement of all n desired points: the matched ones with their
+measured pixels (and depths, if given), the others at their desired pixels and depths; the
+mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
+as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
+alone. No heap allocation once sized.)doc";
+inline constexpr char set_desired[] = R"doc(The desired measurement (pixels and depths of the n points, as the task got them) and the
+task's dimension m (a multiple of n).)doc";
+inline constexpr char expand[] = R"doc(The full measurement of `m` (ids (k,), pixels (k, 2), depths (k,) or empty). Throws
+ValueError naming "ids" (out of range, repeated, more than n) or "pixels" /
+"depths" (sizes other than k).)doc";
+inline constexpr char expanded[] = R"doc(The full measurement of the last expand.)doc";
+inline constexpr char active_rows[] = R"doc(1 on the rows of matched points, 0 elsewhere (m,), after expand.)doc";
+inline constexpr char all_rows[] = R"doc(Every row active (m,): the mask of a measurement of all points.)doc";
+inline constexpr char law[] = R"doc(The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
+matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.)doc";
+inline constexpr char min_points[] = R"doc(The fewest points for an update: `option` if > 0, else enough rows for rank 6.)doc";
+}  // namespace
+
 // cpp/include/visualservo/servo/measurement.hpp
 namespace Measurement {
 inline constexpr char doc[] = R"doc(One sample of the sensor, in the controlled frame c (the camera, or a stereo rig's
@@ -1610,13 +1716,20 @@ cyclopean frame; docs/conventions.md). Which fields a scheme reads:
   textured plane (its depth enters L).
 
 With ThreeDSource::kEstimated only the pixels (and right pixels) are needed: Servo fills the
-3D part (depths, points, cTo) by POSIT or stereo triangulation.)doc";
+3D part (depths, points, cTo) by POSIT or stereo triangulation.
+
+Matched points (monocular point schemes with ThreeDSource::kTrue): with `ids` (k,) the
+pixels (k, 2) are those of the desired points ids(j) (distinct, in [0, n)), any k; the depths
+(k,) are given, or empty for the desired points' depths. Servo stacks only the matched rows of
+L and e (ServoStatus::kTooFewPoints below ServoOptions::min_points).)doc";
 inline constexpr char pixels[] = R"doc(Pixels (n, 2) of the target points (left image for a stereo rig).)doc";
 inline constexpr char right[] = R"doc(Right-image pixels (n, 2) (stereo rig only).)doc";
 inline constexpr char depths[] = R"doc(Depths Z (n,) of the points in the controlled frame, metres.)doc";
 inline constexpr char points[] = R"doc(Points (n, 3) in the controlled frame, metres.)doc";
 inline constexpr char cTo[] = R"doc(Pose of the object in the controlled frame.)doc";
 inline constexpr char image[] = R"doc(The camera image (rows = height, cols = width), photometric scheme only.)doc";
+inline constexpr char ids[] = R"doc(Matched points: the indices (k,) of the desired points whose pixels are given (empty: all
+n points, in order).)doc";
 }  // namespace
 
 // cpp/include/visualservo/servo/scheme.hpp
@@ -1665,10 +1778,13 @@ qdot = -lambda (L cVe eJe)^+ e + P g (A and b of the partitioned and photometric
 place of L and e), and the secondary part P g alone.)doc";
 inline constexpr char qdot_secondary[] = R"doc(The projected secondary part P g of qdot (n,), else None.)doc";
 inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).)doc";
+inline constexpr char weights[] = R"doc(Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
+for the rows of unmatched points), else empty; the number of matched points (n without
+Measurement::ids).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
 }  // namespace
 namespace Servo {
-inline constexpr char doc[] = R"doc(One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
+inline constexpr char doc_2[] = R"doc(One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
 the controller knows; the desired state is set from a desired pose (set_desired_pose) or
 taught by showing (set_desired_measurement); then per sample update(measurement, t).
 
@@ -1726,7 +1842,7 @@ inline constexpr char error[] = R"doc(e = s - s* of the last update (m,).)doc";
 inline constexpr char interaction_matrix[] = R"doc(L of the last update (m, 6).)doc";
 inline constexpr char feature_dimension[] = R"doc(Number of feature coordinates m (0 before a desired state).)doc";
 inline constexpr char output[] = R"doc(The output of the last update.)doc";
-inline constexpr char law[] = R"doc(The control law (gain, saturation, eTc, the last raw output).)doc";
+inline constexpr char law_2[] = R"doc(The control law (gain, saturation, eTc, the last raw output).)doc";
 inline constexpr char uses_rig[] = R"doc(True if the controlled frame is the rig's cyclopean frame.)doc";
 inline constexpr char camera[] = R"doc(The camera of the controlled frame (the model camera, or the rig's camera).)doc";
 inline constexpr char undistorted[] = R"doc(`m` itself without lens distortion; otherwise a copy (workspace ``undistorted_``) whose pixels
@@ -1810,6 +1926,15 @@ inline constexpr char projector[] = R"doc(Projector of the secondary tasks (join
 inline constexpr char norm_switch[] = R"doc(kNorm only: fraction of the first ||e|| where the hand-over to the classical law starts,
 (0, 1].)doc";
 inline constexpr char joint_limit_avoidance[] = R"doc(Joint-limit avoidance (joint-space control with joint positions and limits).)doc";
+inline constexpr char robust[] = R"doc(The robust law v = -lambda (W L)^+ W e with M-estimator weights of the residuals of the
+fit e ~ L x (RobustWeights, iterated; ControlLaw::compute_weighted): kNone (the plain
+law), kHuber or kTukey. Cartesian laws on a stacked L and e (the point schemes); not the
+closed-form inverse of the pose schemes.)doc";
+inline constexpr char robust_tuning[] = R"doc(Tuning constant c of the M-estimator (> 0; 0: its default, 1.345 Huber, 4.6851 Tukey).)doc";
+inline constexpr char robust_min_scale[] = R"doc(Floor of the robust scale sigma, in the units of e (>= 0): the weights stay defined as
+e vanishes at convergence.)doc";
+inline constexpr char min_points[] = R"doc(Matched points (Measurement::ids): the fewest matched points an update needs, below which
+its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).)doc";
 }  // namespace
 inline constexpr char validate_servo_options[] = R"doc(Throws ValueError, naming the field, for out-of-range options.)doc";
 inline constexpr char servo_uses_rig[] = R"doc(True if the servo of `options` measures with the model's rig: stereo schemes, or no camera.)doc";
@@ -1827,10 +1952,12 @@ moments for the moment orientation).
 kEstimationFailed: the 3D part could not be estimated from the pixels (ThreeDSource::
 kEstimated: POSIT failed, a point came out behind the camera, a non-positive disparity).
 kNonFinite: the law produced a non-finite value (overflow, e.g. an enormous gain).
+kTooFewPoints: a measurement of matched points (Measurement::ids) has fewer points than the
+law needs (ServoOptions::min_points).
 On every status but kOk the commanded twist and joint velocities are zero (stop the robot);
 the next good update recovers.)doc";
 }  // namespace
-inline constexpr char servo_status_name[] = R"doc("ok", "singular", "estimation_failed", "non_finite".)doc";
+inline constexpr char servo_status_name[] = R"doc("ok", "singular", "estimation_failed", "non_finite", "too_few_points".)doc";
 
 // cpp/include/visualservo/simulation/photometric_simulation.hpp
 namespace PhotometricOptions {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "visualservo/camera/camera.hpp"
 #include "visualservo/camera/pixel_noise.hpp"
 #include "visualservo/control/control_law.hpp"
 #include "visualservo/estimation/pose_estimate.hpp"
@@ -53,10 +54,12 @@ TEST(EnumNames, EveryTableIsABijectionOnItsEnum) {
   expect_round_trip<vs::ModelKind>(3);
   expect_round_trip<vs::NoiseKind>(3);
   expect_round_trip<vs::SimulationStatus>(10);
-  expect_round_trip<vs::ServoStatus>(4);
+  expect_round_trip<vs::ServoStatus>(5);
   expect_round_trip<vs::ThreeDSource>(2);
   expect_round_trip<vs::Configuration>(2);
   expect_round_trip<vs::Projector>(2);
+  expect_round_trip<vs::LensModel>(2);
+  expect_round_trip<vs::RobustKind>(3);
 }
 
 TEST(EnumNames, TheNameFunctionsReadTheTables) {

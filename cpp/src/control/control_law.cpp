@@ -13,6 +13,9 @@
 namespace visualservo {
 namespace {
 
+// Reweighting steps of the robust law (each a weighted least-squares fit and new weights).
+constexpr int kRobustIterations = 5;
+
 double checked_threshold(double singular_threshold) {
   if (!(singular_threshold >= 0.0 && singular_threshold < 1.0)) {
     std::ostringstream os;
@@ -99,6 +102,42 @@ const ControlOutput& ControlLaw::compute_least_squares(const Eigen::Ref<const In
   }
   finish(x, gain_.value(out_.error_norm));
   return out_;
+}
+
+const ControlOutput& ControlLaw::compute_weighted(const Eigen::Ref<const InteractionMatrix>& L,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& e,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& active) {
+  if (e.size() != L.rows()) {
+    std::ostringstream os;
+    os << "has size " << e.size() << " but L has " << L.rows() << " rows";
+    fail_argument("e", os.str());
+  }
+  if (!all_finite(e)) fail_argument("e", "contains NaN or inf");
+  if (active.size() != e.size()) fail_argument("active", "must have one entry per row of e");
+  if (WL_.rows() != L.rows()) WL_.resize(L.rows(), 6);
+  if (We_.size() != e.size()) We_.resize(e.size());
+  // The weights start as the mask (RobustKind::kNone weighs every active row 1).
+  const Eigen::VectorXd* w = &robust_.compute(e, active);
+  if (robust_.kind() != RobustKind::kNone) {
+    // IRLS: the residuals are those of the weighted fit e ~ L x, r = e - L x, so that the rows
+    // a camera motion explains (the inliers, however large their error) keep their weight and
+    // the rows it cannot explain lose it. From the plain fit of the active rows.
+    for (Eigen::Index i = 0; i < e.size(); ++i) We_(i) = active(i) != 0.0 ? 1.0 : 0.0;
+    w = &We_;
+    Vector6d x;
+    for (int iteration = 0; iteration < kRobustIterations; ++iteration) {
+      WL_.noalias() = w->asDiagonal() * L;
+      We_ = w->cwiseProduct(e);
+      pinv_.compute(WL_);
+      pinv_.solve(We_, x);
+      We_ = e;
+      We_.noalias() -= L * x;  // r = e - L x
+      w = &robust_.compute(We_, active);
+    }
+  }
+  WL_.noalias() = w->asDiagonal() * L;
+  We_.noalias() = w->asDiagonal() * e;
+  return compute_least_squares(WL_, We_, false);
 }
 
 const ControlOutput& ControlLaw::compute_with_inverse(const Matrix6d& L_inverse,

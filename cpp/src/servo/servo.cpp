@@ -33,6 +33,7 @@
 #include "visualservo/geometry/rotation.hpp"
 #include "visualservo/geometry/targets.hpp"
 #include "visualservo/geometry/twist_transform.hpp"
+#include "visualservo/servo/matched_points.hpp"
 
 namespace visualservo {
 
@@ -406,6 +407,9 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
   }
   law_.set_saturation(options_.max_linear_speed, options_.max_angular_speed);
   law_.set_eTc(model_.eTc);
+  law_.set_robust(
+      RobustWeights(options_.robust, options_.robust_tuning, options_.robust_min_scale));
+  matched_ = std::make_unique<MatchedPoints>();
   V_ce_ = twist_transform(inverse(model_.eTc));
   V_ec_eth_ = Matrix6d::Identity();
 }
@@ -498,6 +502,7 @@ void Servo::set_desired_measurement_with_3d(const Measurement& desired) {
     fail_argument("measurement", "the model camera cannot undistort the desired pixels");
   }
   task_->set_desired(*d);
+  matched_->set_desired(*d, feature_dimension());
   const Eigen::VectorXd qdot = output_.qdot, qdot_secondary = output_.qdot_secondary;
   size_output();
   output_.qdot = qdot;
@@ -524,6 +529,9 @@ void Servo::size_output() {
 const ServoOutput& Servo::update(const Measurement& m, double t) {
   if (options_.three_d == ThreeDSource::kTrue) return update_with_3d(m, t);
   if (!has_desired()) fail_argument("update", "set the desired state (set_desired_*) first");
+  if (m.ids.size() != 0) {
+    fail_argument("ids", "matched points take their depths as given or desired: three_d='true'");
+  }
   work_.pixels = m.pixels;
   if (uses_rig_) work_.right = m.right;
   if (!estimate_3d(work_)) {
@@ -749,7 +757,24 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     fail(ServoStatus::kEstimationFailed, t);  // a pixel outside the lens model
     return output_;
   }
-  const Measurement& m = *undistorted_measurement;
+  // Matched points: the full measurement, the unmatched rows masked out of the law.
+  const bool matched = measured.ids.size() != 0;
+  if (matched) {
+    if (!scheme_takes_matched_points(options_.scheme, uses_rig_) || joint_space_) {
+      fail_argument("ids",
+                    "matched points need a monocular point scheme (ibvs, ibvs_depth, "
+                    "polar, points3d) and the Cartesian law");
+    }
+    matched_->expand(*undistorted_measurement);  // checks the ids first: bad input throws
+    output_.matched_points = static_cast<int>(measured.ids.size());
+    if (measured.ids.size() < matched_->min_points(options_.min_points)) {
+      fail(ServoStatus::kTooFewPoints, t);
+      return output_;
+    }
+  } else {
+    output_.matched_points = static_cast<int>(matched_->points());
+  }
+  const Measurement& m = matched ? matched_->expanded() : *undistorted_measurement;
   try {
     task_->update(m);
   } catch (const DegenerateFeature& degenerate) {
@@ -781,7 +806,10 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
                                : A && task_->partitioned_law()
                                    ? law_.compute_partitioned(*A, *task_->control_error())
                                : A ? law_.compute(*A, *task_->control_error())
-                                   : law_.compute(f.interaction_matrix(), f.error());
+                                   : matched_->law(law_, f, matched, options_.robust);
+    if (!L_inverse && !A && (matched || options_.robust != RobustKind::kNone)) {
+      copy_same_size(law_.weights(), output_.weights);
+    }
     output_.error_norm = out.error_norm;
     output_.gain = out.gain;
     output_.condition_number = out.condition_number;

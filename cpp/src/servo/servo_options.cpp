@@ -1,5 +1,7 @@
 #include "visualservo/servo/servo_options.hpp"
 
+#include <cmath>
+
 #include "visualservo/core/checks.hpp"
 #include "visualservo/geometry/rotation.hpp"
 
@@ -36,6 +38,13 @@ void validate_servo_options(const ServoOptions& o) {
     fail_argument("joint_limit_avoidance.activation", "must be in (0, 0.5)");
   }
   require_positive(a.gain, "joint_limit_avoidance.gain");
+  if (!(o.robust_tuning >= 0.0) || !std::isfinite(o.robust_tuning)) {
+    fail_argument("robust_tuning", "must be finite and > 0 (0: the estimator's default)");
+  }
+  if (!(o.robust_min_scale >= 0.0) || !std::isfinite(o.robust_min_scale)) {
+    fail_argument("robust_min_scale", "must be finite and >= 0");
+  }
+  if (o.min_points < 0) fail_argument("min_points", "must be >= 0 (0: the law's minimum)");
 }
 
 bool servo_uses_rig(const ServoModel& model, const ServoOptions& options) {

@@ -7,6 +7,7 @@
 
 #include "visualservo/control/adaptive_gain.hpp"
 #include "visualservo/control/pseudo_inverse.hpp"
+#include "visualservo/control/robust_weights.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"
@@ -97,6 +98,19 @@ class ControlLaw {
   /// errors.
   const ControlOutput& compute_partitioned(const Eigen::Ref<const InteractionMatrix>& L,
                                            const Eigen::Ref<const Eigen::VectorXd>& e);
+  /// The robust law v = -lambda (W L)^+ W e: W = diag(w) with w the M-estimator weights
+  /// (set_robust) over the rows i with active(i) != 0; the other rows weigh 0 (so that the twist
+  /// is that of the active rows of L and e alone). The weights are those of iteratively
+  /// reweighted least squares on e ~ L x: from the plain fit of the active rows, 5 times
+  /// x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
+  /// keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
+  /// error_norm is ||W e||, the norm the gain and a convergence test see. With RobustKind::kNone,
+  /// w is the active mask: the plain law on the active rows. No heap allocation once sized.
+  /// Throws std::invalid_argument as compute does, and naming "active" if its size is not that
+  /// of e.
+  const ControlOutput& compute_weighted(const Eigen::Ref<const InteractionMatrix>& L,
+                                        const Eigen::Ref<const Eigen::VectorXd>& e,
+                                        const Eigen::Ref<const Eigen::VectorXd>& active);
   /// Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
   /// (equal to that of L): Frobenius-norm bound, or exact SVD above the fast limit.
   const ControlOutput& compute_with_inverse(const Matrix6d& L_inverse,
@@ -107,6 +121,11 @@ class ControlLaw {
   /// Pose of the camera in the end-effector frame (default identity).
   void set_eTc(const Pose& eTc);
   void set_gain(const AdaptiveGain& gain) { gain_ = gain; }
+  /// The M-estimator of compute_weighted (default RobustKind::kNone).
+  void set_robust(const RobustWeights& robust) { robust_ = robust; }
+  const RobustWeights& robust() const { return robust_; }
+  /// The row weights w (m,) of the last compute_weighted.
+  const Eigen::VectorXd& weights() const { return robust_.weights(); }
 
   const AdaptiveGain& gain() const { return gain_; }
   double max_linear_speed() const { return max_linear_; }
@@ -137,6 +156,9 @@ class ControlLaw {
   Eigen::JacobiSVD<Matrix6d> svd_;
   Eigen::PartialPivLU<Matrix6d> lu_;
   ControlOutput out_;
+  RobustWeights robust_;
+  InteractionMatrix WL_;
+  Eigen::VectorXd We_;
 };
 
 }  // namespace visualservo

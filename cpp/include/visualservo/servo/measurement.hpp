@@ -20,6 +20,11 @@ namespace visualservo {
 ///   textured plane (its depth enters L).
 /// With ThreeDSource::kEstimated only the pixels (and right pixels) are needed: Servo fills the
 /// 3D part (depths, points, cTo) by POSIT or stereo triangulation.
+///
+/// Matched points (monocular point schemes with ThreeDSource::kTrue): with `ids` (k,) the
+/// pixels (k, 2) are those of the desired points ids(j) (distinct, in [0, n)), any k; the depths
+/// (k,) are given, or empty for the desired points' depths. Servo stacks only the matched rows of
+/// L and e (ServoStatus::kTooFewPoints below ServoOptions::min_points).
 struct Measurement {
   /// Pixels (n, 2) of the target points (left image for a stereo rig).
   Points2 pixels;
@@ -33,6 +38,9 @@ struct Measurement {
   Pose cTo = Pose::Identity();
   /// The camera image (rows = height, cols = width), photometric scheme only.
   GrayImage image;
+  /// Matched points: the indices (k,) of the desired points whose pixels are given (empty: all
+  /// n points, in order).
+  Eigen::VectorXi ids;
 };
 
 }  // namespace visualservo

@@ -43,6 +43,11 @@ struct ServoOutput {
   Eigen::VectorXd qdot_secondary;
   /// Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).
   double norm_weight = 0.0;
+  /// Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
+  /// for the rows of unmatched points), else empty; the number of matched points (n without
+  /// Measurement::ids).
+  Eigen::VectorXd weights;
+  int matched_points = 0;
   /// Time (s) of the update; 0 when none was given (has_time false): never NaN.
   double time = 0.0;
   bool has_time = false;
@@ -156,6 +161,7 @@ class Servo {
   std::string repr() const;
 
   class Task;
+  class MatchedPoints;
 
  private:
   void size_output();
@@ -176,6 +182,7 @@ class Servo {
   std::unique_ptr<Estimator> estimator_;
   Measurement work_;
   Measurement undistorted_;
+  std::unique_ptr<MatchedPoints> matched_;  // the full measurement of matched points
   ServoOutput output_;
   Eigen::VectorXd zero_;  // s before the first update
   // Joint space.

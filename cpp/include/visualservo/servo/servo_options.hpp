@@ -10,6 +10,7 @@
 #include "visualservo/camera/stereo_rig.hpp"
 #include "visualservo/camera/textured_plane.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/robust_weights.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"
@@ -157,6 +158,19 @@ struct ServoOptions {
   double norm_switch = 0.1;
   /// Joint-limit avoidance (joint-space control with joint positions and limits).
   JointLimitAvoidance joint_limit_avoidance;
+  /// The robust law v = -lambda (W L)^+ W e with M-estimator weights of the residuals of the
+  /// fit e ~ L x (RobustWeights, iterated; ControlLaw::compute_weighted): kNone (the plain
+  /// law), kHuber or kTukey. Cartesian laws on a stacked L and e (the point schemes); not the
+  /// closed-form inverse of the pose schemes.
+  RobustKind robust = RobustKind::kNone;
+  /// Tuning constant c of the M-estimator (> 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+  double robust_tuning = 0.0;
+  /// Floor of the robust scale sigma, in the units of e (>= 0): the weights stay defined as
+  /// e vanishes at convergence.
+  double robust_min_scale = 1e-6;
+  /// Matched points (Measurement::ids): the fewest matched points an update needs, below which
+  /// its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).
+  int min_points = 0;
 };
 
 /// Throws std::invalid_argument, naming the field, for out-of-range options.

@@ -15,9 +15,11 @@ namespace visualservo {
 /// kEstimationFailed: the 3D part could not be estimated from the pixels (ThreeDSource::
 /// kEstimated: POSIT failed, a point came out behind the camera, a non-positive disparity).
 /// kNonFinite: the law produced a non-finite value (overflow, e.g. an enormous gain).
+/// kTooFewPoints: a measurement of matched points (Measurement::ids) has fewer points than the
+/// law needs (ServoOptions::min_points).
 /// On every status but kOk the commanded twist and joint velocities are zero (stop the robot);
 /// the next good update recovers.
-enum class ServoStatus { kOk, kSingular, kEstimationFailed, kNonFinite };
+enum class ServoStatus { kOk, kSingular, kEstimationFailed, kNonFinite, kTooFewPoints };
 
 template <>
 struct EnumNames<ServoStatus> {
@@ -28,10 +30,11 @@ struct EnumNames<ServoStatus> {
       {ServoStatus::kSingular, "singular"},
       {ServoStatus::kEstimationFailed, "estimation_failed"},
       {ServoStatus::kNonFinite, "non_finite"},
+      {ServoStatus::kTooFewPoints, "too_few_points"},
   };
 };
 
-/// "ok", "singular", "estimation_failed", "non_finite".
+/// "ok", "singular", "estimation_failed", "non_finite", "too_few_points".
 const char* servo_status_name(ServoStatus status);
 
 }  // namespace visualservo

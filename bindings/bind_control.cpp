@@ -112,6 +112,47 @@ saturation_scale : float
                     doc::ControlOutput::saturation_scale)
       .def("__repr__", &output_repr);
 
+  // Before ControlLaw, whose `robust` property returns one.
+  py::class_<RobustWeights>(m, "RobustWeights", vs_doc(doc::RobustWeights::doc, R"doc(
+Parameters
+----------
+kind : {'none', 'huber', 'tukey'}, default 'none'
+tuning : float, default 0
+    c > 0 of the M-estimator (0: 1.345 for Huber, 4.6851 for Tukey), in units of the scale.
+min_scale : float, default 1e-6
+    Floor of the scale sigma, in the residuals' units.
+)doc"))
+      .def(py::init<RobustKind, double, double>(), py::arg("kind") = RobustKind::kNone,
+           py::arg("tuning") = 0.0, py::arg("min_scale") = 1e-6, named_errors,
+           doc::RobustWeights::ctor)
+      .def(
+          "compute",
+          [](RobustWeights& r, const Eigen::Ref<const Eigen::VectorXd>& residuals,
+             const py::object& active) {
+            if (active.is_none()) return Eigen::VectorXd(r.compute(residuals));
+            const Eigen::VectorXd mask = py::cast<Eigen::VectorXd>(active);
+            return Eigen::VectorXd(r.compute(residuals, mask));
+          },
+          py::arg("residuals"), py::arg("active") = py::none(), named_errors,
+          vs_doc(doc::RobustWeights::compute, R"doc(
+Parameters
+----------
+residuals : array_like, shape (m,)
+active : array_like, shape (m,), optional
+    Rows taken into account (non-zero); the others weigh 0. Default all.
+
+Returns
+-------
+numpy.ndarray, shape (m,)
+    The weights in [0, 1].
+)doc"))
+      .def_property_readonly("kind", &RobustWeights::kind)
+      .def_property_readonly("tuning", &RobustWeights::tuning)
+      .def_property_readonly("min_scale", &RobustWeights::min_scale)
+      .def_property_readonly("scale", &RobustWeights::scale, doc::RobustWeights::scale)
+      .def_property_readonly("median", &RobustWeights::median)
+      .def("__repr__", &RobustWeights::repr);
+
   py::class_<ControlLaw>(m, "ControlLaw", vs_doc(doc::ControlLaw::doc, R"doc(
 Parameters
 ----------
@@ -209,46 +250,6 @@ ControlOutput
           [](const ControlLaw& law) { return Vector6d(law.pseudo_inverse().singular_values()); },
           "Singular values (6,) of L in the last compute().")
       .def("__repr__", &ControlLaw::repr);
-
-  py::class_<RobustWeights>(m, "RobustWeights", vs_doc(doc::RobustWeights::doc, R"doc(
-Parameters
-----------
-kind : {'none', 'huber', 'tukey'}, default 'none'
-tuning : float, default 0
-    c > 0 of the M-estimator (0: 1.345 for Huber, 4.6851 for Tukey), in units of the scale.
-min_scale : float, default 1e-6
-    Floor of the scale sigma, in the residuals' units.
-)doc"))
-      .def(py::init<RobustKind, double, double>(), py::arg("kind") = RobustKind::kNone,
-           py::arg("tuning") = 0.0, py::arg("min_scale") = 1e-6, named_errors,
-           doc::RobustWeights::ctor)
-      .def(
-          "compute",
-          [](RobustWeights& r, const Eigen::Ref<const Eigen::VectorXd>& residuals,
-             const py::object& active) {
-            if (active.is_none()) return Eigen::VectorXd(r.compute(residuals));
-            const Eigen::VectorXd mask = py::cast<Eigen::VectorXd>(active);
-            return Eigen::VectorXd(r.compute(residuals, mask));
-          },
-          py::arg("residuals"), py::arg("active") = py::none(), named_errors,
-          vs_doc(doc::RobustWeights::compute, R"doc(
-Parameters
-----------
-residuals : array_like, shape (m,)
-active : array_like, shape (m,), optional
-    Rows taken into account (non-zero); the others weigh 0. Default all.
-
-Returns
--------
-numpy.ndarray, shape (m,)
-    The weights in [0, 1].
-)doc"))
-      .def_property_readonly("kind", &RobustWeights::kind)
-      .def_property_readonly("tuning", &RobustWeights::tuning)
-      .def_property_readonly("min_scale", &RobustWeights::min_scale)
-      .def_property_readonly("scale", &RobustWeights::scale, doc::RobustWeights::scale)
-      .def_property_readonly("median", &RobustWeights::median)
-      .def("__repr__", &RobustWeights::repr);
 
   m.def("pseudo_inverse", &pseudo_inverse, py::arg("L"), py::arg("relative_threshold") = 1e-6,
         named_errors, doc::pseudo_inverse);

@@ -46,6 +46,7 @@ __all__: list[str] = [
     "PoseFpFeatures",
     "Posit",
     "Robot",
+    "RobustWeights",
     "Servo",
     "ServoOutput",
     "ServoSimulation",
@@ -128,6 +129,16 @@ class Camera:
     Without distortion (all coefficients zero) xd = x, yd = y: the paper's pinhole, eq. (3).
     The image covers 0 <= u <= width, 0 <= v <= height.
 
+    With LensModel::kFisheye (OpenCV's cv::fisheye), for a point (X, Y, Z), Z > 0::
+
+        r = sqrt(x^2 + y^2), theta = atan(r) (the angle off the optical axis, below 90 deg),
+        theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+        xd = (theta_d / r) x, yd = (theta_d / r) y, and u, v as above (OpenCV's alpha = skew / fx).
+
+    The model must grow with theta inside the image (the constructor refuses coefficients whose
+    theta_d turns back before it reaches the image corners); a ray beyond the angle where it
+    turns back (at most 90 deg) projects nowhere: try_project is false, project throws.
+
     The controllers work on undistorted coordinates: `normalize` and `undistort` invert the
     distortion (by Newton iteration from cv::undistortPoints' start), and the features and pose
     estimators use the camera's `pinhole()` part on undistorted pixels. With the right model the
@@ -145,7 +156,11 @@ class Camera:
         Image size in pixels.
     distortion : array_like, optional, keyword-only
         OpenCV's coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2, s3, s4[, tau_x, tau_y]]]])
-        (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none.
+        (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none. For ``model="fisheye"`` the 4
+        coefficients (k1, k2, k3, k4) of ``cv2.fisheye`` (default zeros: the equidistant model).
+    model : {'pinhole', 'fisheye'}, default 'pinhole', keyword-only
+        The lens model: OpenCV's standard one, or its fisheye (Kannala-Brandt) model, whose
+        ``cv2.fisheye`` alpha is skew / fx.
     """
     @staticmethod
     def from_matrix(
@@ -158,7 +173,9 @@ class Camera:
         name "K".
         """
     @staticmethod
-    def from_opencv(K: numpy.typing.ArrayLike, dist: typing.Any, image_size: typing.Any) -> Camera:
+    def from_opencv(
+        K: numpy.typing.ArrayLike, dist: typing.Any, image_size: typing.Any, model: str = "pinhole"
+    ) -> Camera:
         """
         From OpenCV's calibration: camera matrix K, distortion coefficients (as above) and size.
 
@@ -167,9 +184,12 @@ class Camera:
         K : array_like, shape (3, 3)
             Camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]], pixels.
         dist : array_like, shape (n,), (1, n) or (n, 1), or None
-            Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0).
+            Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0); for
+            ``model="fisheye"`` the 4 of ``cv2.fisheye`` (k1, k2, k3, k4).
         image_size : (int, int)
             (width, height) in pixels, OpenCV's order.
+        model : {'pinhole', 'fisheye'}, default 'pinhole'
+            The lens model (``cv2`` or ``cv2.fisheye``).
 
         Returns
         -------
@@ -186,6 +206,7 @@ class Camera:
         width: typing.SupportsInt | typing.SupportsIndex,
         height: typing.SupportsInt | typing.SupportsIndex,
         distortion: typing.Any = None,
+        model: str = "pinhole",
     ) -> None:
         """
         fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
@@ -218,6 +239,20 @@ class Camera:
         """
         Distorted pixels (n, 2) of undistorted pixels (n, 2): the inverse of undistort.
         """
+    def distortion_jacobian(self, normalized: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Jacobian of the distortion.
+
+        Parameters
+        ----------
+        normalized : array_like, shape (n, 2)
+            Undistorted normalized coordinates (x, y).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 2)
+            d(xd, yd)/d(x, y) per point (the identity without distortion).
+        """
     def in_view(
         self,
         pixels: numpy.typing.ArrayLike,
@@ -232,6 +267,20 @@ class Camera:
         Undistorted normalized coordinates (x, y) (n, 2) of pixels (n, 2): K^-1, then the inverse
         of the distortion (as cv::undistortPoints without R and P). Throws ValueError
         naming "pixels" if a pixel is not finite or lies where the distortion cannot be inverted.
+        """
+    def normalize_jacobian(self, pixels: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Jacobian of normalize.
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels as the image shows them.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 2)
+            d(x, y)/d(u, v) per pixel, 1/pixels.
         """
     def pinhole(self) -> Camera:
         """
@@ -258,6 +307,20 @@ class Camera:
         ValueError
             Wrong shape, NaN/inf, or a point at or behind the camera (Z <= 0).
         """
+    def project_jacobian(self, points_c: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Jacobian of project.
+
+        Parameters
+        ----------
+        points_c : array_like, shape (n, 3)
+            Metres, camera frame, Z > 0.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 3)
+            d(u, v)/d(X, Y, Z) per point, pixels per metre.
+        """
     def sees(
         self,
         points_c: numpy.typing.ArrayLike,
@@ -276,6 +339,8 @@ class Camera:
         OpenCV's (K (3, 3), dist (5,), (8,) or (12,), (width, height)) of this camera.
 
         The inverse of from_opencv: cv2.projectPoints(points, rvec, tvec, K, dist) gives project's pixels.
+        For a fisheye camera dist is (4,) and cv2.fisheye.projectPoints(points, rvec, tvec, K, dist,
+        alpha=K[0, 1] / K[0, 0]) gives them (cv2.fisheye reads the skew from alpha, not from K).
         """
     def undistort(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -316,7 +381,8 @@ class Camera:
     def distortion(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Distortion coefficients in OpenCV's order, as many as the model uses: 5 (k1, k2, p1, p2, k3)
-        unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera.
+        unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera. For a fisheye
+        camera its 4 coefficients k1..k4.
         """
     @property
     def fx(self) -> float: ...
@@ -325,14 +391,27 @@ class Camera:
     @property
     def has_distortion(self) -> bool:
         """
-        True if any distortion coefficient is non-zero.
+        True if any distortion coefficient is non-zero, and always for a fisheye camera (its image
+        radius is theta_d, not tan theta, even with k = 0).
         """
     @property
     def height(self) -> int: ...
     @property
     def horizontal_fov(self) -> float:
         """
-        Full horizontal and vertical fields of view (radians), for zero skew.
+        Full horizontal and vertical fields of view (radians), for zero skew (a fisheye camera's
+        through its model, each half at most max_angle()).
+        """
+    @property
+    def max_angle(self) -> float:
+        """
+        The largest angle off the optical axis (radians, at most pi/2) up to which the fisheye
+        model's theta_d grows: rays beyond it project nowhere. pi/2 for the pinhole model.
+        """
+    @property
+    def model(self) -> str:
+        """
+        The lens model.
         """
     @property
     def skew(self) -> float: ...
@@ -2094,6 +2173,73 @@ class ControlOutput:
         True if the exact SVD was used (ill-conditioned or rank-deficient L).
         """
 
+class RobustWeights:
+    """
+    Iteratively reweighted least squares weights of one residual vector r (m,):
+
+    ::
+
+        med = median(r_i), MAD = median |r_i - med|, sigma = max(1.4826 MAD, min_scale),
+        u_i = (r_i - med) / sigma, w_i = rho'(u_i) / u_i of the M-estimator (RobustKind),
+
+    over the active rows only (a mask; the others get w = 0). 1.4826 MAD is the standard
+    deviation of Gaussian residuals, estimated with a 50 % breakdown point; min_scale keeps the
+    weights defined when the residuals vanish (at convergence), in the residuals' units. (This is
+    the scheme of ViSP's vpRobust, written from its documentation.)
+
+    No heap allocation once the workspaces have seen the number of rows.
+
+    Parameters
+    ----------
+    kind : {'none', 'huber', 'tukey'}, default 'none'
+    tuning : float, default 0
+        c > 0 of the M-estimator (0: 1.345 for Huber, 4.6851 for Tukey), in units of the scale.
+    min_scale : float, default 1e-6
+        Floor of the scale sigma, in the residuals' units.
+    """
+    def __init__(
+        self,
+        kind: str = "none",
+        tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
+        min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
+    ) -> None:
+        """
+        `tuning` c > 0 (0: the kind's default, 1.345 Huber, 4.6851 Tukey); `min_scale` >= 0.
+        Throws ValueError naming the argument otherwise.
+        """
+    def __repr__(self) -> str: ...
+    def compute(
+        self, residuals: numpy.typing.ArrayLike, active: typing.Any = None
+    ) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Weights (m,) of the residuals r (m,), all rows active. Throws ValueError naming
+        "residuals" for NaN or inf.
+
+        Parameters
+        ----------
+        residuals : array_like, shape (m,)
+        active : array_like, shape (m,), optional
+            Rows taken into account (non-zero); the others weigh 0. Default all.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
+            The weights in [0, 1].
+        """
+    @property
+    def kind(self) -> str: ...
+    @property
+    def median(self) -> float: ...
+    @property
+    def min_scale(self) -> float: ...
+    @property
+    def scale(self) -> float:
+        """
+        sigma and med of the last compute.
+        """
+    @property
+    def tuning(self) -> float: ...
+
 class ControlLaw:
     """
     Task-function law v = -lambda L^+ (s - s*), eqs. (36)/(44).
@@ -2195,6 +2341,32 @@ class ControlLaw:
         ValueError
             Mismatched sizes or NaN/inf.
         """
+    def compute_weighted(
+        self, L: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike, active: typing.Any = None
+    ) -> ControlOutput:
+        """
+        The robust law v = -lambda (W L)^+ W e: W = diag(w) with w the M-estimator weights
+        (set_robust) over the rows i with active(i) != 0; the other rows weigh 0 (so that the twist
+        is that of the active rows of L and e alone). The weights are those of iteratively
+        reweighted least squares on e ~ L x: from the plain fit of the active rows, 5 times
+        x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
+        keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
+        error_norm is ||W e||, the norm the gain and a convergence test see. With RobustKind::kNone,
+        w is the active mask: the plain law on the active rows. No heap allocation once sized.
+        Throws ValueError as compute does, and naming "active" if its size is not that
+        of e.
+
+        Parameters
+        ----------
+        L : array_like, shape (m, 6)
+        e : array_like, shape (m,)
+        active : array_like, shape (m,), optional
+            Rows that enter the law (non-zero); default all.
+
+        Returns
+        -------
+        ControlOutput
+        """
     def compute_with_inverse(
         self, L_inverse: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike
     ) -> ControlOutput:
@@ -2224,11 +2396,23 @@ class ControlLaw:
     @property
     def max_linear_speed(self) -> float: ...
     @property
+    def robust(self) -> RobustWeights:
+        """
+        The M-estimator (RobustWeights) of compute_weighted.
+        """
+    @robust.setter
+    def robust(self, arg1: RobustWeights) -> None: ...
+    @property
     def singular_threshold(self) -> float: ...
     @property
     def singular_values(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Singular values (6,) of L in the last compute().
+        """
+    @property
+    def weights(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Row weights w (m,) of the last compute_weighted.
         """
 
 class PoseCandidate:
@@ -3220,6 +3404,10 @@ class ServoOutput:
         Time of the update, s (0 if none was given).
     has_time : bool
         Whether the update was given a time.
+    weights : numpy.ndarray (m,) or None
+        Row weights of the robust or matched-points law (0 on unmatched points' rows).
+    matched_points : int
+        Points that entered the law (all n without ``ids``).
     """
     def __repr__(self) -> str: ...
     @property
@@ -3246,6 +3434,8 @@ class ServoOutput:
     def has_time(self) -> bool: ...
     @property
     def interaction_matrix(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def matched_points(self) -> int: ...
     @property
     def norm_weight(self) -> float:
         """
@@ -3285,37 +3475,23 @@ class ServoOutput:
         """
         The same motion as the end-effector twist, twist_transform(eTc) * twist.
         """
+    @property
+    def weights(self) -> typing.Any:
+        """
+        Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
+        for the rows of unmatched points), else empty; the number of matched points (n without
+        Measurement::ids).
+        """
 
 class Servo:
     """
-    One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
-    the controller knows; the desired state is set from a desired pose (set_desired_pose) or
-    taught by showing (set_desired_measurement); then per sample update(measurement, t).
+    Servo's workspace for matched points (Measurement::ids).
 
-    The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
-    inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
-    partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
-    form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
-    (Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
-    end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
-    the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
-    -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
-    in place of L and e where the scheme's law has them, so that the camera twist of n >= 6
-    independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
-    joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
-    velocities produce. The twist saturation applies to the Cartesian law only. With
-    ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
-    from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
-    status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
-    non-positive depths, update before a desired state) throws ValueError naming the
-    argument.
-
-    Pixels are given as the image shows them: with a model camera that has lens distortion
-    (Camera::has_distortion) Servo undistorts them (Camera::try_undistort) before POSIT and the
-    features, which work on undistorted pixels; without distortion they are used as given.
-
-    Per update there is no heap allocation once the first update has sized the workspaces
-    (ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).
+    expand(m) returns the measurement of all n desired points: the matched ones with their
+    measured pixels (and depths, if given), the others at their desired pixels and depths; the
+    mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
+    as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
+    alone. No heap allocation once sized.
 
     Parameters
     ----------
@@ -3364,6 +3540,17 @@ class Servo:
     plane : TexturedPlane, optional
         Scheme 'photometric': the textured plane (its frame is the object frame), from which
         `set_desired_pose` renders the desired image.
+    robust : {'none', 'huber', 'tukey'}, default 'none'
+        The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
+        absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
+        iterated (IRLS), for the laws on a stacked L and e.
+    robust_tuning : float, default 0
+        Tuning constant c (0: 1.345 for Huber, 4.6851 for Tukey).
+    robust_min_scale : float, default 1e-6
+        Floor of the robust scale, in the units of e (pixels for 'ibvs').
+    min_points : int, default 0
+        Matched points (``ids=``): the fewest for an update, else the status 'too_few_points'
+        (0: enough for 6 rows of L).
 
     Notes
     -----
@@ -3376,7 +3563,13 @@ class Servo:
     v = -lambda (L^t L)^-1 L^t e, Collewet and Marchand 2011). Or by keywords: ``pixels=``,
     ``depths=``, ``right=``, ``points=``, ``cTo=``, ``image=``.
 
-    A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite'),
+    Matched points ('ibvs', 'ibvs_depth', 'polar', monocular 'points3d'; ``three_d='true'``):
+    ``update(pixels=..., ids=..., depths=...)`` with the (k, 2) pixels of the desired points
+    ``ids`` (k,) (distinct indices into the desired points, any k) and their depths (k,), or no
+    depths (the desired ones): only the matched rows of L and e enter the law.
+
+    A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite',
+    'too_few_points'),
     with a zero twist; the next good update recovers. Bad input raises ValueError naming the
     argument.
     """
@@ -3404,6 +3597,10 @@ class Servo:
         norm_switch: typing.SupportsFloat | typing.SupportsIndex = 0.1,
         joint_limit_avoidance: typing.Any = None,
         plane: typing.Any = None,
+        robust: str = "none",
+        robust_tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
+        robust_min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
+        min_points: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> None:
         """
         Validates the model and options (ValueError naming the field).
@@ -3482,7 +3679,8 @@ class Servo:
     @property
     def law(self) -> ControlLaw:
         """
-        The control law (gain, saturation, eTc, the last raw output).
+        The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
+        matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.
         """
     @property
     def output(self) -> ServoOutput:

@@ -14,6 +14,7 @@ EXPECTED = [
     "03_object_pose.ipynb",
     "04_images.ipynb",
     "05_more_features.ipynb",
+    "06_arm_in_the_loop.ipynb",
 ]
 
 
@@ -37,6 +38,10 @@ def test_notebook_executes(path, monkeypatch, tmp_path):
             [package_parent] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
         ),
     )
+    if path.name == "06_arm_in_the_loop.ipynb":
+        pytest.importorskip(
+            "mujoco", reason='MuJoCo not installed (pip install "visualservo[mujoco]")'
+        )
     book = nbformat.read(path, as_version=4)
     client = NotebookClient(
         book, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}

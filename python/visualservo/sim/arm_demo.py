@@ -454,7 +454,8 @@ def comparison_rows(run: ArmRun, others: dict | None = None) -> list[dict]:
     list of dict
         label, status, cycles, time_s (to the end), final_mm, final_deg (true pose error),
         path_mm (of the camera in o, or the target in c), path_ratio, final_px (mean pixel
-        distance to the goal's image).
+        distance to the goal's image), min_scale (the smallest factor by which the runtime
+        scaled a command into the joint limits; 1: none).
     """
     rows = []
     for label, result in [(_arm_label(run), run.result)] + list((others or {}).items()):
@@ -472,6 +473,7 @@ def comparison_rows(run: ArmRun, others: dict | None = None) -> list[dict]:
                 "final_px": round(
                     pixel_error(result.true_cTo[-1], run.cdTo, run.points, run.camera), 3
                 ),
+                "min_scale": round(1.0 - m["max_safety_scale_reduction"], 3),
             }
         )
     return rows

@@ -98,6 +98,9 @@ def main(argv: list[str] | None = None) -> int:
     track.add_argument("--out", default="track", help="output folder (default: track)")
     track.add_argument("--gain", type=float, default=0.5, help="lambda (1/s)")
     track.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
+    from .sim import _arm_cli
+
+    _arm_cli.add_parser(commands)
     args = parser.parse_args(argv)
     if args.command == "demo":
         from . import demo as demo_module
@@ -165,6 +168,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{len(rows)} frames, target found in {found}; wrote {args.out}/track.csv and "
             f"{args.out}/annotated.avi"
         )
+    elif args.command == "arm":
+        return _arm_cli.main(args)
     elif args.command == "reproduce":
         from . import experiments
 

@@ -9,6 +9,8 @@ never bit for bit: a GPU's EGL and llvmpipe rasterise differently).
 from __future__ import annotations
 
 import math
+import os
+import sys
 
 import numpy as np
 import pytest
@@ -150,6 +152,14 @@ def test_mujoco_camera_pose_is_the_opencv_camera_turned_about_x(panda):
     # The optical axis (OpenCV +z) points down at the target below the hand.
     assert wTc[2, 2] < -0.99
     np.testing.assert_allclose(panda.true_cTo()[:2, 3], 0.0, atol=1e-12)
+
+
+def test_mujoco_renders_with_the_library_intrinsics(panda):
+    """The frustum MuJoCo renders with (no OpenGL needed) is the camera's K."""
+    from visualservo.sim.mujoco import _camera
+
+    K = _camera.frustum_intrinsics(mujoco, panda.model, panda.data, panda._camera_id)
+    np.testing.assert_allclose(K, [CAMERA.fx, CAMERA.fy, CAMERA.cx, CAMERA.cy], atol=1e-3)
 
 
 def _dots_at(points_c, radius=0.006):
@@ -446,8 +456,10 @@ def test_user_mjcf_from_a_file(tmp_path):
         camera_site="flange",
         eTc=vs.pose([0.0, 0.0, 0.06], [0.0, 0.0, 0.0]),
         q0=vsm.UR5E.q_home,
+        table_z=0.5,
     )
     np.testing.assert_allclose(scene.bTe(), ur5e_fk(vsm.UR5E.q_home), atol=1e-12)
+    assert "below the table top" in scene.collision()  # the flange is at z = 0.465
     scene.step(np.full(6, 0.1), 0.2)
     np.testing.assert_allclose(scene.q, vsm.UR5E.q_home + 0.02, atol=2e-3)
 
@@ -464,3 +476,53 @@ def test_an_arm_folded_onto_its_base_is_reported():
     scene.reset(q)
     report = scene.collision()
     assert report is not None and "folded on itself" in report and "base" in report, report
+
+
+def test_user_mjcf_keeps_its_other_actuators_and_drops_the_arms():
+    """A gripper actuator with an activation ahead of the scene's: commands still reach the
+    arm's joints, the user's own actuator on joint 1 is replaced."""
+    xml = vsm.arm_xml(vsm.PANDA).replace(
+        '<body name="hand"',
+        '<body name="finger" pos="0 0 0.107"><joint name="finger_joint" type="slide" '
+        'axis="0 1 0" range="0 0.04"/><geom type="box" size="0.01 0.01 0.01" pos="0 0.05 0.06" '
+        'contype="0" conaffinity="0"/></body><body name="hand"',
+    )
+    xml = xml.replace(
+        "</worldbody></mujoco>",
+        '</worldbody><actuator><intvelocity name="grip" joint="finger_joint" kp="100" '
+        'actrange="0 0.04"/><position name="old" joint="joint1" kp="10"/></actuator></mujoco>',
+    )
+    scene = vsm.ArmScene.from_mjcf(
+        xml,
+        CAMERA,
+        SQUARE,
+        joint_names=[f"joint{i}" for i in range(1, 8)],
+        camera_site="flange",
+        eTc=vs.pose([0.0, 0.0, 0.06], [0.0, 0.0, 0.0]),
+        q0=vsm.PANDA.q_home,
+    )
+    names = [scene.model.actuator(a).name for a in range(scene.model.nu)]
+    assert "grip" in names and "old" not in names and names[0] == "grip"
+    qdot = np.array([0.2, -0.1, 0.1, 0.2, -0.2, 0.2, 0.3])
+    for _ in range(5):
+        scene.step(qdot, 0.04)
+    np.testing.assert_allclose(scene.q, vsm.PANDA.q_home + 0.2 * qdot, atol=3e-3)
+    finger = scene.model.joint("finger_joint").qposadr[0]
+    assert abs(scene.data.qpos[finger]) < 1e-3  # the gripper's command stayed zero
+
+
+def test_headless_backend_falls_back_to_osmesa(monkeypatch):
+    """MUJOCO_GL unset and MuJoCo not yet imported: egl when an EGL device starts, else
+    osmesa when its library is there; a MUJOCO_GL the user set is kept."""
+    monkeypatch.delitem(sys.modules, "mujoco")
+    monkeypatch.delenv("MUJOCO_GL", raising=False)
+    monkeypatch.delenv("PYOPENGL_PLATFORM", raising=False)
+    monkeypatch.setattr(_gl, "_egl_starts", lambda: False)
+    monkeypatch.setattr(_gl, "_osmesa_installed", lambda: True)
+    assert _gl.choose_backend() == "osmesa"
+    assert os.environ["MUJOCO_GL"] == "osmesa" and os.environ["PYOPENGL_PLATFORM"] == "osmesa"
+    monkeypatch.delenv("MUJOCO_GL")
+    monkeypatch.setattr(_gl, "_egl_starts", lambda: True)
+    assert _gl.choose_backend() == "egl"
+    monkeypatch.setenv("MUJOCO_GL", "glfw")
+    assert _gl.choose_backend() == "glfw"

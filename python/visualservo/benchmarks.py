@@ -705,15 +705,19 @@ def run(schemes=SCHEMES, tasks=None, platforms=PLATFORMS, progress=None, **optio
         Names of `SCHEMES` (or of `simulate`).
     tasks : sequence of str or BenchmarkTask, optional
         Default: every task of `TASKS` with its default parameters.
-    platforms : sequence of {'free', 'gantry', 'pa10'}
+    platforms : sequence of {'free', 'gantry', 'pa10', 'panda_mujoco'}
+        'panda_mujoco': the MuJoCo Panda (``visualservo.sim._suite_platform``), opt-in.
     progress : callable(done, total, message), optional
     **options
         Keywords of `simulate` that replace `DEFAULT_OPTIONS` in every run.
     """
+    from .sim import _suite_platform  # the MuJoCo Panda (pip install "visualservo[mujoco]")
+
     for s in schemes:
         parse_scheme(s)
     for p in platforms:
-        platform_robot(p)
+        if p != _suite_platform.PLATFORM:
+            platform_robot(p)
     built = [get_task(t) if isinstance(t, str) else t for t in (tasks or TASKS)]
     rows = []
     total = len(built) * len(schemes) * len(platforms)
@@ -723,8 +727,11 @@ def run(schemes=SCHEMES, tasks=None, platforms=PLATFORMS, progress=None, **optio
                 if progress is not None:
                     progress(len(rows), total, f"{task.name} {platform} {scheme}")
                 try:
-                    result = task.simulate(scheme, platform, **options)
-                    row = score(result, task)
+                    if platform == _suite_platform.PLATFORM:
+                        row = _suite_platform.run_row(task, scheme, SCORE_FIELDS, **options)
+                    else:
+                        result = task.simulate(scheme, platform, **options)
+                        row = score(result, task)
                 except ValueError as error:  # e.g. the target not in view of a stereo camera
                     row = dict.fromkeys(SCORE_FIELDS)  # no metric applies
                     row.update(status="invalid_setup", converged=False, error=str(error))

@@ -43,7 +43,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     benchmark.add_argument("--schemes", nargs="+", help="schemes (default: all)")
     benchmark.add_argument("--tasks", nargs="+", help="tasks (default: all)")
-    benchmark.add_argument("--platforms", nargs="+", help="free, gantry, pa10 (default: all three)")
+    benchmark.add_argument(
+        "--platforms",
+        nargs="+",
+        help="free, gantry, pa10 (default: all three), panda_mujoco (the MuJoCo Panda)",
+    )
     benchmark.add_argument("--out", default="benchmark", help="output folder (default: benchmark)")
     campaign = commands.add_parser(
         "campaign",

@@ -670,13 +670,14 @@ def save_animation(run: ArmRun, path, *, scale: float = 0.75, fps: float | None 
             text = f"t = {t:4.2f} s  error {error:5.1f} px   camera (+: goal)  |  arm"
         ImageDraw.Draw(frame).text((4, 2), text, fill="black")
         pictures.append(frame.quantize(colors=96, method=Image.MEDIANCUT))
-    pictures += [pictures[-1]] * int(round(fps))  # hold the end for a second
+    durations = [int(round(1000.0 / fps))] * len(pictures)
+    durations[-1] += 1000  # the end held for a second
     path = os.fspath(path)
     pictures[0].save(
         path,
         save_all=True,
         append_images=pictures[1:],
-        duration=int(round(1000.0 / fps)),
+        duration=durations,
         loop=0,
         optimize=True,
     )

@@ -24,6 +24,9 @@ FILES = ["joints.png", "joints.svg", "errors.png", "errors.svg", "run.gif", "run
 
 
 def test_a_short_run_writes_its_figures_gif_and_recording(tmp_path, capsys):
+    error = _gl.renderer_error()  # the run renders: skip where no headless OpenGL starts
+    if error:
+        pytest.skip(error)
     out = tmp_path / "arm"
     # Gain 5: the dots task converges in about 22 cycles (0.9 s of simulated time).
     task = "--scheme ibvs --target dots --arm panda --configuration eye_in_hand --gain 5"

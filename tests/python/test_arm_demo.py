@@ -22,6 +22,9 @@ from visualservo.sim import arm_demo  # noqa: E402
 
 @pytest.fixture(scope="module")
 def run():
+    error = _gl.renderer_error()  # the run renders: skip where no headless OpenGL starts
+    if error:
+        pytest.skip(error)
     return arm_demo.run_arm("ibvs", "dots", "panda", "eye_in_hand", gain=5.0, film_every=5)
 
 

@@ -15,6 +15,7 @@ EXPECTED = [
     "04_images.ipynb",
     "05_more_features.ipynb",
     "06_arm_in_the_loop.ipynb",
+    "07_keypoints_and_calibration.ipynb",
 ]
 
 
@@ -42,6 +43,10 @@ def test_notebook_executes(path, monkeypatch, tmp_path):
         pytest.importorskip(
             "mujoco", reason='MuJoCo not installed (pip install "visualservo[mujoco]")'
         )
+        from visualservo.sim.mujoco import _gl
+
+        if _gl.renderer_error():  # the notebook renders: skip where no headless OpenGL starts
+            pytest.skip(_gl.renderer_error())
     book = nbformat.read(path, as_version=4)
     client = NotebookClient(
         book, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}

@@ -40,11 +40,12 @@ def test_notebook_executes(path, monkeypatch, tmp_path):
         ),
     )
     if path.name == "06_arm_in_the_loop.ipynb":
+        from visualservo.sim.mujoco import _gl
+
+        _gl.choose_backend()  # MUJOCO_GL before MuJoCo is imported (the kernel inherits it)
         pytest.importorskip(
             "mujoco", reason='MuJoCo not installed (pip install "visualservo[mujoco]")'
         )
-        from visualservo.sim.mujoco import _gl
-
         if _gl.renderer_error():  # the notebook renders: skip where no headless OpenGL starts
             pytest.skip(_gl.renderer_error())
     book = nbformat.read(path, as_version=4)

@@ -562,6 +562,7 @@ def plot_comparison(run: ArmRun, others: dict | None = None, fig=None):
         start and the goal marked.
     """
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
     fig = fig or plt.figure(figsize=(12.0, 3.9))
     axes = fig.subplots(1, 3)
@@ -598,6 +599,11 @@ def plot_comparison(run: ArmRun, others: dict | None = None, fig=None):
     axes[0].set_title("image error")
     axes[1].set_title("pose error (from the ground truth)")
     axes[2].set_title("path, seen along z")
+    plain = FuncFormatter(lambda value, _: f"{value:g}")
+    for ax in axes[:2]:  # 1, 2, 5, 10 rather than powers of ten, no minor labels
+        ax.yaxis.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))
+        ax.yaxis.set_major_formatter(plain)
+        ax.yaxis.set_minor_formatter(NullFormatter())
     for ax in axes:
         ax.grid(alpha=0.3)
     handles, labels = axes[1].get_legend_handles_labels()

@@ -17,15 +17,27 @@ _gl.choose_backend()  # MUJOCO_GL must be set before MuJoCo is imported
 pytest.importorskip("mujoco", reason='MuJoCo is not installed (pip install "visualservo[mujoco]")')
 
 import visualservo as vs  # noqa: E402
+from visualservo import runtime  # noqa: E402
 from visualservo.sim import arm_demo  # noqa: E402
 
 
 @pytest.fixture(scope="module")
-def run():
+def run(tmp_path_factory):
     error = _gl.renderer_error()  # the run renders: skip where no headless OpenGL starts
     if error:
         pytest.skip(error)
-    return arm_demo.run_arm("ibvs", "dots", "panda", "eye_in_hand", gain=5.0, film_every=5)
+    record = tmp_path_factory.mktemp("arm") / "run.parquet"
+    return arm_demo.run_arm(
+        "ibvs", "dots", "panda", "eye_in_hand", gain=5.0, film_every=5, record=record
+    )
+
+
+def test_the_recording_replays_bit_for_bit_on_a_new_servo(run):
+    outputs = runtime.replay(run.record, run.new_servo())
+    recorded = [c.qdot for c in run.result.history if c.updated]
+    assert len(outputs) == len(recorded) > 10
+    for output, qdot in zip(outputs, recorded):
+        np.testing.assert_array_equal(np.asarray(output.qdot), qdot)
 
 
 def test_the_run_converges_on_the_true_pose_and_keeps_every_fifth_frame(run):

@@ -155,6 +155,8 @@ class ArmRun:
         The scene at the end of the run (its renderers closed).
     record : str or None
         The Parquet recording, if one was written.
+    servo_options : dict
+        The keywords the run's ``Servo`` was built with (``new_servo``).
     """
 
     scheme: str
@@ -173,6 +175,13 @@ class ArmRun:
     frames: list
     scene: object
     record: str | None = None
+    servo_options: dict = dataclasses.field(default_factory=dict)
+
+    def new_servo(self):
+        """A fresh ``Servo`` built and taught as the run's (for ``runtime.replay``)."""
+        servo = core.Servo(self.scheme, **self.servo_options)
+        servo.set_desired_pose(self.cdTo)
+        return servo
 
     @property
     def final_errors(self) -> tuple[float, float]:
@@ -379,6 +388,7 @@ def run_arm(
         frames=sensor.frames,
         scene=scene,
         record=None if record is None else os.fspath(record),
+        servo_options=options,
     )
 
 

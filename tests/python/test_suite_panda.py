@@ -67,3 +67,9 @@ def test_a_task_beyond_the_arms_reach_is_an_invalid_setup():
     row = _suite_platform.run_row(task, "ibvs", benchmarks.SCORE_FIELDS)
     assert row["status"] == "invalid_setup" and not row["converged"]
     assert "out of the arm's reach" in row["error"]
+
+
+def test_an_option_the_panda_does_not_take_is_an_invalid_setup():
+    task = benchmarks.get_task(TASK)
+    row = _suite_platform.run_row(task, "pbvs", benchmarks.SCORE_FIELDS, pixel_noise=1.0)
+    assert row["status"] == "invalid_setup" and "pixel_noise" in row["error"]

@@ -192,14 +192,22 @@ def run_row(task, scheme: str, fields, **options) -> dict:
     The metrics that a runtime run gives (status, time to converge, path ratio, final errors,
     closest approaches to the image border and to a joint limit, the peak speeds of the
     servo's camera twist, the largest joint excursion); the others are None. A task that
-    does not fit or a stereo scheme is the status 'invalid_setup' with ``error``.
+    does not fit, a stereo scheme or an option of ``simulate`` other than gain, dt and
+    max_time is the status 'invalid_setup' with ``error``.
     """
     from .. import benchmarks
     from .mujoco import PANDA
 
-    allowed = {k: v for k, v in options.items() if k in ("gain", "dt", "max_time")}
-    settings = {**benchmarks.DEFAULT_OPTIONS, **allowed}
     row = dict.fromkeys(fields)
+    unsupported = sorted(set(options) - {"gain", "dt", "max_time"})
+    if unsupported:  # never a run that silently ignores what was asked (noise, ...)
+        row.update(
+            status="invalid_setup",
+            converged=False,
+            error=f"options: {unsupported} not supported on {PLATFORM} (gain, dt, max_time are)",
+        )
+        return row
+    settings = {**benchmarks.DEFAULT_OPTIONS, **options}
     try:
         result = simulate(task, scheme, **settings)
     except ValueError as error:

@@ -113,3 +113,8 @@ def test_figures_and_gif_are_written(run, tmp_path):
 def test_bad_arguments_name_themselves(kwargs, name):
     with pytest.raises(ValueError, match=name):
         arm_demo.run_arm(**kwargs)
+
+
+def test_a_name_of_the_wrong_type_is_a_type_error():
+    with pytest.raises(TypeError, match="arm"):
+        arm_demo.run_arm(arm=7)

@@ -88,7 +88,9 @@ def default_goal(configuration: str = "eye_in_hand") -> np.ndarray:
 
 
 def _choice(value, name, valid):
-    if not isinstance(value, str) or value not in valid:
+    if not isinstance(value, str):
+        raise TypeError(f"{name}: expected a str, got {type(value).__name__}")
+    if value not in valid:
         raise ValueError(f"{name}: unknown {value!r}; valid: {', '.join(valid)}")
     return value
 

@@ -43,7 +43,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     benchmark.add_argument("--schemes", nargs="+", help="schemes (default: all)")
     benchmark.add_argument("--tasks", nargs="+", help="tasks (default: all)")
-    benchmark.add_argument("--platforms", nargs="+", help="free, gantry, pa10 (default: all three)")
+    benchmark.add_argument(
+        "--platforms",
+        nargs="+",
+        help="free, gantry, pa10 (default: all three), panda_mujoco (the MuJoCo Panda)",
+    )
     benchmark.add_argument("--out", default="benchmark", help="output folder (default: benchmark)")
     campaign = commands.add_parser(
         "campaign",
@@ -120,6 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     from .ros2 import _cli as ros2_cli
 
     ros2_cli.add_parser(commands)
+    from .sim import _arm_cli
+
+    _arm_cli.add_parser(commands)
     args = parser.parse_args(argv)
     if args.command == "ros2":
         return ros2_cli.main(args)
@@ -193,6 +200,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{len(rows)} frames, target found in {found}; wrote {args.out}/track.csv and "
             f"{args.out}/annotated.avi"
         )
+    elif args.command == "arm":
+        return _arm_cli.main(args)
     elif args.command == "reproduce":
         from . import experiments
 

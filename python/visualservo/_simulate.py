@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from . import _core
+from .imaging.servo_loop import simulate_images
 
 __all__ = ["simulate"]
 
@@ -11,8 +12,6 @@ def simulate(scheme, target, cTo, cdTo, *, sensing: str = "points", **kwargs):
     if sensing == "points":
         return _core.simulate(scheme, target, cTo, cdTo, **kwargs)
     if sensing == "image":
-        from .imaging.servo_loop import simulate_images
-
         return simulate_images(scheme, target, cTo, cdTo, **kwargs)
     raise ValueError(f"sensing: unknown '{sensing}'; valid: 'points', 'image'")
 

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ._core import Camera
+from ._extras import require
 
 __all__ = ["read_camera", "write_camera"]
 
@@ -27,7 +28,7 @@ _ROS_MODELS = {"plumb_bob": (4, 5), "rational_polynomial": (8, 12, 14)}
 
 
 def _cv2():
-    import cv2
+    cv2 = require("cv2")
 
     return cv2
 

@@ -15,7 +15,7 @@ A campaign is a spec (a dict, or a TOML file: see ``examples/campaign.toml``)::
 
     [tasks.near_table1]    # a random task generator ...
     kind = "random"
-    around = "table1"      # ... around the desired pose of a visualservo.benchmarks task
+    around = "table1"      # ... around the desired pose of a visualservo.tasks task
     angle_deg = [5.0, 40.0]
     distance_m = [0.02, 0.2]
     [tasks.table1]         # ... or a named task
@@ -73,8 +73,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _checks, benchmarks
+from . import _checks
 from . import _core as core
+from . import tasks as _tasks
+from ._extras import require
 from ._statuses import status_counts, status_text, wilson_interval
 
 __all__ = [
@@ -362,7 +364,7 @@ def _range(where, key, value, minimum=0.0):
 class _Task:
     name: str
     kind: str
-    base: benchmarks.BenchmarkTask
+    base: _tasks.BenchmarkTask
     robot: str
     angle_deg: tuple = (0.0, 0.0)
     distance_m: tuple = (0.0, 0.0)
@@ -390,7 +392,7 @@ class Campaign:
         That file.
     extra_tasks : dict, optional
         {name: BenchmarkTask} that ``benchmark`` / ``around`` may name besides
-        `visualservo.benchmarks.TASKS` (threads backend only: a Dask worker rebuilds the
+        `visualservo.tasks.TASKS` (threads backend only: a Dask worker rebuilds the
         campaign from the plain spec).
 
     Raises
@@ -433,7 +435,7 @@ class Campaign:
             where.fail("campaign.schemes", "must be a non-empty list of scheme names")
         for s in schemes:
             try:
-                benchmarks.parse_scheme(s)
+                _tasks.parse_scheme(s)
             except (ValueError, TypeError) as error:
                 where.fail("campaign.schemes", str(error).partition(": ")[2])
         self.schemes = tuple(schemes)
@@ -507,21 +509,21 @@ class Campaign:
             if k not in _TASK_KEYS[kind]:
                 where.fail(f"{key}.{k}", f"unknown key; valid: {', '.join(_TASK_KEYS[kind])}")
         robot = table.get("robot", "free")
-        if robot not in benchmarks.PLATFORMS:
+        if robot not in _tasks.PLATFORMS:
             where.fail(
-                f"{key}.robot", f"unknown robot '{robot}'; valid: {', '.join(benchmarks.PLATFORMS)}"
+                f"{key}.robot", f"unknown robot '{robot}'; valid: {', '.join(_tasks.PLATFORMS)}"
             )
         source = table.get("benchmark" if kind == "benchmark" else "around")
         source_key = f"{key}.{'benchmark' if kind == 'benchmark' else 'around'}"
-        if source not in benchmarks.TASKS and source not in self.extra_tasks:
-            valid = [*benchmarks.TASKS, *self.extra_tasks]
+        if source not in _tasks.TASKS and source not in self.extra_tasks:
+            valid = [*_tasks.TASKS, *self.extra_tasks]
             where.fail(source_key, f"unknown task '{source}'; valid: {', '.join(valid)}")
         parameters = table.get("parameters", {})
         if source in self.extra_tasks:
             base = self.extra_tasks[source]
         else:
             try:
-                base = benchmarks.get_task(source, **parameters)
+                base = _tasks.get_task(source, **parameters)
             except TypeError as error:
                 where.fail(f"{key}.parameters", str(error))
         if kind == "benchmark":
@@ -565,7 +567,7 @@ class Campaign:
             if p.kind.startswith("hand_eye") and all(t.robot == "free" for t in self.tasks):
                 where.fail(key, "a hand-eye error needs a task with a robot (robot = 'gantry')")
             if p.kind == "stereo_baseline" and not any(
-                benchmarks.parse_scheme(s)[0].startswith("stereo") for s in self.schemes
+                _tasks.parse_scheme(s)[0].startswith("stereo") for s in self.schemes
             ):
                 where.fail(key, "a baseline error needs a stereo scheme")
 
@@ -575,7 +577,7 @@ class Campaign:
             for t in range(len(self.tasks)):
                 kwargs, target, cTo, cdTo = self._trial(s, t)
                 try:
-                    core.simulate(benchmarks.parse_scheme(s)[0], target, cTo, cdTo, **kwargs)
+                    core.simulate(_tasks.parse_scheme(s)[0], target, cTo, cdTo, **kwargs)
                 except ValueError as error:
                     name = str(error).partition(":")[0]
                     if name in self.options or (name == "noise" and "noise_px" in self.options):
@@ -786,7 +788,7 @@ class Campaign:
         level = perturbation.levels[level_index]
         indices = np.arange(start, stop, dtype=np.int64)
         count = len(indices)
-        base_scheme, _ = benchmarks.parse_scheme(scheme)
+        base_scheme, _ = _tasks.parse_scheme(scheme)
         noise_seeds = (_keys(self.seed, "noise", indices) >> np.uint64(1)).tolist()
         errors = [""] * count
         try:
@@ -861,7 +863,7 @@ class Campaign:
 
 def _nullable(values: np.ndarray, applies: np.ndarray):
     """A pandas "Float64" array: `values` where `applies`, <NA> elsewhere."""
-    import pandas as pd
+    pd = require("pandas")
 
     return pd.arrays.FloatingArray(np.where(applies, values, 0.0), ~applies)
 
@@ -872,7 +874,7 @@ def run_chunk(spec: dict, group: int, start: int, stop: int, threads: int = 1) -
 
 
 def _frame(columns: dict):
-    import pandas as pd
+    pd = require("pandas")
 
     return pd.DataFrame({c: columns[c] for c in RESULT_COLUMNS})
 
@@ -885,8 +887,8 @@ def _write_chunk(columns: dict, folder: Path, name: str) -> None:
     """Write a chunk atomically, marked with `CHUNK_FORMAT`. The temporary file's name starts
     with a dot, so that reading the folder (which skips such names) never sees a partial file
     left by an interrupted run."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    pa = require("pyarrow")
+    pq = require("pyarrow.parquet")
 
     table = pa.Table.from_pandas(_frame(columns), preserve_index=False)
     metadata = dict(table.schema.metadata or {})
@@ -898,7 +900,7 @@ def _write_chunk(columns: dict, folder: Path, name: str) -> None:
 
 def _chunk_format(path: Path) -> int:
     """The format of a written chunk (1 when it carries no mark: written before the mark)."""
-    import pyarrow.parquet as pq
+    pq = require("pyarrow.parquet")
 
     mark = (pq.read_schema(path).metadata or {}).get(_FORMAT_KEY)
     try:
@@ -1051,7 +1053,7 @@ def run_campaign(
     ImportError
         A scheduler or client is given and dask.distributed is not installed.
     """
-    import pandas as pd
+    pd = require("pandas")
 
     if isinstance(spec, Campaign):
         campaign = spec
@@ -1117,7 +1119,7 @@ def run_campaign(
                 )
             dask_client, close = _connect(client, scheduler, workers, timeout)
             try:
-                from dask.distributed import as_completed
+                as_completed = require("dask.distributed").as_completed
 
                 futures = {}
                 for g, start, stop in chunks:
@@ -1204,7 +1206,7 @@ def summarize(frame, metric: str = "time_to_converge", resamples: int = 2000):
         the count is 0), statuses (e.g. "converged:95, left_field_of_view:5",
         `status_counts` / `status_text`).
     """
-    import pandas as pd
+    pd = require("pandas")
 
     rows = []
     keys = ["scheme", "task", "perturbation", "level"]
@@ -1242,10 +1244,10 @@ def plot(summary, out_dir, metric: str = "time_to_converge", prefix: str = "pert
     """One figure per perturbation: success rate (top) and median `metric` of the converged
     runs (bottom) against the level, a column per task, a line per scheme, bands for the 95%
     intervals. Returns the file names written to `out_dir`."""
-    import matplotlib
+    matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -17,25 +17,6 @@ def main(argv: list[str] | None = None) -> int:
     demo = commands.add_parser("demo", help="project the paper's tasks; write figures and numbers")
     demo.add_argument("--out", default="figures", help="output folder (default: figures)")
     demo.add_argument("--seed", type=int, default=0, help="pixel-noise seed")
-    bench = commands.add_parser(
-        "bench",
-        help="print speed figures of the loop, the control path, "
-        "simulate, simulate_many, pose estimation and campaigns",
-    )
-    bench.add_argument(
-        "--only", choices=("all", "loop", "campaign"), default="all", help="which section to run"
-    )
-    bench.add_argument(
-        "--campaign-runs",
-        type=int,
-        default=10000,
-        help="runs of the campaign benchmarks (default: 10000)",
-    )
-    bench.add_argument(
-        "--million",
-        action="store_true",
-        help="also run 1,000,000 campaign runs streamed to Parquet (minutes)",
-    )
     benchmark = commands.add_parser(
         "benchmark",
         help="every scheme on the classic problem tasks (Chaumette 1998, Gans et al. 2003, "
@@ -105,22 +86,18 @@ def main(argv: list[str] | None = None) -> int:
         summary = demo_module.run(args.out, seed=args.seed)
         print(json.dumps(summary, indent=2))
         print(f"wrote {args.out}/demo.png and {args.out}/demo.json")
-    elif args.command == "bench":
-        from . import bench
-
-        bench.run(only=args.only, campaign_runs=args.campaign_runs, million=args.million)
     elif args.command == "benchmark":
-        from . import benchmarks
+        from . import tasks
 
         try:
-            rows = benchmarks.run(
-                schemes=args.schemes or benchmarks.SCHEMES,
+            rows = tasks.run(
+                schemes=args.schemes or tasks.SCHEMES,
                 tasks=args.tasks,
-                platforms=args.platforms or benchmarks.PLATFORMS,
+                platforms=args.platforms or tasks.PLATFORMS,
             )
         except ValueError as error:
             parser.error(str(error))
-        files = benchmarks.write_report(rows, args.out)
+        files = tasks.write_report(rows, args.out)
         solved = sum(r["converged"] for r in rows)
         print(f"{solved} of {len(rows)} runs converged; wrote {', '.join(files)} to {args.out}")
     elif args.command == "campaign":
@@ -166,7 +143,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{args.out}/annotated.avi"
         )
     elif args.command == "reproduce":
-        from . import experiments
+        from .paper import experiments
 
         result = experiments.reproduce(
             args.out, quick=args.quick, progress=None if args.no_progress else _progress

@@ -14,6 +14,7 @@ import numpy as np
 
 from . import _core as core
 from . import paper, targets
+from ._extras import require
 
 
 def _image_axes(ax, camera, title):
@@ -36,10 +37,10 @@ def run(out_dir: str | Path, seed: int = 0) -> dict:
     seed : int
         Seed of the pixel noise.
     """
-    import matplotlib
+    matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

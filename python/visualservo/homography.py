@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _checks, _core
+from ._extras import require
 
 
 def two_and_half_d_terms(pixels, desired_pixels, camera, reference=0, normal_hint=(0, 0, 1)):
@@ -41,7 +42,7 @@ def two_and_half_d_terms(pixels, desired_pixels, camera, reference=0, normal_hin
     dRc : ndarray, shape (3, 3)
         Rotation of the current camera frame in the desired one, c*Rc.
     """
-    import cv2
+    cv2 = require("cv2")
 
     if not isinstance(camera, _core.Camera):
         raise TypeError(f"camera: expected a Camera, got {type(camera).__name__}")

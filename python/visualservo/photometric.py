@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _checks, _core
+from ._extras import require
 
 __all__ = ["camera", "convergence_domain", "desired_pose", "displaced", "plane", "smooth_texture"]
 
@@ -22,7 +23,7 @@ def smooth_texture(shape=(300, 400), seed=0, blur=6.0):
     White noise blurred by a Gaussian of ``blur`` texels (standard deviation), rescaled to
     [0.1, 0.9]: the low-frequency texture photometric servoing needs to converge.
     """
-    import cv2
+    cv2 = require("cv2")
 
     shape = tuple(_checks.integer(k, "shape", minimum=2, maximum=100_000) for k in shape)
     if len(shape) != 2:

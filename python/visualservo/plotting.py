@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _checks
+from . import _checks, imaging
+from . import _core as core
+from ._extras import require
 
 __all__ = [
     "ERROR_UNITS",
@@ -44,7 +46,7 @@ def _history(values, name="result"):
 def _axes(ax, projection=None):
     if ax is not None:
         return ax
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     fig = plt.figure()
     return fig.add_subplot(111, projection=projection)
@@ -372,8 +374,6 @@ def plot_camera_trajectories(
     -------
     mpl_toolkits.mplot3d.Axes3D
     """
-    from . import _core as core
-
     if hasattr(results, "wTc"):
         _require_history(results, "results")
         results = [results]
@@ -498,11 +498,8 @@ def animate(
     """
     from pathlib import Path
 
-    import matplotlib.pyplot as plt
-    from matplotlib import animation
-
-    from . import _core as core
-    from . import imaging
+    plt = require("matplotlib.pyplot")
+    animation = require("matplotlib.animation")
 
     if not isinstance(camera, (core.Camera, core.StereoRig)):
         raise TypeError(f"camera: expected a Camera or StereoRig, got {type(camera).__name__}")
@@ -593,7 +590,7 @@ def animate(
     anim = animation.FuncAnimation(fig, draw, frames=frames, interval=1000.0 / fps, blit=False)
     if path is not None and path.suffix.lower() == ".gif":
         # One draw per frame straight into Pillow (FuncAnimation.save draws each frame twice).
-        from PIL import Image
+        Image = require("PIL.Image")
 
         fig.set_dpi(dpi)
         images = []

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from ._extras import require
 
 __all__ = ["render_circles", "render_lines"]
 
@@ -31,7 +32,7 @@ def render_lines(camera, lines_c, thickness=2, foreground=255, background=0, sam
     ValueError
         ``lines_c`` is not (n, 6) or not finite.
     """
-    import cv2
+    cv2 = require("cv2")
 
     lines = np.asarray(lines_c, dtype=float)
     if lines.ndim != 2 or lines.shape[1] != 6:
@@ -61,7 +62,7 @@ def render_circles(camera, circles_c, foreground=255, background=0, samples=256,
     ValueError
         ``circles_c`` is not (n, 7), not finite, or a disc is not wholly in front of the camera.
     """
-    import cv2
+    cv2 = require("cv2")
 
     circles = np.asarray(circles_c, dtype=float)
     if circles.ndim != 2 or circles.shape[1] != 7:

@@ -424,8 +424,9 @@ def _tables():
     """Report rows of failing runs: the scoreboard row of a run that did not converge (no
     robot: no joint figures), a sweep cell where no seed converged, the border sweep's
     infeasible cell and one whose seed left the view."""
-    from visualservo import benchmarks, experiments
-    from visualservo.experiments import _border
+    from visualservo import tasks as benchmarks
+    from visualservo.paper import experiments
+    from visualservo.paper.experiments import _border
 
     cam = vs.Camera(500.0, 500.0, 320.0, 240.0, width=640, height=480)
     short = vs.simulate("ibvs", TET, CTO, CDTO, camera=cam, max_time=0.2, record_history=True)

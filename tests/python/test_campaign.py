@@ -494,19 +494,6 @@ def test_summary_statuses_count_every_run_of_the_cell():
         assert list(counts) == list(dict.fromkeys(cell["status"]))  # order of first appearance
 
 
-def test_the_million_run_benchmark_streams_every_run_in_a_child_process():
-    # The plumbing of `visualservo bench --million` on a small campaign (its figures are
-    # printed by the benchmark, not asserted): every run is a row of the Parquet files.
-    from visualservo import _bench_campaign
-
-    lines = []
-    figures = _bench_campaign.million_figures(runs=300, print_fn=lines.append)
-    assert figures["campaign/million/rows"] == 300
-    assert figures["campaign/million/chunks"] == 1
-    assert figures["campaign/million/peak_rss_mb"] >= figures["campaign/million/rss_before_mb"]
-    assert any("300 4-point IBVS runs streamed to Parquet" in line for line in lines)
-
-
 def tiny_spec():
     spec = small_spec(schemes=["ibvs"], seeds=4, chunk_size=2)
     spec["tasks"].pop("t1")

@@ -8,7 +8,8 @@ import re
 import numpy as np
 import pytest
 import visualservo as vs
-from visualservo import cli, experiments, paper
+from visualservo import cli, paper
+from visualservo.paper import experiments
 
 
 @pytest.fixture(scope="module")

@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 import visualservo as vs
 from visualservo import paper, plotting
-from visualservo.experiments import _analytic, _setups, _sweeps
+from visualservo.paper import _setups
+from visualservo.paper.experiments import _analytic, _sweeps
 
 
 def test_eq20_rotation_speed_is_lambda_sin_theta_for_the_tetrahedron_section_2_3_2():
@@ -139,7 +140,7 @@ def test_plots_refuse_a_run_without_history():
 
 
 def test_stereo_findings_feasibility_literal_reading_and_diagnosis():
-    from visualservo.experiments import _stereo_findings as sf
+    from visualservo.paper.experiments import _stereo_findings as sf
 
     setup = _setups.StereoSetup(motion_samples=3000)
     feas = sf.feasibility_by_tilt(setup)
@@ -174,7 +175,7 @@ def _border_of_history(result, camera, target):
 
 
 def test_border_sweep_against_the_run_history_and_the_views():
-    from visualservo.experiments import _border
+    from visualservo.paper.experiments import _border
 
     setup = _setups.MonocularSetup()
     cTo, cdTo = _setups.TASKS["pixels_and_depth"]
@@ -210,7 +211,7 @@ def test_table1_border_statement_holds_for_pbvs_not_for_the_paper_schemes():
     """Report section 1: with the defaults the paper's schemes keep the target within 10 % of the
     views' margin while PBVS brings it much nearer, and PBVS leaves the view at a focal length
     where the desired view still holds the target."""
-    from visualservo.experiments import _border
+    from visualservo.paper.experiments import _border
 
     rows = _border.border_sweep("focal_px", [500.0, 1400.0], seeds=(1, 2))
     at = {(r["scheme"], r["value"]): r for r in rows}
@@ -227,7 +228,7 @@ def test_table1_border_statement_holds_for_pbvs_not_for_the_paper_schemes():
 
 def test_stereo_3d_point_path_ratio_is_mostly_measurement_noise():
     """Report section 2: the 3D-point rig path is straight with exact pixels; noise lengthens it."""
-    from visualservo.experiments import _runs
+    from visualservo.paper.experiments import _runs
 
     setup = _setups.StereoSetup()
     noisy = _runs.stereo(setup)["points3d"]
@@ -244,7 +245,7 @@ def test_stereo_3d_point_path_ratio_is_mostly_measurement_noise():
 def test_pose_noise_explains_the_tolerances():
     """Report introduction: POSIT from 1-px pixels misses the pose by millimetres (so 0.1 mm
     could never be met); with exact pixels it is exact."""
-    from visualservo.experiments import _pose_noise
+    from visualservo.paper.experiments import _pose_noise
 
     cdTo = _setups.TASKS["pixels_and_depth"][1]
     noisy = _pose_noise.pose_noise(cdTo, draws=50)
@@ -260,7 +261,7 @@ def test_pose_noise_explains_the_tolerances():
 def test_table2_origin_image_path_ibvs_straighter_than_pose_fp():
     """Report section 3: in space pose_fp keeps the object origin on the straighter path, in the
     image IBVS does (brute-force distance to the segment, independent of origin_deviations)."""
-    from visualservo.experiments import _runs
+    from visualservo.paper.experiments import _runs
 
     setup = _setups.MonocularSetup()
     camera = setup.camera()
@@ -276,7 +277,7 @@ def test_table2_origin_image_path_ibvs_straighter_than_pose_fp():
 
 
 def test_border_figure_has_legend_units_views_and_failed_runs_apart(monkeypatch, tmp_path):
-    from visualservo.experiments import _border, _figures
+    from visualservo.paper.experiments import _border, _figures
 
     captured = {}
 
@@ -316,7 +317,7 @@ def test_table1_image_paths_more_curved_with_3d_features_fig2():
     """Report section 1 (the paper's Fig. 2): the largest distance of an image point from its
     straight start-goal image segment is larger with depth and with 3D points than with image
     points; computed here from the true poses, independently of the run's metric."""
-    from visualservo.experiments import _runs
+    from visualservo.paper.experiments import _runs
 
     setup = _setups.MonocularSetup()
     camera, target = setup.camera(), setup.target()
@@ -341,7 +342,7 @@ def test_table1_image_paths_more_curved_with_3d_features_fig2():
 def test_fov_search_counts_and_criterion():
     """Report section 3: the seeded search's counts are consistent (PBVS-lost cases among the
     admissible tasks, the full Fig. 9 outcome among those) and carry Wilson intervals."""
-    from visualservo.experiments import _fov_search
+    from visualservo.paper.experiments import _fov_search
 
     out = _fov_search.fov_search(count=12)
     assert out["count"] == 12 and 0 < out["admissible"] <= 12

@@ -5,7 +5,7 @@ import matplotlib
 import pandas as pd
 import pytest
 from visualservo import campaign
-from visualservo.experiments import _robustness as R
+from visualservo.paper.experiments import _robustness as R
 
 matplotlib.use("Agg")
 

@@ -24,6 +24,7 @@ import numpy as np
 
 from .. import _checks
 from .._core import Camera, posit
+from .._extras import require
 from .images import as_gray
 
 __all__ = ["DotDetection", "DotTracker", "detect_blobs"]
@@ -59,7 +60,7 @@ class DotDetection:
 
 def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, max_area):
     """Sub-pixel centroids (m, 2) and areas (m,) of the connected components of `binary`."""
-    import cv2
+    cv2 = require("cv2")
 
     count, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8)
     h, w = gray.shape
@@ -128,7 +129,7 @@ def detect_blobs(image, polarity: str = "dark", threshold=None, min_area: int = 
     min_area, max_area : int
         Accepted component areas (pixels).
     """
-    import cv2
+    cv2 = require("cv2")
 
     gray = as_gray(image, "image")
     polarity, threshold, min_area, max_area = _blob_options(polarity, threshold, min_area, max_area)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._core import Camera
+from .._extras import require
 
 __all__ = ["as_gray"]
 
@@ -39,7 +40,7 @@ def as_gray(image, name: str = "image", camera=None) -> np.ndarray:
         return image
     if image.shape[2] == 1:
         return image[:, :, 0]
-    import cv2
+    cv2 = require("cv2")
 
     code = cv2.COLOR_BGR2GRAY if image.shape[2] == 3 else cv2.COLOR_BGRA2GRAY
     return cv2.cvtColor(np.ascontiguousarray(image), code)

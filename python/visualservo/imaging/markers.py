@@ -8,6 +8,7 @@ import numpy as np
 
 from .. import _checks
 from .._core import Camera
+from .._extras import require
 from .images import as_gray
 
 __all__ = ["MarkerDetection", "MarkerDetector", "aruco_dictionary", "dictionary_names"]
@@ -15,7 +16,7 @@ __all__ = ["MarkerDetection", "MarkerDetector", "aruco_dictionary", "dictionary_
 
 def dictionary_names() -> list[str]:
     """The names of OpenCV's predefined ArUco/AprilTag dictionaries ('DICT_4X4_50', ...)."""
-    import cv2
+    cv2 = require("cv2")
 
     return sorted(
         n
@@ -37,7 +38,7 @@ def aruco_dictionary(name: str):
 
 def _dictionary(name, argument: str):
     """aruco_dictionary(name), its errors naming `argument` (as the caller wrote it)."""
-    import cv2
+    cv2 = require("cv2")
 
     if not isinstance(name, str):
         raise TypeError(f"{argument}: expected a str, got {type(name).__name__}")
@@ -106,7 +107,7 @@ class MarkerDetector:
         camera: Camera | None = None,
         refinement: str = "edges",
     ):
-        import cv2
+        cv2 = require("cv2")
 
         self.dictionary_name = dictionary
         self._dictionary = _dictionary(dictionary, "dictionary")
@@ -172,7 +173,7 @@ class MarkerDetector:
 
     def _refine_edges(self, gray: np.ndarray, corners: np.ndarray) -> np.ndarray:
         """Corners as intersections of lines fitted to sub-pixel edge points of the 4 sides."""
-        import cv2
+        cv2 = require("cv2")
 
         bits = self._dictionary.markerSize + 2
         side_px = np.mean(np.linalg.norm(corners - np.roll(corners, 1, axis=0), axis=1))

@@ -22,6 +22,8 @@ import numpy as np
 
 from .. import _checks
 from .._core import Camera, StereoRig, compose, inverse, transform_points
+from .._extras import require
+from .markers import _dictionary
 
 __all__ = [
     "DotTarget",
@@ -121,8 +123,6 @@ class MarkerTarget:
     _bits: int = field(default=0, repr=False, compare=False)
 
     def __post_init__(self):
-        from .markers import _dictionary
-
         dictionary = _dictionary(self.dictionary, "dictionary")
         object.__setattr__(
             self, "side", _checks.real_number(self.side, "side", minimum=0.0, strict=True)
@@ -136,7 +136,7 @@ class MarkerTarget:
             raise ValueError(
                 f"marker_id: {self.marker_id} is not in {self.dictionary} (0-{count - 1})"
             )
-        import cv2
+        cv2 = require("cv2")
 
         bits = dictionary.markerSize + 2  # the black border is one bit wide
         texture = cv2.aruco.generateImageMarker(dictionary, int(self.marker_id), bits, None, 1)
@@ -386,7 +386,7 @@ class Renderer:
 
     # -- markers -----------------------------------------------------------------------------
     def _draw_marker(self, image: np.ndarray, cTo: np.ndarray, target: MarkerTarget, scale):
-        import cv2
+        cv2 = require("cv2")
 
         cam = self.camera
         s = target.side
@@ -534,7 +534,7 @@ class Renderer:
             v = np.arange(self.height, dtype=np.float32) / self.height - 0.5
             image *= 1.0 + gv * v[:, None] + gu * u[None, :]
         if blur > 0:
-            import cv2
+            cv2 = require("cv2")
 
             image = cv2.GaussianBlur(image, (0, 0), blur)
         if noise > 0:
@@ -545,7 +545,7 @@ class Renderer:
         return out
 
     def _draw_clutter(self, image, count, background, rng):
-        import cv2
+        cv2 = require("cv2")
 
         low = max(0.0, 0.5 * (background + 255.0) - 40.0)
         for _ in range(count):

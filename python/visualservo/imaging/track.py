@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _core as core
+from .._extras import require
 from ..calibration import read_camera
 from .dots import DotTracker
 from .images import as_gray
@@ -103,7 +104,7 @@ def _desired_pose(desired, camera, detector, model, first_pose):
     text = str(desired)
     path = Path(text)
     if path.suffix.lower() in _IMAGE_SUFFIXES:
-        import cv2
+        cv2 = require("cv2")
 
         image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE) if path.is_file() else None
         if image is None:
@@ -184,7 +185,7 @@ def track_video(
         calibration whose image size differs from the frames, a desired pose that cannot be
         read. A frame without the target is a row with valid False, not an error.
     """
-    import cv2
+    cv2 = require("cv2")
 
     if scheme not in _MONOCULAR:
         raise ValueError(
@@ -287,7 +288,7 @@ def _command(servo, pixels):
 
 
 def _annotate(gray, found, desired_pixels, row):
-    import cv2
+    cv2 = require("cv2")
 
     image = cv2.cvtColor(gray, cv2.COLOR_GRAY2BGR)
     if desired_pixels is not None:

@@ -20,11 +20,10 @@ coplanar rows) about 1 m ahead, 0.5 px Gaussian noise, a fixed seed.
 import time
 
 import numpy as np
-
-from . import _core
+from visualservo import _core
 
 try:  # benchmarks/ (C++ timings): built in a build tree next to _core, never installed
-    from . import _bench
+    from visualservo import _bench
 except ImportError:
     _bench = None
 

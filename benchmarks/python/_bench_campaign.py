@@ -21,9 +21,8 @@ import time
 from pathlib import Path
 
 import numpy as np
-
-from . import _core as core
-from ._timing import best_of as _best
+from _timing import best_of as _best
+from visualservo import _core as core
 
 #: Goals of issue 12 (Speed and scale).
 OVERHEAD_GOAL = 0.10
@@ -67,7 +66,7 @@ def _campaign_spec(runs: int, chunk_size: int = 2500) -> dict:
 
 
 def _raw_inputs(campaign, runs: int):
-    from . import campaign as campaign_module
+    from visualservo import campaign as campaign_module
 
     task = campaign.tasks[0]
     indices = np.arange(runs)
@@ -81,7 +80,7 @@ def campaign_figures(runs: int = 10000, repeats: int = 3, million: bool = False,
     """Campaign layer against raw simulate_many on the same runs, thread scaling, Parquet
     streaming, a 2-worker LocalCluster against local threads (best of `repeats`) and, with
     `million`, the measured 1,000,000-run campaign. Returns {name: figure}."""
-    from . import campaign as campaign_module
+    from visualservo import campaign as campaign_module
 
     campaign = campaign_module.Campaign(_campaign_spec(runs))
     target, starts, cdTo, seeds, kwargs = _raw_inputs(campaign, runs)
@@ -225,7 +224,7 @@ def million_child(folder: str, runs: int = 1_000_000, chunk_size: int = 10000) -
     import resource
     import threading
 
-    from . import campaign as campaign_module
+    from visualservo import campaign as campaign_module
 
     big = campaign_module.Campaign(_campaign_spec(runs, chunk_size=chunk_size))
     samples = []
@@ -272,7 +271,7 @@ def million_figures(runs: int = 1_000_000, print_fn=print) -> dict:
     load_before = _load()
     with tempfile.TemporaryDirectory() as folder:
         code = (
-            "import json, sys; from visualservo._bench_campaign import million_child; "
+            "import json, sys; from _bench_campaign import million_child; "
             f"print(json.dumps(million_child(sys.argv[1], {int(runs)})))"
         )
         env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))

@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 
-from .. import _core as core
-from ._setups import MonocularSetup
+from ... import _core as core
+from .._setups import MonocularSetup
 
 
 def pose_noise(cdTo, setup: MonocularSetup | None = None, draws: int = 200, seed: int = 1) -> dict:

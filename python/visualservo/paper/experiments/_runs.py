@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from .. import _core as core
-from .. import paper, targets
-from ._setups import (
+from ... import _core as core
+from ... import paper, targets
+from .._setups import (
     FOV_CASE_FOCAL_PX,
     FOV_CASE_TASK,
     MONOCULAR_SCHEMES,
@@ -15,7 +15,7 @@ from ._setups import (
     MonocularSetup,
     StereoSetup,
 )
-from ._stereo_motion import stereo_motion
+from .._stereo_motion import stereo_motion
 
 
 def run_monocular(experiment: str, scheme: str, setup: MonocularSetup | None = None):

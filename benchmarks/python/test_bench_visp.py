@@ -6,8 +6,8 @@ import os
 import re
 import stat
 
+import _bench_visp as V
 import pytest
-from visualservo import _bench_visp as V
 
 FIGURE = re.compile(r"\d+(\.\d+)? us")
 

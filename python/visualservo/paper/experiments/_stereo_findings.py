@@ -7,10 +7,10 @@ import math
 
 import numpy as np
 
-from .. import _core as core
-from .. import paper, targets
-from ._setups import STEREO_RUNS, StereoSetup
-from ._stereo_motion import (
+from ... import _core as core
+from ... import paper, targets
+from .._setups import STEREO_RUNS, StereoSetup
+from .._stereo_motion import (
     STEREO_ROTATION_ANGLE,
     STEREO_TRANSLATION_M,
     _rpy,

@@ -7,8 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import _core as core
-from ._setups import FOV_CASE_TASK, INFEASIBLE, LIBRARY_TOLERANCES, MONOCULAR_SCHEMES, STEREO_RUNS
+from ... import _core as core
+from .._setups import FOV_CASE_TASK, INFEASIBLE, LIBRARY_TOLERANCES, MONOCULAR_SCHEMES, STEREO_RUNS
+from ._border import first_crossing
 from ._stereo_findings import SATURATION_DEG_S, SATURATION_M_S
 from ._sweeps import SWEEP_LABELS
 
@@ -843,8 +844,6 @@ def _two_and_half_d_line(by: dict, experiment: str) -> list:
 def _border_block(border: dict) -> list:
     """Section 4.1's "the object moves towards the border of the image", measured (numbers
     from `border_*.csv`): the two views, the closest approach per scheme, where it crosses."""
-    from ._border import first_crossing
-
     geometry, sweeps = border["geometry"], border["sweeps"]
     paper_schemes = MONOCULAR_SCHEMES["pixels_and_depth"]
     default = border["default"]

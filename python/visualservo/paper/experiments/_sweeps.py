@@ -8,10 +8,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .. import _core as core
-from .. import paper, targets
-from .._statuses import status_counts, status_text, wilson_interval
-from ._setups import (
+from ... import _core as core
+from ... import paper, targets
+from ..._statuses import status_counts, status_text, wilson_interval
+from .._setups import (
     INFEASIBLE,
     MONOCULAR_SCHEMES,
     STEREO_RUNS,
@@ -20,7 +20,7 @@ from ._setups import (
     StereoSetup,
     desired_border_distance,
 )
-from ._stereo_motion import stereo_candidates
+from .._stereo_motion import stereo_candidates
 
 SWEEP_VALUES = {
     "focal_px": (

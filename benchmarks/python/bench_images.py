@@ -5,8 +5,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
-
-from . import _core as core
+from visualservo import _core as core
 
 __all__ = ["run"]
 
@@ -24,7 +23,7 @@ def _best_us(fn, number: int = 200, repeats: int = 5) -> float:
 def run(print_fn=print) -> dict:
     """Time a 640 x 480 image of a 4-dot target (goal: at most 1 ms), the dot tracker on it,
     a marker image and its detection; print the figures and return them."""
-    from . import imaging
+    from visualservo import imaging
 
     camera = core.Camera(500.0, 500.0, 320.0, 240.0, width=640, height=480)
     points = np.array(

@@ -12,10 +12,10 @@ from __future__ import annotations
 import statistics
 import time
 
-from . import _core as core
+from visualservo import _core as core
 
 try:  # benchmarks/ (C++ timings): built in a build tree next to _core, never installed
-    from . import _bench
+    from visualservo import _bench
 except ImportError:
     _bench = None
 
@@ -53,7 +53,7 @@ def photometric_rates(repeats: int = 5) -> dict:
             name: min(_bench.photometric_iteration_us(name, 300) for _ in range(repeats))
             for name in _bench.photometric_names()
         }
-    from . import photometric
+    from visualservo import photometric
 
     camera, plane, cdTo = photometric.camera(), photometric.plane(), photometric.desired_pose()
     cTo = photometric.displaced(cdTo, [0.01, -0.01, 0.02], [0.0, 0.0, 0.02])

@@ -3,10 +3,10 @@ Python fallback of ``python -m visualservo bench`` in an installed package."""
 
 import math
 
+import bench
 import numpy as np
 import pytest
 import visualservo as vs
-from visualservo import bench
 
 try:
     from visualservo import _bench
@@ -89,7 +89,7 @@ def test_the_python_fallback_times_the_same_control_path_for_every_scheme():
 
 # speed-sim (issue 14): the simulation rows.
 def test_the_simulation_rows_time_the_issue_task_and_print_every_goal(monkeypatch):
-    from visualservo import _bench_sim
+    import _bench_sim
 
     args, kwargs = _bench_sim._task(7, False)
     assert vs.simulate(*args, **kwargs).iterations == 7  # tolerances 1e-300: every step runs

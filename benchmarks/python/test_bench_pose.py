@@ -3,7 +3,7 @@ mode to keep it working: the figures are printed, never asserted against a speed
 
 import math
 
-from visualservo import bench_pose
+import bench_pose
 
 
 def test_the_goal_rows_print_each_size_and_the_python_row_with_their_goals():

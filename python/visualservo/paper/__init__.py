@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core as core
+from .. import _core as core
 
 
 def camera_pose_in_object(translation_mm, thetau_deg) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""The classic problem tasks (visualservo.benchmarks): known outcomes and scoreboard metrics."""
+"""The classic problem tasks (visualservo.tasks): known outcomes and scoreboard metrics."""
 
 import math
 
@@ -6,7 +6,7 @@ import matplotlib
 import numpy as np
 import pytest
 import visualservo as vs
-from visualservo import benchmarks
+from visualservo import tasks as benchmarks
 
 matplotlib.use("Agg")
 
@@ -224,7 +224,7 @@ def test_pa10_starts_centred_so_the_table_tasks_stay_within_reach():
 
 
 def test_paper_tasks_on_the_robots_agree_with_the_reproduction():
-    from visualservo import experiments
+    from visualservo.paper import experiments
 
     # Tables 1 and 2 with the reproduction's sensing: the suite's gantry run is the
     # reproduction's run (same robot, same start), and the PA-10 reaches the same outcome.

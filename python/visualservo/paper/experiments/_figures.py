@@ -7,7 +7,16 @@ from pathlib import Path
 
 import numpy as np
 
-from ._setups import INFEASIBLE
+from ..._extras import require
+from ...plotting import (
+    plot_camera_trajectories,
+    plot_feature_errors,
+    plot_image_trajectories,
+    plot_joint_positions,
+    plot_pixel_errors,
+    plot_velocity,
+)
+from .._setups import INFEASIBLE
 from ._sweeps import SWEEP_LABELS
 
 
@@ -23,7 +32,7 @@ def _save(fig, out: Path, name: str) -> list:
         path = out / f"{name}.{ext}"
         fig.savefig(path, dpi=110 if ext == "png" else None)
         files.append(path.name)
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     plt.close(fig)
     return files
@@ -31,9 +40,7 @@ def _save(fig, out: Path, name: str) -> list:
 
 def _figure_images(results: dict, title: str, out: Path, name: str, desired=None) -> list:
     """Image trajectories, one panel per run, with the desired image (pixels (n, 2)) drawn."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting import plot_image_trajectories
+    plt = require("matplotlib.pyplot")
 
     fig, axes = plt.subplots(1, len(results), figsize=(4.6 * len(results), 3.9))
     for ax, (label, r) in zip(np.atleast_1d(axes), results.items()):
@@ -48,9 +55,7 @@ def _figure_trajectories(
 ) -> list:
     """3D paths: all runs overlaid (left), then one panel per run (the paper's Fig. 7 layout),
     so that curves that overlap stay readable; equal aspect, start and goal frusta."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting import plot_camera_trajectories
+    plt = require("matplotlib.pyplot")
 
     count = len(results)
     fig = plt.figure(figsize=(4.6 * (count + 1), 4.8))
@@ -83,9 +88,7 @@ def _figure_trajectories(
 
 def _figure_joints(results: dict, title: str, out: Path, name: str) -> list:
     """Joints against their limits, one panel per run (runs on a robot)."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting import plot_joint_positions
+    plt = require("matplotlib.pyplot")
 
     fig, axes = plt.subplots(1, len(results), figsize=(4.6 * len(results), 3.6))
     for ax, (label, r) in zip(np.atleast_1d(axes), results.items()):
@@ -98,7 +101,7 @@ def _figure_joints(results: dict, title: str, out: Path, name: str) -> list:
 def _figure_stereo_motions(rows: list, out: Path, name: str) -> list:
     """Stereo: the outcome of every run label on every candidate motion, against the tilt of
     the motion's axis from the optical axis: fraction of seeds converged (Wilson 95 % bars)."""
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
     labels = list(dict.fromkeys(r["scheme"] for r in rows))
@@ -128,14 +131,7 @@ def _figure_stereo_run(label: str, r, out: Path, desired=None) -> list:
     """Fig. 4-6 style: left and right image trajectories, the pixel errors of the left image
     (what the paper plots for every scheme), the scheme's own feature errors, the velocity
     screw. `desired`: (2, n, 2) desired left and right pixels."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting import (
-        plot_feature_errors,
-        plot_image_trajectories,
-        plot_pixel_errors,
-        plot_velocity,
-    )
+    plt = require("matplotlib.pyplot")
 
     fig = plt.figure(figsize=(8.5, 12.0))
     grid = fig.add_gridspec(4, 2)
@@ -157,7 +153,7 @@ def _figure_stereo_run(label: str, r, out: Path, desired=None) -> list:
 
 def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: str) -> list:
     """Converged fraction, closest approach to the border and to the joint limits, path ratio."""
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
     schemes = list(dict.fromkeys(r["scheme"] for r in rows))

@@ -42,7 +42,7 @@ def find_program() -> Path | None:
     if given:
         candidates = [Path(given)]
     else:
-        from . import _core
+        from visualservo import _core
 
         build = Path(_core.__file__).resolve().parents[2]  # BUILD/python/visualservo/_core*.so
         candidates = [build / "benchmarks" / "visp" / PROGRAM]

@@ -1,4 +1,4 @@
-"""``visualservo bench`` (or ``python -m visualservo.bench``): speed figures, printed.
+"""``python benchmarks/python/bench.py``: the speed figures of the Python package, printed.
 
 In one run: microseconds per iteration of each scheme's whole simulated loop (sensing, features,
 interaction matrix, pseudo-inverse, twist, integration) with 4 and 20 points; the control path
@@ -15,16 +15,22 @@ benchmarks/visp/'s side-by-side program where it is built (`_bench_visp`), else 
 
 from __future__ import annotations
 
+import argparse
 import sys
 
+import _bench_features
+import _bench_sim
+import _bench_visp
+import bench_images
+import bench_pose
 import numpy as np
-
-from . import _bench_features, _bench_sim, _bench_visp, paper
-from . import _core as core
-from ._timing import best_of as _best
+from _bench_campaign import campaign_figures
+from _timing import best_of as _best
+from visualservo import _core as core
+from visualservo import paper
 
 try:  # benchmarks/ (C++ timings): built in a build tree next to _core, never installed
-    from . import _bench
+    from visualservo import _bench
 except ImportError:
     _bench = None
 
@@ -218,9 +224,6 @@ def servo_update_us(scheme: str = "ibvs", iterations: int = 2000, repeats: int =
     return update_us, loop_us
 
 
-from ._bench_campaign import campaign_figures  # noqa: E402 (campaigns, issue 12)
-
-
 def run(print_fn=print, only: str = "all", campaign_runs: int = 10000, million=False) -> dict:
     """Run every benchmark, print the figures and return them as a dict.
 
@@ -284,23 +287,33 @@ def run(print_fn=print, only: str = "all", campaign_runs: int = 10000, million=F
         )
     figures["simulation_rows"] = _bench_sim.run(print_fn)  # speed-sim: the issue-14 rows
     figures.update(_bench_features.run(print_fn))  # issue 11
-    try:
-        from . import bench_pose
-    except ImportError:  # pragma: no cover - the pose benchmark ships with the package
-        bench_pose = None
-    if bench_pose is not None:
-        print_fn("\nPose estimation")
-        figures["pose"] = bench_pose.run(print_fn=print_fn)
+    print_fn("\nPose estimation")
+    figures["pose"] = bench_pose.run(print_fn=print_fn)
     if only == "all":
         figures.update(campaign_figures(campaign_runs, million=million, print_fn=print_fn))
-    from . import bench_images
-
     figures["images"] = bench_images.run(print_fn=print_fn)
     return figures
 
 
-def main() -> int:
-    run()
+def main(argv: list[str] | None = None) -> int:
+    """The command line: ``bench.py [--only loop|campaign] [--campaign-runs N] [--million]``."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument(
+        "--only", choices=("all", "loop", "campaign"), default="all", help="which section to run"
+    )
+    parser.add_argument(
+        "--campaign-runs",
+        type=int,
+        default=10000,
+        help="runs of the campaign benchmarks (default: 10000)",
+    )
+    parser.add_argument(
+        "--million",
+        action="store_true",
+        help="also run 1,000,000 campaign runs streamed to Parquet (minutes)",
+    )
+    args = parser.parse_args(argv)
+    run(only=args.only, campaign_runs=args.campaign_runs, million=args.million)
     return 0
 
 

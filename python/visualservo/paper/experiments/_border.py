@@ -17,9 +17,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from .. import _core as core
-from ._setups import INFEASIBLE, TASKS, MonocularSetup, desired_border_distance
-from ._sweeps import _applies, _spread, run_cell, status_text
+from ... import _core as core
+from ..._extras import require
+from .._setups import INFEASIBLE, TASKS, MonocularSetup, desired_border_distance
+from ._figures import _in_view, _save
+from ._sweeps import SWEEP_LABELS, _applies, _spread, run_cell, status_text
 
 #: Schemes of the border sweep: the paper's three of Table 1, then PBVS and the pose in F_p.
 BORDER_SCHEMES = ("ibvs", "ibvs_depth", "points3d", "pbvs", "pose_fp")
@@ -142,10 +144,7 @@ def figure_border(sweeps: dict, out, name: str) -> list:
     """Closest approach to the border per scheme against each swept parameter (converged seeds:
     median and IQR band; seeds that left the view: crosses, kept apart), with the start and
     desired views and the border itself."""
-    import matplotlib.pyplot as plt
-
-    from ._figures import _in_view, _save
-    from ._sweeps import SWEEP_LABELS
+    plt = require("matplotlib.pyplot")
 
     fig, axes = plt.subplots(1, len(sweeps), figsize=(6.2 * len(sweeps), 4.2))
     for ax, (parameter, rows) in zip(np.atleast_1d(axes), sweeps.items()):

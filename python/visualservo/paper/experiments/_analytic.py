@@ -16,8 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import _core as core
-from .. import targets
+from ... import _core as core
+from ... import targets
+from ..._extras import require
+from ...plotting import set_equal_aspect_3d
+from ._figures import _save
 
 #: Angles (deg) of the rotation-speed check, up to the half turn.
 ROTATION_ANGLES_DEG = (5.0, 15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 105.0, 120.0, 135.0, 150.0,
@@ -124,10 +127,7 @@ def predicted_paths(setup, task, schemes=("ibvs_depth", "points3d", "pose_fp")) 
 def figure_predicted_paths(paths: dict, out: Path, name: str) -> list:
     """Simulated centroid paths in the camera frame against the straight line of eq. (11) and
     the closed form of eq. (26); the camera path against eq. (35)."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting import set_equal_aspect_3d
-    from ._figures import _save
+    plt = require("matplotlib.pyplot")
 
     fig = plt.figure(figsize=(11, 4.8))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
@@ -168,9 +168,7 @@ def figure_predicted_paths(paths: dict, out: Path, name: str) -> list:
 
 def figure_rotation_speed(rows: list, out: Path, name: str) -> list:
     """``|omega|`` at the start against theta, simulated and lambda sin(theta) (eq. 20)."""
-    import matplotlib.pyplot as plt
-
-    from ._figures import _save
+    plt = require("matplotlib.pyplot")
 
     fig, ax = plt.subplots(figsize=(6, 3.8))
     for k, target in enumerate(dict.fromkeys(r["target"] for r in rows)):

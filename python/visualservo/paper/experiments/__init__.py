@@ -31,25 +31,21 @@ Documented defaults for what the paper does not give (`MonocularSetup`, `StereoS
 - the stereo motion is OUR READING (see `stereo_motion`): the paper gives only its size, a
   rotation (phi, theta, psi) = (72, 57, 50) deg and a 250 mm translation.
 
-Layout: this package is a facade over private modules of one job each, behind these public
-names: ``_setups`` (tasks, schemes, `MonocularSetup`, `StereoSetup`), ``_stereo_motion`` (our
-reading of the stereo motion), ``_runs`` (the experiments), ``_summary`` (summary rows),
-``_sweeps`` (sensitivity sweeps, `wilson_interval`), ``_fov_search`` (the seeded search of
-tasks where PBVS loses the target), ``_border`` (Table 1's "the object moves towards the border
-of the image", measured per scheme over focal length and target size), ``_pose_noise`` (POSIT's
-pose error from the experiments' pixels, behind the tolerances), ``_stereo_findings``,
-``_robustness`` (report section 5: calibration errors), ``_analytic`` (the closed forms of
-Sections 2-3 on the runs), ``_figures``, ``_report`` (the prose of report.md) and
-``_reproduce`` (`reproduce`).
-Import from ``visualservo.experiments``, never from the private
+Layout: this package is a facade over private modules of one job each, behind these public names:
+``visualservo.paper._setups`` (tasks, schemes, `MonocularSetup`, `StereoSetup`) and
+``visualservo.paper._stereo_motion`` (our reading of the stereo motion), one level down because the
+classic task suite (`visualservo.tasks`) builds on them too; ``_runs`` (the experiments),
+``_summary`` (summary rows), ``_sweeps`` (sensitivity sweeps, `wilson_interval`), ``_fov_search``
+(the seeded search of tasks where PBVS loses the target), ``_border`` (Table 1's "the object moves
+towards the border of the image", measured per scheme over focal length and target size),
+``_pose_noise`` (POSIT's pose error from the experiments' pixels, behind the tolerances),
+``_stereo_findings``, ``_robustness`` (report section 5: calibration errors), ``_analytic`` (the
+closed forms of Sections 2-3 on the runs), ``_figures``, ``_report`` (the prose of report.md) and
+``_reproduce`` (`reproduce`). Import from ``visualservo.paper.experiments``, never from the private
 modules.
 """
 
-from ._analytic import predicted_paths, rotation_speed_rows
-from ._fov_search import fov_search
-from ._reproduce import reproduce
-from ._runs import object_pose, object_pose_fov_case, pixels_and_depth, run_monocular, stereo
-from ._setups import (
+from .._setups import (
     FOV_CASE_FOCAL_PX,
     FOV_CASE_TASK,
     INFEASIBLE,
@@ -61,12 +57,16 @@ from ._setups import (
     desired_border_distance,
     gantry,
 )
-from ._stereo_motion import (
+from .._stereo_motion import (
     STEREO_ROTATION_ANGLE,
     STEREO_TRANSLATION_M,
     stereo_candidates,
     stereo_motion,
 )
+from ._analytic import predicted_paths, rotation_speed_rows
+from ._fov_search import fov_search
+from ._reproduce import reproduce
+from ._runs import object_pose, object_pose_fov_case, pixels_and_depth, run_monocular, stereo
 from ._summary import SUMMARY_FIELDS, origin_deviations, summary_row
 from ._sweeps import SWEEP_LABELS, SWEEP_VALUES, sweep, sweep_stereo_motions, wilson_interval
 

@@ -26,10 +26,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import benchmarks, paper, targets
-from .. import campaign as campaign_module
-from ._setups import MONOCULAR_SCHEMES, MonocularSetup, StereoSetup
-from ._stereo_motion import stereo_motion
+from ... import campaign as campaign_module
+from ... import paper, targets, tasks
+from ..._extras import require
+from .._setups import MONOCULAR_SCHEMES, MonocularSetup, StereoSetup
+from .._stereo_motion import stereo_motion
 
 #: Lower Wilson bound of the success rate that counts as "robust" at a level.
 CONFIDENT_RATE = 0.9
@@ -112,7 +113,7 @@ def campaigns(seeds: int = 100, quick: bool = False) -> dict:
     }
     st = StereoSetup()
     motion = stereo_motion(st)
-    stereo_task = benchmarks.BenchmarkTask(
+    stereo_task = tasks.BenchmarkTask(
         name="stereo_motion",
         source="Cervera et al. 2003, section 4.2 (rig, noise, motion size); motion as in "
         "visualservo.experiments",
@@ -233,7 +234,7 @@ def _baseline(summary):
 def write(out_dir, results: dict) -> tuple:
     """robustness.csv, one figure per experiment and perturbation; returns (files, lines of the
     report's robustness section)."""
-    import pandas as pd
+    pd = require("pandas")
 
     out = Path(out_dir)
     frames = []

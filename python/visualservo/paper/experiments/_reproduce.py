@@ -11,8 +11,20 @@ from typing import Callable
 
 import numpy as np
 
-from .. import _core as core
-from .. import paper, targets
+from ... import _core as core
+from ... import paper, targets
+from ..._extras import require
+from ...plotting import animate
+from .._setups import (
+    FOV_CASE_FOCAL_PX,
+    FOV_CASE_TASK,
+    MONOCULAR_SCHEMES,
+    TASKS,
+    MonocularSetup,
+    StereoSetup,
+    desired_border_distance,
+)
+from .._stereo_motion import stereo_motion
 from . import _robustness
 from ._analytic import (
     figure_predicted_paths,
@@ -33,22 +45,12 @@ from ._fov_search import fov_search
 from ._pose_noise import pose_noise
 from ._report import _report
 from ._runs import object_pose, object_pose_fov_case, pixels_and_depth, run_monocular, stereo
-from ._setups import (
-    FOV_CASE_FOCAL_PX,
-    FOV_CASE_TASK,
-    MONOCULAR_SCHEMES,
-    TASKS,
-    MonocularSetup,
-    StereoSetup,
-    desired_border_distance,
-)
 from ._stereo_findings import (
     disparity_diagnosis,
     feasibility_by_tilt,
     literal_reading,
     spread_runs,
 )
-from ._stereo_motion import stereo_motion
 from ._summary import SUMMARY_FIELDS, _json_safe, summary_row
 from ._sweeps import SWEEP_LABELS, SWEEP_VALUES, _quick_values, sweep, sweep_stereo_motions
 
@@ -64,9 +66,7 @@ def _write_csv(path: Path, rows: list, fields=None) -> None:
 
 def _animation(experiment, runs, target, camera, cdTo, out, quick) -> str:
     """One run of the experiment (its first scheme) animated: camera view and 3D path (GIF)."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting import animate
+    plt = require("matplotlib.pyplot")
 
     name = f"{experiment}_animation.gif"
     anim = animate(
@@ -105,7 +105,7 @@ def reproduce(
         'robustness', 'border' (the Table 1 border statement: the two views' geometry and the
         `border_sweep` rows per parameter), 'files' (names written), 'elapsed_s'.
     """
-    import matplotlib
+    matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")
     start = time.perf_counter()

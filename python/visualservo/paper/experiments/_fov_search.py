@@ -13,8 +13,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from .. import _core as core
-from ._setups import FOV_CASE_FOCAL_PX, MonocularSetup, desired_border_distance
+from ... import _core as core
+from .._setups import FOV_CASE_FOCAL_PX, MonocularSetup, desired_border_distance
+from ._sweeps import wilson_interval
 
 #: Search parameters: the camera starts 0.6 m in front of the target, looking at it. The
 #: desired camera looks at the target from a distance uniform in 0.3-0.8 m, from a direction up
@@ -50,8 +51,6 @@ def fov_search(
         'fov_cases' (the criterion), their Wilson 95 % intervals as fractions of the admissible
         ('pbvs_lost_interval', 'fov_cases_interval'), and 'seed', 'margin_px'.
     """
-    from ._sweeps import wilson_interval
-
     base = replace(setup or MonocularSetup(), focal_px=FOV_CASE_FOCAL_PX)
     camera, target = base.camera(), base.target()
     rng = np.random.default_rng(seed)

@@ -43,7 +43,10 @@ from pathlib import Path
 import numpy as np
 
 from . import _core as core
-from . import paper
+from . import paper, targets
+from ._extras import require
+from .paper._setups import StereoSetup
+from .paper._stereo_motion import stereo_motion
 
 __all__ = [
     "BenchmarkTask",
@@ -549,14 +552,12 @@ def stereo_experiment() -> BenchmarkTask:
 
     From the paper: the rig (fu = 300, fv = 450 px, 200 x 200, baseline 0.118 m), the 15 cm
     square, the size of the motion (rotation (72, 57, 50) deg, 250 mm). Ours (the
-    reproduction's reading, `visualservo.experiments.stereo_motion`): the direction of the
+    reproduction's reading, `visualservo.paper.experiments.stereo_motion`): the direction of the
     motion, the rig 0.1 m in front of the flange (eTc), the PA-10 at home at the start. Every
     scheme sees through the rig (points3d from triangulation).
     """
-    from . import experiments, targets  # experiments imports this module: import late
-
-    setup = experiments.StereoSetup()
-    motion = experiments.stereo_motion(setup)
+    setup = StereoSetup()
+    motion = stereo_motion(setup)
     rig = paper.stereo_rig()
     return BenchmarkTask(
         name="stereo_experiment",
@@ -765,11 +766,11 @@ def write_report(rows: list[dict], out_dir) -> list[str]:
     the time to converge (s). The report lists, per task, which schemes solve it on which
     platform, then the full table.
     """
-    import matplotlib
+    matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import pandas as pd
+    plt = require("matplotlib.pyplot")
+    pd = require("pandas")
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -25,12 +25,11 @@ import os
 import time
 
 import numpy as np
-
-from . import _core as core
-from . import paper
+from visualservo import _core as core
+from visualservo import paper
 
 try:  # benchmarks/ (C++ timings): built in a build tree next to _core, never installed
-    from . import _bench
+    from visualservo import _bench
 except ImportError:
     _bench = None
 

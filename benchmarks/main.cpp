@@ -59,6 +59,6 @@ int main(int argc, char** argv) {
         vs::benchmarks::estimation_us(solver, pixels, camera, options, std::max(1, repeats / 10));
     std::printf("  n = %3d: POSIT %8.2f, POSIT + refinement %8.2f\n", n, plain, refined);
   }
-  vs::benchmarks::print_simulation_rows(repeats);  // speed-sim (issue 14)
+  vs::benchmarks::print_simulation_rows(repeats);
   return 0;
 }

@@ -60,7 +60,7 @@ PYBIND11_MODULE(_bench, m) {
       py::arg("refine") = false, py::arg("repeat") = 1000, named_errors,
       "Mean microseconds of one Posit.estimate call timed inside C++ "
       "(benchmarks/estimation_timing.hpp).");
-  // speed-sim (issue 14): the whole simulated loop (benchmarks/simulation_timing.hpp).
+  // The whole simulated loop (benchmarks/simulation_timing.hpp).
   m.def(
       "simulated_iteration_us",
       [](int iterations, int repeats, bool record_history) {

@@ -1,5 +1,5 @@
 #pragma once
-/// Micro-benchmarks of photometric servoing (issue 11): the feature update with its 6x6
+/// Micro-benchmarks of photometric servoing: the feature update with its 6x6
 /// Levenberg-Marquardt solve, and a whole PhotometricServo iteration. Part of benchmarks/ (not
 /// of the installed library); the other feature families are timed per scheme by
 /// control_iteration_us.

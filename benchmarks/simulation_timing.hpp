@@ -1,5 +1,5 @@
 #pragma once
-/// Timings of the whole simulated servo loop (speed-sim, issue 14): one simulated 4-point IBVS
+/// Timings of the whole simulated servo loop: one simulated 4-point IBVS
 /// iteration of simulate() (sensing, features, L, pseudo-inverse, twist, integration, status
 /// checks), a whole 500-iteration run with its history, and simulate_many on 1 and 2 threads.
 /// The task is that of `python -m visualservo bench` (bench._task): the tetrahedron of edge
@@ -26,7 +26,7 @@ std::vector<double> simulate_many_seconds(int tasks, int iterations, int repeats
 
 namespace visualservo::benchmarks {
 
-/// Prints the simulation rows of issue 14 with their goals (visualservo_bench [repeats]): the
+/// Prints the simulation rows with their goals (visualservo_bench [repeats]): the
 /// default repeats = 20000 times 4,000 simulate_many tasks; fewer repeats, fewer tasks (CI's
 /// short mode).
 void print_simulation_rows(int repeats);

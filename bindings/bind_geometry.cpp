@@ -166,7 +166,7 @@ Returns
 numpy.ndarray, shape (n, 3)
 )doc"));
 
-  // The per-iteration functions of a Python loop, without pybind11's dispatcher (issue 14).
+  // The per-iteration functions of a Python loop, without pybind11's dispatcher.
   fast_function(m, "inverse", &inverse);
   fast_function(m, "compose", &compose);
   fast_function(m, "exp_twist", &exp_twist);

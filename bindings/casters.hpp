@@ -120,7 +120,7 @@ inline constexpr NamedErrors named_errors{};
 
 /// `src` itself if it is an aligned numpy array of native float64 (any strides), else nullptr:
 /// read in place with no call into numpy (its dtype equivalence test and the descriptor of
-/// float64 were ~20 ns of each converted argument, issue 14).
+/// float64 were ~20 ns of each converted argument).
 inline const py::detail::PyArray_Proxy* float64_array(py::handle src) {
   if (!py::detail::npy_api::get().PyArray_Check_(src.ptr())) return nullptr;
   const auto* a = py::detail::array_proxy(src.ptr());
@@ -152,7 +152,7 @@ inline double float64_at(const py::detail::PyArray_Proxy* a, py::ssize_t i, py::
 
 /// A new C-contiguous float64 array of shape `dims` (1 or 2 of them), made by numpy's
 /// PyArray_NewFromDescr directly: pybind11's array constructor (shape and stride vectors,
-/// a dtype object) was ~40% of the cost of a small result, issue 14.
+/// a dtype object) was ~40% of the cost of a small result.
 inline py::array_t<double> new_float64_array(int ndim, const Py_intptr_t* dims) {
   const auto& api = py::detail::npy_api::get();
   PyObject* descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);
@@ -165,7 +165,7 @@ inline py::array_t<double> new_float64_array(int ndim, const Py_intptr_t* dims) 
 
 /// A new C-contiguous float64 array of `rows` rows of `Points` (Points3, Points2) and an Eigen
 /// map of its buffer: a binding that writes its result there returns the array without an
-/// Eigen temporary or a copy (issue 14).
+/// Eigen temporary or a copy.
 template <typename Points>
 std::pair<py::array_t<double>, Eigen::Map<Points>> new_points_array(Eigen::Index rows) {
   constexpr Eigen::Index kCols = Points::ColsAtCompileTime;

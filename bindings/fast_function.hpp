@@ -1,6 +1,6 @@
 #pragma once
 // Small functions of the per-iteration path of a Python loop (exp_twist, compose, inverse,
-// transform_points, Camera.project; issue 14) without pybind11's dispatcher: bind them with
+// transform_points, Camera.project) without pybind11's dispatcher: bind them with
 // m.def as usual (py::arg names, named_errors, docstring), then
 //
 //   fast_function(m, "compose", &compose);                        // a module function

@@ -1,6 +1,6 @@
 #pragma once
 // Type casters (the style of casters.hpp) of the array types of the line, ellipse and
-// photometric families (issue 11), float64 in and out:
+// photometric families, float64 in and out:
 //
 //   Lines3              (n, 6)   3D lines by two points
 //   Planes4             (n, 4)   planes A X + B Y + C Z + D = 0

@@ -1,4 +1,4 @@
-"""Speed and scale figures of the campaign layer (issue 12), printed by ``visualservo bench``.
+"""Speed and scale figures of the campaign layer, printed by bench.py.
 
 Each figure is printed with its goal: the campaign layer adds at most 10% to the raw
 `simulate_many` time of the same runs; 2 threads at least 1.8 times faster than one; a 2-worker
@@ -24,7 +24,7 @@ import numpy as np
 from _timing import best_of as _best
 from visualservo import _core as core
 
-#: Goals of issue 12 (Speed and scale).
+#: The campaign layer's speed and scale goals.
 OVERHEAD_GOAL = 0.10
 SCALING_GOAL = 1.8
 CLUSTER_GOAL = 1.3

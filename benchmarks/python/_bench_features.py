@@ -1,8 +1,9 @@
-"""Benchmark rows of the issue-11 feature families (registered in ``visualservo.bench``).
+"""Benchmark rows of the line, ellipse, polar, partitioned, moment and photometric families
+(printed by bench.py).
 
 The control path of every scheme of ``Scheme`` (lines and ellipses included: 4 points give 2
 lines and 1 ellipse) is timed in C++ by ``visualservo._bench.control_iteration_us``; here: each
-issue-11 family against 4-point image points (the median of ratios measured side by side, the
+family against 4-point image points (the median of ratios measured side by side, the
 issue's goal at most 1.3 x) and photometric servoing on 160 x 120 images (the issue's goal at
 least 200 iterations per second).
 """
@@ -25,7 +26,7 @@ GOAL_PHOTOMETRIC_RATE = 200.0
 
 
 def control_ratios(rounds: int = 41, iterations: int = 4000) -> dict:
-    """Control-path cost (C++, 4 points: 2 lines, 1 ellipse) of each issue-11 family over that
+    """Control-path cost (C++, 4 points: 2 lines, 1 ellipse) of each of these families over that
     of 4-point image points: the median over `rounds` of the ratio measured side by side,
     image points, the family twice, image points again (a few milliseconds), so that both
     sides of each ratio see the same state of the machine. On a shared virtual machine whose
@@ -72,7 +73,10 @@ def run(print_fn=print) -> dict:
     figures: dict = {}
     ratios = control_ratios()
     if ratios:
-        print_fn("\nIssue-11 families, control path against 4-point image points (C++)")
+        print_fn(
+            "\nLines, ellipses, polar, partitioned, moments: control path against 4-point image "
+            "points (C++)"
+        )
     for name, ratio in ratios.items():
         figures[f"control_ratio/{name}"] = ratio
         verdict = "within" if ratio <= GOAL_RATIO else "above"

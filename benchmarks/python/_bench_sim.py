@@ -1,4 +1,4 @@
-"""The simulation rows of issue 14 for ``python -m visualservo bench`` (speed-sim), each with its
+"""The simulation rows of bench.py, each with its
 goal, measured side by side in one run:
 
 - one whole simulated 4-point IBVS iteration of ``simulate`` (goal <= 0.5 us), from Python (a
@@ -247,13 +247,13 @@ def _verdict(ok: bool) -> str:
 
 
 def run(print_fn=print) -> dict:
-    """Measure and print the simulation rows of issue 14 with their goals; returns the figures.
+    """Measure and print the simulation rows with their goals; returns the figures.
     Each single-thread figure is given as wall time and as CPU time of the calling thread (the
     two agree on a quiet machine; under load the CPU figure is the one to compare)."""
     load = os.getloadavg()[0]
     figures: dict = {"load_average": load}
     print_fn(
-        f"\nIssue 14, the simulation rows (4-point IBVS; best of several repetitions; "
+        f"\nThe simulation rows (4-point IBVS; best of several repetitions; "
         f"load average {load:.1f} on {os.cpu_count()} cores; wall / CPU time)"
     )
     us, cpu = iteration_us()

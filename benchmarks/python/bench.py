@@ -34,8 +34,8 @@ try:  # benchmarks/ (C++ timings): built in a build tree next to _core, never in
 except ImportError:
     _bench = None
 
-# The issue-11 families against 4-point image points (2 lines, 1 ellipse): see _bench_features.
-issue11_control_ratios = _bench_features.control_ratios
+# The line, ellipse, polar, partitioned and moment families against 4-point image points.
+family_control_ratios = _bench_features.control_ratios
 
 SCHEMES = (
     "ibvs",
@@ -47,7 +47,6 @@ SCHEMES = (
     "2.5d",
     "stereo_ibvs",
     "stereo_disparity",
-    # features-a (issue 11, items 1-3)
     "polar",
     "partitioned",
     "moments",
@@ -285,8 +284,8 @@ def run(print_fn=print, only: str = "all", campaign_runs: int = 10000, million=F
             f"simulate_many, {threads} thread{'s' if threads > 1 else ''}: "
             f"{rate:.0f} runs/s (500-iteration 4-point IBVS)"
         )
-    figures["simulation_rows"] = _bench_sim.run(print_fn)  # speed-sim: the issue-14 rows
-    figures.update(_bench_features.run(print_fn))  # issue 11
+    figures["simulation_rows"] = _bench_sim.run(print_fn)
+    figures.update(_bench_features.run(print_fn))
     print_fn("\nPose estimation")
     figures["pose"] = bench_pose.run(print_fn=print_fn)
     if only == "all":

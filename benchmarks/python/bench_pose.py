@@ -1,4 +1,4 @@
-"""Speed of the pose estimators: issue 14's pose rows with their goals, then microseconds per
+"""Speed of the pose estimators: the pose rows with their goals, then microseconds per
 pose for n = 4, 8, 20, 100 points.
 
 The goal rows (`goal_rows`), measured side by side in one run, each figure the best of many
@@ -72,7 +72,7 @@ def _python_batch(fn):
 
 
 def goal_rows(print_fn=print, batches=40, sizes=GOAL_SIZES):
-    """Issue 14's pose rows with their goals, printed; returns a dict of the figures (us).
+    """The pose rows with their goals, printed; returns a dict of the figures (us).
 
     coplanar POSIT + refinement is timed inside C++ (``visualservo._bench``, a build tree) or,
     in an installed package, from Python (binding overhead included, and labelled so).

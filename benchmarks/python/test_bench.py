@@ -87,7 +87,7 @@ def test_the_python_fallback_times_the_same_control_path_for_every_scheme():
         assert bench.control_path_python_us(scheme, 4, iterations=5, repeats=1) > 0
 
 
-# speed-sim (issue 14): the simulation rows.
+# The simulation rows.
 def test_the_simulation_rows_time_the_issue_task_and_print_every_goal(monkeypatch):
     import _bench_sim
 

@@ -1,6 +1,6 @@
 """Camera images of line and circle targets, drawn with OpenCV (numpy uint8 arrays).
 
-Small renderer of the line and ellipse features (issue 11): the 3D segments and discs are
+Small renderer of the line and ellipse features: the 3D segments and discs are
 projected exactly (``Camera.project`` of their points) and drawn, anti-aliased, on a uniform
 background. Pixels (u, v) are OpenCV's: pixel (row v, column u) is centred at (u, v).
 """

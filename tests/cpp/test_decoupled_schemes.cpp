@@ -1,4 +1,4 @@
-// The schemes 'polar', 'partitioned' and 'moments' (issue 11, items 1-3) in simulate, through
+// The schemes 'polar', 'partitioned' and 'moments' in simulate, through
 // Servo: the 180-degree rotation about the optical axis, a planar target, and a degenerate
 // configuration during a run (the status kSingular, never NaN).
 

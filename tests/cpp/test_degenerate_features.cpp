@@ -1,4 +1,4 @@
-// One degenerate-configuration behaviour for every feature family (issue 11, bad input): the
+// One degenerate-configuration behaviour for every feature family (bad input): the
 // family raises DegenerateFeature (a std::invalid_argument) when the measured configuration
 // leaves its features undefined; during a run Servo (hence simulate / ServoSimulation) and
 // PhotometricServo turn it into the status `singular`, with a zero, finite twist: never NaN,

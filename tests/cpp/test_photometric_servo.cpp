@@ -1,4 +1,4 @@
-// Photometric servoing as a scheme of the servo task object (issue 11, item 5): Servo with
+// Photometric servoing as a scheme of the servo task object: Servo with
 // Scheme::kPhotometric, the measurement being the camera image (and the plane's pose for its
 // depth), against simulate_photometric on the same task (Collewet and Marchand 2011).
 

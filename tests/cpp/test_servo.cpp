@@ -244,7 +244,7 @@ TEST(Servo, RejectsBadModelsAndMeasurements) {
   EXPECT_EQ(servo.update(now).status, vs::ServoStatus::kOk);
 }
 
-// Issue 15: a run that stops at step 0 records zeros, not uninitialized features, so that two
+// A run that stops at step 0 records zeros, not uninitialized features, so that two
 // identical runs are identical.
 TEST(Servo, ARunEndingAtStepZeroRecordsZerosAndRepeats) {
   vs::SimulationSetup setup;

@@ -1,4 +1,4 @@
-"""Bad-input matrix over the whole public API of visualservo (issue 15, reliability 6).
+"""Bad-input matrix over the whole public API of visualservo.
 
 One table, ``ENTRIES``, lists every public function and class method with a valid value for
 each of its arguments. From each valid value the generators below derive bad and edge-case
@@ -441,7 +441,7 @@ ENTRIES += [
 
 
 # ---------------------------------------------------------------------------------------------
-# Issue 10/11 API: lines, ellipses, polar points, partitioned IBVS, point moments, 2 1/2 D,
+# Lines, ellipses, polar points, partitioned IBVS, point moments, 2 1/2 D,
 # photometric features, calibration files.
 # ---------------------------------------------------------------------------------------------
 LINES_O = np.vstack([vs.targets.square_lines(0.2), [[-0.1, -0.1, 0.05, 0.1, 0.1, -0.05]]])

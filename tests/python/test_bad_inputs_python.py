@@ -1,4 +1,4 @@
-"""Bad-input matrix over the Python-level public API outside ``_core`` (issue 15, reliability 6).
+"""Bad-input matrix over the Python-level public API outside ``_core``.
 
 The same promise and the same derived bad values as ``test_bad_inputs.py`` (whose machinery this
 module reuses): ``visualservo.imaging`` (render, Renderer, DotTarget, MarkerTarget, DotTracker,

@@ -62,7 +62,7 @@ def posit_solver():
     return vs.Posit(TETRA)
 
 
-# --- features-b: lines, ellipses, photometric (issue 11) ---
+# Lines, ellipses, photometric.
 LINES_O = vs.targets.square_lines(0.2)
 LINES_C, LINES_D = vs.transform_lines(T, LINES_O), vs.transform_lines(TD, LINES_O)
 RT_C, PLANES_C = vs.project_lines(LINES_C)
@@ -92,9 +92,6 @@ def photometric_features():
     f = vs.PhotometricFeatures(PCAM)
     f.set_desired(PLANE.render(PCAM, TD), vs.TexturedPlane.inverse_depth_plane(TD))
     return f
-
-
-# --- end features-b ---
 
 
 # (label, callable, valid keyword arguments, the array arguments among them)
@@ -328,7 +325,6 @@ CALLS = [
         vs.EyeInHand(T).joint_velocities,
         dict(robot=vs.Pa10Arm(), c_twist=V6),
     ),
-    # features-a (issue 11, items 1-3)
     *[
         (f"{cls.__name__}.{method}", getattr(make(cls), method), kwargs)
         for cls in (vs.PolarPointFeatures, vs.PartitionedIbvsFeatures, vs.PointMomentFeatures)
@@ -433,7 +429,7 @@ def test_positional_arguments_are_named_by_their_parameter():
 
 def test_the_loop_functions_take_their_arguments_like_any_binding():
     """inverse, compose, exp_twist, transform_points and Camera.project bypass pybind11's
-    dispatcher (bindings/fast_function.hpp, issue 14): positional or keyword arguments, any
+    dispatcher (bindings/fast_function.hpp): positional or keyword arguments, any
     byte order, and the call errors of a Python function, naming the argument."""
     np.testing.assert_array_equal(vs.compose(bTc=TD, aTb=T), vs.compose(T, TD))
     np.testing.assert_array_equal(vs.exp_twist(V6, dt=0.5), vs.exp_twist(twist=V6, dt=0.5))

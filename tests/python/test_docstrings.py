@@ -1,4 +1,4 @@
-"""One source for each docstring (issue 15): the C++ header comment is the description.
+"""One source for each docstring: the C++ header comment is the description.
 
 scripts/mkdoc.py turns the headers' `///` comments into bindings/docstrings.hpp; the bindings
 compose each Python docstring from that description and their own numpydoc sections. These

@@ -1,4 +1,4 @@
-"""The 'lines' and 'ellipses' schemes of simulate and Servo (issue 11, item 4)."""
+"""The 'lines' and 'ellipses' schemes of simulate and Servo."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Bindings of the line, ellipse and photometric features (issue 11, items 4-5)."""
+"""Bindings of the line, ellipse and photometric features."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Photometric servoing as a Servo scheme (issue 11): the measurement is the camera image (and
+"""Photometric servoing as a Servo scheme: the measurement is the camera image (and
 the textured plane's pose, whose depth enters L); the loop driven through ``vs.Servo`` is
 ``simulate_photometric``'s (Collewet and Marchand 2011, eq. 18 with mu = 0)."""
 

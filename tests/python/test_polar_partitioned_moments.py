@@ -1,4 +1,4 @@
-"""Polar image points, partitioned IBVS and discrete point moments (issue 11, items 1-3) from
+"""Polar image points, partitioned IBVS and discrete point moments from
 Python: interaction matrices against central finite differences of the measured features,
 the partitioned law against its explicit form, the 180-degree rotation, degenerate input."""
 

@@ -176,7 +176,7 @@ def test_posit_object_is_reusable_and_deterministic(random_pose):
 
 
 def test_posit_binding_reports_spurious_fixed_point_and_nearly_coplanar_kind():
-    # The example of issue 15: exact data, coplanar POSIT stops 1.3 px off; the status says so.
+    # Exact data, coplanar POSIT stops 1.3 px off; the status says so.
     cam = vs.Camera(500.0, 500.0, 320.0, 240.0, width=640, height=480)
     obj = np.array([[-0.1, 0.072, 0], [0, -0.08, 0], [0.041, -0.035, 0], [0, 0, 0]])
     cTo = vs.pose([0.045, 0.004, 0.447], [-0.05, 0.053, 0.046])

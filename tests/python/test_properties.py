@@ -1,4 +1,4 @@
-"""Property-based tests (hypothesis) of the library's numerical promises (issue 15).
+"""Property-based tests (hypothesis) of the library's numerical promises.
 
 Each property holds for every input of its domain, edge cases included (values near 1e300 and
 denormals): a finite result with the mathematical property, or a ValueError, never NaN or inf,

@@ -126,7 +126,7 @@ def _outputs_equal(a, b):
 @pytest.mark.parametrize("three_d", ["true", "estimated"])
 def test_every_form_of_a_measurement_and_of_t_gives_the_same_output(three_d):
     """update's common call (float64 arrays, positional, any strides) is read without the
-    general conversion (issue 14); every other form takes the general path: all agree bit for
+    general conversion; every other form takes the general path: all agree bit for
     bit."""
     camera = paper.monocular_camera()
     now = vs.transform_points(CTO, TETRA)
@@ -280,7 +280,7 @@ def test_simulate_accepts_objects_exposing_a_pose():
 
 
 def test_a_run_stopping_at_step_zero_is_repeatable():
-    """Issue 15: no uninitialized features in the history of a run that ends at step 0."""
+    """No uninitialized features in the history of a run that ends at step 0."""
     camera = paper.monocular_camera()
     cTo = vs.pose([0.3, 0, 0.5], [0, 0, 0])
     a = vs.simulate("ibvs", TETRA, cTo, CDTO, camera=camera)
@@ -419,7 +419,7 @@ def _all_finite(r):
     ],
 )
 def test_numerical_trouble_ends_the_run_with_a_status_never_a_non_finite_value(kwargs):
-    """Issue 15: an enormous gain, noise amplitude or a denormal quantization step."""
+    """An enormous gain, noise amplitude or a denormal quantization step."""
     r = vs.simulate("ibvs", TETRA, CTO, CDTO, camera=paper.monocular_camera(), **kwargs)
     # A denormal quantization step leaves the pixels as they are (quantize), so that run
     # converges; the others end with a failure status.
@@ -441,7 +441,7 @@ def test_servo_update_with_overflowing_measurements_is_a_status():
 
 
 def test_a_huge_history_is_refused_up_front_with_its_size():
-    """Issue 15: 1000 points over 1e7 steps would need ~480 GB: ValueError, not MemoryError."""
+    """1000 points over 1e7 steps would need ~480 GB: ValueError, not MemoryError."""
     cloud = np.random.default_rng(0).uniform(-0.05, 0.05, (1000, 3))
     with pytest.raises(ValueError, match=r"max_time: .* GB"):
         vs.simulate("ibvs", cloud, CTO, CDTO, camera=paper.monocular_camera(), max_time=4e5)

@@ -47,7 +47,7 @@ namespace {
 
 // max |L(i, j)| if every entry of L is finite, else +inf (NaN included). One pass over the
 // columns, two lanes at a time, in place of all_finite(L) and L.cwiseAbs().maxCoeff() (two
-// passes; speed-core, issue 14: the two were 7 % of a 4-point IBVS iteration, perf). The
+// passes; the two were 7 % of a 4-point IBVS iteration, perf). The
 // maximum is exact whatever the order, so the value is that of maxCoeff.
 double finite_largest_magnitude(const Eigen::Ref<const InteractionMatrix>& L) {
   const Eigen::Index m = L.rows();
@@ -128,7 +128,7 @@ namespace {
 // order k = 0, 1, ..., m - 1 from 0 (the arithmetic of a plain dot product, so the same bits as
 // before), but a row k of L at a time into 12 accumulators of two entries each (SSE2), the
 // upper triangle in pairs (i, j), (i, j + 1): 12 independent chains instead of 21 dot products
-// with a horizontal step per pair of terms (speed-core, issue 14: this product was a sixth of a
+// with a horizontal step per pair of terms (this product was a sixth of a
 // 4-point IBVS iteration, perf).
 void normal_matrix(const Eigen::Ref<const InteractionMatrix>& L, Matrix6d& N) {
   const Eigen::Index m = L.rows();

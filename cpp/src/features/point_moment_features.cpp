@@ -207,7 +207,7 @@ void PointMomentFeatures::compute_as(const Eigen::Ref<const Points2>& pixels,
   const Complex inv_o(o.real() * inv_norm_o, -o.imag() * inv_norm_o);  // 1 / o
   const double inv_a = 1.0 / a, c20_n = inv_n * c1, s20_n = inv_n * s1;
   // Per-point factors by products with reciprocals formed once (a division per point and
-  // coefficient was a third of an update's time: issue 11's speed goal).
+  // coefficient was a third of an update's time).
   const double dan_da = -0.5 * an * inv_a, an_n = an * inv_n;
   const double inv_a2 = inv_a * inv_a, inv_a3 = inv_a2 * inv_a;
   const double k_I1 = 2.0 * I1 * inv_a3, k_I2 = 3.0 * I2 * inv_a3 * inv_a;

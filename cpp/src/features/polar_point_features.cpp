@@ -51,7 +51,7 @@ void PolarPointFeatures::polar_of(const Eigen::Ref<const Points2>& pixels, Eigen
     const double rho = std::sqrt(x * x + y * y);
     if (!(rho >= minimum_radius())) fail_at_principal_point(name, i, rho);
     // One division per point, 1 / rho, for cos, sin and L's second row (three divisions cost
-    // a tenth of the control path: issue 11's speed goal; results move by rounding only).
+    // a tenth of the control path; results move by rounding only).
     const double ir = 1.0 / rho;
     s(2 * i) = rho;
     s(2 * i + 1) = std::atan2(y, x);
@@ -107,7 +107,7 @@ void PolarPointFeatures::update(const Eigen::Ref<const Points2>& pixels,
   // theta_i*)), from the cosines and sines of both angles (docs/conventions.md: a feature error
   // is a difference on the circle, not of the wrapped values). When every difference d_i is
   // within pi / 2 of zero, so is their circular mean, and each d_i is within pi of it: e_i =
-  // d_i, without the mean (an atan2 a tenth of the update: issue 11's speed goal).
+  // d_i, without the mean (an atan2 a tenth of the update).
   // finish_update left the differences d_i = theta_i - theta_i* in e.
   bool near_zero = true;
   for (Eigen::Index i = 0; i < n; ++i)

@@ -17,7 +17,7 @@ Pose pose(const Eigen::Vector3d& translation, const Eigen::Vector3d& theta_u) {
 Pose inverse(const Pose& aTb) {
   // R^t in a 3 x 3 of its own, not read back from the 4 x 4 result just written (single
   // stores read back as pairs stalled on store forwarding: 5 % of a simulated iteration, perf;
-  // speed-core, issue 14). The same products and sums.
+  // The same products and sums.
   const Eigen::Matrix3d Rt = aTb.linear().transpose();
   Pose bTa;
   bTa.linear() = Rt;
@@ -35,7 +35,7 @@ Pose pose_from_matrix(const Eigen::Matrix4d& aTb, const std::string& name) {
     fail_argument(name, "is not a homogeneous pose: its last row must be (0, 0, 0, 1)");
   }
   // The checked name is composed only on failure: its heap allocation was a fifth of the cost
-  // of a pose argument from Python (issue 14); is_rotation(R, 1e-6) accepts exactly what
+  // of a pose argument from Python; is_rotation(R, 1e-6) accepts exactly what
   // require_rotation accepts once R is finite.
   const Eigen::Matrix3d R = aTb.topLeftCorner<3, 3>();
   if (!is_rotation(R, 1e-6)) require_rotation(R, name + " (rotation block)");

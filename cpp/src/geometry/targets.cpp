@@ -38,7 +38,7 @@ namespace {
 // p_a = R p_o + t written out with the sums of Eigen 3.4's small product points_o R^t then
 // += t, so the same bits: x and y as one packet, ((R(j,0) x + R(j,1) y) + R(j,2) z), z by its
 // unrolled reduction, R(2,0) x + (R(2,1) y + R(2,2) z); without the product's dynamic-size
-// set-up (speed-core, issue 14). `points_a` has the rows of `points_o`.
+// set-up. `points_a` has the rows of `points_o`.
 template <typename Out>
 void transform_rows(const Pose& aTo, const Eigen::Ref<const Points3>& points_o, Out& points_a) {
   const Eigen::Matrix3d R = aTo.linear();

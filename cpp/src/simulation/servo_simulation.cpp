@@ -586,7 +586,7 @@ SimulationResult simulate(const SimulationSetup& setup, const SimulationOptions&
   ServoSimulation simulation(setup, options);
   simulation.run();
   // Moved, not copied: a copy of a 500-sample history (~250 kB, 13 allocations) was a sixth
-  // of a 500-iteration run with history (speed-core, issue 14).
+  // of a 500-iteration run with history.
   return simulation.take_result();
 }
 
@@ -667,7 +667,7 @@ SimulationBatch::SimulationBatch(std::size_t count, int threads) : state_(new St
       std::min<std::size_t>(count, threads == 0 ? hardware : static_cast<unsigned>(threads));
   // workers - 1 pool threads: the calling thread is the last worker once it has added every
   // task (finish), so that no more threads are runnable than `threads`, also while the tasks
-  // are added (three runnable threads on two cores cost the runs context switches; issue 14).
+  // are added (three runnable threads on two cores cost the runs context switches).
   if (workers > 1) {
     b.pool.reserve(workers - 1);
     try {
@@ -726,7 +726,7 @@ std::vector<SimulationResult> simulate_many(const std::vector<SimulationSetup>& 
   }
   // Each task is validated by its own run (ServoSimulation's constructor), on the worker
   // threads: validating every task first on the calling thread made a serial part of ~2 us per
-  // task (transform, projection and history-size checks; speed-sim, issue 14). A failure stops
+  // task (transform, projection and history-size checks). A failure stops
   // the workers from taking new tasks; tasks are taken in index order, so every task before the
   // failed one has started, and the exception of the lowest failed index is rethrown, the one
   // a validation in order would have raised. The copies into the batch are made while the

@@ -14,7 +14,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="visualservo", description=__doc__)
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    demo = commands.add_parser("demo", help="project the paper's tasks; write figures and numbers")
+    demo = commands.add_parser(
+        "demo", help="a servo run as a GIF (camera view and path), and the paper's tasks"
+    )
     demo.add_argument("--out", default="figures", help="output folder (default: figures)")
     demo.add_argument("--seed", type=int, default=0, help="pixel-noise seed")
     benchmark = commands.add_parser(
@@ -85,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
 
         summary = demo_module.run(args.out, seed=args.seed)
         print(json.dumps(summary, indent=2))
-        print(f"wrote {args.out}/demo.png and {args.out}/demo.json")
+        print(f"wrote {args.out}/servo_run.gif, {args.out}/demo.png and {args.out}/demo.json")
     elif args.command == "benchmark":
         from . import tasks
 

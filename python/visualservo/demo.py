@@ -1,8 +1,11 @@
-"""A short, real demonstration of the foundation: the paper's servo tasks as the cameras see them.
+"""A short demonstration: a servo run, and the paper's tasks as the cameras see them.
 
-It projects the paper's targets from the initial and desired camera poses of Tables 1 and 2,
-and the stereo target through the rig of Section 4.2 with its noise and 200 x 200 quantization,
-triangulates the stereo points back and reports the reconstruction error.
+It runs image-based visual servoing on the paper's Table 1 task (the tetrahedron, the gantry's
+camera free-flying) and writes it as an animated GIF: the camera's view, rendered, with the
+current and desired image points, beside the camera's path. It also projects the paper's targets
+from the initial and desired camera poses of Tables 1 and 2, and the stereo target through the
+rig of Section 4.2 with its noise and 200 x 200 quantization, triangulates the stereo points back
+and reports the reconstruction error.
 """
 
 from __future__ import annotations
@@ -13,8 +16,9 @@ from pathlib import Path
 import numpy as np
 
 from . import _core as core
-from . import paper, targets
+from . import paper, plotting, targets
 from ._extras import require
+from ._simulate import simulate
 
 
 def _image_axes(ax, camera, title):
@@ -27,8 +31,48 @@ def _image_axes(ax, camera, title):
     ax.plot([0, camera.width, camera.width, 0, 0], [0, 0, camera.height, camera.height, 0], "k-")
 
 
+def servo_run(out_dir: str | Path, frames: int = 40) -> dict:
+    """Run IBVS on the paper's Table 1 task and write it as ``servo_run.gif`` into `out_dir`.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder (created).
+    frames : int
+        Frames of the GIF (samples of the run, evenly spaced, first and last included).
+
+    Returns
+    -------
+    dict
+        The run's ``status``, ``iterations``, ``time_s``, ``path_ratio`` and the largest pixel
+        error at the end, ``final_pixel_error_px``.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    camera = paper.monocular_camera()
+    tetra = targets.tetrahedron(paper.TETRAHEDRON_EDGE_M)
+    cTo = core.inverse(paper.TABLE1_INITIAL_oTc)
+    cdTo = core.inverse(paper.TABLE1_DESIRED_oTc)
+    result = simulate("ibvs", tetra, cTo, cdTo, camera=camera, gain=0.5, dt=0.04)
+    desired = camera.project(core.transform_points(cdTo, tetra))
+    matplotlib = require("matplotlib")
+    matplotlib.use("Agg")
+    plt = require("matplotlib.pyplot")
+    plotting.animate(
+        result, tetra, camera, cdTo=cdTo, path=out / "servo_run.gif", max_frames=frames
+    )
+    plt.close(plt.gcf())  # the animation's figure, current once drawn
+    return {
+        "status": result.status,
+        "iterations": int(result.iterations),
+        "time_s": round(float(result.iterations) * 0.04, 2),
+        "path_ratio": round(float(result.path_ratio), 3),
+        "final_pixel_error_px": float(np.abs(result.pixels[-1] - desired).max()),
+    }
+
+
 def run(out_dir: str | Path, seed: int = 0) -> dict:
-    """Write ``demo.png`` and ``demo.json`` into `out_dir`; return the figures' numbers.
+    """Write ``servo_run.gif``, ``demo.png`` and ``demo.json`` into `out_dir`; return the numbers.
 
     Parameters
     ----------
@@ -46,7 +90,7 @@ def run(out_dir: str | Path, seed: int = 0) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     camera = paper.monocular_camera()
     tetra = targets.tetrahedron(paper.TETRAHEDRON_EDGE_M)
-    summary: dict = {}
+    summary: dict = {"servo_run": servo_run(out)}
     fig, axes = plt.subplots(2, 2, figsize=(10, 8))
     for ax, name, initial, desired in (
         (axes[0, 0], "table1", paper.TABLE1_INITIAL_oTc, paper.TABLE1_DESIRED_oTc),

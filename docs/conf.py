@@ -3,7 +3,22 @@
 Build: pip install ".[docs]" && python -m sphinx -W --keep-going -b html docs docs/_build/html
 """
 
+import importlib.util
+import sys
+from pathlib import Path
+
 import visualservo
+
+# The C++ API page, generated at every build from the headers' comments (scripts/mkdoc.py),
+# so that it cannot fall behind them (git-ignored).
+_here = Path(__file__).resolve().parent
+_spec = importlib.util.spec_from_file_location("mkdoc", _here.parent / "scripts" / "mkdoc.py")
+_mkdoc = importlib.util.module_from_spec(_spec)
+sys.modules["mkdoc"] = _mkdoc  # dataclasses look their module up there
+_spec.loader.exec_module(_mkdoc)
+_cpp_api = _mkdoc.render_cpp_api(_mkdoc.read_all())
+if not (_here / "cpp_api.rst").is_file() or (_here / "cpp_api.rst").read_text() != _cpp_api:
+    (_here / "cpp_api.rst").write_text(_cpp_api)
 
 project = "visualservo"
 author = "visualservo developers"

@@ -818,7 +818,7 @@ def write_report(rows: list[dict], out_dir) -> list[str]:
     lines = [
         "# Classic visual-servoing problems: scoreboard",
         "",
-        "Every scheme on every task of `visualservo.benchmarks` (tasks of Chaumette 1998, Gans,",
+        "Every scheme on every task of `visualservo.tasks` (tasks of Chaumette 1998, Gans,",
         "Hutchinson and Corke 2003, and the reproduced paper's Tables 1 and 2; the docstrings say",
         "which values are the papers' and which are ours), free-flying and on the robots, no",
         "noise, true 3D data. ![scoreboard](scoreboard.png)",

@@ -153,7 +153,7 @@ def _report(
         "in sections 1 to 4; section 5 measures how far each experiment tolerates "
         "calibration errors (the abstract's 'camera calibration is assumed, at least "
         "coarsely', and section 3.5). Defaults for what the paper "
-        "does not give (documented in `visualservo.experiments`): "
+        "does not give (documented in `visualservo.paper.experiments`): "
         + _defaults_text(setting)
         + _pose_noise_text(setting)
         + ".",
@@ -406,7 +406,7 @@ def _report(
         lo, hi = search["pbvs_lost_interval"]
         clo, chi = search["fov_cases_interval"]
         lines += [
-            "**How often PBVS loses the target: a seeded search** (`visualservo.experiments."
+            "**How often PBVS loses the target: a seeded search** (`visualservo.paper.experiments."
             f"fov_search`, seed {search['seed']}). {search['count']} random tasks of the "
             "supplementary kind were drawn (the camera "
             f"{search['start_distance_m']:g} m in front of the target at the start; at the goal "

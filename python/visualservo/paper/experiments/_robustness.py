@@ -5,7 +5,7 @@ found generally satisfactory and robust in the presence of camera and hand-eye c
 errors", and section 3.5 that the pose law is stable when L^-1 L > 0, "surely met ... in the
 absence of calibration errors". This module measures how far that holds: the three experiments
 of Section 4 (Table 1 on the gantry, Table 2 on the gantry, the stereo motion on the PA-10, each
-with the setups of `visualservo.experiments`: POSIT or the rig for the 3D data, noise,
+with the setups of `visualservo.paper.experiments`: POSIT or the rig for the 3D data, noise,
 quantization, rates) under the errors of `visualservo.campaign` (focal length, principal point,
 hand-eye rotation and translation, pixel noise, stereo baseline, target model, unmodelled radial
 distortion), N seeds per cell
@@ -116,7 +116,7 @@ def campaigns(seeds: int = 100, quick: bool = False) -> dict:
     stereo_task = tasks.BenchmarkTask(
         name="stereo_motion",
         source="Cervera et al. 2003, section 4.2 (rig, noise, motion size); motion as in "
-        "visualservo.experiments",
+        "visualservo.paper.experiments",
         description="the stereo experiment's motion on the PA-10",
         target=np.asarray(targets.square(paper.STEREO_SQUARE_SIDE_M, center=True)),
         cTo=np.asarray(motion["cTo"]),

@@ -18,6 +18,26 @@ option(VISUALSERVO_BUILD_PYTHON "Build the pybind11 module visualservo._core" ON
 option(VISUALSERVO_BUILD_TESTS "Build the GoogleTest suite" ${_vs_default_tests})
 option(VISUALSERVO_BUILD_BENCHMARKS "Build benchmarks/ (never installed)" ${_vs_default_tests})
 option(VISUALSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Build speed (a first `pip install .` compiles everything). Precompiled headers: Eigen and the
+# standard library for the core, pybind11 as well for the module; off by default under ccache,
+# which does not cache units that use a precompiled header unless told to be sloppy about them.
+# Unity builds: a few units that share their Eigen and pybind11 instantiations instead of one
+# per source; on by default for pip (a one-off build), off for development builds, where a
+# change would recompile its whole batch.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_vs_default_pch OFF)
+else()
+  set(_vs_default_pch ON)
+endif()
+option(VISUALSERVO_PRECOMPILE_HEADERS "Precompile Eigen, pybind11 and standard headers"
+       ${_vs_default_pch})
+if(SKBUILD)
+  set(_vs_default_unity ON)
+else()
+  set(_vs_default_unity OFF)
+endif()
+option(VISUALSERVO_UNITY_BUILD "Compile the core and the bindings as unity batches"
+       ${_vs_default_unity})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -66,6 +86,18 @@ target_link_libraries(visualservo PUBLIC Threads::Threads)
 
 set(VISUALSERVO_WARNINGS -Wall -Wextra)
 target_compile_options(visualservo PRIVATE ${VISUALSERVO_WARNINGS})
+# The headers nearly every unit of the core parses (Eigen's dense modules, the standard ones).
+set(VISUALSERVO_PCH_HEADERS
+  <Eigen/Cholesky> <Eigen/Core> <Eigen/Eigenvalues> <Eigen/Geometry> <Eigen/LU> <Eigen/SVD>
+  <algorithm> <cmath> <limits> <memory> <optional> <sstream> <string> <utility> <vector>)
+if(VISUALSERVO_PRECOMPILE_HEADERS)
+  target_precompile_headers(visualservo PRIVATE ${VISUALSERVO_PCH_HEADERS})
+endif()
+if(VISUALSERVO_UNITY_BUILD)
+  # Batches of about 8 sources: few enough to share the instantiations, enough to keep both
+  # cores busy.
+  set_target_properties(visualservo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 if(VISUALSERVO_SANITIZE)
   set(_vs_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(visualservo PUBLIC ${_vs_san})
@@ -91,9 +123,23 @@ if(VISUALSERVO_BUILD_PYTHON)
     visualservo_stage_includes(pybind11::pybind11_headers pybind11 "${pybind11_VERSION}")
   endif()
   file(GLOB VISUALSERVO_BINDINGS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/bindings/*.cpp")
+  # No link-time optimisation: pybind11 turns it on for Release, where it costs about 40 s of
+  # a first build for the bindings' glue and nothing measurable in the loop (the core library
+  # is never compiled for it). Set CMAKE_INTERPROCEDURAL_OPTIMIZATION=ON to have it back.
+  if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+  endif()
   pybind11_add_module(_core ${VISUALSERVO_BINDINGS})
   target_link_libraries(_core PRIVATE visualservo)
   target_compile_options(_core PRIVATE ${VISUALSERVO_WARNINGS})
+  if(VISUALSERVO_PRECOMPILE_HEADERS)
+    # pybind11 first: Python.h must come before the standard headers.
+    target_precompile_headers(_core PRIVATE <pybind11/pybind11.h> <pybind11/eigen.h>
+                              <pybind11/numpy.h> <pybind11/stl.h> ${VISUALSERVO_PCH_HEADERS})
+  endif()
+  if(VISUALSERVO_UNITY_BUILD)
+    set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
+  endif()
   # visualservo.__version__, generated from the VERSION file next to the module.
   set(_vs_version_py "${PROJECT_BINARY_DIR}/python/visualservo/_version.py")
   file(CONFIGURE OUTPUT "${_vs_version_py}"

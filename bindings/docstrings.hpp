@@ -620,7 +620,7 @@ weighs the poorly measured depth correctly. Throws ValueError for bad input
 (mismatched counts, non-finite values, disparity <= 0, collinear model).)doc";
 
 // cpp/include/visualservo/features/angle_error.hpp
-inline constexpr char wrap_angle[] = R"doc(The angle a wrapped into (-period / 2, period / 2] (period 2 pi for directed angles, pi for
+inline constexpr char wrap_angle_period[] = R"doc(The angle a wrapped into (-period / 2, period / 2] (period 2 pi for directed angles, pi for
 axis orientations such as the moment orientation alpha). No validation (hot path).)doc";
 
 // cpp/include/visualservo/features/choice_feature_base.hpp
@@ -1266,7 +1266,7 @@ inline constexpr char try_project_lines[] = R"doc(All the lines (n, 6) of the ca
 size differs): rho_theta (n, 2), planes (n, 4). False if one line fails (see above).)doc";
 inline constexpr char require_projectable_lines[] = R"doc(Throws ValueError naming `name` unless every line (n, 6) of the camera frame
 projects (see try_project_line), saying which line fails and why.)doc";
-inline constexpr char wrap_angle_2[] = R"doc(theta wrapped to (-pi, pi].)doc";
+inline constexpr char wrap_angle[] = R"doc(theta wrapped to (-pi, pi].)doc";
 
 // cpp/include/visualservo/geometry/pose.hpp
 inline constexpr char pose[] = R"doc(The pose with translation `translation` (metres) and rotation R(`theta_u`) (radians).)doc";

@@ -88,7 +88,7 @@ TEST(PointMomentFeatures, ValuesFromTheMoments) {
     EXPECT_LT((f.value().head(5) - s).cwiseAbs().maxCoeff(), 1e-12) << trial;
     // alpha: the principal axis, on the branch (alpha or alpha + pi) of the full turn.
     const double alpha = 0.5 * std::atan2(2 * mu(xy, 1, 1), mu(xy, 2, 0) - mu(xy, 0, 2));
-    EXPECT_NEAR(vs::wrap_angle(f.value()(5) - alpha, M_PI), 0.0, 1e-12) << trial;
+    EXPECT_NEAR(vs::wrap_angle_period(f.value()(5) - alpha, M_PI), 0.0, 1e-12) << trial;
     EXPECT_NEAR(f.desired()(2), zd, 1e-12);  // a_n* = Z*
     EXPECT_LE(std::abs(f.error()(5)), 0.5 * f.alpha_period());
   }
@@ -121,7 +121,7 @@ TEST(PointMomentFeatures, SymmetricValuesFromTheMoments) {
                                                                           : 4;
         const C o = h == 2 ? c20 : h == 3 ? c30 : c40;
         const double alpha = f.value()(5);
-        EXPECT_NEAR(vs::wrap_angle(alpha - std::arg(o) / h, 2 * M_PI / h), 0.0, 1e-12);
+        EXPECT_NEAR(vs::wrap_angle_period(alpha - std::arg(o) / h, 2 * M_PI / h), 0.0, 1e-12);
         EXPECT_NEAR(f.alpha_period(), f.full_turn() ? 2 * M_PI : 2 * M_PI / h, 1e-15);
         const C c21(mu(xy, 3, 0) + mu(xy, 1, 2), mu(xy, 2, 1) + mu(xy, 0, 3));
         const C w = h == 3 ? c21 : c30;

@@ -277,7 +277,7 @@ def test_table2_origin_image_path_ibvs_straighter_than_pose_fp():
 
 
 def test_border_figure_has_legend_units_views_and_failed_runs_apart(monkeypatch, tmp_path):
-    from visualservo.paper.experiments import _border, _figures
+    from visualservo.paper.experiments import _border
 
     captured = {}
 
@@ -285,7 +285,7 @@ def test_border_figure_has_legend_units_views_and_failed_runs_apart(monkeypatch,
         captured["fig"] = fig
         return [f"{name}.png"]
 
-    monkeypatch.setattr(_figures, "_save", keep)
+    monkeypatch.setattr(_border, "_save", keep)  # _border imports it from _figures
     rows = _border.border_sweep("focal_px", [500.0, 1400.0], seeds=(1,), schemes=("ibvs", "pbvs"))
     _border.figure_border({"focal_px": rows}, tmp_path, "border")
     ax = captured["fig"].axes[0]

@@ -166,7 +166,7 @@ void PartitionedIbvsFeatures::update(const Eigen::Ref<const Points2>& pixels,
   require_pixels_and_depths(pixels, depths, n_);
   update_value("pixels, depths", [&] { compute(pixels, depths, s_, L_, area_, &A_); });  // and A
   const Eigen::Index n2 = 2 * n_;
-  e_(n2) = wrap_angle(e_(n2));
+  e_(n2) = wrap_angle_period(e_(n2));
   // The partitioned law as v = -lambda A^+ b (see the header). The columns v_z and omega_z of
   // A's top rows stay zero from set_desired.
   const double x_vz = gain_vz_ * e_(n2 + 1), x_wz = gain_wz_ * e_(n2);

@@ -172,7 +172,7 @@ void PointMomentFeatures::compute_as(const Eigen::Ref<const Points2>& pixels,
       if (mul(q, kBranchTurn[h][j]).real() > mul(q, kBranchTurn[h][best]).real()) best = j;
     }
     if (best != 0) {
-      alpha = wrap_angle(alpha + kTwoPi * best * inv_h);
+      alpha = wrap_angle_period(alpha + kTwoPi * best * inv_h);
       turn = mul(turn, kBranchTurn[h][best]);
     }
   }
@@ -354,7 +354,7 @@ void PointMomentFeatures::update(const Eigen::Ref<const Points2>& pixels,
   require_desired("update");
   require_pixels_and_depths(pixels, depths, n_);
   update_value("pixels, depths", [&] { compute(pixels, depths, s_, L_); });
-  e_(5) = wrap_angle(e_(5), alpha_period());  // alpha is defined modulo its period
+  e_(5) = wrap_angle_period(e_(5), alpha_period());  // alpha is defined modulo its period
 }
 
 void PointMomentFeatures::update_with_plane(const Eigen::Ref<const Points2>& pixels,
@@ -373,7 +373,7 @@ void PointMomentFeatures::update_with_plane(const Eigen::Ref<const Points2>& pix
     depths_ws_(k) = 1.0 / inverse_depth;
   }
   update_value("pixels, plane", [&] { compute(pixels, depths_ws_, s_, L_); });
-  e_(5) = wrap_angle(e_(5), alpha_period());
+  e_(5) = wrap_angle_period(e_(5), alpha_period());
 }
 
 void PointMomentFeatures::update_from_points(const Eigen::Ref<const Points3>& points_c) {

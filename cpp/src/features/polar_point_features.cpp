@@ -119,7 +119,8 @@ void PolarPointFeatures::update(const Eigen::Ref<const Points2>& pixels,
     s += cos_sin_(i, 1) * cos_sin_star_(i, 0) - cos_sin_(i, 0) * cos_sin_star_(i, 1);
   }
   const double mean = std::atan2(s, c);
-  for (Eigen::Index i = 0; i < n; ++i) e_(2 * i + 1) = mean + wrap_angle(e_(2 * i + 1) - mean);
+  for (Eigen::Index i = 0; i < n; ++i)
+    e_(2 * i + 1) = mean + wrap_angle_period(e_(2 * i + 1) - mean);
 }
 
 void PolarPointFeatures::update_from_points(const Eigen::Ref<const Points3>& points_c) {

@@ -11,7 +11,7 @@
 namespace visualservo {
 namespace {
 
-const Pose& validated(const Pose& bTe) {
+const Pose& validated_bTe(const Pose& bTe) {
   require_finite(bTe.matrix(), "bTe");
   require_rotation(bTe.linear(), "bTe (rotation block)");
   return bTe;
@@ -26,7 +26,7 @@ JointLimits free_flying_limits(const JointVector& velocity_limits) {
 }  // namespace
 
 FreeFlyingCamera::FreeFlyingCamera(const Pose& bTe, const JointVector& velocity_limits)
-    : Robot(free_flying_limits(velocity_limits), pose_vector(validated(bTe))), bTe_(bTe) {}
+    : Robot(free_flying_limits(velocity_limits), pose_vector(validated_bTe(bTe))), bTe_(bTe) {}
 
 std::string FreeFlyingCamera::repr() const {
   std::ostringstream os;
@@ -39,7 +39,7 @@ std::string FreeFlyingCamera::repr() const {
 }
 
 void FreeFlyingCamera::set_bTe(const Pose& bTe) {
-  bTe_ = validated(bTe);
+  bTe_ = validated_bTe(bTe);
   q_ = pose_vector(bTe_);
 }
 
@@ -92,7 +92,7 @@ InverseKinematicsResult FreeFlyingCamera::solve_inverse_kinematics(const Pose& b
                                                                    const JointVector& q_start,
                                                                    double tolerance,
                                                                    int max_iterations) const {
-  validated(bTe_target);
+  validated_bTe(bTe_target);
   require_finite_q(q_start, "q_start");
   require_positive(tolerance, "tolerance");
   if (max_iterations < 1) fail_argument("max_iterations", "must be >= 1");

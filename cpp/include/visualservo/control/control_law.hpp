@@ -2,11 +2,11 @@
 /// The task-function control law v = -lambda L^+ (s - s*), eqs. (36)/(44), with a robust
 /// pseudo-inverse, an optional twist saturation and the camera-to-end-effector twist.
 
-#include <Eigen/LU>
 #include <string>
 
 #include "visualservo/control/adaptive_gain.hpp"
 #include "visualservo/control/pseudo_inverse.hpp"
+#include "visualservo/core/decompositions.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"

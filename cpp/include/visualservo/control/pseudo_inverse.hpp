@@ -3,8 +3,8 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
+#include "visualservo/core/decompositions.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"
 

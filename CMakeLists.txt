@@ -21,9 +21,9 @@ option(VISUALSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 # Build speed (a first `pip install .` compiles everything). Precompiled headers: Eigen and the
 # standard library for the core, pybind11 as well for the module; off by default under ccache,
 # which does not cache units that use a precompiled header unless told to be sloppy about them.
-# Unity builds: a few units that share their Eigen and pybind11 instantiations instead of one
-# per source; on by default for pip (a one-off build), off for development builds, where a
-# change would recompile its whole batch.
+# Unity builds of the core library: a few units that share their Eigen instantiations instead
+# of one per source; on by default for pip (a one-off build), off for development builds, where
+# a change would recompile its whole batch.
 if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
   set(_vs_default_pch OFF)
 else()
@@ -36,7 +36,7 @@ if(SKBUILD)
 else()
   set(_vs_default_unity OFF)
 endif()
-option(VISUALSERVO_UNITY_BUILD "Compile the core and the bindings as unity batches"
+option(VISUALSERVO_UNITY_BUILD "Compile the core library as unity batches"
        ${_vs_default_unity})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -123,12 +123,6 @@ if(VISUALSERVO_BUILD_PYTHON)
     visualservo_stage_includes(pybind11::pybind11_headers pybind11 "${pybind11_VERSION}")
   endif()
   file(GLOB VISUALSERVO_BINDINGS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/bindings/*.cpp")
-  # No link-time optimisation: pybind11 turns it on for Release, where it costs about 40 s of
-  # a first build for the bindings' glue and nothing measurable in the loop (the core library
-  # is never compiled for it). Set CMAKE_INTERPROCEDURAL_OPTIMIZATION=ON to have it back.
-  if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
-    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-  endif()
   pybind11_add_module(_core ${VISUALSERVO_BINDINGS})
   target_link_libraries(_core PRIVATE visualservo)
   target_compile_options(_core PRIVATE ${VISUALSERVO_WARNINGS})
@@ -137,9 +131,9 @@ if(VISUALSERVO_BUILD_PYTHON)
     target_precompile_headers(_core PRIVATE <pybind11/pybind11.h> <pybind11/eigen.h>
                               <pybind11/numpy.h> <pybind11/stl.h> ${VISUALSERVO_PCH_HEADERS})
   endif()
-  if(VISUALSERVO_UNITY_BUILD)
-    set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
-  endif()
+  # The bindings stay one unit per area, with pybind11's link-time optimisation: in three unity
+  # batches without it they cost nearly as much CPU (121 against 138 s of a first build) and the
+  # Python loop of many small binding calls could not be shown to keep its speed.
   # visualservo.__version__, generated from the VERSION file next to the module.
   set(_vs_version_py "${PROJECT_BINARY_DIR}/python/visualservo/_version.py")
   file(CONFIGURE OUTPUT "${_vs_version_py}"

@@ -21,21 +21,11 @@ option(VISUALSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 # Build speed (a first `pip install .` compiles everything). Precompiled headers: Eigen and the
 # standard library for the core, pybind11 as well for the module; off by default under ccache,
 # which does not cache units that use a precompiled header unless told to be sloppy about them.
-# Unity builds of the core library: a few units that share their Eigen instantiations instead
-# of one per source; on by default for pip (a one-off build), off for development builds, where
-# a change would recompile its whole batch.
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  set(_vs_default_pch OFF)
-else()
-  set(_vs_default_pch ON)
-endif()
-option(VISUALSERVO_PRECOMPILE_HEADERS "Precompile Eigen, pybind11 and standard headers"
-       ${_vs_default_pch})
-if(SKBUILD)
-  set(_vs_default_unity ON)
-else()
-  set(_vs_default_unity OFF)
-endif()
+# Unity builds of the core library: a few units that share their Eigen instantiations (189
+# instead of 218 CPU-s of a first build), off by default because GCC then inlines differently and
+# the simulated loop ran 3-6 % slower; CI's C++ builds use them (faster, and the sources stay
+# unity-clean).
+set(_vs_default_unity OFF)
 option(VISUALSERVO_UNITY_BUILD "Compile the core library as unity batches"
        ${_vs_default_unity})
 

@@ -25,6 +25,13 @@ option(VISUALSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 # instead of 218 CPU-s of a first build), off by default because GCC then inlines differently and
 # the simulated loop ran 3-6 % slower; CI's C++ builds use them (faster, and the sources stay
 # unity-clean).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_vs_default_pch OFF)
+else()
+  set(_vs_default_pch ON)
+endif()
+option(VISUALSERVO_PRECOMPILE_HEADERS "Precompile Eigen, pybind11 and standard headers"
+       ${_vs_default_pch})
 set(_vs_default_unity OFF)
 option(VISUALSERVO_UNITY_BUILD "Compile the core library as unity batches"
        ${_vs_default_unity})

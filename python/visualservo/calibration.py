@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ._core import Camera
+from ._extras import require
 
 __all__ = ["read_camera", "write_camera"]
 
@@ -35,7 +36,7 @@ _FISHEYE_MODELS = ("equidistant", "fisheye")
 
 
 def _cv2():
-    import cv2
+    cv2 = require("cv2")
 
     return cv2
 

@@ -15,7 +15,7 @@ A campaign is a spec (a dict, or a TOML file: see ``examples/campaign.toml``)::
 
     [tasks.near_table1]    # a random task generator ...
     kind = "random"
-    around = "table1"      # ... around the desired pose of a visualservo.benchmarks task
+    around = "table1"      # ... around the desired pose of a visualservo.tasks task
     angle_deg = [5.0, 40.0]
     distance_m = [0.02, 0.2]
     [tasks.table1]         # ... or a named task
@@ -75,8 +75,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _checks, benchmarks
+from . import _checks
 from . import _core as core
+from . import tasks as _tasks
+from ._extras import require
 from ._statuses import status_counts, status_text, wilson_interval
 
 __all__ = [
@@ -369,7 +371,7 @@ def _range(where, key, value, minimum=0.0):
 class _Task:
     name: str
     kind: str
-    base: benchmarks.BenchmarkTask
+    base: _tasks.BenchmarkTask
     robot: str
     angle_deg: tuple = (0.0, 0.0)
     distance_m: tuple = (0.0, 0.0)
@@ -397,7 +399,7 @@ class Campaign:
         That file.
     extra_tasks : dict, optional
         {name: BenchmarkTask} that ``benchmark`` / ``around`` may name besides
-        `visualservo.benchmarks.TASKS` (threads backend only: a Dask worker rebuilds the
+        `visualservo.tasks.TASKS` (threads backend only: a Dask worker rebuilds the
         campaign from the plain spec).
 
     Raises
@@ -440,7 +442,7 @@ class Campaign:
             where.fail("campaign.schemes", "must be a non-empty list of scheme names")
         for s in schemes:
             try:
-                benchmarks.parse_scheme(s)
+                _tasks.parse_scheme(s)
             except (ValueError, TypeError) as error:
                 where.fail("campaign.schemes", str(error).partition(": ")[2])
         self.schemes = tuple(schemes)
@@ -521,21 +523,21 @@ class Campaign:
             if k not in _TASK_KEYS[kind]:
                 where.fail(f"{key}.{k}", f"unknown key; valid: {', '.join(_TASK_KEYS[kind])}")
         robot = table.get("robot", "free")
-        if robot not in benchmarks.PLATFORMS:
+        if robot not in _tasks.PLATFORMS:
             where.fail(
-                f"{key}.robot", f"unknown robot '{robot}'; valid: {', '.join(benchmarks.PLATFORMS)}"
+                f"{key}.robot", f"unknown robot '{robot}'; valid: {', '.join(_tasks.PLATFORMS)}"
             )
         source = table.get("benchmark" if kind == "benchmark" else "around")
         source_key = f"{key}.{'benchmark' if kind == 'benchmark' else 'around'}"
-        if source not in benchmarks.TASKS and source not in self.extra_tasks:
-            valid = [*benchmarks.TASKS, *self.extra_tasks]
+        if source not in _tasks.TASKS and source not in self.extra_tasks:
+            valid = [*_tasks.TASKS, *self.extra_tasks]
             where.fail(source_key, f"unknown task '{source}'; valid: {', '.join(valid)}")
         parameters = table.get("parameters", {})
         if source in self.extra_tasks:
             base = self.extra_tasks[source]
         else:
             try:
-                base = benchmarks.get_task(source, **parameters)
+                base = _tasks.get_task(source, **parameters)
             except TypeError as error:
                 where.fail(f"{key}.parameters", str(error))
         if kind == "benchmark":
@@ -579,7 +581,7 @@ class Campaign:
             if p.kind.startswith("hand_eye") and all(t.robot == "free" for t in self.tasks):
                 where.fail(key, "a hand-eye error needs a task with a robot (robot = 'gantry')")
             if p.kind == "stereo_baseline" and not any(
-                core.scheme(benchmarks.parse_scheme(s)[0]).stereo for s in self.schemes
+                core.scheme(_tasks.parse_scheme(s)[0]).stereo for s in self.schemes
             ):
                 where.fail(key, "a baseline error needs a stereo scheme")
 
@@ -590,7 +592,7 @@ class Campaign:
             for t in range(len(self.tasks)):
                 kwargs, target, cTo, cdTo = self._trial(s, t)
                 try:
-                    scheme = benchmarks.parse_scheme(s)[0]
+                    scheme = _tasks.parse_scheme(s)[0]
                     core.ServoSimulation(scheme, target, cTo, cdTo, **kwargs).step()
                 except TypeError as error:  # a value of the wrong type: name the spec's key
                     name = str(error).partition(":")[0]
@@ -806,7 +808,7 @@ class Campaign:
         level = perturbation.levels[level_index]
         indices = np.arange(start, stop, dtype=np.int64)
         count = len(indices)
-        base_scheme, _ = benchmarks.parse_scheme(scheme)
+        base_scheme, _ = _tasks.parse_scheme(scheme)
         noise_seeds = (_keys(self.seed, "noise", indices) >> np.uint64(1)).tolist()
         errors = [""] * count
         try:
@@ -881,7 +883,7 @@ class Campaign:
 
 def _nullable(values: np.ndarray, applies: np.ndarray):
     """A pandas "Float64" array: `values` where `applies`, <NA> elsewhere."""
-    import pandas as pd
+    pd = require("pandas")
 
     return pd.arrays.FloatingArray(np.where(applies, values, 0.0), ~applies)
 
@@ -892,7 +894,7 @@ def run_chunk(spec: dict, group: int, start: int, stop: int, threads: int = 1) -
 
 
 def _frame(columns: dict):
-    import pandas as pd
+    pd = require("pandas")
 
     return pd.DataFrame({c: columns[c] for c in RESULT_COLUMNS})
 
@@ -905,8 +907,8 @@ def _write_chunk(columns: dict, folder: Path, name: str, digest: str) -> str:
     """Write a chunk atomically, marked with `CHUNK_FORMAT` and the campaign's spec digest;
     returns the SHA-256 of the file written. The temporary file's name starts with a dot (the
     folder's reader skips it) and is unique to this writer (process and call)."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    pa = require("pyarrow")
+    pq = require("pyarrow.parquet")
 
     table = pa.Table.from_pandas(_frame(columns), preserve_index=False)
     metadata = dict(table.schema.metadata or {})
@@ -941,8 +943,8 @@ def _own_chunks(folder: Path) -> list:
 
 
 def _chunk_metadata(path: Path) -> dict:
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    pa = require("pyarrow")
+    pq = require("pyarrow.parquet")
 
     try:
         return dict(pq.read_schema(path).metadata or {})
@@ -1106,8 +1108,8 @@ def _done_mask(campaign: Campaign, chunks: list) -> np.ndarray:
 
 def _read_chunks(paths: list):
     """The runs of the chunks at `paths`, one DataFrame; a file that cannot be read is named."""
-    import pandas as pd
-    import pyarrow as pa
+    pd = require("pandas")
+    pa = require("pyarrow")
 
     frames = []
     for path in paths:
@@ -1245,6 +1247,7 @@ def run_campaign(
     ImportError
         A scheduler or client is given and dask.distributed is not installed.
     """
+    require("pandas")  # a missing extra is named before any work starts
 
     if isinstance(spec, Campaign):
         campaign = spec
@@ -1293,7 +1296,7 @@ def _run_in(
     campaign, root, folder, client, scheduler, workers, chunk_size, progress, timeout, return_frame
 ):
     """run_campaign's work, in `folder` (held under its lock) or in memory (folder None)."""
-    import pandas as pd
+    pd = require("pandas")
 
     done = None
     kept = []
@@ -1358,7 +1361,7 @@ def _run_in(
                 )
             dask_client, close = _connect(client, scheduler, workers, timeout)
             try:
-                from dask.distributed import as_completed
+                as_completed = require("dask.distributed").as_completed
 
                 futures = {}
                 for g, start, stop in chunks:
@@ -1445,7 +1448,7 @@ def summarize(frame, metric: str = "time_to_converge", resamples: int = 2000):
         the count is 0), statuses (e.g. "converged:95, left_field_of_view:5",
         `status_counts` / `status_text`).
     """
-    import pandas as pd
+    pd = require("pandas")
 
     rows = []
     keys = ["scheme", "task", "perturbation", "level"]
@@ -1483,10 +1486,10 @@ def plot(summary, out_dir, metric: str = "time_to_converge", prefix: str = "pert
     """One figure per perturbation: success rate (top) and median `metric` of the converged
     runs (bottom) against the level, a column per task, a line per scheme, bands for the 95%
     intervals. Returns the file names written to `out_dir`."""
-    import matplotlib
+    matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = require("matplotlib.pyplot")
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -1,6 +1,6 @@
 """Camera images of line and circle targets, drawn with OpenCV (numpy uint8 arrays).
 
-Small renderer of the line and ellipse features (issue 11): the 3D segments and discs are
+Small renderer of the line and ellipse features: the 3D segments and discs are
 projected exactly (``Camera.project`` of their points) and drawn, anti-aliased, on a uniform
 background. Pixels (u, v) are OpenCV's: pixel (row v, column u) is centred at (u, v).
 """
@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from ._extras import require
 
 __all__ = ["render_circles", "render_lines"]
 
@@ -31,7 +32,7 @@ def render_lines(camera, lines_c, thickness=2, foreground=255, background=0, sam
     ValueError
         ``lines_c`` is not (n, 6) or not finite.
     """
-    import cv2
+    cv2 = require("cv2")
 
     lines = np.asarray(lines_c, dtype=float)
     if lines.ndim != 2 or lines.shape[1] != 6:
@@ -61,7 +62,7 @@ def render_circles(camera, circles_c, foreground=255, background=0, samples=256,
     ValueError
         ``circles_c`` is not (n, 7), not finite, or a disc is not wholly in front of the camera.
     """
-    import cv2
+    cv2 = require("cv2")
 
     circles = np.asarray(circles_c, dtype=float)
     if circles.ndim != 2 or circles.shape[1] != 7:

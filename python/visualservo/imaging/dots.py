@@ -24,6 +24,7 @@ import numpy as np
 
 from .. import _checks
 from .._core import Camera, posit
+from .._extras import require
 from .images import as_gray
 
 __all__ = ["DotDetection", "DotTracker", "detect_blobs"]
@@ -74,7 +75,7 @@ _FEW_BLOBS = 64
 
 def _few_centroids(gray, labels, stats, index, dark: bool, sigma: float):
     """_centroids blob by blob in a window around each (the same definitions)."""
-    import cv2
+    cv2 = require("cv2")
 
     h, w = gray.shape
     out = []
@@ -130,7 +131,7 @@ def _centroids(gray: np.ndarray, binary: np.ndarray, dark: bool, min_area: int, 
     pixels of no blob as its background. Also returned: the contrast over the noise (the larger
     of the ring's deviation and the image's, a robust Laplacian estimate; a blob of noise has
     about 3 or less) and the fill of its bounding box (an elliptical dot about pi / 4)."""
-    import cv2
+    cv2 = require("cv2")
 
     count, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8)
     h, w = gray.shape
@@ -275,7 +276,7 @@ def detect_blobs(image, polarity: str = "dark", threshold=None, min_area: int = 
 
 def _blobs(gray, polarity, threshold, min_area, max_area):
     """detect_blobs on a checked grey image, with each blob's contrast-to-noise and fill."""
-    import cv2
+    cv2 = require("cv2")
 
     dark = polarity == "dark"
     mode = cv2.THRESH_BINARY_INV if dark else cv2.THRESH_BINARY

@@ -19,6 +19,7 @@ import argparse
 import sys
 
 import _bench_features
+import _bench_runtime
 import _bench_sim
 import _bench_visp
 import bench_images
@@ -259,8 +260,6 @@ def run(print_fn=print, only: str = "all", campaign_runs: int = 10000, million=F
         f"\nServo.update from Python, 4-point IBVS: {update_us:.2f} us per call; with the robot"
         f" step of a user's loop (project, update, integrate): {loop_us:.2f} us per iteration"
     )
-    from . import _bench_runtime
-
     figures.update(_bench_runtime.run(print_fn))
     run_us = ibvs_run_us()
     figures["ibvs_500_iterations_us"] = run_us

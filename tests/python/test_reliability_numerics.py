@@ -4,7 +4,8 @@ conditioning rule (singular / ill_conditioned) across ControlLaw, Servo and simu
 import numpy as np
 import pytest
 import visualservo as vs
-from visualservo import benchmarks, paper
+from visualservo import paper
+from visualservo import tasks as benchmarks
 
 RNG = np.random.default_rng(22)
 MODEL = RNG.normal(size=(6, 3))

@@ -7,8 +7,8 @@ import pydoc
 
 import pytest
 import visualservo as vs
-from visualservo import benchmarks
 from visualservo import campaign as C
+from visualservo import tasks as benchmarks
 from visualservo.imaging import track
 
 SCHEMES = vs.schemes()

@@ -1,4 +1,4 @@
-"""The MuJoCo Panda as a platform of the classic problem suite (``benchmarks.run``).
+"""The MuJoCo Panda as a platform of the classic problem suite (``visualservo.tasks.run``).
 
 The placement is checked on the physics' own ground truth (the true ``cTo`` at the solved start
 and goal configurations), a run on its final true pose, and the tasks and schemes the arm cannot
@@ -17,7 +17,7 @@ _gl.choose_backend()  # MUJOCO_GL must be set before MuJoCo is imported
 pytest.importorskip("mujoco", reason='MuJoCo is not installed (pip install "visualservo[mujoco]")')
 
 import visualservo as vs  # noqa: E402
-from visualservo import benchmarks  # noqa: E402
+from visualservo import tasks as benchmarks  # noqa: E402
 from visualservo.sim import _suite_platform  # noqa: E402
 from visualservo.sim.mujoco import PANDA, PandaScene  # noqa: E402
 

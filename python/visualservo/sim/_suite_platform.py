@@ -1,7 +1,7 @@
-"""The MuJoCo Panda as a platform of the classic problem suite (``benchmarks``).
+"""The MuJoCo Panda as a platform of the classic problem suite (``visualservo.tasks``).
 
-A task of ``benchmarks`` (a target, the start and goal poses ``cTo``, ``cdTo``, a camera) runs
-on the simulated Panda of ``visualservo.sim.mujoco`` (eye-in-hand, the camera 6 cm beyond the
+A task of ``visualservo.tasks`` (a target, the start and goal poses ``cTo``, ``cdTo``, a
+camera) runs on the simulated Panda of ``visualservo.sim.mujoco`` (eye-in-hand, the camera 6 cm beyond the
 flange): its dynamics, its joint servos' lag, its joint ranges, speed and acceleration limits.
 The camera sees the exact projections of the task's points from the physics' true pose (no
 rendering: the classic problems are about the control law, and the other platforms see exact
@@ -60,7 +60,7 @@ def fit(task):
 
     Parameters
     ----------
-    task : benchmarks.BenchmarkTask
+    task : tasks.BenchmarkTask
         A monocular task (its camera, target and the poses ``cTo``, ``cdTo``).
 
     Returns
@@ -137,9 +137,9 @@ def simulate(task, scheme: str, *, gain: float = 0.5, dt: float = 0.04, max_time
 
     Parameters
     ----------
-    task : benchmarks.BenchmarkTask
+    task : tasks.BenchmarkTask
     scheme : str
-        A monocular scheme of ``benchmarks.SCHEMES`` ('ibvs:desired' and the like too).
+        A monocular scheme of ``tasks.SCHEMES`` ('ibvs:desired' and the like too).
     gain : float, default 0.5
         lambda (1/s).
     dt : float, default 0.04
@@ -158,10 +158,10 @@ def simulate(task, scheme: str, *, gain: float = 0.5, dt: float = 0.04, max_time
     ValueError
         A stereo scheme, or a task that does not fit (``fit``).
     """
-    from .. import benchmarks, runtime
+    from .. import runtime, tasks
     from .mujoco import PandaScene
 
-    base, extra = benchmarks.parse_scheme(scheme)
+    base, extra = tasks.parse_scheme(scheme)
     if base not in _MONOCULAR or task.sensor == "rig":
         raise ValueError(f"scheme: {scheme} needs a stereo rig; the Panda carries one camera")
     q_start, _, wTo = fit(task)
@@ -195,7 +195,7 @@ def run_row(task, scheme: str, fields, **options) -> dict:
     does not fit, a stereo scheme or an option of ``simulate`` other than gain, dt and
     max_time is the status 'invalid_setup' with ``error``.
     """
-    from .. import benchmarks
+    from .. import tasks
     from .mujoco import PANDA
 
     row = dict.fromkeys(fields)
@@ -207,7 +207,7 @@ def run_row(task, scheme: str, fields, **options) -> dict:
             error=f"options: {unsupported} not supported on {PLATFORM} (gain, dt, max_time are)",
         )
         return row
-    settings = {**benchmarks.DEFAULT_OPTIONS, **options}
+    settings = {**tasks.DEFAULT_OPTIONS, **options}
     try:
         result = simulate(task, scheme, **settings)
     except ValueError as error:

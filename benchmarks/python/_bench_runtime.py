@@ -1,4 +1,4 @@
-"""Benchmark rows of the runtime (registered in ``visualservo.bench``): what ``runtime.run``
+"""Benchmark rows of the runtime (printed by ``bench.py``): what ``runtime.run``
 costs per cycle on the kinematic adapters, against ``simulate``'s C++ loop on the same task.
 
 The task is the one the runtime's tests compare with ``simulate``: 4-point IBVS (a
@@ -12,8 +12,8 @@ import os
 import tempfile
 import time
 
-from . import _core as core
-from . import runtime
+from visualservo import _core as core
+from visualservo import runtime
 
 
 def _task():

@@ -137,6 +137,11 @@ def core_scheme_names() -> tuple:
         "pbvs",
         "pbvs_object",
         "moments",
+        "2.5d",
+        "polar",
+        "partitioned",
+        "lines",
+        "ellipses",
     )
 
 

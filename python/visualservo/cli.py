@@ -28,6 +28,12 @@ def main(argv: list[str] | None = None) -> int:
     benchmark.add_argument("--tasks", nargs="+", help="tasks (default: all)")
     benchmark.add_argument("--platforms", nargs="+", help="free, gantry, pa10 (default: all three)")
     benchmark.add_argument("--out", default="benchmark", help="output folder (default: benchmark)")
+    benchmark.add_argument(
+        "--seeds",
+        type=int,
+        default=20,
+        help="seeded perturbed variants per task and perturbation (default 20; 0: none)",
+    )
     campaign = commands.add_parser(
         "campaign",
         help="run a declarative Monte Carlo campaign (TOML spec); Parquet results, summary "
@@ -89,17 +95,22 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(summary, indent=2))
         print(f"wrote {args.out}/servo_run.gif, {args.out}/demo.png and {args.out}/demo.json")
     elif args.command == "benchmark":
-        from . import tasks
+        from . import perturbations, tasks
 
+        schemes = args.schemes or tasks.SCHEMES
+        perturbed = partitioned = None
         try:
+            if args.seeds < 0:
+                raise ValueError(f"--seeds: must be >= 0, got {args.seeds}")
             rows = tasks.run(
-                schemes=args.schemes or tasks.SCHEMES,
-                tasks=args.tasks,
-                platforms=args.platforms or tasks.PLATFORMS,
+                schemes=schemes, tasks=args.tasks, platforms=args.platforms or tasks.PLATFORMS
             )
+            if args.seeds > 0:
+                perturbed = perturbations.run_perturbed(schemes, args.tasks, seeds=args.seeds)
+                partitioned = perturbations.partitioned_lateral_offset()
         except ValueError as error:
             parser.error(str(error))
-        files = tasks.write_report(rows, args.out)
+        files = tasks.write_report(rows, args.out, perturbed=perturbed, partitioned=partitioned)
         solved = sum(r["converged"] for r in rows)
         print(f"{solved} of {len(rows)} runs converged; wrote {', '.join(files)} to {args.out}")
     elif args.command == "campaign":

@@ -625,7 +625,58 @@ SCORE_FIELDS = (
     "peak_angular_speed_deg_s",
     "final_translation_error_m",
     "final_rotation_error_deg",
+    "converged_late_s",
+    "note",
 )
+
+#: Status of a run whose error vanished at a pose that looks like the goal (`lookalike`): the
+#: final pose is the desired one composed with a symmetry of the target, not the desired one.
+LOOKALIKE_STATUS = "converged_lookalike"
+
+#: A run that ends ``max_time`` is run again with this many times the time budget; the
+#: scoreboard's ``converged_late_s`` is its time to converge (None if it still does not).
+LATE_BUDGET_FACTOR = 4.0
+
+
+def lookalike(cTo, task: BenchmarkTask, tolerance_m: float = 1e-3) -> bool:
+    """True if the object pose `cTo` (4, 4) shows the target as at the goal, up to a symmetry.
+
+    S = cdTo^-1 cTo is the rigid motion of the object frame between the goal and `cTo`: the
+    camera sees the same point set when S maps the target onto itself (each moved point within
+    `tolerance_m`, metres, of a target point), as the square's quarter turns do. The identity
+    (the goal itself, S within `tolerance_m` of the identity on every point) is not a look-alike.
+    """
+    target = np.asarray(task.target, dtype=float)
+    S = np.asarray(core.inverse(task.cdTo)) @ np.asarray(cTo, dtype=float)
+    moved = target @ S[:3, :3].T + S[:3, 3]
+    if np.max(np.linalg.norm(moved - target, axis=1)) <= tolerance_m:
+        return False  # the goal, not a look-alike
+    distance = np.linalg.norm(moved[:, None, :] - target[None, :, :], axis=2)
+    return bool(np.all(distance.min(axis=1) <= tolerance_m))
+
+
+def gantry_goal_joints(task: BenchmarkTask) -> tuple:
+    """(q, reachable): the gantry joints (6,) at the task's goal, started at q = 0, and whether
+    some wrist branch of them lies within the default limits (wrist +-170 deg each).
+
+    The goal end-effector pose is bTe* = bTe(0) eTc c0Tc* eTc^-1 with c0Tc* = cTo cdTo^-1; the
+    Z-Y-X wrist reaches it as (yaw, pitch, roll) or (yaw + pi, pi - pitch, roll + pi).
+    """
+    gantry = core.CartesianGantry()
+    eTc = np.eye(4) if task.eTc is None else np.asarray(task.eTc, dtype=float)
+    motion = np.asarray(task.cTo) @ np.asarray(core.inverse(task.cdTo))
+    goal = np.asarray(gantry.bTe) @ eTc @ motion @ np.asarray(core.inverse(eTc))
+    q = np.asarray(gantry.inverse_kinematics(goal), dtype=float)
+    limits = core.CartesianGantry.default_limits()
+    lower, upper = np.asarray(limits.lower, dtype=float), np.asarray(limits.upper, dtype=float)
+    other = q.copy()
+    other[3:] = q[3:] + np.array([math.pi, 0.0, math.pi])
+    other[4] = math.pi - q[4]
+    other[3:] = (other[3:] + math.pi) % (2 * math.pi) - math.pi
+    for candidate in (q, other):
+        if np.all(candidate >= lower) and np.all(candidate <= upper):
+            return candidate, True
+    return q, False
 
 
 def score(result, task: BenchmarkTask | None = None) -> dict:
@@ -685,7 +736,13 @@ def score(result, task: BenchmarkTask | None = None) -> dict:
         ),
         "final_translation_error_m": float(m["final_translation_error"]),
         "final_rotation_error_deg": float(np.degrees(m["final_rotation_error"])),
+        "converged_late_s": None,
+        "note": None,
     }
+    if task is not None and result.status == "max_time" and _error_vanished(result):
+        if lookalike(cTo[-1], task):
+            row["status"] = LOOKALIKE_STATUS
+            row["note"] = "e = 0 at a pose that looks like the goal (a symmetry of the target)"
     if result.q is not None:
         q = np.asarray(result.q)
         lower, upper = (np.asarray(v) for v in result.joint_limits)
@@ -695,6 +752,34 @@ def score(result, task: BenchmarkTask | None = None) -> dict:
                 np.max((q.max(axis=0) - q.min(axis=0))[finite] / (upper - lower)[finite])
             )
     return row
+
+
+def _error_vanished(result, relative: float = 1e-6) -> bool:
+    """True if the run's last error e is zero to `relative` of its largest norm (or of 1)."""
+    e = np.asarray(result.error, dtype=float)
+    if e.ndim != 2 or len(e) == 0:
+        return False
+    norms = np.linalg.norm(e, axis=1)
+    return bool(norms[-1] <= relative * max(1.0, float(norms.max())))
+
+
+def _converged_late(task, scheme, platform, options):
+    """Time to converge (s) with `LATE_BUDGET_FACTOR` times the budget; None if it does not."""
+    budget = options.get("max_time", DEFAULT_OPTIONS["max_time"]) * LATE_BUDGET_FACTOR
+    late = dict(options, max_time=budget, record_history=False)
+    result = task.simulate(scheme, platform, **late)
+    return _number(result.metrics["time_to_converge"]) if result.converged else None
+
+
+def _gantry_note(q) -> str:
+    """Why no scheme can reach the goal on the gantry: the wrist joints beyond +-170 deg."""
+    names = ("yaw", "pitch", "roll")
+    beyond = [
+        f"{names[i]} {math.degrees(q[3 + i]):.0f} deg"
+        for i in range(3)
+        if abs(math.degrees(q[3 + i])) > 170.0
+    ]
+    return "goal outside the gantry's +-170 deg wrist: " + ", ".join(beyond)
 
 
 def _number(value):
@@ -734,6 +819,13 @@ def run(schemes=SCHEMES, tasks=None, platforms=PLATFORMS, progress=None, **optio
                 except ValueError as error:  # e.g. the target not in view of a stereo camera
                     row = dict.fromkeys(SCORE_FIELDS)  # no metric applies
                     row.update(status="invalid_setup", converged=False, error=str(error))
+                else:
+                    if row["status"] == "max_time":
+                        row["converged_late_s"] = _converged_late(task, scheme, platform, options)
+                    if platform == "gantry" and not row["converged"]:
+                        q, reachable = gantry_goal_joints(task)
+                        if not reachable:
+                            row["note"] = _gantry_note(q)
                 row.update(task=task.name, scheme=scheme, platform=platform)
                 rows.append(row)
     if progress is not None:
@@ -743,6 +835,7 @@ def run(schemes=SCHEMES, tasks=None, platforms=PLATFORMS, progress=None, **optio
 
 _STATUS_COLORS = {
     "converged": "#4daf4a",
+    LOOKALIKE_STATUS: "#b3de69",
     "max_time": "#ffff99",
     "left_field_of_view": "#e41a1c",
     "joint_limit": "#ff7f00",
@@ -757,24 +850,168 @@ _STATUS_COLORS = {
 def _fmt(value, digits=2) -> str:
     if isinstance(value, bool):
         return "yes" if value else "no"
-    if value is None:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
         return "-"
     if isinstance(value, float):
         return f"{value:.{digits}f}"
     return str(value)
 
 
-def write_report(rows: list[dict], out_dir) -> list[str]:
-    """Write scoreboard.csv, scoreboard.png and benchmark.md to `out_dir`; return the names.
+def _wrap(text: str, width: int = 10) -> str:
+    """`text` on lines of at most `width` characters (whole words)."""
+    lines = []
+    for word in text.split():
+        if lines and len(lines[-1]) + 1 + len(word) <= width:
+            lines[-1] += " " + word
+        else:
+            lines.append(word)
+    return "\n".join(lines)
+
+
+def _cell_label(row) -> str:
+    """A cell of the figure: the time to converge, or the full status (one word per line)."""
+    if row["converged"]:
+        return f"{row['time_to_converge_s']:.1f} s"
+    label = _wrap(str(row["status"]).replace("_", " "))
+    if row.get("converged_late_s") is not None:
+        label += f"\n({row['converged_late_s']:.0f} s)"
+    return label
+
+
+def _scoreboard_figure(rows, tasks, schemes, platforms, path_png):
+    """The scoreboard figure: one panel per platform, tasks by schemes, coloured by status."""
+    plt = require("matplotlib.pyplot")
+    lookup = {(r["task"], r["scheme"], r["platform"]): r for r in rows}
+    cell_w, cell_h = 0.72, 0.42
+    width = cell_w * len(schemes) + 2.9
+    height = (cell_h * len(tasks) + 0.5) * len(platforms) + 2.0
+    fig, axes = plt.subplots(
+        len(platforms), 1, figsize=(width, height), squeeze=False, layout="constrained"
+    )
+    panels = axes[:, 0]
+    for ax, platform in zip(panels, platforms):
+        for i, task in enumerate(tasks):
+            for j, scheme in enumerate(schemes):
+                r = lookup.get((task, scheme, platform))
+                if r is None:
+                    continue
+                colour = _STATUS_COLORS.get(r["status"], "#cccccc")
+                ax.add_patch(plt.Rectangle((j, i), 1, 1, facecolor=colour, edgecolor="0.5"))
+                ax.text(j + 0.5, i + 0.5, _cell_label(r), ha="center", va="center", fontsize=6.5)
+        ax.set_xlim(0, len(schemes))
+        ax.set_ylim(len(tasks), 0)
+        ax.set_xticks(np.arange(len(schemes)) + 0.5)
+        last = ax is panels[-1]
+        ax.set_xticklabels(schemes if last else [], rotation=45, ha="right", fontsize=9)
+        ax.set_yticks(np.arange(len(tasks)) + 0.5)
+        ax.set_yticklabels(tasks, fontsize=9)
+        if last:
+            ax.set_xlabel("scheme", fontsize=10)
+        ax.set_ylabel("task", fontsize=10)
+        ax.set_title(f"{platform}: outcome (time to converge, s)", fontsize=10)
+    used = dict.fromkeys(r["status"] for r in rows)
+    handles = [
+        plt.Rectangle((0, 0), 1, 1, facecolor=c, edgecolor="0.5", label=s.replace("_", " "))
+        for s, c in _STATUS_COLORS.items()
+        if s in used
+    ]
+    fig.legend(handles=handles, loc="outside lower center", ncol=min(6, len(handles)), fontsize=8)
+    fig.savefig(path_png, dpi=150)
+    fig.savefig(Path(path_png).with_suffix(".svg"))
+    plt.close(fig)
+
+
+def _scoreboard_html(rows, tasks, schemes, platforms) -> str:
+    """The board as an HTML page: one coloured table per platform, then the notes."""
+    import html
+
+    lookup = {(r["task"], r["scheme"], r["platform"]): r for r in rows}
+    parts = [
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><title>visualservo scoreboard</title>",
+        "<style>body{font-family:sans-serif}table{border-collapse:collapse;margin:1em 0}"
+        "td,th{border:1px solid #888;padding:3px 6px;font-size:13px;text-align:center}"
+        "th{background:#eee}</style></head><body>",
+        "<h1>Classic visual-servoing problems: scoreboard</h1>",
+        "<p>Cells: time to converge (s), or the status; in parentheses the time to converge with "
+        f"{LATE_BUDGET_FACTOR:g} times the budget of a run that ended max_time.</p>",
+    ]
+    for platform in platforms:
+        parts.append(f"<h2>{html.escape(platform)}</h2><table><tr><th>task</th>")
+        parts += [f"<th>{html.escape(s)}</th>" for s in schemes]
+        parts.append("</tr>")
+        for task in tasks:
+            parts.append(f"<tr><th>{html.escape(task)}</th>")
+            for scheme in schemes:
+                r = lookup.get((task, scheme, platform))
+                if r is None:
+                    parts.append("<td></td>")
+                    continue
+                colour = _STATUS_COLORS.get(r["status"], "#cccccc")
+                text = _cell_label(r).replace("\n", " ")
+                title = html.escape(r.get("note") or r["status"])
+                parts.append(
+                    f"<td style='background:{colour}' title='{title}'>{html.escape(text)}</td>"
+                )
+            parts.append("</tr>")
+        parts.append("</table>")
+    notes = sorted({(r["platform"], r["task"], r["note"]) for r in rows if r.get("note")})
+    if notes:
+        parts.append("<h2>Notes</h2><ul>")
+        parts += [f"<li>{html.escape(f'{p}, {t}: {n}')}</li>" for p, t, n in notes]
+        parts.append("</ul>")
+    parts.append("</body></html>")
+    return "\n".join(parts)
+
+
+def _perturbed_lines(perturbed) -> list[str]:
+    """The perturbed section of benchmark.md: success counts with Wilson intervals."""
+    lines = [
+        "",
+        "## Perturbed tasks",
+        "",
+        "Each kind of perturbation alone (`visualservo.perturbations`), free-flying, one seeded",
+        "variant per seed; cells: converged / runs and the 95 % Wilson interval of the rate.",
+        "",
+    ]
+    schemes = list(dict.fromkeys(r["scheme"] for r in perturbed))
+    lines.append("| task | perturbation | " + " | ".join(schemes) + " |")
+    lines.append("|" + "---|" * (len(schemes) + 2))
+    lookup = {(r["task"], r["perturbation"], r["scheme"]): r for r in perturbed}
+    for task, kind in dict.fromkeys((r["task"], r["perturbation"]) for r in perturbed):
+        size = lookup[(task, kind, schemes[0])]["size"]
+        cells = []
+        for s in schemes:
+            r = lookup.get((task, kind, s))
+            cells.append(
+                "-"
+                if r is None
+                else f"{r['converged']}/{r['runs']} [{r['wilson_low']:.2f}, {r['wilson_high']:.2f}]"
+            )
+        lines.append(f"| {task} | {kind} = {size:g} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def write_report(rows: list[dict], out_dir, perturbed=None, partitioned=None) -> list[str]:
+    """Write the scoreboard (CSV, PNG, SVG, HTML) and benchmark.md to `out_dir`; return the names.
 
     The figure has one panel per platform: tasks by schemes, coloured by outcome, labelled with
-    the time to converge (s). The report lists, per task, which schemes solve it on which
-    platform, then the full table.
+    the time to converge (s) or the full status. The report lists, per task, which schemes solve
+    it on which platform, the notes (look-alike poses, the gantry's wrist range), the full
+    table, and the perturbed success rates when given.
+
+    Parameters
+    ----------
+    rows : list of dict
+        `run`'s rows.
+    out_dir : str or Path
+    perturbed : list of dict, optional
+        `visualservo.perturbations.run_perturbed`'s rows (written to perturbed.csv too).
+    partitioned : list of dict, optional
+        `visualservo.perturbations.partitioned_lateral_offset`'s rows.
     """
     matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")
-    plt = require("matplotlib.pyplot")
     pd = require("pandas")
 
     out = Path(out_dir)
@@ -785,40 +1022,10 @@ def write_report(rows: list[dict], out_dir) -> list[str]:
     tasks = list(dict.fromkeys(frame["task"]))
     schemes = list(dict.fromkeys(frame["scheme"]))
     platforms = list(dict.fromkeys(frame["platform"]))
-    fig, axes = plt.subplots(
-        1,
-        len(platforms),
-        figsize=(0.8 * len(schemes) * len(platforms) + 3, 0.5 * len(tasks) + 2.5),
-        squeeze=False,
-    )
+    files = ["scoreboard.csv", "scoreboard.png", "scoreboard.svg", "scoreboard.html"]
+    _scoreboard_figure(rows, tasks, schemes, platforms, out / "scoreboard.png")
+    (out / "scoreboard.html").write_text(_scoreboard_html(rows, tasks, schemes, platforms))
     lookup = {(r["task"], r["scheme"], r["platform"]): r for r in rows}
-    for ax, platform in zip(axes[0], platforms):
-        for i, task in enumerate(tasks):
-            for j, scheme in enumerate(schemes):
-                r = lookup.get((task, scheme, platform))
-                if r is None:
-                    continue
-                ax.add_patch(
-                    plt.Rectangle(
-                        (j, i), 1, 1, color=_STATUS_COLORS.get(r["status"], "#cccccc"), ec="0.5"
-                    )
-                )
-                label = f"{r['time_to_converge_s']:.1f}" if r["converged"] else r["status"][:8]
-                ax.text(j + 0.5, i + 0.5, label, ha="center", va="center", fontsize=6)
-        ax.set_xlim(0, len(schemes))
-        ax.set_ylim(len(tasks), 0)
-        ax.set_xticks(np.arange(len(schemes)) + 0.5)
-        ax.set_xticklabels(schemes, rotation=60, ha="right", fontsize=7)
-        ax.set_yticks(np.arange(len(tasks)) + 0.5)
-        ax.set_yticklabels(tasks if ax is axes[0][0] else [], fontsize=7)
-        ax.set_title(f"{platform}: outcome (time to converge, s)", fontsize=9)
-    handles = [
-        plt.Rectangle((0, 0), 1, 1, color=c, ec="0.5", label=s) for s, c in _STATUS_COLORS.items()
-    ]
-    fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=7)
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
-    fig.savefig(out / "scoreboard.png", dpi=120)
-    plt.close(fig)
 
     lines = [
         "# Classic visual-servoing problems: scoreboard",
@@ -826,7 +1033,13 @@ def write_report(rows: list[dict], out_dir) -> list[str]:
         "Every scheme on every task of `visualservo.tasks` (tasks of Chaumette 1998, Gans,",
         "Hutchinson and Corke 2003, and the reproduced paper's Tables 1 and 2; the docstrings say",
         "which values are the papers' and which are ours), free-flying and on the robots, no",
-        "noise, true 3D data. ![scoreboard](scoreboard.png)",
+        "noise, true 3D data. ![scoreboard](scoreboard.png) (also scoreboard.html).",
+        "",
+        f"`{LOOKALIKE_STATUS}`: the error vanished at a pose that is the goal composed with a",
+        "symmetry of the target (the square's quarter turns): the camera sees the goal image but",
+        "is not at the goal. `converged_late_s`: a run that ended `max_time`, run again with",
+        f"{LATE_BUDGET_FACTOR:g} times the budget, converges after that many seconds (slow, not",
+        "failing).",
         "",
         "## Which scheme solves which problem",
         "",
@@ -848,12 +1061,38 @@ def write_report(rows: list[dict], out_dir) -> list[str]:
                 f"  - {platform}: solved by {', '.join(solved) or 'none'}"
                 + (f"; fails: {', '.join(failed)}" if failed else "")
             )
+    notes = sorted({(r["platform"], r["task"], r["note"]) for r in rows if r.get("note")})
+    if notes:
+        lines += ["", "## Notes", ""]
+        lines += [f"- {p}, {t}: {n}" for p, t, n in notes]
+    if partitioned:
+        lines += [
+            "",
+            "## Partitioned IBVS with the target off the rotation axis",
+            "",
+            "A rotation about the optical axis (`gans_optical_axis_rotation`) with the target",
+            "shifted sideways: the largest sideways camera excursion and the outcome.",
+            "",
+            "| angle (deg) | offset (mm) | centred: status | sideways (m) | offset: status "
+            "| sideways (m) | time (s) |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for r in partitioned:
+            lines.append(
+                f"| {r['angle_deg']:g} | {1000 * r['offset_m']:g} | {r['centred_status']} | "
+                f"{r['centred_sideways_m']:.3f} | {r['offset_status']} | "
+                f"{r['offset_sideways_m']:.3f} | {_fmt(r['offset_time_s'], 1)} |"
+            )
+    if perturbed:
+        pd.DataFrame(perturbed).to_csv(out / "perturbed.csv", index=False)
+        files.append("perturbed.csv")
+        lines += _perturbed_lines(perturbed)
     lines += ["", "## Scoreboard", ""]
-    shown = [c for c in columns if c not in ("converged",)]
+    shown = [c for c in columns if c not in ("converged", "note")]
     lines.append("| " + " | ".join(shown) + " |")
     lines.append("|" + "---|" * len(shown))
     for r in rows:
-        lines.append("| " + " | ".join(_fmt(r.get(c, "")) for c in shown) + " |")
+        lines.append("| " + " | ".join(_fmt(r.get(c)) for c in shown) + " |")
     lines += [
         "",
         "Units: s, m, px, deg/s; joint figures are fractions of the joint's range; '-' where a",
@@ -861,4 +1100,5 @@ def write_report(rows: list[dict], out_dir) -> list[str]:
         "",
     ]
     (out / "benchmark.md").write_text("\n".join(lines))
-    return ["scoreboard.csv", "scoreboard.png", "benchmark.md"]
+    files.append("benchmark.md")
+    return files

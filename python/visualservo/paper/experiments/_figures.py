@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from ..._extras import require
+from ...palette import scheme_color, scheme_marker
 from ...plotting import (
     plot_camera_trajectories,
     plot_feature_errors,
@@ -103,7 +104,7 @@ def _figure_stereo_motions(rows: list, out: Path, name: str) -> list:
     the motion's axis from the optical axis: fraction of seeds converged (Wilson 95 % bars)."""
     plt = require("matplotlib.pyplot")
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
     labels = list(dict.fromkeys(r["scheme"] for r in rows))
     for k, label in enumerate(labels):
         sel = sorted((r for r in rows if r["scheme"] == label), key=lambda r: r["tilt_deg"])
@@ -111,19 +112,27 @@ def _figure_stereo_motions(rows: list, out: Path, name: str) -> list:
         rate = np.array([r["converged"] for r in sel])
         low = np.array([r.get("converged_low", r["converged"]) for r in sel], dtype=float)
         high = np.array([r.get("converged_high", r["converged"]) for r in sel], dtype=float)
+        color, marker = scheme_color(label), scheme_marker(label)
         axes[0].errorbar(
-            tilt, rate, yerr=[rate - low, high - rate], fmt="o", ms=3, capsize=2, label=label
+            tilt,
+            rate,
+            yerr=[rate - low, high - rate],
+            fmt=marker,
+            ms=3,
+            capsize=2,
+            label=label,
+            color=color,
         )
         ok = rate > 0
-        axes[1].plot(tilt[ok], [r["path_ratio"] for r, o in zip(sel, ok) if o], "o", ms=3)
+        ratio = [r["path_ratio"] for r, o in zip(sel, ok) if o]
+        axes[1].plot(tilt[ok], ratio, marker, ms=3, color=color, mfc="none")
     axes[0].set_ylabel("fraction of seeds converged (1)")
     axes[1].set_ylabel("median path ratio, converged seeds (1)")
     for ax in axes:
         ax.set_xlabel("tilt of the motion axis from the optical axis (deg)")
     axes[0].set_ylim(-0.05, 1.05)
-    axes[0].legend(fontsize=7)
+    fig.legend(loc="outside right upper", fontsize=8)
     fig.suptitle("stereo: outcome over the candidate readings of the motion", fontsize=10)
-    fig.tight_layout()
     return _save(fig, out, name)
 
 
@@ -155,7 +164,7 @@ def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: 
     """Converged fraction, closest approach to the border and to the joint limits, path ratio."""
     plt = require("matplotlib.pyplot")
 
-    fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+    fig, axes = plt.subplots(1, 4, figsize=(17, 4.2), layout="constrained")
     schemes = list(dict.fromkeys(r["scheme"] for r in rows))
     markers = {"converged": "o", "left_field_of_view": "v", "joint_limit": "s", INFEASIBLE: "x"}
     values = sorted({r["value"] for r in rows})
@@ -165,8 +174,8 @@ def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: 
         # Small horizontal offsets keep coinciding curves visible.
         x = np.array([r["value"] for r in sel]) + 0.08 * step * (k - (len(schemes) - 1) / 2)
         rate = np.array([r["converged"] for r in sel])
-        line = axes[0].plot(x, rate, "-", lw=1, label=scheme)[0]
-        color = line.get_color()
+        color = scheme_color(scheme)
+        axes[0].plot(x, rate, "-", lw=1, label=scheme, color=color)
         low = np.array([r.get("converged_low", math.nan) for r in sel], dtype=float)
         high = np.array([r.get("converged_high", math.nan) for r in sel], dtype=float)
         axes[0].fill_between(x, low, high, color=color, alpha=0.15, lw=0)
@@ -176,7 +185,7 @@ def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: 
             axes[1:], ("min_border_distance_px", "min_joint_limit_distance", "path_ratio")
         ):
             y = np.array([r[key] for r in sel], dtype=float)
-            ax.plot(x, y, "o-", ms=3, lw=1, color=color)
+            ax.plot(x, y, "-", marker=scheme_marker(scheme), ms=3, lw=1, color=color, mfc="none")
             q25 = np.array([r.get(f"{key}_q25", math.nan) for r in sel], dtype=float)
             q75 = np.array([r.get(f"{key}_q75", math.nan) for r in sel], dtype=float)
             ax.fill_between(x, q25, q75, color=color, alpha=0.15, lw=0)
@@ -193,20 +202,25 @@ def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: 
     titles = (
         "fraction converged, Wilson 95% band\n(marker: main status; o conv. v fov s joint"
         " x infeasible)",
-        "closest approach to border (px)\nconverged seeds: median, IQR band",
-        "closest approach to the nearest joint limit\n(fraction of range), converged seeds",
-        "camera path / straight line (1)\nconverged seeds: median, IQR band",
+        "closest approach to border\nconverged seeds: median, IQR band",
+        "closest approach to the nearest joint limit\nconverged seeds",
+        "camera path / straight line\nconverged seeds: median, IQR band",
     )
-    ylabels = ("converged (1)", "border distance (px)", "joint margin (1)", "path ratio (1)")
+    ylabels = (
+        "converged (1)",
+        "border distance (px)",
+        "joint margin (fraction of range)",
+        "path ratio (1)",
+    )
     for ax, t, yl in zip(axes, titles, ylabels):
-        ax.set_title(t, fontsize=8)
-        ax.set_ylabel(yl, fontsize=8)
-        ax.set_xlabel(SWEEP_LABELS.get(parameter, parameter), fontsize=8)
+        ax.set_title(t, fontsize=9)
+        ax.set_ylabel(yl, fontsize=9)
+        ax.set_xlabel(SWEEP_LABELS.get(parameter, parameter), fontsize=9)
     axes[0].set_ylim(-0.05, 1.05)
-    axes[0].legend(fontsize=7)
-    axes[1].legend(fontsize=7)
+    handles, labels = axes[0].get_legend_handles_labels()
+    more, more_labels = axes[1].get_legend_handles_labels()
+    fig.legend(handles + more, labels + more_labels, loc="outside right upper", fontsize=8)
     fig.suptitle(
         f"{experiment}: sensitivity to {SWEEP_LABELS.get(parameter, parameter)}", fontsize=10
     )
-    fig.tight_layout()
     return _save(fig, out, name)

@@ -1,0 +1,205 @@
+"""The figures, rendered and checked for what can be checked: every data axis labelled with a
+unit, no text box overlapping another, legends outside the axes or off every data point, an
+SVG beside every PNG, one colour per scheme across figures."""
+
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.figure
+import numpy as np
+import pandas as pd
+import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.text import Text
+from visualservo import campaign, palette, tasks
+from visualservo.paper.experiments import _figures
+
+UNIT = re.compile(r"\(.+\)")
+
+
+@pytest.fixture
+def saved(monkeypatch):
+    """The figures saved while the test runs: {file name: figure}."""
+    figures = {}
+    original = matplotlib.figure.Figure.savefig
+
+    def record(self, fname, *args, **kwargs):
+        figures[str(fname).rsplit("/", 1)[-1]] = self
+        return original(self, fname, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", record)
+    return figures
+
+
+def _undrawn_tick_labels(fig):
+    """Tick labels at locations outside the view limits (matplotlib makes them, never draws)."""
+    out = set()
+    for ax in fig.axes:
+        for axis, bound in ((ax.xaxis, ax.get_xbound()), (ax.yaxis, ax.get_ybound())):
+            low, high = min(bound), max(bound)
+            pad = 1e-9 * max(1.0, abs(high - low))
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                loc = tick.get_loc()
+                if loc is None or not (low - pad <= loc <= high + pad):
+                    out.update({id(tick.label1), id(tick.label2)})
+    return out
+
+
+def _texts(fig, renderer):
+    undrawn = _undrawn_tick_labels(fig)
+    out = []
+    for t in fig.findobj(Text):
+        if not t.get_visible() or not t.get_text().strip() or id(t) in undrawn:
+            continue
+        if t.axes is not None and not t.axes.get_visible():
+            continue
+        box = t.get_window_extent(renderer)
+        if box.width > 0 and box.height > 0:
+            out.append((t, box))
+    return out
+
+
+def _overlaps(a, b, slack=1.0):
+    return min(a.x1, b.x1) - max(a.x0, b.x0) > slack and min(a.y1, b.y1) - max(a.y0, b.y0) > slack
+
+
+def check_figure(fig, cell_texts=False):
+    """Asserts the checkable properties of a rendered figure."""
+    canvas = FigureCanvasAgg(fig)  # a closed figure keeps no canvas of its own
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    width, height = fig.bbox.width, fig.bbox.height
+    texts = _texts(fig, renderer)
+    for t, box in texts:  # nothing clipped at the figure's edge
+        assert box.x0 >= -1 and box.y0 >= -1, t.get_text()
+        assert box.x1 <= width + 1 and box.y1 <= height + 1, t.get_text()
+    boxes = [
+        (t, b) for t, b in texts if not (cell_texts and t.axes is not None and t in t.axes.texts)
+    ]
+    for i, (t, a) in enumerate(boxes):
+        for u, b in boxes[i + 1 :]:
+            assert not _overlaps(a, b), f"'{t.get_text()}' overlaps '{u.get_text()}'"
+    data_axes = [ax for ax in fig.axes if ax.get_visible() and (ax.lines or ax.collections)]
+    for ax in data_axes:
+        if ax.get_xticklabels() and any(tl.get_text() for tl in ax.get_xticklabels()):
+            assert UNIT.search(ax.get_xlabel()), f"x label without unit: '{ax.get_xlabel()}'"
+        assert (
+            UNIT.search(ax.get_ylabel())
+            or not ax.get_yticklabels()[0].get_text()
+            or any(
+                UNIT.search(other.get_ylabel()) for other in fig.axes if other.bbox.y0 == ax.bbox.y0
+            )
+        ), f"y label without unit: '{ax.get_ylabel()}'"
+    legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+    for legend in legends:
+        box = legend.get_window_extent(renderer)
+        for ax in data_axes:
+            if legend in fig.legends:
+                assert not _overlaps(box, ax.bbox), "a figure legend over an axes"
+                continue
+            if legend.axes is not ax:
+                continue
+            for line in ax.lines:
+                xy = ax.transData.transform(np.asarray(line.get_xydata(), dtype=float))
+                xy = xy[np.all(np.isfinite(xy), axis=1)]
+                inside = (
+                    (xy[:, 0] > box.x0)
+                    & (xy[:, 0] < box.x1)
+                    & (xy[:, 1] > box.y0)
+                    & (xy[:, 1] < box.y1)
+                )
+                assert not inside.any(), f"the legend covers data of '{line.get_label()}'"
+
+
+def _svg_beside_every_png(files):
+    pngs = {f[:-4] for f in files if f.endswith(".png")}
+    svgs = {f[:-4] for f in files if f.endswith(".svg")}
+    assert pngs and pngs <= svgs, pngs - svgs
+
+
+def test_scoreboard_figure(tmp_path, saved):
+    rows = tasks.run(
+        schemes=("ibvs", "moments", "pose_fp"),
+        tasks=["chaumette_rotation_180", "gans_combined"],
+        platforms=("free", "gantry"),
+    )
+    files = tasks.write_report(rows, tmp_path)
+    _svg_beside_every_png(files)
+    fig = saved["scoreboard.png"]
+    check_figure(fig, cell_texts=True)
+    cells = [t.get_text() for ax in fig.axes for t in ax.texts]
+    assert "converged\nlookalike" in cells and "diverged" in cells  # full names, no cuts
+    assert min(t.get_fontsize() for ax in fig.axes for t in ax.texts) >= 6.5
+
+
+def _summary():
+    rows = []
+    for task in ("table1", "around_table1"):
+        for scheme in ("ibvs", "points3d", "pose_fp"):
+            for level in (0.0, 0.1, 0.2, 0.3):
+                rate = 1.0 if scheme != "ibvs" else 1.0 - level
+                rows.append(
+                    {
+                        "scheme": scheme,
+                        "task": task,
+                        "perturbation": "focal",
+                        "level": level,
+                        "rate": rate,
+                        "rate_low": max(0.0, rate - 0.1),
+                        "rate_high": min(1.0, rate + 0.05),
+                        "time_to_converge_median": 13.0 + 5 * level,
+                        "time_to_converge_low": 12.5 + 5 * level,
+                        "time_to_converge_high": 13.5 + 5 * level,
+                    }
+                )
+    return pd.DataFrame(rows)
+
+
+def test_campaign_figure(tmp_path, saved):
+    files = campaign.plot(_summary(), tmp_path, units={"focal": "relative"})
+    _svg_beside_every_png(files)
+    fig = saved["perturbation_focal.png"]
+    check_figure(fig)
+    lines = [line for ax in fig.axes for line in ax.lines if line.get_label() == "pose_fp"]
+    assert lines and lines[0].get_color() == palette.scheme_color("pose_fp")
+    # Equal curves (points3d and pose_fp at 1.0) are offset sideways, so both stay visible.
+    first = fig.axes[0].lines
+    xs = {line.get_label(): line.get_xdata()[0] for line in first}
+    assert xs["points3d"] != xs["pose_fp"]
+
+
+def test_sweep_figure(tmp_path, saved):
+    rows = []
+    for scheme in ("ibvs", "points3d", "pose_fp"):
+        for value in (300.0, 500.0, 800.0):
+            rows.append(
+                {
+                    "scheme": scheme,
+                    "value": value,
+                    "converged": 1.0 if scheme != "ibvs" else value / 800.0,
+                    "converged_low": 0.8,
+                    "converged_high": 1.0,
+                    "status": "converged",
+                    "min_border_distance_px": 40.0 + value / 20,
+                    "min_joint_limit_distance": 0.3,
+                    "path_ratio": 1.1,
+                    "desired_border_px": 50.0,
+                }
+            )
+    files = _figures._figure_sweep(rows, "table1", "focal_px", tmp_path, "sweep_focal")
+    _svg_beside_every_png(files)
+    fig = saved["sweep_focal.png"]
+    check_figure(fig)
+    colours = {line.get_label(): line.get_color() for line in fig.axes[0].lines}
+    assert colours["pose_fp"] == palette.scheme_color("pose_fp")
+
+
+def test_palette_is_one_colour_per_scheme():
+    names = [n for n in palette.SCHEME_COLORS if ":" not in n]
+    assert len({palette.scheme_color(n) for n in names}) == len(names)
+    assert palette.scheme_color("pose_fp (converged)") == palette.scheme_color("pose_fp")
+    assert palette.scheme_color("a_new_scheme") == palette.scheme_color("a_new_scheme")
+    with pytest.raises(TypeError, match="^name:"):
+        palette.scheme_color(3)

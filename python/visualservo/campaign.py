@@ -1333,6 +1333,18 @@ def plot(
     return files
 
 
+def _chunk_note(campaign: Campaign) -> str:
+    """The chunk size the runs used, saying when the spec's was capped: a chunk never spans
+    two (scheme, task, perturbation, level) groups, so it holds at most `seeds` runs."""
+    used = min(campaign.chunk_size, campaign.seeds)
+    if used < campaign.chunk_size:
+        return (
+            f"Chunks of {used} runs: chunk_size = {campaign.chunk_size} is capped at the "
+            f"{campaign.seeds} seeds of a group (a chunk never spans two groups)."
+        )
+    return f"Chunks of at most {used} runs (chunk_size)."
+
+
 def write_report(campaign: Campaign, frame, out_dir, elapsed_s: float | None = None) -> list:
     """summary.csv, one figure per perturbation and report.md in `out_dir`; returns the names."""
     out = Path(out_dir)
@@ -1349,6 +1361,7 @@ def write_report(campaign: Campaign, frame, out_dir, elapsed_s: float | None = N
         + (f", {elapsed_s:.1f} s." if elapsed_s is not None else "."),
         "Success rates with Wilson 95% intervals; medians of the time to converge (s) over the",
         "converged runs with bootstrap 95% intervals.",
+        _chunk_note(campaign),
         "",
         "| scheme | task | perturbation | level | runs | success | 95% interval | "
         "median time (s) | 95% interval | statuses |",

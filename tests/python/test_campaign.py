@@ -323,8 +323,10 @@ def test_summary_figures_and_cli(tmp_path, capsys):
 
 def test_example_spec_is_valid():
     campaign = C.Campaign.from_toml(EXAMPLE)
-    assert campaign.n_runs == 3 * 2 * 9 * 50
+    assert campaign.n_runs == 4 * 2 * 8 * 40
     assert "Campaign(name='calibration-example'" in repr(campaign)
+    # Its chunk_size (500) is more than a group's 40 seeds: the report says it is capped.
+    assert C._chunk_note(campaign).startswith("Chunks of 40 runs: chunk_size = 500 is capped")
 
 
 def test_simulate_many_overrides_are_per_task():

@@ -1294,6 +1294,17 @@ class PartitionedIbvsFeatures(FeatureBase):
     J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
     (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
+    Limit, measured (visualservo.perturbations.partitioned_lateral_offset): on a rotation about
+    the optical axis the centred path is unstable sideways. A 0.2 m square 0.6 m ahead, lambda =
+    0.5, dt = 0.04 s, its centre 1 mm off the rotation axis: the camera swings sideways 0.010,
+    0.043, 0.135, 0.225, 0.388 and 0.460 m at 30, 40, 50, 60, 90 and 120 deg, and from 140 deg
+    the run ends max_time (30 s); 0.1 mm off the axis, still 0.127 m at 60 deg and 0.359 m at 90;
+    centred, round-off alone gives 0.19 m at 150 deg. Onset (a swing of 100 times a 1 mm offset):
+    between 40 and 50 deg. The swing comes from the x-y part: J_xy^+ acts on the point errors
+    left by the linearized z motion. Rotating the current points by -e_theta and scaling them by
+    sigma* / sigma about the principal point before that part removes it (below 1e-4 m from 60 to
+    180 deg in a numpy version of the law); the class does not do it.
+
     Degenerate configurations (collinear points: no polygon area; two points of the segment
     coincide) throw DegenerateFeature (a ValueError) naming the pixels; a Servo task
     reports it as the status "singular". No heap allocation per update

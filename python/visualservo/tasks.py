@@ -954,13 +954,41 @@ def _scoreboard_html(rows, tasks, schemes, platforms) -> str:
                 )
             parts.append("</tr>")
         parts.append("</table>")
-    notes = sorted({(r["platform"], r["task"], r["note"]) for r in rows if r.get("note")})
+    notes = _notes(rows)
     if notes:
         parts.append("<h2>Notes</h2><ul>")
         parts += [f"<li>{html.escape(f'{p}, {t}: {n}')}</li>" for p, t, n in notes]
         parts.append("</ul>")
     parts.append("</body></html>")
     return "\n".join(parts)
+
+
+def _notes(rows) -> list:
+    """(platform, task, note) once each; a look-alike note names its scheme."""
+    out = set()
+    for r in rows:
+        if r.get("note"):
+            note = f"{r['scheme']}: {r['note']}" if r["status"] == LOOKALIKE_STATUS else r["note"]
+            out.add((r["platform"], r["task"], note))
+    return sorted(out)
+
+
+def _partitioned_onset(partitioned) -> str:
+    """The first angle whose sideways swing exceeds 100 times the offset, as a sentence."""
+    over = [r for r in partitioned if r["offset_sideways_m"] > 100 * r["offset_m"] > 0]
+    if not over:
+        return "No angle run swings the camera sideways by more than 100 times the offset."
+    first = min(over, key=lambda r: r["angle_deg"])
+    below = [r["angle_deg"] for r in partitioned if r["angle_deg"] < first["angle_deg"]]
+    failed = [r["angle_deg"] for r in partitioned if r["offset_status"] != "converged"]
+    text = (
+        f"Onset: the swing exceeds 100 times the offset from {first['angle_deg']:g} deg"
+        + (f" (not at {max(below):g} deg)" if below else "")
+        + "."
+    )
+    if failed:
+        text += f" The run no longer converges from {min(failed):g} deg."
+    return text + " The law's docstring (`PartitionedIbvsFeatures`) states the limit."
 
 
 def _perturbed_lines(perturbed) -> list[str]:
@@ -1061,7 +1089,7 @@ def write_report(rows: list[dict], out_dir, perturbed=None, partitioned=None) ->
                 f"  - {platform}: solved by {', '.join(solved) or 'none'}"
                 + (f"; fails: {', '.join(failed)}" if failed else "")
             )
-    notes = sorted({(r["platform"], r["task"], r["note"]) for r in rows if r.get("note")})
+    notes = _notes(rows)
     if notes:
         lines += ["", "## Notes", ""]
         lines += [f"- {p}, {t}: {n}" for p, t, n in notes]
@@ -1083,6 +1111,7 @@ def write_report(rows: list[dict], out_dir, perturbed=None, partitioned=None) ->
                 f"{r['centred_sideways_m']:.3f} | {r['offset_status']} | "
                 f"{r['offset_sideways_m']:.3f} | {_fmt(r['offset_time_s'], 1)} |"
             )
+        lines += ["", _partitioned_onset(partitioned)]
     if perturbed:
         pd.DataFrame(perturbed).to_csv(out / "perturbed.csv", index=False)
         files.append("perturbed.csv")

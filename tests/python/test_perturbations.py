@@ -178,6 +178,8 @@ def test_report_files_with_the_perturbed_section(tmp_path):
     report = (tmp_path / "benchmark.md").read_text()
     assert "## Perturbed tasks" in report and "pixel_noise_px = 0.5" in report
     assert "| 60 | 1 | converged |" in report
+    assert "Onset: the swing exceeds 100 times the offset from 60 deg." in report
+    assert "- free, gans_combined: moments: e = 0 at a pose that looks like the goal" in report
 
 
 def test_cli_benchmark_seeds(tmp_path, capsys):

@@ -250,7 +250,7 @@ def run_perturbed(
 
 
 def partitioned_lateral_offset(
-    angles_deg=(30.0, 45.0, 60.0, 90.0, 120.0, 150.0, 180.0),
+    angles_deg=(30.0, 40.0, 50.0, 60.0, 90.0, 120.0, 140.0, 150.0, 180.0),
     offset_m: float = 0.001,
     scheme: str = "partitioned",
     **options,

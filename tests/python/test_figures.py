@@ -37,7 +37,10 @@ def _undrawn_tick_labels(fig):
     """Tick labels at locations outside the view limits (matplotlib makes them, never draws)."""
     out = set()
     for ax in fig.axes:
-        for axis, bound in ((ax.xaxis, ax.get_xbound()), (ax.yaxis, ax.get_ybound())):
+        pairs = [(ax.xaxis, ax.get_xbound()), (ax.yaxis, ax.get_ybound())]
+        if hasattr(ax, "zaxis"):
+            pairs.append((ax.zaxis, ax.get_zbound()))
+        for axis, bound in pairs:
             low, high = min(bound), max(bound)
             pad = 1e-9 * max(1.0, abs(high - low))
             for tick in axis.get_major_ticks() + axis.get_minor_ticks():
@@ -203,3 +206,22 @@ def test_palette_is_one_colour_per_scheme():
     assert palette.scheme_color("a_new_scheme") == palette.scheme_color("a_new_scheme")
     with pytest.raises(TypeError, match="^name:"):
         palette.scheme_color(3)
+
+
+def test_analytic_predicted_paths_figure(tmp_path, saved):
+    from visualservo.paper._setups import TASKS, MonocularSetup
+    from visualservo.paper.experiments import _analytic
+
+    paths = _analytic.predicted_paths(
+        MonocularSetup(), TASKS["pixels_and_depth"], schemes=("ibvs_depth", "pose_fp")
+    )
+    files = _analytic.figure_predicted_paths(paths, tmp_path, "analytic_predicted_paths")
+    _svg_beside_every_png(files)
+    fig = saved["analytic_predicted_paths.png"]
+    check_figure(fig)
+    for ax in fig.axes:  # 3D axes: a unit on each of the three
+        assert all(UNIT.search(label) for label in (ax.get_xlabel(), ax.get_ylabel()))
+        assert UNIT.search(ax.get_zlabel())
+    assert len(fig.legends) == 2  # one per panel, below them (check_figure: off the axes)
+    widths = [line.get_linewidth() for line in fig.axes[0].lines[:2]]
+    assert widths[0] > widths[1]  # coinciding paths: the first drawn wider, visible beneath

@@ -129,30 +129,36 @@ def figure_predicted_paths(paths: dict, out: Path, name: str) -> list:
     the closed form of eq. (26); the camera path against eq. (35)."""
     plt = require("matplotlib.pyplot")
 
-    fig = plt.figure(figsize=(11, 4.8))
+    from matplotlib.ticker import MaxNLocator
+
+    from ...palette import scheme_color
+
+    fig = plt.figure(figsize=(11, 6.2))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     every = []
     for k, (scheme, e) in enumerate(paths.items()):
         c = e["centroid_c"]
         every.append(c)
-        ax.plot(*c.T, color=f"C{k}", lw=1.4, label=f"{scheme}: simulated centroid")
+        colour = scheme_color(scheme)
+        # Widths decrease down the list, so coinciding paths stay visible under each other.
+        width = max(0.8, 3.2 - 0.7 * k)
+        ax.plot(*c.T, color=colour, lw=width, label=f"{scheme}: simulated centroid")
         if "predicted_centroid_c" in e:
             p = e["predicted_centroid_c"]
-            ax.plot(*p[::8].T, "o", color=f"C{k}", ms=3, mfc="none", label=f"{scheme}: eq. (26)")
+            ax.plot(*p[::8].T, "o", color=colour, ms=3, mfc="none", label=f"{scheme}: eq. (26)")
     first = next(iter(paths.values()))["centroid_c"]
     ax.plot(*np.c_[first[0], first[-1]], "k:", lw=1.2, label="straight line, eq. (11)")
     set_equal_aspect_3d(ax, np.concatenate(every))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
-    ax.legend(fontsize=7)
     ax.set_title("object centroid in the camera frame", fontsize=9)
     fp = paths.get("pose_fp")
     ax2 = fig.add_subplot(1, 2, 2, projection="3d")
     if fp is not None:
         sim = np.asarray(fp["result"].wTc)[:, :3, 3]
         pred = fp["predicted_wTc"][:, :3, 3]
-        ax2.plot(*sim.T, color="C2", lw=1.4, label="pose_fp: simulated camera")
+        ax2.plot(*sim.T, color=scheme_color("pose_fp"), lw=1.4, label="pose_fp: simulated camera")
         ax2.plot(*pred[::8].T, "o", color="k", ms=3, mfc="none", label="eq. (35)")
         ax2.plot(*sim[0], "^", color="0.4", label="start")
         ax2.plot(*sim[-1], "*", color="k", ms=9, label="goal")
@@ -160,9 +166,23 @@ def figure_predicted_paths(paths: dict, out: Path, name: str) -> list:
     ax2.set_xlabel("x (m)")
     ax2.set_ylabel("y (m)")
     ax2.set_zlabel("z (m)")
-    ax2.legend(fontsize=7)
     ax2.set_title("camera in the world (pose in F_p)", fontsize=9)
-    fig.tight_layout()
+    for a in (ax, ax2):  # four ticks per axis: the 3D tick labels no longer collide
+        for axis in (a.xaxis, a.yaxis, a.zaxis):
+            axis.set_major_locator(MaxNLocator(4))
+        a.set_box_aspect(None, zoom=0.92)  # room for the z label inside the panel
+        for axis in (a.xaxis, a.yaxis, a.zaxis):
+            axis.labelpad = 12  # the axis labels clear of the tick labels
+        # The legend below each panel, off the axes; curves that coincide (the straight line of
+        # eq. (11) is the simulated centroid path) are named there though drawn on each other.
+        fig.legend(
+            *a.get_legend_handles_labels(),
+            loc="lower center",
+            bbox_to_anchor=(0.27 if a is ax else 0.75, 0.0),
+            ncol=2,
+            fontsize=8,
+        )
+    fig.subplots_adjust(left=0.02, right=0.97, top=0.95, bottom=0.14, wspace=0.12)
     return _save(fig, out, name)
 
 

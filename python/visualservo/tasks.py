@@ -555,7 +555,7 @@ def table2() -> BenchmarkTask:
 def stereo_experiment() -> BenchmarkTask:
     """The reproduced paper's stereo task (Section 4.2), on the PA-10 as in the reproduction.
 
-    From the paper: the rig (fu = 300, fv = 450 px, 200 x 200, baseline 0.118 m), the 15 cm
+    From the paper: the rig (fu = 300, fv = 450 px, 200 x 200, baseline 0.118 m), the 11 cm
     square, the size of the motion (rotation (72, 57, 50) deg, 250 mm). Ours (the
     reproduction's reading, `visualservo.paper.experiments.stereo_motion`): the direction of the
     motion, the rig 0.1 m in front of the flange (eTc), the PA-10 at home at the start. Every

@@ -248,3 +248,12 @@ def test_paper_tasks_on_the_robots_agree_with_the_reproduction():
         r = task.simulate(scheme, "pa10", **options)
         assert (r.status, r.iterations) == (reproduced[label].status, reproduced[label].iterations)
         np.testing.assert_array_equal(np.asarray(r.q), np.asarray(reproduced[label].q))
+
+
+def test_stereo_task_docstring_gives_the_square_it_builds():
+    import re
+
+    task = benchmarks.stereo_experiment()
+    side_cm = float(re.search(r"the (\d+) cm\s+square", benchmarks.stereo_experiment.__doc__)[1])
+    extent = np.ptp(task.target[:, :2], axis=0)  # the corners' spread in the square's plane
+    np.testing.assert_allclose(extent, [side_cm / 100, side_cm / 100], rtol=1e-12)

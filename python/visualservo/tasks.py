@@ -921,8 +921,9 @@ def _scoreboard_figure(rows, tasks, schemes, platforms, path_png):
     plt.close(fig)
 
 
-def _scoreboard_html(rows, tasks, schemes, platforms) -> str:
-    """The board as an HTML page: one coloured table per platform, then the notes."""
+def _scoreboard_html(rows, tasks, schemes, platforms, perturbed=None) -> str:
+    """The board as an HTML page: one coloured table per platform, the notes, then the
+    perturbed success rates (converged / runs, 95 % Wilson interval) when given."""
     import html
 
     lookup = {(r["task"], r["scheme"], r["platform"]): r for r in rows}
@@ -959,6 +960,30 @@ def _scoreboard_html(rows, tasks, schemes, platforms) -> str:
         parts.append("<h2>Notes</h2><ul>")
         parts += [f"<li>{html.escape(f'{p}, {t}: {n}')}</li>" for p, t, n in notes]
         parts.append("</ul>")
+    if perturbed:
+        names = list(dict.fromkeys(r["scheme"] for r in perturbed))
+        parts.append("<h2>Perturbed tasks (converged / runs, Wilson 95 %)</h2><table><tr>")
+        parts += ["<th>task</th><th>perturbation</th>"] + [
+            f"<th>{html.escape(n)}</th>" for n in names
+        ]
+        parts.append("</tr>")
+        by = {(r["task"], r["perturbation"], r["scheme"]): r for r in perturbed}
+        for task, kind in dict.fromkeys((r["task"], r["perturbation"]) for r in perturbed):
+            size = by[(task, kind, names[0])]["size"]
+            parts.append(f"<tr><th>{html.escape(task)}</th><th>{kind} = {size:g}</th>")
+            for n in names:
+                r = by.get((task, kind, n))
+                if r is None:
+                    parts.append("<td></td>")
+                    continue
+                shade = int(255 - 130 * r["success_rate"])  # greener with the rate
+                parts.append(
+                    f"<td style='background:rgb({shade},255,{shade})' title='{r['statuses']}'>"
+                    f"{r['converged']}/{r['runs']}<br>[{r['wilson_low']:.2f}, "
+                    f"{r['wilson_high']:.2f}]</td>"
+                )
+            parts.append("</tr>")
+        parts.append("</table>")
     parts.append("</body></html>")
     return "\n".join(parts)
 
@@ -1052,7 +1077,9 @@ def write_report(rows: list[dict], out_dir, perturbed=None, partitioned=None) ->
     platforms = list(dict.fromkeys(frame["platform"]))
     files = ["scoreboard.csv", "scoreboard.png", "scoreboard.svg", "scoreboard.html"]
     _scoreboard_figure(rows, tasks, schemes, platforms, out / "scoreboard.png")
-    (out / "scoreboard.html").write_text(_scoreboard_html(rows, tasks, schemes, platforms))
+    (out / "scoreboard.html").write_text(
+        _scoreboard_html(rows, tasks, schemes, platforms, perturbed)
+    )
     lookup = {(r["task"], r["scheme"], r["platform"]): r for r in rows}
 
     lines = [

@@ -174,7 +174,9 @@ def test_report_files_with_the_perturbed_section(tmp_path):
     for name in ("scoreboard.png", "scoreboard.svg", "scoreboard.html", "perturbed.csv"):
         assert name in files and (tmp_path / name).stat().st_size > 0
     html = (tmp_path / "scoreboard.html").read_text()
-    assert html.count("<tr>") == 2 and "converged lookalike" in html
+    assert html.count("<tr>") == 4 and "converged lookalike" in html  # board, perturbed
+    moments = next(r for r in perturbed if r["scheme"] == "moments")
+    assert f"{moments['converged']}/2<br>[{moments['wilson_low']:.2f}," in html
     report = (tmp_path / "benchmark.md").read_text()
     assert "## Perturbed tasks" in report and "pixel_noise_px = 0.5" in report
     assert "| 60 | 1 | converged |" in report

@@ -78,6 +78,7 @@ from . import _core as core
 from . import tasks as _tasks
 from ._extras import require
 from ._statuses import status_counts, status_text, wilson_interval
+from .palette import scheme_color, scheme_marker
 
 __all__ = [
     "CHUNK_FORMAT",
@@ -1267,8 +1268,6 @@ def plot(
     for the 95% intervals, the legend outside the axes. PNG and SVG; returns the file names
     written to `out_dir`. `units`: {perturbation name: unit of its level} (e.g. from the
     campaign's kinds, `PERTURBATIONS`)."""
-    from .palette import scheme_color, scheme_marker
-
     matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")

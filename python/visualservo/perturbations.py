@@ -30,6 +30,7 @@ import numpy as np
 
 from . import _checks
 from . import _core as core
+from . import tasks as tasks_module
 from ._statuses import status_counts, status_text, wilson_interval
 
 __all__ = [
@@ -163,9 +164,7 @@ def perturbed_case(task, spec, seed: int) -> tuple:
 
 def _run_one(task, scheme: str, spec: dict, seed: int, options: dict) -> str:
     """The status of one perturbed run (free-flying); 'invalid_setup' when refused."""
-    from .tasks import parse_scheme
-
-    base, _ = parse_scheme(scheme)
+    base, _ = tasks_module.parse_scheme(scheme)
     target, cTo, cdTo, extra = perturbed_case(task, spec, seed)
     kwargs = task.kwargs(scheme, "free", **options)
     kwargs.update(extra)
@@ -208,8 +207,6 @@ def run_perturbed(
         (count), ``success_rate``, the 95 % Wilson interval ``wilson_low``/``wilson_high`` and
         ``statuses`` ('status:count|...'). Free-flying camera only.
     """
-    from . import tasks as tasks_module
-
     spec = check_perturbation(DEFAULT_PERTURBATION if perturbation is None else perturbation)
     seeds = _checks.integer(seeds, "seeds", minimum=1)
     schemes = list(schemes)
@@ -273,8 +270,6 @@ def partitioned_lateral_offset(
     **options
         Keywords of `simulate` (default those of the tasks: gain 0.5, dt 0.04 s, 30 s).
     """
-    from . import tasks as tasks_module
-
     offset_m = _checks.real_number(offset_m, "offset_m", minimum=0.0)
     base, extra = tasks_module.parse_scheme(scheme)
     out = []

@@ -19,6 +19,7 @@ import numpy as np
 from ... import _core as core
 from ... import targets
 from ..._extras import require
+from ...palette import scheme_color
 from ...plotting import set_equal_aspect_3d
 from ._figures import _save
 
@@ -129,9 +130,7 @@ def figure_predicted_paths(paths: dict, out: Path, name: str) -> list:
     the closed form of eq. (26); the camera path against eq. (35)."""
     plt = require("matplotlib.pyplot")
 
-    from matplotlib.ticker import MaxNLocator
-
-    from ...palette import scheme_color
+    MaxNLocator = require("matplotlib.ticker").MaxNLocator
 
     fig = plt.figure(figsize=(11, 6.2))
     ax = fig.add_subplot(1, 2, 1, projection="3d")

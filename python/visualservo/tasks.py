@@ -692,7 +692,8 @@ def score(result, task: BenchmarkTask | None = None) -> dict:
     as a fraction of the joint's range), the closest approach to a joint limit (fraction of
     the range) and the peak linear (m/s) and angular (deg/s) speeds of the commanded twist.
     A metric that does not apply is None (docs/conventions.md, "Missing measurements and
-    metrics that do not apply"): the time to converge of a run that did not converge, the
+    metrics that do not apply"): the time to converge and the path ratio of a run that did not
+    converge, the motion metrics of a run that ended at its first sample, the
     joint figures without a robot (or without finite limits), the metrics of
     ``SimulationResult.metrics`` that are None.
 
@@ -739,6 +740,13 @@ def score(result, task: BenchmarkTask | None = None) -> dict:
         "converged_late_s": None,
         "note": None,
     }
+    if not result.converged:
+        # A path that did not reach the goal has no ratio to the straight start-goal distance
+        # (0.0 for a run that stopped at once would read as the best path).
+        row["path_ratio"] = None
+    if len(result.t) <= 1:  # ended before its first motion: the motion metrics do not apply
+        for key in _MOTION_FIELDS:
+            row[key] = None
     if task is not None and result.status == "max_time" and _error_vanished(result):
         if lookalike(cTo[-1], task):
             row["status"] = LOOKALIKE_STATUS
@@ -752,6 +760,18 @@ def score(result, task: BenchmarkTask | None = None) -> dict:
                 np.max((q.max(axis=0) - q.min(axis=0))[finite] / (upper - lower)[finite])
             )
     return row
+
+
+#: The metrics of the camera's and image's motion: None for a run that ended before moving.
+_MOTION_FIELDS = (
+    "max_camera_excursion_m",
+    "max_retreat_m",
+    "image_path_px",
+    "max_feature_excursion_px",
+    "max_joint_excursion",
+    "peak_linear_speed_m_s",
+    "peak_angular_speed_deg_s",
+)
 
 
 def _error_vanished(result, relative: float = 1e-6) -> bool:

@@ -194,3 +194,21 @@ def test_cli_benchmark_seeds(tmp_path, capsys):
     with pytest.raises(SystemExit):
         main([*args, "--seeds", "-1", "--out", str(out)])
     assert "--seeds: must be >= 0" in capsys.readouterr().err
+
+
+def test_failed_runs_have_no_path_ratio_and_unmoved_runs_no_motion_metrics():
+    task = tasks.chaumette_rotation_180()
+    stopped = task.simulate("ellipses")  # the square's circles coincide: singular at once
+    assert stopped.status == "singular" and len(stopped.t) == 1
+    row = tasks.score(stopped, task)
+    assert row["path_ratio"] is None and row["image_path_px"] is None
+    assert row["peak_linear_speed_m_s"] is None and row["max_camera_excursion_m"] is None
+    # Measured, not motion: the camera is at the goal's position, half a turn away.
+    assert row["final_translation_error_m"] == pytest.approx(0.0, abs=1e-12)
+    assert row["final_rotation_error_deg"] == pytest.approx(180.0, abs=1e-9)
+    diverged = tasks.score(task.simulate("ibvs"), task)
+    assert diverged["status"] == "diverged" and diverged["path_ratio"] is None
+    assert diverged["max_retreat_m"] > 1.0  # the camera retreats along its axis
+    approach = tasks.gans_optical_axis_translation()  # a straight 0.7 m approach
+    converged = tasks.score(approach.simulate("pose_fp"), approach)
+    assert converged["path_ratio"] == pytest.approx(1.0, abs=1e-3)

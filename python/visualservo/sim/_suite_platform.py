@@ -1,11 +1,11 @@
 """The MuJoCo Panda as a platform of the classic problem suite (``visualservo.tasks``).
 
-A task of ``visualservo.tasks`` (a target, the start and goal poses ``cTo``, ``cdTo``, a
-camera) runs on the simulated Panda of ``visualservo.sim.mujoco`` (eye-in-hand, the camera 6 cm beyond the
-flange): its dynamics, its joint servos' lag, its joint ranges, speed and acceleration limits.
-The camera sees the exact projections of the task's points from the physics' true pose (no
-rendering: the classic problems are about the control law, and the other platforms see exact
-points too); the servo estimates the 3D part from them (POSIT, refined), as on a real arm.
+A task of ``visualservo.tasks`` (a target, the start and goal poses ``cTo``, ``cdTo``, a camera)
+runs on the simulated Panda of ``visualservo.sim.mujoco`` (eye-in-hand, the camera 6 cm beyond the
+flange): its dynamics, its joint servos' lag, its joint ranges, speed and acceleration limits. The
+camera sees the exact projections of the task's points from the physics' true pose (no rendering:
+the classic problems are about the control law, and the other platforms see exact points too); the
+servo estimates the 3D part from them (POSIT, refined), as on a real arm.
 
 Placement, as the PA-10's 'centred' start (``BenchmarkTask.pa10_q0``): the middle of the
 camera's motion is the camera's pose at the Panda's home configuration, so that both ends lie

@@ -55,3 +55,26 @@ def test_readme_cpp_commands_install_what_they_use_first():
 def test_readme_docs_command_builds_with_warnings_as_errors():
     command = block("docs-command").strip()
     assert command.startswith('pip install ".[docs]" && ') and " -W " in command
+
+
+def test_readme_robot_example_runs():
+    """The MuJoCo arm in the loop of the README converges on the physics' true pose, and its
+    composed task is a Servo of two stacked features."""
+    import pytest
+
+    pytest.importorskip(
+        "mujoco", reason='MuJoCo is not installed (pip install "visualservo[mujoco]")'
+    )
+    from visualservo.sim.mujoco import _gl
+
+    error = _gl.renderer_error()
+    if error:
+        pytest.skip(error)
+    code = re.findall(r"```python\n(.*?)```", README.read_text(), re.S)[2]
+    namespace: dict = {}
+    exec(compile(code, str(README), "exec"), namespace)
+    run, scene = namespace["arm_run"], namespace["scene"]
+    assert run.status == "converged"
+    cdTc = vs.compose(namespace["cdTo"], vs.inverse(scene.true_cTo()))
+    assert np.linalg.norm(cdTc[:3, 3]) < 2e-3  # metres, from the physics' own pose
+    assert namespace["task"].feature_names == ["image_points", "centroid_depth"]

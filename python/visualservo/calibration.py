@@ -15,6 +15,7 @@ matrices as ``{rows, cols, data}`` maps and a ``distortion_model`` (``plumb_bob`
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -32,41 +33,140 @@ def _cv2():
     return cv2
 
 
-def _matrix(node, key: str, path) -> np.ndarray:
+# A calibration matrix is at most a few rows and columns (K is 3 x 3, distortion at most 14
+# values); any larger declared shape is refused before anything is allocated or reshaped.
+_MAX_DIM = 64
+# The source text is scanned for line numbers only when it is plain and small; a calibration file
+# is a few kB, anything larger (or gzip-compressed) is reported without a line.
+_MAX_SCAN_BYTES = 1 << 20
+_SINGLE_CHANNEL_TYPES = {"u", "c", "w", "s", "i", "f", "d", "h"}
+
+
+class _Source:
+    """The file being read: its path, and the line where a key appears (for messages)."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self._lines: list[str] | None = None
+
+    def _text_lines(self) -> list[str]:
+        if self._lines is None:
+            self._lines = []
+            try:
+                if (
+                    self.path.suffix.lower() != ".gz"
+                    and self.path.stat().st_size <= _MAX_SCAN_BYTES
+                ):
+                    text = self.path.read_text(encoding="utf-8", errors="replace")
+                    self._lines = text.splitlines()
+            except OSError:
+                pass
+        return self._lines
+
+    def where(self, key: str) -> str:
+        """``"{path}, line N"``: the line that defines ``key`` (``a.b``: ``b`` inside ``a``)."""
+        lines = self._text_lines()
+        start, number = 0, None
+        for part in key.split("."):
+            yaml_key = re.compile(rf"^\s*[\"']?{re.escape(part)}[\"']?\s*:")
+            xml_key = re.compile(rf"<{re.escape(part)}[\s>/]")
+            number = next(
+                (
+                    i
+                    for i in range(start, len(lines))
+                    if yaml_key.search(lines[i]) or xml_key.search(lines[i])
+                ),
+                None,
+            )
+            if number is None:
+                break
+            start = number
+        return f"{self.path}" if number is None else f"{self.path}, line {number + 1}"
+
+    def refuse(self, key: str, why: str) -> ValueError:
+        return ValueError(f"path: '{key}' of {self.where(key)} {why}")
+
+
+def _number(node, key: str, index: int, src: _Source) -> float:
+    """One element of a matrix's data: an integer or a real, nothing else."""
+    if node.isInt() or node.isReal():
+        return float(node.real())
+    shown = node.string() if node.isString() else ("a map" if node.isMap() else "a list")
+    if node.isString():
+        shown = repr(shown)
+    raise src.refuse(key, f"must hold numbers only; element {index} is {shown}")
+
+
+def _numbers(seq, key: str, src: _Source) -> np.ndarray:
+    if seq.size() > _MAX_DIM * _MAX_DIM:
+        raise src.refuse(
+            key, f"has {seq.size()} values; a calibration matrix has at most {_MAX_DIM * _MAX_DIM}"
+        )
+    return np.array([_number(seq.at(i), key, i, src) for i in range(seq.size())], dtype=np.float64)
+
+
+def _dimension(node, key: str, src: _Source) -> int:
+    if not node.isInt():
+        value = node.string() if node.isString() else node.real()
+        raise src.refuse(key, f"must be an integer in [1, {_MAX_DIM}], got {value!r}")
+    value = int(node.real())
+    if not 1 <= value <= _MAX_DIM:
+        raise src.refuse(key, f"must be an integer in [1, {_MAX_DIM}], got {value}")
+    return value
+
+
+def _matrix(node, key: str, src: _Source) -> np.ndarray:
     """A matrix node: OpenCV's ``!!opencv-matrix`` or ROS's ``{rows, cols, data}`` map."""
     if node.empty():
-        raise ValueError(f"path: {path} has no key '{key}'")
-    if node.isMap() and not node.getNode("dt").empty():  # OpenCV's !!opencv-matrix
-        m = node.mat()
-        if m is None:
-            raise ValueError(f"path: '{key}' of {path} is not a matrix")
-        return np.asarray(m, dtype=np.float64)
+        raise ValueError(f"path: {src.path} has no key '{key}'")
     if node.isSeq():  # a plain list of numbers
-        return np.array([node.at(i).real() for i in range(node.size())], dtype=np.float64)
-    if node.isMap():
-        data = node.getNode("data")
-        if data.empty() or not data.isSeq():
-            raise ValueError(f"path: {path} has no key '{key}.data'")
-        values = np.array([data.at(i).real() for i in range(data.size())], dtype=np.float64)
-        rows, cols = node.getNode("rows"), node.getNode("cols")
-        if not rows.empty() and not cols.empty():
-            shape = (int(rows.real()), int(cols.real()))
-            if shape[0] * shape[1] != values.size:
-                raise ValueError(
-                    f"path: '{key}' of {path} has {values.size} values for {shape[0]} x {shape[1]}"
-                )
-            return values.reshape(shape)
-        return values
-    raise ValueError(f"path: '{key}' of {path} is not a matrix")
+        return _numbers(node, key, src)
+    if not node.isMap():
+        raise src.refuse(key, "is not a matrix")
+    data = node.getNode("data")
+    if data.empty() or not data.isSeq():
+        raise ValueError(f"path: {src.path} has no key '{key}.data'")
+    values = _numbers(data, f"{key}.data", src)
+    rows, cols = node.getNode("rows"), node.getNode("cols")
+    dt = node.getNode("dt")
+    if not dt.empty():  # OpenCV's !!opencv-matrix: rows, cols and a one-channel type
+        if rows.empty() or cols.empty():
+            raise src.refuse(key, "is an !!opencv-matrix without 'rows' and 'cols'")
+        kind = dt.string() if dt.isString() else ""
+        if kind not in _SINGLE_CHANNEL_TYPES:
+            raise src.refuse(
+                key,
+                f"has dt {kind or dt.real()!r}; expected one of "
+                + ", ".join(sorted(_SINGLE_CHANNEL_TYPES)),
+            )
+    if not rows.empty() or not cols.empty():
+        if rows.empty() or cols.empty():
+            raise src.refuse(key, "gives only one of 'rows' and 'cols'")
+        shape = (_dimension(rows, f"{key}.rows", src), _dimension(cols, f"{key}.cols", src))
+        if shape[0] * shape[1] != values.size:
+            raise src.refuse(key, f"has {values.size} values for {shape[0]} x {shape[1]}")
+        return values.reshape(shape)
+    return values
 
 
-def _integer(node, key: str, path) -> int:
+def _integer(node, key: str, src: _Source) -> int:
     if node.empty():
-        raise ValueError(f"path: {path} has no key '{key}'")
+        raise ValueError(f"path: {src.path} has no key '{key}'")
     value = node.real()
-    if not node.isInt() and not (node.isReal() and float(value).is_integer()):
-        raise ValueError(f"path: '{key}' of {path} must be an integer")
+    if not (node.isInt() or (node.isReal() and np.isfinite(value) and value.is_integer())):
+        shown = repr(node.string()) if node.isString() else value
+        raise src.refuse(key, f"must be an integer, got {shown}")
     return int(value)
+
+
+def _parse_error(exc: BaseException) -> str:
+    """OpenCV's parse message, as ``line N: why`` when it names the line."""
+    cause = exc.__cause__ or exc.__context__ or exc
+    text = str(cause)
+    found = re.search(r"'[^']*\((\d+)\):\s*([^']*)'", text)
+    if found:
+        return f"line {found.group(1)}: {found.group(2).strip()}"
+    return text.strip().splitlines()[-1] if text.strip() else type(exc).__name__
 
 
 def read_camera(path: str | os.PathLike) -> Camera:
@@ -85,47 +185,66 @@ def read_camera(path: str | os.PathLike) -> Camera:
     Raises
     ------
     ValueError
-        The file cannot be opened or parsed, a key is missing (the message names it), or a value
-        has the wrong shape or an unsupported ROS ``distortion_model``.
+        The file does not exist or cannot be parsed (the message gives OpenCV's line), a key is
+        missing (the message names it), a value is not a number (matrices hold integers or reals
+        only; the message names the key and its line), a declared ``rows``/``cols`` is not an
+        integer in [1, 64], or a value has the wrong shape or an unsupported ROS
+        ``distortion_model``.
+    OSError
+        The path exists but cannot be read (a directory, no permission); the message names the
+        path and why. Nothing else escapes.
     """
     cv2 = _cv2()
     path = Path(path)
-    if not path.is_file():
+    if path.is_dir():
+        raise IsADirectoryError(21, "is a directory, not a calibration file", str(path))
+    if not path.exists():
         raise ValueError(f"path: no such file: {path}")
+    if not path.is_file():
+        raise OSError(f"path: {path} is not a regular file")
+    try:
+        with open(path, "rb"):
+            pass
+    except OSError as exc:
+        raise OSError(exc.errno, f"cannot be read ({exc.strerror})", str(path)) from None
+    src = _Source(path)
     try:
         fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
     except (cv2.error, SystemError) as exc:  # a parse error surfaces as either
         raise ValueError(
-            f"path: {path} is not an OpenCV YAML/XML or ROS YAML file ({exc})"
+            f"path: {path} is not an OpenCV YAML/XML or ROS YAML file ({_parse_error(exc)})"
         ) from None
     if not fs.isOpened():
         raise ValueError(f"path: cannot open {path} as an OpenCV YAML/XML or ROS YAML file")
     try:
-        K = _matrix(fs.getNode("camera_matrix"), "camera_matrix", path)
+        K = _matrix(fs.getNode("camera_matrix"), "camera_matrix", src)
         if K.size != 9:
-            raise ValueError(f"path: 'camera_matrix' of {path} must be 3 x 3, got {K.size} values")
+            raise src.refuse("camera_matrix", f"must be 3 x 3, got {K.size} values")
         K = K.reshape(3, 3)
-        dist = _matrix(fs.getNode("distortion_coefficients"), "distortion_coefficients", path)
+        dist = _matrix(fs.getNode("distortion_coefficients"), "distortion_coefficients", src)
         dist = dist.ravel()
-        width = _integer(fs.getNode("image_width"), "image_width", path)
-        height = _integer(fs.getNode("image_height"), "image_height", path)
+        width = _integer(fs.getNode("image_width"), "image_width", src)
+        height = _integer(fs.getNode("image_height"), "image_height", src)
         model_node = fs.getNode("distortion_model")
         if not model_node.empty():
-            model = model_node.string()
+            model = model_node.string() if model_node.isString() else ""
             if model not in _ROS_MODELS:
                 raise ValueError(
-                    f"path: distortion_model '{model}' of {path} is not supported; valid: "
-                    + ", ".join(f"'{m}'" for m in _ROS_MODELS)
+                    f"path: distortion_model '{model}' of {src.where('distortion_model')} is "
+                    "not supported; valid: " + ", ".join(f"'{m}'" for m in _ROS_MODELS)
                 )
             if dist.size not in _ROS_MODELS[model] and dist.size != 0:
                 raise ValueError(
-                    f"path: distortion_model '{model}' of {path} has {dist.size} coefficients"
+                    f"path: distortion_model '{model}' of {src.where('distortion_model')} has "
+                    f"{dist.size} coefficients"
                 )
+    except cv2.error as exc:  # anything OpenCV still refuses is the file's fault
+        raise ValueError(f"path: {path} cannot be read as a calibration ({exc})") from None
     finally:
         fs.release()
     try:
         return Camera.from_opencv(K, dist if dist.size else None, (width, height))
-    except ValueError as exc:
+    except (ValueError, OverflowError, TypeError) as exc:
         raise ValueError(f"path: {path}: {exc}") from None
 
 

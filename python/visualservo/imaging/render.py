@@ -491,8 +491,10 @@ class Renderer:
             ``1 + gu (u / W - 0.5) + gv (v / H - 0.5)``, with ``|gu| + |gv| <= 2`` (a gain
             that stays >= 0).
         clutter : int
-            Number of random light rectangles and lines in the background (>= 0), drawn
-            lighter than ``(background + 255) / 2 - 40`` so that they never look like dots.
+            Number of random light rectangles and lines in the background (>= 0), drawn at grey
+            levels in ``[background + (255 - background) / 4, 255]``: never darker than the
+            background, so that they never look like (dark) dots. On a white background
+            (255) they are invisible.
         seed : int
             Seed of the noise and the clutter: the same seed gives the same image, bit for bit.
 
@@ -553,7 +555,8 @@ class Renderer:
     def _draw_clutter(self, image, count, background, rng):
         import cv2
 
-        low = max(0.0, 0.5 * (background + 255.0) - 40.0)
+        # Lighter than the background (the dots are dark): a distractor, never a dot.
+        low = background + 0.25 * (255.0 - background)
         for _ in range(count):
             level = float(rng.uniform(low, 255.0))
             u, v = rng.uniform(0, self.width), rng.uniform(0, self.height)

@@ -668,6 +668,10 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
           }
         }
         const auto thread_count = count_from(threads, "threads");
+        if (thread_count > static_cast<std::uint64_t>(kMaxSimulationThreads)) {
+          fail_argument("threads", "must be <= " + std::to_string(kMaxSimulationThreads) +
+                                       " (0: one per core), got " + std::to_string(thread_count));
+        }
         std::vector<py::dict> override_dicts;
         if (!overrides.is_none()) {
           if (py::isinstance<py::str>(overrides) || !py::isinstance<py::sequence>(overrides)) {
@@ -689,7 +693,7 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
         // its worker threads already run those added before: the conversion (~3,000
         // instructions per task) is no longer a serial part ahead of the runs (speed-core,
         // issue 14). A conversion error stops the batch (a run in progress finishes first).
-        const auto workers = static_cast<int>(std::min<std::uint64_t>(thread_count, 1 << 20));
+        const auto workers = static_cast<int>(thread_count);
         SimulationBatch batch(count, workers);
         if (override_dicts.empty() && count > 0) {
           // The keywords are the same for every task: read them once, then per task only the
@@ -791,7 +795,8 @@ cdTo : sequence of array_like (4, 4)
 seeds : sequence of int, optional
     Noise seed per task (default: the `seed` keyword for all).
 threads : int, default 0
-    Worker threads (0: one per core). Results do not depend on it.
+    Worker threads (0: one per core; at most 4096, and never more than the tasks). Results do
+    not depend on it.
 overrides : sequence of dict, optional
     One dict per task of `simulate` keywords that replace those of ``**kwargs`` (and `seeds`)
     for that task only, e.g. a controller_camera or controller_eTc per task.

@@ -28,9 +28,15 @@ distortion (by Newton iteration from cv::undistortPoints' start), and the featur
 estimators use the camera's `pinhole()` part on undistorted pixels. With the right model the
 distortion then changes nothing; with a wrong one it acts as a calibration error.)doc";
 inline constexpr char Distortion[] = R"doc(Distortion coefficients in OpenCV's order: k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4.)doc";
+inline constexpr char kMaxImageSide[] = R"doc(Largest image side (pixels): 32768, beyond the widest sensors, so that width * height
+(at most 2^30) indexes an image with an int.)doc";
+inline constexpr char kMaxPrincipalPointOffset[] = R"doc(How far outside the image the principal point may lie, in image sizes: -10 width <= cx <=
+11 width and -10 height <= cy <= 11 height (a cropped image moves it out of the image,
+never by ten image sizes).)doc";
 inline constexpr char ctor[] = R"doc(fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
-Throws ValueError for non-positive focal lengths or image size, non-finite values,
-or intrinsics whose K^-1 overflows (denormal focal lengths).)doc";
+Throws ValueError for non-positive focal lengths, an image side outside
+[1, kMaxImageSide], non-finite values, a principal point more than kMaxPrincipalPointOffset
+image sizes outside the image, or intrinsics whose K^-1 overflows (denormal focal lengths).)doc";
 inline constexpr char ctor_2[] = R"doc(The same with distortion coefficients in OpenCV's order and count: 0 (none), 4 (k1, k2, p1,
 p2), 5 (+ k3), 8 (+ k4, k5, k6), 12 (+ s1..s4) or 14 (+ tau_x, tau_y, which must be 0: the
 tilted sensor is not modelled). Throws ValueError naming "distortion" otherwise.)doc";
@@ -94,9 +100,12 @@ inline constexpr char doc[] = R"doc(Seeded noise on pixel coordinates.
 
 Adds independent noise to u and v of every pixel. The object owns its generator: the same
 seed and the same calls give the same noise, bit for bit.)doc";
-inline constexpr char ctor[] = R"doc(amplitude_u, amplitude_v in pixels (>= 0): half-width (uniform) or sigma (Gaussian).)doc";
-inline constexpr char uniform[] = R"doc(Uniform noise in [-half_width, half_width) on u and v (pixels).)doc";
-inline constexpr char gaussian[] = R"doc(Gaussian noise with standard deviations (pixels).)doc";
+inline constexpr char kMaxAmplitude[] = R"doc(Largest amplitude (pixels): a million pixels is noise far beyond any image, and larger ones
+(1e308) make the noisy pixels infinite.)doc";
+inline constexpr char ctor[] = R"doc(amplitude_u, amplitude_v in pixels (0 <= amplitude <= kMaxAmplitude = 1e6): half-width
+(uniform) or sigma (Gaussian). Throws ValueError naming the amplitude otherwise.)doc";
+inline constexpr char uniform[] = R"doc(Uniform noise in [-half_width, half_width) on u and v (pixels, at most kMaxAmplitude).)doc";
+inline constexpr char gaussian[] = R"doc(Gaussian noise with standard deviations (pixels, at most kMaxAmplitude).)doc";
 inline constexpr char none[] = R"doc(No noise.)doc";
 inline constexpr char apply[] = R"doc(Noisy copy of `pixels` (n, 2).)doc";
 inline constexpr char apply_in_place[] = R"doc(Adds the noise to `pixels` in place (no allocation).)doc";
@@ -1580,12 +1589,15 @@ inline constexpr char joint_velocities[] = R"doc(Joint velocities realising the 
 current q: damped least-squares inverse of J (see DampingOptions), then uniform scaling to
 the velocity limits. Throws ValueError for a non-finite twist, bad options, or a
 twist so large (near 1e300) that the joint velocities overflow.)doc";
+inline constexpr char kMaxTargetDistance[] = R"doc(Farthest target of solve_inverse_kinematics (m): a thousand km is beyond any arm or gantry,
+and at 1e300 the position error overflows to inf.)doc";
 inline constexpr char solve_inverse_kinematics[] = R"doc(Numerical inverse kinematics: joint positions q with bTe(q) = `bTe_target`, by damped
 Newton iterations from `q_start` (each step q += J^+ log(bTe(q)^-1 bTe_target), at most
 0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
 errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
 solutions is found depends on q_start. Throws ValueError for a non-rigid target,
-a non-finite q_start, tolerance <= 0 or max_iterations < 1.)doc";
+a target farther than kMaxTargetDistance (1e6 m) from the base (naming "bTe"), a non-finite
+q_start, tolerance <= 0 or max_iterations < 1.)doc";
 inline constexpr char velocity_scale[] = R"doc(The uniform factor s in (0, 1] such that s ``|qdot_i|`` <= velocity limit i for every joint
 (1 if qdot already respects the limits). Throws ValueError naming "qdot" for
 NaN or inf.)doc";
@@ -1927,10 +1939,10 @@ Per step there is no heap allocation once the first step has sized the workspace
 ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
 that the history, reserved for 4096 samples, grows (doubling) in longer runs.
 
-Threads: one simulation is stepped by one thread at a time. step() and run() claim the
-object for their duration (a Claim) and throw std::logic_error when another thread holds
-it, instead of two loops writing the same history; the readers are safe only while no other
-thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.)doc";
+Threads: one simulation is stepped by one thread at a time. step() and run() take the
+object for their duration and raise an error (RuntimeError in Python) when another thread
+runs it, instead of two loops writing the same history; reading its results while another
+thread runs it raises the same error. Distinct simulations run in parallel freely.)doc";
 namespace Claim {
 inline constexpr char doc[] = R"doc(Exclusive use of the simulation by the calling thread until destroyed. Reentrant on the
 thread that holds it (run() inside a Claim, step() inside run()); std::logic_error naming
@@ -1952,7 +1964,10 @@ simulation is left with an empty one: call it once, after the run.)doc";
 inline constexpr char claimed_elsewhere[] = R"doc(True while a thread other than the caller holds a Claim (runs step() or run()).)doc";
 }  // namespace
 inline constexpr char simulate[] = R"doc(Runs one task to its end (ServoSimulation(setup, options).run()).)doc";
-inline constexpr char simulate_many[] = R"doc(Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i
+inline constexpr char kMaxSimulationThreads[] = R"doc(The most threads simulate_many and SimulationBatch accept: more cost a stack each and gain
+nothing on any machine (the batch never starts more threads than it has tasks).)doc";
+inline constexpr char simulate_many[] = R"doc(Runs many tasks on `threads` threads (0: hardware concurrency, at most
+kMaxSimulationThreads = 4096, and never more than the tasks); result i belongs to task i
 whatever the number of threads. setups and options must have the same size, or options one
 element shared by all. Each task is validated by its run, on the worker threads; after a
 failure no later task starts, and the exception of the lowest failed task index is rethrown
@@ -1966,7 +1981,8 @@ that converts each task from other objects (the Python binding) then does that s
 while the runs go on, instead of before them. The results and the exception rethrown are
 those of simulate_many on the same tasks (result i belongs to task i whatever the threads).
 With one thread no worker is started: finish() runs the tasks on the calling thread.)doc";
-inline constexpr char ctor[] = R"doc(Room for `count` tasks; ValueError naming "threads" if threads < 0.)doc";
+inline constexpr char ctor[] = R"doc(Room for `count` tasks; ValueError naming "threads" if threads < 0 or
+threads > kMaxSimulationThreads.)doc";
 inline constexpr char add[] = R"doc(Adds the next task (index: the number added before); ValueError once `count`
 tasks were added.)doc";
 inline constexpr char finish[] = R"doc(Waits for every task and returns the results, or rethrows the exception of the lowest

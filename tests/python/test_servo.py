@@ -413,13 +413,11 @@ def _all_finite(r):
     [
         dict(gain=1e300),
         dict(gain=1e300, robot=vs.CartesianGantry(), max_time=4.0),
-        dict(noise=vs.PixelNoise.gaussian(1e308, 1e308, 1)),
-        dict(noise=vs.PixelNoise.uniform(1e308, 1e308, 1)),
         dict(quantization=5e-324),
     ],
 )
 def test_numerical_trouble_ends_the_run_with_a_status_never_a_non_finite_value(kwargs):
-    """Issue 15: an enormous gain, noise amplitude or a denormal quantization step."""
+    """An enormous gain or a denormal quantization step (noise beyond 1e6 px is refused)."""
     r = vs.simulate("ibvs", TETRA, CTO, CDTO, camera=paper.monocular_camera(), **kwargs)
     # A denormal quantization step leaves the pixels as they are (quantize), so that run
     # converges; the others end with a failure status.

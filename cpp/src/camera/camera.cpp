@@ -18,6 +18,25 @@ Camera::Camera(double fx, double fy, double cx, double cy, double skew, int widt
   require_finite(skew, "skew");
   if (width <= 0) fail_argument("width", "must be > 0, got " + std::to_string(width));
   if (height <= 0) fail_argument("height", "must be > 0, got " + std::to_string(height));
+  if (width > kMaxImageSide) {
+    fail_argument("width", "must be <= " + std::to_string(kMaxImageSide) + " pixels, got " +
+                               std::to_string(width));
+  }
+  if (height > kMaxImageSide) {
+    fail_argument("height", "must be <= " + std::to_string(kMaxImageSide) + " pixels, got " +
+                                std::to_string(height));
+  }
+  const auto require_principal = [](double c, int size, const char* name, const char* side) {
+    const double reach = kMaxPrincipalPointOffset * size;
+    if (c < -reach || c > size + reach) {
+      std::ostringstream os;
+      os << "must lie within " << kMaxPrincipalPointOffset << " image " << side
+         << "s of the image, in [" << -reach << ", " << size + reach << "], got " << c;
+      fail_argument(name, os.str());
+    }
+  };
+  require_principal(cx, width, "cx", "width");
+  require_principal(cy, height, "cy", "height");
   // Focal lengths so small (denormal) or so large that K^-1 overflows cannot be inverted.
   if (!std::isfinite(1.0 / fx)) fail_argument("fx", "is too small: 1 / fx overflows");
   if (!std::isfinite(1.0 / fy)) fail_argument("fy", "is too small: 1 / fy overflows");
@@ -158,7 +177,9 @@ Camera Camera::from_matrix(const Eigen::Matrix3d& K, int width, int height) {
 void require_camera_matrix(const Eigen::Matrix3d& K, const char* name) {
   require_finite(K, name);
   try {
-    Camera::from_matrix(K, 1, 1);
+    // K alone has no image: checked as the largest image's, whose principal point may lie
+    // anywhere a camera's can.
+    Camera::from_matrix(K, Camera::kMaxImageSide, Camera::kMaxImageSide);
   } catch (const std::invalid_argument& error) {
     const std::string what = error.what();
     fail_argument(std::string(name), what.rfind("K: ", 0) == 0 ? what.substr(3) : what);

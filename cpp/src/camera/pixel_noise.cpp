@@ -7,21 +7,35 @@
 
 namespace visualservo {
 
+namespace {
+
+void require_amplitude(double value, const char* name) {
+  require_non_negative(value, name);
+  if (value > PixelNoise::kMaxAmplitude) {
+    std::ostringstream os;
+    os << "must be <= " << PixelNoise::kMaxAmplitude << " pixels (noise beyond any image), got "
+       << value;
+    fail_argument(name, os.str());
+  }
+}
+
+}  // namespace
+
 PixelNoise::PixelNoise(NoiseKind kind, double amplitude_u, double amplitude_v, std::uint64_t seed)
     : kind_(kind), amplitude_u_(amplitude_u), amplitude_v_(amplitude_v), random_(seed) {
-  require_non_negative(amplitude_u, "amplitude_u");
-  require_non_negative(amplitude_v, "amplitude_v");
+  require_amplitude(amplitude_u, "amplitude_u");
+  require_amplitude(amplitude_v, "amplitude_v");
 }
 
 PixelNoise PixelNoise::uniform(double half_width_u, double half_width_v, std::uint64_t seed) {
-  require_non_negative(half_width_u, "half_width_u");
-  require_non_negative(half_width_v, "half_width_v");
+  require_amplitude(half_width_u, "half_width_u");
+  require_amplitude(half_width_v, "half_width_v");
   return PixelNoise(NoiseKind::kUniform, half_width_u, half_width_v, seed);
 }
 
 PixelNoise PixelNoise::gaussian(double sigma_u, double sigma_v, std::uint64_t seed) {
-  require_non_negative(sigma_u, "sigma_u");
-  require_non_negative(sigma_v, "sigma_v");
+  require_amplitude(sigma_u, "sigma_u");
+  require_amplitude(sigma_v, "sigma_v");
   return PixelNoise(NoiseKind::kGaussian, sigma_u, sigma_v, seed);
 }
 

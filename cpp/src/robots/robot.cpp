@@ -193,6 +193,12 @@ InverseKinematicsResult Robot::solve_inverse_kinematics(const Pose& bTe_target,
                                                         int max_iterations) const {
   require_finite(bTe_target.matrix(), "bTe");
   require_rotation(bTe_target.linear(), "bTe (rotation block)");
+  if (!(bTe_target.translation().stableNorm() <= kMaxTargetDistance)) {
+    std::ostringstream os;
+    os << "the target lies " << bTe_target.translation().stableNorm()
+       << " m from the base; at most " << kMaxTargetDistance << " m (beyond any robot's reach)";
+    fail_argument("bTe", os.str());
+  }
   require_finite_q(q_start, "q_start");
   require_positive(tolerance, "tolerance");
   if (max_iterations < 1) fail_argument("max_iterations", "must be >= 1");

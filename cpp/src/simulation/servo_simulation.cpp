@@ -687,6 +687,10 @@ struct SimulationBatch::State {
 
 SimulationBatch::SimulationBatch(std::size_t count, int threads) : state_(new State) {
   if (threads < 0) fail_argument("threads", "must be >= 0");
+  if (threads > kMaxSimulationThreads) {
+    fail_argument("threads", "must be <= " + std::to_string(kMaxSimulationThreads) + ", got " +
+                                 std::to_string(threads));
+  }
   State& b = *state_;
   b.count = count;
   b.failure_index = count;

@@ -30,9 +30,18 @@ class Camera {
   /// Distortion coefficients in OpenCV's order: k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4.
   using Distortion = Eigen::Matrix<double, 12, 1>;
 
+  /// Largest image side (pixels): 32768, beyond the widest sensors, so that width * height
+  /// (at most 2^30) indexes an image with an int.
+  static constexpr int kMaxImageSide = 32768;
+  /// How far outside the image the principal point may lie, in image sizes: -10 width <= cx <=
+  /// 11 width and -10 height <= cy <= 11 height (a cropped image moves it out of the image,
+  /// never by ten image sizes).
+  static constexpr double kMaxPrincipalPointOffset = 10.0;
+
   /// fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
-  /// Throws std::invalid_argument for non-positive focal lengths or image size, non-finite values,
-  /// or intrinsics whose K^-1 overflows (denormal focal lengths).
+  /// Throws std::invalid_argument for non-positive focal lengths, an image side outside
+  /// [1, kMaxImageSide], non-finite values, a principal point more than kMaxPrincipalPointOffset
+  /// image sizes outside the image, or intrinsics whose K^-1 overflows (denormal focal lengths).
   Camera(double fx, double fy, double cx, double cy, double skew, int width, int height);
 
   /// The same with distortion coefficients in OpenCV's order and count: 0 (none), 4 (k1, k2, p1,

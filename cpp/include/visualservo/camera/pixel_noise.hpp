@@ -30,12 +30,17 @@ struct EnumNames<NoiseKind> {
 /// seed and the same calls give the same noise, bit for bit.
 class PixelNoise {
  public:
-  /// amplitude_u, amplitude_v in pixels (>= 0): half-width (uniform) or sigma (Gaussian).
+  /// Largest amplitude (pixels): a million pixels is noise far beyond any image, and larger ones
+  /// (1e308) make the noisy pixels infinite.
+  static constexpr double kMaxAmplitude = 1e6;
+
+  /// amplitude_u, amplitude_v in pixels (0 <= amplitude <= kMaxAmplitude = 1e6): half-width
+  /// (uniform) or sigma (Gaussian). Throws std::invalid_argument naming the amplitude otherwise.
   PixelNoise(NoiseKind kind, double amplitude_u, double amplitude_v, std::uint64_t seed = 0);
 
-  /// Uniform noise in [-half_width, half_width) on u and v (pixels).
+  /// Uniform noise in [-half_width, half_width) on u and v (pixels, at most kMaxAmplitude).
   static PixelNoise uniform(double half_width_u, double half_width_v, std::uint64_t seed = 0);
-  /// Gaussian noise with standard deviations (pixels).
+  /// Gaussian noise with standard deviations (pixels, at most kMaxAmplitude).
   static PixelNoise gaussian(double sigma_u, double sigma_v, std::uint64_t seed = 0);
   /// No noise.
   static PixelNoise none();

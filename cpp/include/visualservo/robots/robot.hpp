@@ -176,12 +176,17 @@ class Robot {
   virtual JointVelocities joint_velocities(const Twist& e_twist,
                                            const DampingOptions& options = DampingOptions()) const;
 
+  /// Farthest target of solve_inverse_kinematics (m): a thousand km is beyond any arm or gantry,
+  /// and at 1e300 the position error overflows to inf.
+  static constexpr double kMaxTargetDistance = 1e6;
+
   /// Numerical inverse kinematics: joint positions q with bTe(q) = `bTe_target`, by damped
   /// Newton iterations from `q_start` (each step q += J^+ log(bTe(q)^-1 bTe_target), at most
   /// 0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
   /// errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
   /// solutions is found depends on q_start. Throws std::invalid_argument for a non-rigid target,
-  /// a non-finite q_start, tolerance <= 0 or max_iterations < 1.
+  /// a target farther than kMaxTargetDistance (1e6 m) from the base (naming "bTe"), a non-finite
+  /// q_start, tolerance <= 0 or max_iterations < 1.
   virtual InverseKinematicsResult solve_inverse_kinematics(const Pose& bTe_target,
                                                            const JointVector& q_start,
                                                            double tolerance = 1e-10,

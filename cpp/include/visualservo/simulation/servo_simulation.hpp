@@ -40,10 +40,13 @@ namespace visualservo {
 /// ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
 /// that the history, reserved for 4096 samples, grows (doubling) in longer runs.
 ///
-/// Threads: one simulation is stepped by one thread at a time. step() and run() claim the
-/// object for their duration (a Claim) and throw std::logic_error when another thread holds
-/// it, instead of two loops writing the same history; the readers are safe only while no other
-/// thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.
+/// Threads: one simulation is stepped by one thread at a time. step() and run() take the
+/// object for their duration and raise an error (RuntimeError in Python) when another thread
+/// runs it, instead of two loops writing the same history; reading its results while another
+/// thread runs it raises the same error. Distinct simulations run in parallel freely.
+///
+/// C++: the object is taken by a Claim; a second thread gets std::logic_error, and the readers
+/// are safe only while claimed_elsewhere() is false.
 class ServoSimulation {
  public:
   /// Exclusive use of the simulation by the calling thread until destroyed. Reentrant on the
@@ -138,7 +141,12 @@ class ServoSimulation {
 /// Runs one task to its end (ServoSimulation(setup, options).run()).
 SimulationResult simulate(const SimulationSetup& setup, const SimulationOptions& options);
 
-/// Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i
+/// The most threads simulate_many and SimulationBatch accept: more cost a stack each and gain
+/// nothing on any machine (the batch never starts more threads than it has tasks).
+constexpr int kMaxSimulationThreads = 4096;
+
+/// Runs many tasks on `threads` threads (0: hardware concurrency, at most
+/// kMaxSimulationThreads = 4096, and never more than the tasks); result i belongs to task i
 /// whatever the number of threads. setups and options must have the same size, or options one
 /// element shared by all. Each task is validated by its run, on the worker threads; after a
 /// failure no later task starts, and the exception of the lowest failed task index is rethrown
@@ -157,7 +165,8 @@ std::vector<SimulationResult> simulate_many(const std::vector<SimulationSetup>& 
 /// With one thread no worker is started: finish() runs the tasks on the calling thread.
 class SimulationBatch {
  public:
-  /// Room for `count` tasks; std::invalid_argument naming "threads" if threads < 0.
+  /// Room for `count` tasks; std::invalid_argument naming "threads" if threads < 0 or
+  /// threads > kMaxSimulationThreads.
   SimulationBatch(std::size_t count, int threads = 0);
   /// Without finish(): stops the workers (a task that runs finishes first) and drops the results.
   ~SimulationBatch();

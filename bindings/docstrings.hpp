@@ -35,8 +35,8 @@ inline constexpr char kMaxPrincipalPointOffset[] = R"doc(How far outside the ima
 never by ten image sizes).)doc";
 inline constexpr char ctor[] = R"doc(fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
 Throws ValueError for non-positive focal lengths, an image side outside
-[1, kMaxImageSide], non-finite values, a principal point more than kMaxPrincipalPointOffset
-image sizes outside the image, or intrinsics whose K^-1 overflows (denormal focal lengths).)doc";
+[1, 32768], non-finite values, a principal point more than 10 image sizes outside the image
+(cx outside [-10 width, 11 width], cy likewise), or intrinsics whose K^-1 overflows.)doc";
 inline constexpr char ctor_2[] = R"doc(The same with distortion coefficients in OpenCV's order and count: 0 (none), 4 (k1, k2, p1,
 p2), 5 (+ k3), 8 (+ k4, k5, k6), 12 (+ s1..s4) or 14 (+ tau_x, tau_y, which must be 0: the
 tilted sensor is not modelled). Throws ValueError naming "distortion" otherwise.)doc";
@@ -102,10 +102,10 @@ Adds independent noise to u and v of every pixel. The object owns its generator:
 seed and the same calls give the same noise, bit for bit.)doc";
 inline constexpr char kMaxAmplitude[] = R"doc(Largest amplitude (pixels): a million pixels is noise far beyond any image, and larger ones
 (1e308) make the noisy pixels infinite.)doc";
-inline constexpr char ctor[] = R"doc(amplitude_u, amplitude_v in pixels (0 <= amplitude <= kMaxAmplitude = 1e6): half-width
+inline constexpr char ctor[] = R"doc(amplitude_u, amplitude_v in pixels (0 <= amplitude <= 1e6): half-width
 (uniform) or sigma (Gaussian). Throws ValueError naming the amplitude otherwise.)doc";
-inline constexpr char uniform[] = R"doc(Uniform noise in [-half_width, half_width) on u and v (pixels, at most kMaxAmplitude).)doc";
-inline constexpr char gaussian[] = R"doc(Gaussian noise with standard deviations (pixels, at most kMaxAmplitude).)doc";
+inline constexpr char uniform[] = R"doc(Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).)doc";
+inline constexpr char gaussian[] = R"doc(Gaussian noise with standard deviations (pixels, at most 1e6).)doc";
 inline constexpr char none[] = R"doc(No noise.)doc";
 inline constexpr char apply[] = R"doc(Noisy copy of `pixels` (n, 2).)doc";
 inline constexpr char apply_in_place[] = R"doc(Adds the noise to `pixels` in place (no allocation).)doc";
@@ -1596,7 +1596,7 @@ Newton iterations from `q_start` (each step q += J^+ log(bTe(q)^-1 bTe_target), 
 0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
 errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
 solutions is found depends on q_start. Throws ValueError for a non-rigid target,
-a target farther than kMaxTargetDistance (1e6 m) from the base (naming "bTe"), a non-finite
+a target farther than 1e6 m from the base (naming "bTe"), a non-finite
 q_start, tolerance <= 0 or max_iterations < 1.)doc";
 inline constexpr char velocity_scale[] = R"doc(The uniform factor s in (0, 1] such that s ``|qdot_i|`` <= velocity limit i for every joint
 (1 if qdot already respects the limits). Throws ValueError naming "qdot" for
@@ -1966,8 +1966,8 @@ inline constexpr char claimed_elsewhere[] = R"doc(True while a thread other than
 inline constexpr char simulate[] = R"doc(Runs one task to its end (ServoSimulation(setup, options).run()).)doc";
 inline constexpr char kMaxSimulationThreads[] = R"doc(The most threads simulate_many and SimulationBatch accept: more cost a stack each and gain
 nothing on any machine (the batch never starts more threads than it has tasks).)doc";
-inline constexpr char simulate_many[] = R"doc(Runs many tasks on `threads` threads (0: hardware concurrency, at most
-kMaxSimulationThreads = 4096, and never more than the tasks); result i belongs to task i
+inline constexpr char simulate_many[] = R"doc(Runs many tasks on `threads` threads (0: hardware concurrency, at most 4096, and never more
+than the tasks); result i belongs to task i
 whatever the number of threads. setups and options must have the same size, or options one
 element shared by all. Each task is validated by its run, on the worker threads; after a
 failure no later task starts, and the exception of the lowest failed task index is rethrown
@@ -1982,7 +1982,7 @@ while the runs go on, instead of before them. The results and the exception reth
 those of simulate_many on the same tasks (result i belongs to task i whatever the threads).
 With one thread no worker is started: finish() runs the tasks on the calling thread.)doc";
 inline constexpr char ctor[] = R"doc(Room for `count` tasks; ValueError naming "threads" if threads < 0 or
-threads > kMaxSimulationThreads.)doc";
+threads > 4096 (kMaxSimulationThreads).)doc";
 inline constexpr char add[] = R"doc(Adds the next task (index: the number added before); ValueError once `count`
 tasks were added.)doc";
 inline constexpr char finish[] = R"doc(Waits for every task and returns the results, or rethrows the exception of the lowest

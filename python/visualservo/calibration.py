@@ -195,6 +195,8 @@ def read_camera(path: str | os.PathLike) -> Camera:
         path and why. Nothing else escapes.
     """
     cv2 = _cv2()
+    if isinstance(path, (str, os.PathLike)) and os.fspath(path) == "":
+        raise ValueError("path: must not be empty")  # Path("") is the current directory
     path = Path(path)
     if path.is_dir():
         raise IsADirectoryError(21, "is a directory, not a calibration file", str(path))

@@ -189,8 +189,9 @@ class Camera:
     ) -> None:
         """
         fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
-        Throws ValueError for non-positive focal lengths or image size, non-finite values,
-        or intrinsics whose K^-1 overflows (denormal focal lengths).
+        Throws ValueError for non-positive focal lengths, an image side outside
+        [1, 32768], non-finite values, a principal point more than 10 image sizes outside the image
+        (cx outside [-10 width, 11 width], cy likewise), or intrinsics whose K^-1 overflows.
         """
     def __repr__(self) -> str: ...
     def all_in_view(
@@ -366,7 +367,7 @@ class PixelNoise:
         seed: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> PixelNoise:
         """
-        Gaussian noise with standard deviations (pixels).
+        Gaussian noise with standard deviations (pixels, at most 1e6).
         """
     @staticmethod
     def none() -> PixelNoise:
@@ -380,7 +381,7 @@ class PixelNoise:
         seed: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> PixelNoise:
         """
-        Uniform noise in [-half_width, half_width) on u and v (pixels).
+        Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).
         """
     def __init__(
         self,
@@ -390,7 +391,8 @@ class PixelNoise:
         seed: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> None:
         """
-        amplitude_u, amplitude_v in pixels (>= 0): half-width (uniform) or sigma (Gaussian).
+        amplitude_u, amplitude_v in pixels (0 <= amplitude <= 1e6): half-width
+        (uniform) or sigma (Gaussian). Throws ValueError naming the amplitude otherwise.
         """
     def __repr__(self) -> str: ...
     def apply(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -2801,7 +2803,8 @@ class Robot:
         0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
         errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
         solutions is found depends on q_start. Throws ValueError for a non-rigid target,
-        a non-finite q_start, tolerance <= 0 or max_iterations < 1.
+        a target farther than 1e6 m from the base (naming "bTe"), a non-finite
+        q_start, tolerance <= 0 or max_iterations < 1.
 
         Parameters
         ----------
@@ -3608,10 +3611,10 @@ class ServoSimulation:
     ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
     that the history, reserved for 4096 samples, grows (doubling) in longer runs.
 
-    Threads: one simulation is stepped by one thread at a time. step() and run() claim the
-    object for their duration (a Claim) and throw std::logic_error when another thread holds
-    it, instead of two loops writing the same history; the readers are safe only while no other
-    thread holds it (claimed_elsewhere() says so). Distinct simulations run in parallel freely.
+    Threads: one simulation is stepped by one thread at a time. step() and run() take the
+    object for their duration and raise an error (RuntimeError in Python) when another thread
+    runs it, instead of two loops writing the same history; reading its results while another
+    thread runs it raises the same error. Distinct simulations run in parallel freely.
 
     Parameters
     ----------
@@ -4442,7 +4445,8 @@ def simulate_many(
     **kwargs,
 ) -> dict:
     """
-    Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i
+    Runs many tasks on `threads` threads (0: hardware concurrency, at most 4096, and never more
+    than the tasks); result i belongs to task i
     whatever the number of threads. setups and options must have the same size, or options one
     element shared by all. Each task is validated by its run, on the worker threads; after a
     failure no later task starts, and the exception of the lowest failed task index is rethrown
@@ -4458,7 +4462,8 @@ def simulate_many(
     seeds : sequence of int, optional
         Noise seed per task (default: the `seed` keyword for all).
     threads : int, default 0
-        Worker threads (0: one per core). Results do not depend on it.
+        Worker threads (0: one per core; at most 4096, and never more than the tasks). Results do
+        not depend on it.
     overrides : sequence of dict, optional
         One dict per task of `simulate` keywords that replace those of ``**kwargs`` (and `seeds`)
         for that task only, e.g. a controller_camera or controller_eTc per task.

@@ -40,8 +40,8 @@ class Camera {
 
   /// fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
   /// Throws std::invalid_argument for non-positive focal lengths, an image side outside
-  /// [1, kMaxImageSide], non-finite values, a principal point more than kMaxPrincipalPointOffset
-  /// image sizes outside the image, or intrinsics whose K^-1 overflows (denormal focal lengths).
+  /// [1, 32768], non-finite values, a principal point more than 10 image sizes outside the image
+  /// (cx outside [-10 width, 11 width], cy likewise), or intrinsics whose K^-1 overflows.
   Camera(double fx, double fy, double cx, double cy, double skew, int width, int height);
 
   /// The same with distortion coefficients in OpenCV's order and count: 0 (none), 4 (k1, k2, p1,

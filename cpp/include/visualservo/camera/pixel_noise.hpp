@@ -34,13 +34,13 @@ class PixelNoise {
   /// (1e308) make the noisy pixels infinite.
   static constexpr double kMaxAmplitude = 1e6;
 
-  /// amplitude_u, amplitude_v in pixels (0 <= amplitude <= kMaxAmplitude = 1e6): half-width
+  /// amplitude_u, amplitude_v in pixels (0 <= amplitude <= 1e6): half-width
   /// (uniform) or sigma (Gaussian). Throws std::invalid_argument naming the amplitude otherwise.
   PixelNoise(NoiseKind kind, double amplitude_u, double amplitude_v, std::uint64_t seed = 0);
 
-  /// Uniform noise in [-half_width, half_width) on u and v (pixels, at most kMaxAmplitude).
+  /// Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).
   static PixelNoise uniform(double half_width_u, double half_width_v, std::uint64_t seed = 0);
-  /// Gaussian noise with standard deviations (pixels, at most kMaxAmplitude).
+  /// Gaussian noise with standard deviations (pixels, at most 1e6).
   static PixelNoise gaussian(double sigma_u, double sigma_v, std::uint64_t seed = 0);
   /// No noise.
   static PixelNoise none();

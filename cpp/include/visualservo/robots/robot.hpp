@@ -185,7 +185,7 @@ class Robot {
   /// 0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
   /// errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
   /// solutions is found depends on q_start. Throws std::invalid_argument for a non-rigid target,
-  /// a target farther than kMaxTargetDistance (1e6 m) from the base (naming "bTe"), a non-finite
+  /// a target farther than 1e6 m from the base (naming "bTe"), a non-finite
   /// q_start, tolerance <= 0 or max_iterations < 1.
   virtual InverseKinematicsResult solve_inverse_kinematics(const Pose& bTe_target,
                                                            const JointVector& q_start,

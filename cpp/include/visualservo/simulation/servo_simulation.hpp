@@ -145,8 +145,8 @@ SimulationResult simulate(const SimulationSetup& setup, const SimulationOptions&
 /// nothing on any machine (the batch never starts more threads than it has tasks).
 constexpr int kMaxSimulationThreads = 4096;
 
-/// Runs many tasks on `threads` threads (0: hardware concurrency, at most
-/// kMaxSimulationThreads = 4096, and never more than the tasks); result i belongs to task i
+/// Runs many tasks on `threads` threads (0: hardware concurrency, at most 4096, and never more
+/// than the tasks); result i belongs to task i
 /// whatever the number of threads. setups and options must have the same size, or options one
 /// element shared by all. Each task is validated by its run, on the worker threads; after a
 /// failure no later task starts, and the exception of the lowest failed task index is rethrown
@@ -166,7 +166,7 @@ std::vector<SimulationResult> simulate_many(const std::vector<SimulationSetup>& 
 class SimulationBatch {
  public:
   /// Room for `count` tasks; std::invalid_argument naming "threads" if threads < 0 or
-  /// threads > kMaxSimulationThreads.
+  /// threads > 4096 (kMaxSimulationThreads).
   SimulationBatch(std::size_t count, int threads = 0);
   /// Without finish(): stops the workers (a task that runs finishes first) and drops the results.
   ~SimulationBatch();

@@ -46,7 +46,6 @@ __all__: list[str] = [
     "PoseFpFeatures",
     "Posit",
     "Robot",
-    "RobustWeights",
     "Servo",
     "ServoOutput",
     "ServoSimulation",
@@ -129,16 +128,6 @@ class Camera:
     Without distortion (all coefficients zero) xd = x, yd = y: the paper's pinhole, eq. (3).
     The image covers 0 <= u <= width, 0 <= v <= height.
 
-    With LensModel::kFisheye (OpenCV's cv::fisheye), for a point (X, Y, Z), Z > 0::
-
-        r = sqrt(x^2 + y^2), theta = atan(r) (the angle off the optical axis, below 90 deg),
-        theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
-        xd = (theta_d / r) x, yd = (theta_d / r) y, and u, v as above (OpenCV's alpha = skew / fx).
-
-    The model must grow with theta inside the image (the constructor refuses coefficients whose
-    theta_d turns back before it reaches the image corners); a ray beyond the angle where it
-    turns back (at most 90 deg) projects nowhere: try_project is false, project throws.
-
     The controllers work on undistorted coordinates: `normalize` and `undistort` invert the
     distortion (by Newton iteration from cv::undistortPoints' start), and the features and pose
     estimators use the camera's `pinhole()` part on undistorted pixels. With the right model the
@@ -156,11 +145,7 @@ class Camera:
         Image size in pixels.
     distortion : array_like, optional, keyword-only
         OpenCV's coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2, s3, s4[, tau_x, tau_y]]]])
-        (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none. For ``model="fisheye"`` the 4
-        coefficients (k1, k2, k3, k4) of ``cv2.fisheye`` (default zeros: the equidistant model).
-    model : {'pinhole', 'fisheye'}, default 'pinhole', keyword-only
-        The lens model: OpenCV's standard one, or its fisheye (Kannala-Brandt) model, whose
-        ``cv2.fisheye`` alpha is skew / fx.
+        (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none.
     """
     @staticmethod
     def from_matrix(
@@ -173,9 +158,7 @@ class Camera:
         name "K".
         """
     @staticmethod
-    def from_opencv(
-        K: numpy.typing.ArrayLike, dist: typing.Any, image_size: typing.Any, model: str = "pinhole"
-    ) -> Camera:
+    def from_opencv(K: numpy.typing.ArrayLike, dist: typing.Any, image_size: typing.Any) -> Camera:
         """
         From OpenCV's calibration: camera matrix K, distortion coefficients (as above) and size.
 
@@ -184,12 +167,9 @@ class Camera:
         K : array_like, shape (3, 3)
             Camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]], pixels.
         dist : array_like, shape (n,), (1, n) or (n, 1), or None
-            Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0); for
-            ``model="fisheye"`` the 4 of ``cv2.fisheye`` (k1, k2, k3, k4).
+            Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0).
         image_size : (int, int)
             (width, height) in pixels, OpenCV's order.
-        model : {'pinhole', 'fisheye'}, default 'pinhole'
-            The lens model (``cv2`` or ``cv2.fisheye``).
 
         Returns
         -------
@@ -206,12 +186,12 @@ class Camera:
         width: typing.SupportsInt | typing.SupportsIndex,
         height: typing.SupportsInt | typing.SupportsIndex,
         distortion: typing.Any = None,
-        model: str = "pinhole",
     ) -> None:
         """
         fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
-        Throws ValueError for non-positive focal lengths or image size, non-finite values,
-        or intrinsics whose K^-1 overflows (denormal focal lengths).
+        Throws ValueError for non-positive focal lengths, an image side outside
+        [1, 32768], non-finite values, a principal point more than 10 image sizes outside the image
+        (cx outside [-10 width, 11 width], cy likewise), or intrinsics whose K^-1 overflows.
         """
     def __repr__(self) -> str: ...
     def all_in_view(
@@ -239,20 +219,6 @@ class Camera:
         """
         Distorted pixels (n, 2) of undistorted pixels (n, 2): the inverse of undistort.
         """
-    def distortion_jacobian(self, normalized: numpy.typing.ArrayLike) -> typing.Any:
-        """
-        Jacobian of the distortion.
-
-        Parameters
-        ----------
-        normalized : array_like, shape (n, 2)
-            Undistorted normalized coordinates (x, y).
-
-        Returns
-        -------
-        numpy.ndarray, shape (n, 2, 2)
-            d(xd, yd)/d(x, y) per point (the identity without distortion).
-        """
     def in_view(
         self,
         pixels: numpy.typing.ArrayLike,
@@ -267,20 +233,6 @@ class Camera:
         Undistorted normalized coordinates (x, y) (n, 2) of pixels (n, 2): K^-1, then the inverse
         of the distortion (as cv::undistortPoints without R and P). Throws ValueError
         naming "pixels" if a pixel is not finite or lies where the distortion cannot be inverted.
-        """
-    def normalize_jacobian(self, pixels: numpy.typing.ArrayLike) -> typing.Any:
-        """
-        Jacobian of normalize.
-
-        Parameters
-        ----------
-        pixels : array_like, shape (n, 2)
-            Pixels as the image shows them.
-
-        Returns
-        -------
-        numpy.ndarray, shape (n, 2, 2)
-            d(x, y)/d(u, v) per pixel, 1/pixels.
         """
     def pinhole(self) -> Camera:
         """
@@ -307,20 +259,6 @@ class Camera:
         ValueError
             Wrong shape, NaN/inf, or a point at or behind the camera (Z <= 0).
         """
-    def project_jacobian(self, points_c: numpy.typing.ArrayLike) -> typing.Any:
-        """
-        Jacobian of project.
-
-        Parameters
-        ----------
-        points_c : array_like, shape (n, 3)
-            Metres, camera frame, Z > 0.
-
-        Returns
-        -------
-        numpy.ndarray, shape (n, 2, 3)
-            d(u, v)/d(X, Y, Z) per point, pixels per metre.
-        """
     def sees(
         self,
         points_c: numpy.typing.ArrayLike,
@@ -339,8 +277,6 @@ class Camera:
         OpenCV's (K (3, 3), dist (5,), (8,) or (12,), (width, height)) of this camera.
 
         The inverse of from_opencv: cv2.projectPoints(points, rvec, tvec, K, dist) gives project's pixels.
-        For a fisheye camera dist is (4,) and cv2.fisheye.projectPoints(points, rvec, tvec, K, dist,
-        alpha=K[0, 1] / K[0, 0]) gives them (cv2.fisheye reads the skew from alpha, not from K).
         """
     def undistort(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -381,8 +317,7 @@ class Camera:
     def distortion(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Distortion coefficients in OpenCV's order, as many as the model uses: 5 (k1, k2, p1, p2, k3)
-        unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera. For a fisheye
-        camera its 4 coefficients k1..k4.
+        unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera.
         """
     @property
     def fx(self) -> float: ...
@@ -391,27 +326,14 @@ class Camera:
     @property
     def has_distortion(self) -> bool:
         """
-        True if any distortion coefficient is non-zero, and always for a fisheye camera (its image
-        radius is theta_d, not tan theta, even with k = 0).
+        True if any distortion coefficient is non-zero.
         """
     @property
     def height(self) -> int: ...
     @property
     def horizontal_fov(self) -> float:
         """
-        Full horizontal and vertical fields of view (radians), for zero skew (a fisheye camera's
-        through its model, each half at most max_angle()).
-        """
-    @property
-    def max_angle(self) -> float:
-        """
-        The largest angle off the optical axis (radians, at most pi/2) up to which the fisheye
-        model's theta_d grows: rays beyond it project nowhere. pi/2 for the pinhole model.
-        """
-    @property
-    def model(self) -> str:
-        """
-        The lens model.
+        Full horizontal and vertical fields of view (radians), for zero skew.
         """
     @property
     def skew(self) -> float: ...
@@ -445,7 +367,7 @@ class PixelNoise:
         seed: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> PixelNoise:
         """
-        Gaussian noise with standard deviations (pixels).
+        Gaussian noise with standard deviations (pixels, at most 1e6).
         """
     @staticmethod
     def none() -> PixelNoise:
@@ -459,7 +381,7 @@ class PixelNoise:
         seed: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> PixelNoise:
         """
-        Uniform noise in [-half_width, half_width) on u and v (pixels).
+        Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).
         """
     def __init__(
         self,
@@ -469,7 +391,8 @@ class PixelNoise:
         seed: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> None:
         """
-        amplitude_u, amplitude_v in pixels (>= 0): half-width (uniform) or sigma (Gaussian).
+        amplitude_u, amplitude_v in pixels (0 <= amplitude <= 1e6): half-width
+        (uniform) or sigma (Gaussian). Throws ValueError naming the amplitude otherwise.
         """
     def __repr__(self) -> str: ...
     def apply(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -1373,17 +1296,6 @@ class PartitionedIbvsFeatures(FeatureBase):
     J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
     (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
-    Limit, measured (visualservo.perturbations.partitioned_lateral_offset): on a rotation about
-    the optical axis the centred path is unstable sideways. A 0.2 m square 0.6 m ahead, lambda =
-    0.5, dt = 0.04 s, its centre 1 mm off the rotation axis: the camera swings sideways 0.010,
-    0.043, 0.135, 0.225, 0.388 and 0.460 m at 30, 40, 50, 60, 90 and 120 deg, and from 140 deg
-    the run ends max_time (30 s); 0.1 mm off the axis, still 0.127 m at 60 deg and 0.359 m at 90;
-    centred, round-off alone gives 0.19 m at 150 deg. Onset (a swing of 100 times a 1 mm offset):
-    between 40 and 50 deg. The swing comes from the x-y part: J_xy^+ acts on the point errors
-    left by the linearized z motion. Rotating the current points by -e_theta and scaling them by
-    sigma* / sigma about the principal point before that part removes it (below 1e-4 m from 60 to
-    180 deg in a numpy version of the law); the class does not do it.
-
     Degenerate configurations (collinear points: no polygon area; two points of the segment
     coincide) throw DegenerateFeature (a ValueError) naming the pixels; a Servo task
     reports it as the status "singular". No heap allocation per update
@@ -2184,73 +2096,6 @@ class ControlOutput:
         True if the exact SVD was used (ill-conditioned or rank-deficient L).
         """
 
-class RobustWeights:
-    """
-    Iteratively reweighted least squares weights of one residual vector r (m,):
-
-    ::
-
-        med = median(r_i), MAD = median |r_i - med|, sigma = max(1.4826 MAD, min_scale),
-        u_i = (r_i - med) / sigma, w_i = rho'(u_i) / u_i of the M-estimator (RobustKind),
-
-    over the active rows only (a mask; the others get w = 0). 1.4826 MAD is the standard
-    deviation of Gaussian residuals, estimated with a 50 % breakdown point; min_scale keeps the
-    weights defined when the residuals vanish (at convergence), in the residuals' units. (This is
-    the scheme of ViSP's vpRobust, written from its documentation.)
-
-    No heap allocation once the workspaces have seen the number of rows.
-
-    Parameters
-    ----------
-    kind : {'none', 'huber', 'tukey'}, default 'none'
-    tuning : float, default 0
-        c > 0 of the M-estimator (0: 1.345 for Huber, 4.6851 for Tukey), in units of the scale.
-    min_scale : float, default 1e-6
-        Floor of the scale sigma, in the residuals' units.
-    """
-    def __init__(
-        self,
-        kind: str = "none",
-        tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
-        min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-    ) -> None:
-        """
-        `tuning` c > 0 (0: the kind's default, 1.345 Huber, 4.6851 Tukey); `min_scale` >= 0.
-        Throws ValueError naming the argument otherwise.
-        """
-    def __repr__(self) -> str: ...
-    def compute(
-        self, residuals: numpy.typing.ArrayLike, active: typing.Any = None
-    ) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Weights (m,) of the residuals r (m,), all rows active. Throws ValueError naming
-        "residuals" for NaN or inf.
-
-        Parameters
-        ----------
-        residuals : array_like, shape (m,)
-        active : array_like, shape (m,), optional
-            Rows taken into account (non-zero); the others weigh 0. Default all.
-
-        Returns
-        -------
-        numpy.ndarray, shape (m,)
-            The weights in [0, 1].
-        """
-    @property
-    def kind(self) -> str: ...
-    @property
-    def median(self) -> float: ...
-    @property
-    def min_scale(self) -> float: ...
-    @property
-    def scale(self) -> float:
-        """
-        sigma and med of the last compute.
-        """
-    @property
-    def tuning(self) -> float: ...
-
 class ControlLaw:
     """
     Task-function law v = -lambda L^+ (s - s*), eqs. (36)/(44).
@@ -2275,8 +2120,10 @@ class ControlLaw:
     gain : AdaptiveGain or float, default 0.5
     singular_threshold : float, default 1e-6
         Singular values <= singular_threshold * sigma_max are treated as zero.
-    condition_limit : float, default 1e6
-        Condition number above which the status is 'ill_conditioned'.
+    condition_limit : float, default 1e4
+        Condition number above which the status is 'ill_conditioned' (full rank, the twist
+        computed, but large because L is nearly singular). The same defaults as Servo and
+        simulate.
     """
 
     gain: AdaptiveGain
@@ -2285,24 +2132,26 @@ class ControlLaw:
         self,
         gain: AdaptiveGain = ...,
         singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 1000000.0,
+        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
     ) -> None:
         """
         `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
         `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-        for none). Throws ValueError naming the argument otherwise.
+        for none). Throws ValueError naming the argument otherwise. The defaults are
+        those of Servo and simulate (control/conditioning.hpp).
         """
     @typing.overload
     def __init__(
         self,
         gain: typing.SupportsFloat | typing.SupportsIndex,
         singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 1000000.0,
+        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
     ) -> None:
         """
         `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
         `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
-        for none). Throws ValueError naming the argument otherwise.
+        for none). Throws ValueError naming the argument otherwise. The defaults are
+        those of Servo and simulate (control/conditioning.hpp).
         """
     def __repr__(self) -> str: ...
     def compute(self, L: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike) -> ControlOutput:
@@ -2352,32 +2201,6 @@ class ControlLaw:
         ValueError
             Mismatched sizes or NaN/inf.
         """
-    def compute_weighted(
-        self, L: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike, active: typing.Any = None
-    ) -> ControlOutput:
-        """
-        The robust law v = -lambda (W L)^+ W e: W = diag(w) with w the M-estimator weights
-        (set_robust) over the rows i with active(i) != 0; the other rows weigh 0 (so that the twist
-        is that of the active rows of L and e alone). The weights are those of iteratively
-        reweighted least squares on e ~ L x: from the plain fit of the active rows, 5 times
-        x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
-        keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
-        error_norm is ||W e||, the norm the gain and a convergence test see. With RobustKind::kNone,
-        w is the active mask: the plain law on the active rows. No heap allocation once sized.
-        Throws ValueError as compute does, and naming "active" if its size is not that
-        of e.
-
-        Parameters
-        ----------
-        L : array_like, shape (m, 6)
-        e : array_like, shape (m,)
-        active : array_like, shape (m,), optional
-            Rows that enter the law (non-zero); default all.
-
-        Returns
-        -------
-        ControlOutput
-        """
     def compute_with_inverse(
         self, L_inverse: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike
     ) -> ControlOutput:
@@ -2407,23 +2230,11 @@ class ControlLaw:
     @property
     def max_linear_speed(self) -> float: ...
     @property
-    def robust(self) -> RobustWeights:
-        """
-        The M-estimator (RobustWeights) of compute_weighted.
-        """
-    @robust.setter
-    def robust(self, arg1: RobustWeights) -> None: ...
-    @property
     def singular_threshold(self) -> float: ...
     @property
     def singular_values(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Singular values (6,) of L in the last compute().
-        """
-    @property
-    def weights(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Row weights w (m,) of the last compute_weighted.
         """
 
 class PoseCandidate:
@@ -2992,7 +2803,8 @@ class Robot:
         0.5 (m or rad) per joint, clamped to the joint limits), until the translation and rotation
         errors are below `tolerance` (m, rad) or `max_iterations` is reached. Which of several
         solutions is found depends on q_start. Throws ValueError for a non-rigid target,
-        a non-finite q_start, tolerance <= 0 or max_iterations < 1.
+        a target farther than 1e6 m from the base (naming "bTe"), a non-finite
+        q_start, tolerance <= 0 or max_iterations < 1.
 
         Parameters
         ----------
@@ -3415,10 +3227,6 @@ class ServoOutput:
         Time of the update, s (0 if none was given).
     has_time : bool
         Whether the update was given a time.
-    weights : numpy.ndarray (m,) or None
-        Row weights of the robust or matched-points law (0 on unmatched points' rows).
-    matched_points : int
-        Points that entered the law (all n without ``ids``).
     """
     def __repr__(self) -> str: ...
     @property
@@ -3445,8 +3253,6 @@ class ServoOutput:
     def has_time(self) -> bool: ...
     @property
     def interaction_matrix(self) -> numpy.typing.NDArray[numpy.float64]: ...
-    @property
-    def matched_points(self) -> int: ...
     @property
     def norm_weight(self) -> float:
         """
@@ -3486,23 +3292,37 @@ class ServoOutput:
         """
         The same motion as the end-effector twist, twist_transform(eTc) * twist.
         """
-    @property
-    def weights(self) -> typing.Any:
-        """
-        Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
-        for the rows of unmatched points), else empty; the number of matched points (n without
-        Measurement::ids).
-        """
 
 class Servo:
     """
-    Servo's workspace for matched points (Measurement::ids).
+    One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
+    the controller knows; the desired state is set from a desired pose (set_desired_pose) or
+    taught by showing (set_desired_measurement); then per sample update(measurement, t).
 
-    expand(m) returns the measurement of all n desired points: the matched ones with their
-    measured pixels (and depths, if given), the others at their desired pixels and depths; the
-    mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
-    as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
-    alone. No heap allocation once sized.
+    The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
+    inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
+    partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
+    form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
+    (Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+    end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
+    the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
+    -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
+    in place of L and e where the scheme's law has them, so that the camera twist of n >= 6
+    independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
+    joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
+    velocities produce. The twist saturation applies to the Cartesian law only. With
+    ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
+    from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
+    status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
+    non-positive depths, update before a desired state) throws ValueError naming the
+    argument.
+
+    Pixels are given as the image shows them: with a model camera that has lens distortion
+    (Camera::has_distortion) Servo undistorts them (Camera::try_undistort) before POSIT and the
+    features, which work on undistorted pixels; without distortion they are used as given.
+
+    Per update there is no heap allocation once the first update has sized the workspaces
+    (ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).
 
     Parameters
     ----------
@@ -3529,9 +3349,13 @@ class Servo:
         pixels, the 3D part estimated inside by POSIT (camera) or triangulation (rig), as in
         `simulate`.
     refine_pose : bool, default False
-        Refine POSIT poses by Levenberg-Marquardt.
-    singular_threshold, condition_limit : float, default 1e-6, 1e8
-        Pseudo-inverse threshold; condition number of L above which the status is 'singular'.
+        Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
+        unrefined POSIT stops at spurious fixed points on noisy pixels).
+    singular_threshold, condition_limit : float, default 1e-6, 1e4
+        Pseudo-inverse threshold (a singular value dropped below it: status 'singular'); condition
+        number of a full-rank L above which the twist is still commanded but
+        ``output.control_status`` is 'ill_conditioned' (the twist is large because L is nearly
+        singular). The same rule and defaults as ControlLaw and simulate.
     max_linear_speed, max_angular_speed : float, default inf
         Twist saturation (m/s, rad/s) of the Cartesian law.
     configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
@@ -3551,17 +3375,6 @@ class Servo:
     plane : TexturedPlane, optional
         Scheme 'photometric': the textured plane (its frame is the object frame), from which
         `set_desired_pose` renders the desired image.
-    robust : {'none', 'huber', 'tukey'}, default 'none'
-        The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
-        absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
-        iterated (IRLS), for the laws on a stacked L and e.
-    robust_tuning : float, default 0
-        Tuning constant c (0: 1.345 for Huber, 4.6851 for Tukey).
-    robust_min_scale : float, default 1e-6
-        Floor of the robust scale, in the units of e (pixels for 'ibvs').
-    min_points : int, default 0
-        Matched points (``ids=``): the fewest for an update, else the status 'too_few_points'
-        (0: enough for 6 rows of L).
 
     Notes
     -----
@@ -3574,13 +3387,7 @@ class Servo:
     v = -lambda (L^t L)^-1 L^t e, Collewet and Marchand 2011). Or by keywords: ``pixels=``,
     ``depths=``, ``right=``, ``points=``, ``cTo=``, ``image=``.
 
-    Matched points ('ibvs', 'ibvs_depth', 'polar', monocular 'points3d'; ``three_d='true'``):
-    ``update(pixels=..., ids=..., depths=...)`` with the (k, 2) pixels of the desired points
-    ``ids`` (k,) (distinct indices into the desired points, any k) and their depths (k,), or no
-    depths (the desired ones): only the matched rows of L and e enter the law.
-
-    A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite',
-    'too_few_points'),
+    A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite'),
     with a zero twist; the next good update recovers. Bad input raises ValueError naming the
     argument.
     """
@@ -3597,7 +3404,7 @@ class Servo:
         three_d: str = "true",
         refine_pose: bool = False,
         singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 100000000.0,
+        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
         max_linear_speed: typing.SupportsFloat | typing.SupportsIndex = ...,
         max_angular_speed: typing.SupportsFloat | typing.SupportsIndex = ...,
         configuration: str = "eye_in_hand",
@@ -3608,10 +3415,6 @@ class Servo:
         norm_switch: typing.SupportsFloat | typing.SupportsIndex = 0.1,
         joint_limit_avoidance: typing.Any = None,
         plane: typing.Any = None,
-        robust: str = "none",
-        robust_tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
-        robust_min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        min_points: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> None:
         """
         Validates the model and options (ValueError naming the field).
@@ -3690,8 +3493,7 @@ class Servo:
     @property
     def law(self) -> ControlLaw:
         """
-        The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
-        matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.
+        The control law (gain, saturation, eTc, the last raw output).
         """
     @property
     def output(self) -> ServoOutput:
@@ -3808,6 +3610,11 @@ class ServoSimulation:
     Per step there is no heap allocation once the first step has sized the workspaces (with
     ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
     that the history, reserved for 4096 samples, grows (doubling) in longer runs.
+
+    Threads: one simulation is stepped by one thread at a time. step() and run() take the
+    object for their duration and raise an error (RuntimeError in Python) when another thread
+    runs it, instead of two loops writing the same history; reading its results while another
+    thread runs it raises the same error. Distinct simulations run in parallel freely.
 
     Parameters
     ----------
@@ -4575,7 +4382,8 @@ def simulate(
         3D data (depths, 3D points, pose) from ground truth, or estimated from the noisy pixels
         (POSIT for a camera, triangulation and a rigid fit for a rig).
     refine_pose : bool, default False
-        Refine POSIT poses by Levenberg-Marquardt.
+        Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
+        unrefined POSIT stops at spurious fixed points on noisy pixels).
     controller_camera, controller_rig, controller_eTc : optional
         The models the controller uses (calibration error); default: the true ones.
     controller_target : array_like (n, 3), optional
@@ -4590,8 +4398,10 @@ def simulate(
         Twist saturation (m/s, rad/s).
     divergence_factor : float, default 10
         The run diverges when the target is farther than this times its initial/desired distance.
-    singular_threshold, condition_limit : float, default 1e-6, 1e8
-        Pseudo-inverse threshold; condition number above which L counts as singular.
+    singular_threshold, condition_limit : float, default 1e-6, 1e4
+        Pseudo-inverse threshold (a singular value dropped below it ends the run 'singular');
+        condition number above which L is ill-conditioned (the run goes on, its samples'
+        ``condition`` say so). The same rule and defaults as ControlLaw and Servo.
     robot_singular_threshold : float, default 1e-3
         Smallest robot-Jacobian singular value that ends the run (robot_singular); 0 disables.
     seed : int, default 0
@@ -4635,7 +4445,8 @@ def simulate_many(
     **kwargs,
 ) -> dict:
     """
-    Runs many tasks on `threads` threads (0: hardware concurrency); result i belongs to task i
+    Runs many tasks on `threads` threads (0: hardware concurrency, at most 4096, and never more
+    than the tasks); result i belongs to task i
     whatever the number of threads. setups and options must have the same size, or options one
     element shared by all. Each task is validated by its run, on the worker threads; after a
     failure no later task starts, and the exception of the lowest failed task index is rethrown
@@ -4651,7 +4462,8 @@ def simulate_many(
     seeds : sequence of int, optional
         Noise seed per task (default: the `seed` keyword for all).
     threads : int, default 0
-        Worker threads (0: one per core). Results do not depend on it.
+        Worker threads (0: one per core; at most 4096, and never more than the tasks). Results do
+        not depend on it.
     overrides : sequence of dict, optional
         One dict per task of `simulate` keywords that replace those of ``**kwargs`` (and `seeds`)
         for that task only, e.g. a controller_camera or controller_eTc per task.

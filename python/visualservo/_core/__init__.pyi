@@ -15,6 +15,7 @@ __all__: list[str] = [
     "AdaptiveGain",
     "Camera",
     "CartesianGantry",
+    "CentroidDepthFeature",
     "ControlLaw",
     "ControlOutput",
     "DegenerateFeature",
@@ -46,6 +47,8 @@ __all__: list[str] = [
     "PoseFpFeatures",
     "Posit",
     "Robot",
+    "RobustWeights",
+    "SchemeTraits",
     "Servo",
     "ServoOutput",
     "ServoSimulation",
@@ -55,14 +58,17 @@ __all__: list[str] = [
     "StereoImagePointFeatures",
     "StereoPoseEstimate",
     "StereoRig",
+    "TaskFeature",
     "TexturedPlane",
     "TwoAndHalfDFeatures",
+    "centroid_depth_task_feature",
     "centroid_velocity",
     "compose",
     "depth_moment_matrix",
     "exact_screw",
     "exp_twist",
     "fit_rigid_pose",
+    "image_point_task_feature",
     "inverse",
     "is_isotropic_target",
     "is_rotation",
@@ -74,7 +80,9 @@ __all__: list[str] = [
     "plane_inverse_depth",
     "point_depths",
     "points_3d_pseudo_inverse",
+    "points_3d_task_feature",
     "points_with_depth_pseudo_inverse",
+    "points_with_depth_task_feature",
     "polar_point_interaction",
     "pose",
     "pose_fp_screw",
@@ -95,6 +103,8 @@ __all__: list[str] = [
     "refine_pose",
     "reprojection_rms",
     "rotation",
+    "scheme",
+    "schemes",
     "simulate",
     "simulate_many",
     "simulate_photometric",
@@ -103,6 +113,7 @@ __all__: list[str] = [
     "skew",
     "small_rotation_screw",
     "stereo_pose",
+    "target_line_task_feature",
     "target_moment_matrix",
     "targets",
     "thetau",
@@ -128,6 +139,16 @@ class Camera:
     Without distortion (all coefficients zero) xd = x, yd = y: the paper's pinhole, eq. (3).
     The image covers 0 <= u <= width, 0 <= v <= height.
 
+    With model='fisheye' (OpenCV's cv::fisheye), for a point (X, Y, Z), Z > 0::
+
+        r = sqrt(x^2 + y^2), theta = atan(r) (the angle off the optical axis, below 90 deg),
+        theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+        xd = (theta_d / r) x, yd = (theta_d / r) y, and u, v as above (OpenCV's alpha = skew / fx).
+
+    The model must grow with theta inside the image (the constructor refuses coefficients whose
+    theta_d turns back before it reaches the image corners); a ray beyond the angle where it
+    turns back (at most 90 deg) projects nowhere: try_project is false, project throws.
+
     The controllers work on undistorted coordinates: `normalize` and `undistort` invert the
     distortion (by Newton iteration from cv::undistortPoints' start), and the features and pose
     estimators use the camera's `pinhole()` part on undistorted pixels. With the right model the
@@ -145,7 +166,11 @@ class Camera:
         Image size in pixels.
     distortion : array_like, optional, keyword-only
         OpenCV's coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2, s3, s4[, tau_x, tau_y]]]])
-        (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none.
+        (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none. For ``model="fisheye"`` the 4
+        coefficients (k1, k2, k3, k4) of ``cv2.fisheye`` (default zeros: the equidistant model).
+    model : {'pinhole', 'fisheye'}, default 'pinhole', keyword-only
+        The lens model: OpenCV's standard one, or its fisheye (Kannala-Brandt) model, whose
+        ``cv2.fisheye`` alpha is skew / fx.
     """
     @staticmethod
     def from_matrix(
@@ -158,7 +183,9 @@ class Camera:
         name "K".
         """
     @staticmethod
-    def from_opencv(K: numpy.typing.ArrayLike, dist: typing.Any, image_size: typing.Any) -> Camera:
+    def from_opencv(
+        K: numpy.typing.ArrayLike, dist: typing.Any, image_size: typing.Any, model: str = "pinhole"
+    ) -> Camera:
         """
         From OpenCV's calibration: camera matrix K, distortion coefficients (as above) and size.
 
@@ -167,14 +194,20 @@ class Camera:
         K : array_like, shape (3, 3)
             Camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]], pixels.
         dist : array_like, shape (n,), (1, n) or (n, 1), or None
-            Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0).
+            Distortion coefficients in OpenCV's order, n = 4, 5, 8, 12 or 14 (tau_x, tau_y = 0); for
+            ``model="fisheye"`` the 4 of ``cv2.fisheye`` (k1, k2, k3, k4).
         image_size : (int, int)
             (width, height) in pixels, OpenCV's order.
+        model : {'pinhole', 'fisheye'}, default 'pinhole'
+            The lens model (``cv2`` or ``cv2.fisheye``).
 
         Returns
         -------
         Camera
         """
+    def __copy__(self) -> Camera: ...
+    def __deepcopy__(self, memo: typing.Any) -> Camera: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         fx: typing.SupportsFloat | typing.SupportsIndex,
@@ -186,6 +219,7 @@ class Camera:
         width: typing.SupportsInt | typing.SupportsIndex,
         height: typing.SupportsInt | typing.SupportsIndex,
         distortion: typing.Any = None,
+        model: str = "pinhole",
     ) -> None:
         """
         fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
@@ -194,6 +228,7 @@ class Camera:
         (cx outside [-10 width, 11 width], cy likewise), or intrinsics whose K^-1 overflows.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def all_in_view(
         self,
         pixels: numpy.typing.ArrayLike,
@@ -219,6 +254,20 @@ class Camera:
         """
         Distorted pixels (n, 2) of undistorted pixels (n, 2): the inverse of undistort.
         """
+    def distortion_jacobian(self, normalized: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Jacobian of the distortion.
+
+        Parameters
+        ----------
+        normalized : array_like, shape (n, 2)
+            Undistorted normalized coordinates (x, y).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 2)
+            d(xd, yd)/d(x, y) per point (the identity without distortion).
+        """
     def in_view(
         self,
         pixels: numpy.typing.ArrayLike,
@@ -233,6 +282,20 @@ class Camera:
         Undistorted normalized coordinates (x, y) (n, 2) of pixels (n, 2): K^-1, then the inverse
         of the distortion (as cv::undistortPoints without R and P). Throws ValueError
         naming "pixels" if a pixel is not finite or lies where the distortion cannot be inverted.
+        """
+    def normalize_jacobian(self, pixels: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Jacobian of normalize.
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels as the image shows them.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 2)
+            d(x, y)/d(u, v) per pixel, 1/pixels.
         """
     def pinhole(self) -> Camera:
         """
@@ -259,6 +322,20 @@ class Camera:
         ValueError
             Wrong shape, NaN/inf, or a point at or behind the camera (Z <= 0).
         """
+    def project_jacobian(self, points_c: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Jacobian of project.
+
+        Parameters
+        ----------
+        points_c : array_like, shape (n, 3)
+            Metres, camera frame, Z > 0.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 3)
+            d(u, v)/d(X, Y, Z) per point, pixels per metre.
+        """
     def sees(
         self,
         points_c: numpy.typing.ArrayLike,
@@ -277,6 +354,8 @@ class Camera:
         OpenCV's (K (3, 3), dist (5,), (8,) or (12,), (width, height)) of this camera.
 
         The inverse of from_opencv: cv2.projectPoints(points, rvec, tvec, K, dist) gives project's pixels.
+        For a fisheye camera dist is (4,) and cv2.fisheye.projectPoints(points, rvec, tvec, K, dist,
+        alpha=K[0, 1] / K[0, 0]) gives them (cv2.fisheye reads the skew from alpha, not from K).
         """
     def undistort(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -317,7 +396,8 @@ class Camera:
     def distortion(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Distortion coefficients in OpenCV's order, as many as the model uses: 5 (k1, k2, p1, p2, k3)
-        unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera.
+        unless k4-k6 are non-zero (8) or s1-s4 are (12). Zeros for a pinhole camera. For a fisheye
+        camera its 4 coefficients k1..k4.
         """
     @property
     def fx(self) -> float: ...
@@ -326,14 +406,27 @@ class Camera:
     @property
     def has_distortion(self) -> bool:
         """
-        True if any distortion coefficient is non-zero.
+        True if any distortion coefficient is non-zero, and always for a fisheye camera (its image
+        radius is theta_d, not tan theta, even with k = 0).
         """
     @property
     def height(self) -> int: ...
     @property
     def horizontal_fov(self) -> float:
         """
-        Full horizontal and vertical fields of view (radians), for zero skew.
+        Full horizontal and vertical fields of view (radians), for zero skew (a fisheye camera's
+        through its model, each half at most max_angle()).
+        """
+    @property
+    def max_angle(self) -> float:
+        """
+        The largest angle off the optical axis (radians, at most pi/2) up to which the fisheye
+        model's theta_d grows: rays beyond it project nowhere. pi/2 for the pinhole model.
+        """
+    @property
+    def model(self) -> str:
+        """
+        The lens model.
         """
     @property
     def skew(self) -> float: ...
@@ -383,6 +476,9 @@ class PixelNoise:
         """
         Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).
         """
+    def __copy__(self) -> PixelNoise: ...
+    def __deepcopy__(self, memo: typing.Any) -> PixelNoise: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         kind: str,
@@ -395,6 +491,7 @@ class PixelNoise:
         (uniform) or sigma (Gaussian). Throws ValueError naming the amplitude otherwise.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def apply(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Noisy copy of `pixels` (n, 2).
@@ -426,6 +523,9 @@ class StereoRig:
     baseline : float
         b, metres (> 0).
     """
+    def __copy__(self) -> StereoRig: ...
+    def __deepcopy__(self, memo: typing.Any) -> StereoRig: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self, camera: Camera, baseline: typing.SupportsFloat | typing.SupportsIndex
     ) -> None:
@@ -433,6 +533,7 @@ class StereoRig:
         `baseline` b in metres, > 0.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def disparity_features(
         self, left: numpy.typing.ArrayLike, right: numpy.typing.ArrayLike
     ) -> numpy.typing.NDArray[numpy.float64]:
@@ -1296,6 +1397,17 @@ class PartitionedIbvsFeatures(FeatureBase):
     J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
     (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
+    Limit, measured (visualservo.perturbations.partitioned_lateral_offset): on a rotation about
+    the optical axis the centred path is unstable sideways. A 0.2 m square 0.6 m ahead, lambda =
+    0.5, dt = 0.04 s, its centre 1 mm off the rotation axis: the camera swings sideways 0.010,
+    0.043, 0.135, 0.225, 0.388 and 0.460 m at 30, 40, 50, 60, 90 and 120 deg, and from 140 deg
+    the run ends max_time (30 s); 0.1 mm off the axis, still 0.127 m at 60 deg and 0.359 m at 90;
+    centred, round-off alone gives 0.19 m at 150 deg. Onset (a swing of 100 times a 1 mm offset):
+    between 40 and 50 deg. The swing comes from the x-y part: J_xy^+ acts on the point errors
+    left by the linearized z motion. Rotating the current points by -e_theta and scaling them by
+    sigma* / sigma about the principal point before that part removes it (below 1e-4 m from 60 to
+    180 deg in a numpy version of the law); the class does not do it.
+
     Degenerate configurations (collinear points: no polygon area; two points of the segment
     coincide) throw DegenerateFeature (a ValueError) naming the pixels; a Servo task
     reports it as the status "singular". No heap allocation per update
@@ -2020,11 +2132,15 @@ class AdaptiveGain:
         lambda(error_norm), error_norm >= 0 (+inf gives gain_at_infinity). Throws
         ValueError naming "error_norm" for NaN or a negative value.
         """
+    def __copy__(self) -> AdaptiveGain: ...
+    def __deepcopy__(self, memo: typing.Any) -> AdaptiveGain: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(self, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         """
         A constant gain lambda > 0.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def gain_at_infinity(self) -> float: ...
     @property
@@ -2095,6 +2211,73 @@ class ControlOutput:
         """
         True if the exact SVD was used (ill-conditioned or rank-deficient L).
         """
+
+class RobustWeights:
+    """
+    Iteratively reweighted least squares weights of one residual vector r (m,):
+
+    ::
+
+        med = median(r_i), MAD = median |r_i - med|, sigma = max(1.4826 MAD, min_scale),
+        u_i = (r_i - med) / sigma, w_i = rho'(u_i) / u_i of the M-estimator (RobustKind),
+
+    over the active rows only (a mask; the others get w = 0). 1.4826 MAD is the standard
+    deviation of Gaussian residuals, estimated with a 50 % breakdown point; min_scale keeps the
+    weights defined when the residuals vanish (at convergence), in the residuals' units. (This is
+    the scheme of ViSP's vpRobust, written from its documentation.)
+
+    No heap allocation once the workspaces have seen the number of rows.
+
+    Parameters
+    ----------
+    kind : {'none', 'huber', 'tukey'}, default 'none'
+    tuning : float, default 0
+        c > 0 of the M-estimator (0: 1.345 for Huber, 4.6851 for Tukey), in units of the scale.
+    min_scale : float, default 1e-6
+        Floor of the scale sigma, in the residuals' units.
+    """
+    def __init__(
+        self,
+        kind: str = "none",
+        tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
+        min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
+    ) -> None:
+        """
+        `tuning` c > 0 (0: the kind's default, 1.345 Huber, 4.6851 Tukey); `min_scale` >= 0.
+        Throws ValueError naming the argument otherwise.
+        """
+    def __repr__(self) -> str: ...
+    def compute(
+        self, residuals: numpy.typing.ArrayLike, active: typing.Any = None
+    ) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Weights (m,) of the residuals r (m,), all rows active. Throws ValueError naming
+        "residuals" for NaN or inf.
+
+        Parameters
+        ----------
+        residuals : array_like, shape (m,)
+        active : array_like, shape (m,), optional
+            Rows taken into account (non-zero); the others weigh 0. Default all.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
+            The weights in [0, 1].
+        """
+    @property
+    def kind(self) -> str: ...
+    @property
+    def median(self) -> float: ...
+    @property
+    def min_scale(self) -> float: ...
+    @property
+    def scale(self) -> float:
+        """
+        sigma and med of the last compute.
+        """
+    @property
+    def tuning(self) -> float: ...
 
 class ControlLaw:
     """
@@ -2201,6 +2384,32 @@ class ControlLaw:
         ValueError
             Mismatched sizes or NaN/inf.
         """
+    def compute_weighted(
+        self, L: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike, active: typing.Any = None
+    ) -> ControlOutput:
+        """
+        The robust law v = -lambda (W L)^+ W e: W = diag(w) with w the M-estimator weights
+        (set_robust) over the rows i with active(i) != 0; the other rows weigh 0 (so that the twist
+        is that of the active rows of L and e alone). The weights are those of iteratively
+        reweighted least squares on e ~ L x: from the plain fit of the active rows, 5 times
+        x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
+        keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
+        error_norm is ||W e||, the norm the gain and a convergence test see. With robust='none',
+        w is the active mask: the plain law on the active rows. No heap allocation once sized.
+        Throws ValueError as compute does, and naming "active" if its size is not that
+        of e.
+
+        Parameters
+        ----------
+        L : array_like, shape (m, 6)
+        e : array_like, shape (m,)
+        active : array_like, shape (m,), optional
+            Rows that enter the law (non-zero); default all.
+
+        Returns
+        -------
+        ControlOutput
+        """
     def compute_with_inverse(
         self, L_inverse: numpy.typing.ArrayLike, e: numpy.typing.ArrayLike
     ) -> ControlOutput:
@@ -2230,11 +2439,23 @@ class ControlLaw:
     @property
     def max_linear_speed(self) -> float: ...
     @property
+    def robust(self) -> RobustWeights:
+        """
+        The M-estimator (RobustWeights) of compute_weighted.
+        """
+    @robust.setter
+    def robust(self, arg1: RobustWeights) -> None: ...
+    @property
     def singular_threshold(self) -> float: ...
     @property
     def singular_values(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Singular values (6,) of L in the last compute().
+        """
+    @property
+    def weights(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Row weights w (m,) of the last compute_weighted.
         """
 
 class PoseCandidate:
@@ -3158,6 +3379,119 @@ class EyeInHand:
         eVc = [[eRc, [e_t_c]x eRc], [0, eRc]] (6 x 6).
         """
 
+class SchemeTraits:
+    """
+    One scheme's entry in the registry: its name and what it needs. `monocular`: runs with one
+    camera; `stereo`: runs with a stereo rig (the controlled frame is then its cyclopean frame;
+    a scheme that is stereo only needs the rig); `pose`: its feature is
+    a pose (it needs a pose estimate, not only pixels); `interaction`: takes the choice of where
+    interaction matrices are evaluated; `needs_model`: its features need the camera (or rig)
+    model, not only the measurement; `simulated`: simulate() and ServoSimulation run it (the
+    others only through Servo); `measurement`: how its measurement is given; `summary`: one
+    line for docstrings and listings.
+
+    Attributes
+    ----------
+    name : str
+        The scheme's name, as `simulate` and `Servo` take it.
+    monocular, stereo, pose, interaction, needs_model, simulated : bool
+        See above.
+    measurement : {'pixels_and_depths', 'stereo_pixels', 'pose', 'image_and_pose'}
+    summary : str
+    """
+    def __copy__(self) -> SchemeTraits: ...
+    def __deepcopy__(self, arg0: typing.Any) -> SchemeTraits: ...
+    def __eq__(self, arg0: SchemeTraits) -> bool: ...
+    def __getstate__(self) -> tuple: ...
+    def __hash__(self) -> int: ...
+    def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
+    @property
+    def interaction(self) -> bool: ...
+    @property
+    def measurement(self) -> str: ...
+    @property
+    def monocular(self) -> bool: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def needs_model(self) -> bool: ...
+    @property
+    def pose(self) -> bool: ...
+    @property
+    def simulated(self) -> bool: ...
+    @property
+    def stereo(self) -> bool: ...
+    @property
+    def summary(self) -> str: ...
+
+class CentroidDepthFeature:
+    """
+    s = ln Z_g for the centroid P_g = (X_g, Y_g, Z_g) of points (n, 3) in the camera frame
+    (metres). The centroid moves as a point of the object, P_g_dot = -v + [P_g]x omega, so
+
+    ::
+
+        L = (0, 0, -1, -Y_g, X_g, 0) / Z_g
+
+    (the depth row of eq. 4 divided by Z_g). No heap allocation per update once sized.
+
+    As a member of a `Servo` task (``Servo([..., CentroidDepthFeature()])``) it is measured from the
+    pixels and depths of the servo's camera (or the rig's 3D points).
+    """
+    def __init__(self) -> None: ...
+    def __repr__(self) -> str: ...
+    def set_desired_from_points(self, points_d: numpy.typing.ArrayLike) -> None:
+        """
+        s* from the points (n >= 1, finite, centroid Z_g > 0) in the desired camera frame.
+
+        Parameters
+        ----------
+        points_d : array_like (n, 3)
+            Points in the desired camera frame, metres.
+        """
+    def update_from_points(self, points_c: numpy.typing.ArrayLike) -> None:
+        """
+        s and L from the points (n, 3) in the current camera frame (finite, Z_g > 0).
+
+        Parameters
+        ----------
+        points_c : array_like (n, 3)
+            Points in the current camera frame, metres.
+        """
+    @property
+    def desired(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def error(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def interaction_matrix(self) -> numpy.typing.NDArray[numpy.float64]: ...
+    @property
+    def value(self) -> numpy.typing.NDArray[numpy.float64]: ...
+
+class TaskFeature:
+    """
+    A feature family fed from a Measurement. Built-in members keep their family's
+    allocation-free update; a member may offer its law's own matrices (the closed-form inverse
+    of the pose features, the partitioned law's A and b), which Servo uses when the member is
+    the whole task.
+
+    In Python, a built-in member is made by `image_point_task_feature`,
+    `target_line_task_feature`, `centroid_depth_task_feature`, `points_with_depth_task_feature` or
+    `points_3d_task_feature`; each `Servo` built from it gets its own member, made with the servo's
+    camera.
+
+    Attributes
+    ----------
+    name : str
+        The member's name in error messages ("image_points", "centroid_depth", a user's class).
+    """
+    def __repr__(self) -> str: ...
+    @property
+    def name(self) -> str:
+        """
+        The member's name in error messages ("image_points", "centroid_depth", a user's class).
+        """
+
 class JointLimitAvoidance:
     """
     Joint-limit avoidance as a secondary task (Chaumette and Marchand 2001, "A redundancy-based
@@ -3168,7 +3502,7 @@ class JointLimitAvoidance:
     of the range and grows near the limits; the secondary joint velocity g = -gain grad h is
     projected in the null space of the main task (Projector) and added to it. With the classical
     projector it acts only where the task leaves free joints (never with 6 independent features
-    on 6 joints); with Projector::kNorm (Marey and Chaumette 2010) it has n - 1 free directions.
+    on 6 joints); with projector='norm' (Marey and Chaumette 2010) it has n - 1 free directions.
 
     Parameters
     ----------
@@ -3177,12 +3511,16 @@ class JointLimitAvoidance:
     gain : float, default 2.0
         kappa (1/s).
     """
+    def __copy__(self) -> JointLimitAvoidance: ...
+    def __deepcopy__(self, memo: typing.Any) -> JointLimitAvoidance: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         activation: typing.SupportsFloat | typing.SupportsIndex = 0.1,
         gain: typing.SupportsFloat | typing.SupportsIndex = 2.0,
     ) -> None: ...
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def activation(self) -> float:
         """
@@ -3227,8 +3565,16 @@ class ServoOutput:
         Time of the update, s (0 if none was given).
     has_time : bool
         Whether the update was given a time.
+    weights : numpy.ndarray (m,) or None
+        Row weights of the robust or matched-points law (0 on unmatched points' rows).
+    matched_points : int
+        Points that entered the law (all n without ``ids``).
     """
+    def __copy__(self) -> ServoOutput: ...
+    def __deepcopy__(self, memo: typing.Any) -> ServoOutput: ...
+    def __getstate__(self) -> tuple: ...
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def condition_number(self) -> float: ...
     @property
@@ -3254,9 +3600,11 @@ class ServoOutput:
     @property
     def interaction_matrix(self) -> numpy.typing.NDArray[numpy.float64]: ...
     @property
+    def matched_points(self) -> int: ...
+    @property
     def norm_weight(self) -> float:
         """
-        Weight in [0, 1] of the norm law and projector (Projector::kNorm; 0 otherwise).
+        Weight in [0, 1] of the norm law and projector (projector='norm'; 0 otherwise).
         """
     @property
     def qdot(self) -> typing.Any:
@@ -3292,43 +3640,58 @@ class ServoOutput:
         """
         The same motion as the end-effector twist, twist_transform(eTc) * twist.
         """
+    @property
+    def weights(self) -> typing.Any:
+        """
+        Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
+        for the rows of unmatched points), else empty; the number of matched points (n without
+        Measurement::ids).
+        """
 
 class Servo:
     """
-    One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
-    the controller knows; the desired state is set from a desired pose (set_desired_pose) or
-    taught by showing (set_desired_measurement); then per sample update(measurement, t).
+    Servo's workspace for matched points (Measurement::ids).
 
-    The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
-    inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
-    partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
-    form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
-    (Configuration::kEyeToHand, set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
-    end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
-    the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
-    -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
-    in place of L and e where the scheme's law has them, so that the camera twist of n >= 6
-    independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
-    joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
-    velocities produce. The twist saturation applies to the Cartesian law only. With
-    ThreeDSource::kEstimated the 3D part of each measurement (depths, 3D points, pose) is estimated
-    from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
-    status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
-    non-positive depths, update before a desired state) throws ValueError naming the
-    argument.
-
-    Pixels are given as the image shows them: with a model camera that has lens distortion
-    (Camera::has_distortion) Servo undistorts them (Camera::try_undistort) before POSIT and the
-    features, which work on undistorted pixels; without distortion they are used as given.
-
-    Per update there is no heap allocation once the first update has sized the workspaces
-    (ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries).
+    expand(m) returns the measurement of all n desired points: the matched ones with their
+    measured pixels (and depths, if given), the others at their desired pixels and depths; the
+    mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
+    as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
+    alone. No heap allocation once sized.
 
     Parameters
     ----------
-    scheme : str
-        One of the names of `simulate` ('ibvs', 'ibvs_depth', 'points3d', 'stereo_ibvs',
-        'stereo_disparity', 'pose_fp', 'pbvs', 'pbvs_object').
+    scheme : str or list
+        One of the names of the scheme registry (`schemes`):
+
+        - 'ibvs': image points, eq. (2) (takes `interaction`).
+        - 'ibvs_depth': image points with their depths, eq. (4).
+        - 'points3d': 3D points, eq. (16) (triangulated by a rig, or back-projected pixels and
+          depths).
+        - 'stereo_ibvs': left and right image points (stereo rig) (takes `interaction`).
+        - 'stereo_disparity': stereo points (u, v, disparity), eq. (12) (stereo rig).
+        - 'pose_fp': object pose in the frame F_p, eqs. (21)-(32).
+        - 'pbvs': classic camera-pose PBVS (straight camera path).
+        - 'pbvs_object': object pose in the camera frame, eq. (29).
+        - '2.5d': 2 1/2 D (Malis, Chaumette and Boudet 1999): image point and log-depth of the
+          target centroid, u theta of c*Rc.
+        - 'polar': polar image points (rho, theta) (takes `interaction`).
+        - 'partitioned': partitioned IBVS (Corke and Hutchinson 2001), its partitioned law.
+        - 'moments': discrete image moments of the points (Tahri and Chaumette 2005).
+        - 'lines': image lines (rho, theta) of the target polygon's edges (takes `interaction`).
+        - 'ellipses': image ellipses of the circles through consecutive point triples (takes
+          `interaction`).
+        - 'photometric': the image intensities (Collewet and Marchand 2011), Gauss-Newton law (takes
+          `interaction`).
+
+        Or a list of features, stacked into one task (e = (e_1, ...), L = (L_1; ...)): each a
+        `TaskFeature` (`image_point_task_feature`, `target_line_task_feature`,
+        `centroid_depth_task_feature`, ...), a feature family measured as pixels and depths
+        (`ImagePointFeatures`, `PointsWithDepthFeatures`, `Points3DFeatures`, `PolarPointFeatures`,
+        `PointMomentFeatures`: its camera must be `camera`), a `CentroidDepthFeature`, or a user's
+        object with ``update(measurement) -> (s, L)`` (measurement: a dict of the sample's fields
+        'pixels', 'depths', 'right', 'points', 'cTo', 'image'; s (m,), L (m, 6)) and optionally
+        ``desired`` (m,) and ``name``. More with `add_feature`. A stack is measured as
+        ``(pixels, depths)`` (or keywords) and runs every option below as a named scheme does.
     camera : Camera, optional
         The camera model (monocular schemes). With lens distortion, give the pixels as the image
         shows them: they are undistorted by this model before POSIT and the features.
@@ -3375,6 +3738,20 @@ class Servo:
     plane : TexturedPlane, optional
         Scheme 'photometric': the textured plane (its frame is the object frame), from which
         `set_desired_pose` renders the desired image.
+    dof : sequence of 6 bool, optional
+        The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
+        the law is on L's controlled columns (Cartesian law only). Default all six.
+    robust : {'none', 'huber', 'tukey'}, default 'none'
+        The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
+        absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
+        iterated (IRLS), for the laws on a stacked L and e.
+    robust_tuning : float, default 0
+        Tuning constant c (0: 1.345 for Huber, 4.6851 for Tukey).
+    robust_min_scale : float, default 1e-6
+        Floor of the robust scale, in the units of e (pixels for 'ibvs').
+    min_points : int, default 0
+        Matched points (``ids=``): the fewest for an update, else the status 'too_few_points'
+        (0: enough for 6 rows of L).
 
     Notes
     -----
@@ -3387,13 +3764,19 @@ class Servo:
     v = -lambda (L^t L)^-1 L^t e, Collewet and Marchand 2011). Or by keywords: ``pixels=``,
     ``depths=``, ``right=``, ``points=``, ``cTo=``, ``image=``.
 
-    A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite'),
+    Matched points ('ibvs', 'ibvs_depth', 'polar', monocular 'points3d'; ``three_d='true'``):
+    ``update(pixels=..., ids=..., depths=...)`` with the (k, 2) pixels of the desired points
+    ``ids`` (k,) (distinct indices into the desired points, any k) and their depths (k,), or no
+    depths (the desired ones): only the matched rows of L and e enter the law.
+
+    A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite',
+    'too_few_points'),
     with a zero twist; the next good update recovers. Bad input raises ValueError naming the
     argument.
     """
     def __init__(
         self,
-        scheme: str,
+        scheme: typing.Any,
         *,
         camera: typing.Any = None,
         rig: typing.Any = None,
@@ -3415,11 +3798,38 @@ class Servo:
         norm_switch: typing.SupportsFloat | typing.SupportsIndex = 0.1,
         joint_limit_avoidance: typing.Any = None,
         plane: typing.Any = None,
+        dof: typing.Any = None,
+        robust: str = "none",
+        robust_tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
+        robust_min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
+        min_points: typing.SupportsInt | typing.SupportsIndex = 0,
     ) -> None:
         """
         Validates the model and options (ValueError naming the field).
         """
     def __repr__(self) -> str: ...
+    def add_feature(
+        self, feature: typing.Any, *, select: typing.Any = None, desired: typing.Any = None
+    ) -> None:
+        """
+        Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+        cleared, set it again (set_desired_*).
+
+        Parameters
+        ----------
+        feature : TaskFeature, feature family or object with ``update(measurement) -> (s, L)``
+            As the items of the list `Servo` takes.
+        select : sequence of int or of bool, optional
+            The components of the feature that enter the task (indices, or a mask); default all.
+        desired : array_like (m,), optional
+            The feature's desired value (its whole dimension m); default measured at the goal.
+
+        Raises
+        ------
+        ValueError
+            A servo built from a scheme name, a selection that leaves no component, a desired value of
+            the wrong size (at the next ``set_desired_*``), a feature of another camera.
+        """
     def clear_joint_state(self) -> None:
         """
         Back to the Cartesian law (no joint velocities).
@@ -3435,7 +3845,7 @@ class Servo:
     def set_desired_measurement(self, measurement: typing.Any = None, **kwargs) -> None:
         """
         s* taught by showing: the measurement at the goal (its 3D part estimated from the pixels
-        with ThreeDSource::kEstimated; ValueError naming "measurement" if that fails).
+        with three_d='estimated'; ValueError naming "measurement" if that fails).
         """
     def set_desired_pose(self, cdTo: numpy.typing.ArrayLike) -> None:
         """
@@ -3458,7 +3868,7 @@ class Servo:
         **kwargs,
     ) -> ServoOutput:
         """
-        One control sample at time t (s; NaN: none). With ThreeDSource::kEstimated the 3D part of
+        One control sample at time t (s; NaN: none). With three_d='estimated' the 3D part of
         `m` is estimated from its pixels first (a failure is the status kEstimationFailed).
 
         Returns
@@ -3468,6 +3878,8 @@ class Servo:
             Later updates never change an output the caller keeps; an output nothing
             refers to any more (no name, container or weak reference) is recycled.
         """
+    @property
+    def controlled_dof(self) -> tuple: ...
     @property
     def desired(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -3484,6 +3896,8 @@ class Servo:
         Number of feature coordinates m (0 before a desired state).
         """
     @property
+    def feature_names(self) -> list: ...
+    @property
     def has_desired(self) -> bool: ...
     @property
     def interaction_matrix(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3493,7 +3907,8 @@ class Servo:
     @property
     def law(self) -> ControlLaw:
         """
-        The control law (gain, saturation, eTc, the last raw output).
+        The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
+        matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.
         """
     @property
     def output(self) -> ServoOutput:
@@ -3501,7 +3916,12 @@ class Servo:
         The output of the last update.
         """
     @property
-    def scheme(self) -> str: ...
+    def scheme(self) -> typing.Any: ...
+    @property
+    def stacked(self) -> bool:
+        """
+        True for a task built from a stack of features (no scheme).
+        """
     @property
     def status(self) -> str: ...
     @property
@@ -3608,7 +4028,7 @@ class ServoSimulation:
     a non-finite L or twist (Servo status non_finite), a step whose pose overflows (the last
     finite state is kept).
     Per step there is no heap allocation once the first step has sized the workspaces (with
-    ThreeDSource::kTrue or POSIT; the stereo rigid fit allocates small temporaries), except
+    three_d='true' or POSIT; the stereo rigid fit allocates small temporaries), except
     that the history, reserved for 4096 samples, grows (doubling) in longer runs.
 
     Threads: one simulation is stepped by one thread at a time. step() and run() take the
@@ -3726,6 +4146,17 @@ def _checked_pose(T: typing.Any, name: str) -> numpy.typing.NDArray[numpy.float6
     T as a validated (4, 4) pose (the pose caster's check; errors name `name`).
     """
 
+def centroid_depth_task_feature() -> TaskFeature:
+    """
+    s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from
+    pixels and depths, or the rig's points): L = (0, 0, -1, -Y_g, X_g, 0) / Z_g (P_g moves as a
+    point of the object, p_dot = -v + [p]x omega).
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def centroid_velocity(
     points_c: numpy.typing.ArrayLike, twist: numpy.typing.ArrayLike
 ) -> numpy.typing.NDArray[numpy.float64]:
@@ -3805,6 +4236,20 @@ def fit_rigid_pose(
     -------
     numpy.ndarray, shape (4, 4)
         cTo, a proper rigid transform (never a reflection).
+    """
+
+def image_point_task_feature(interaction: str = "current") -> TaskFeature:
+    """
+    Image points (eq. 2) of one camera, from the measured pixels and depths.
+
+    Parameters
+    ----------
+    interaction : {'current', 'desired', 'mean'}, default 'current'
+        Where the interaction matrices are evaluated.
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def inverse(T: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -3952,6 +4397,15 @@ def points_3d_pseudo_inverse(
     A = I, T_i = R M^-1 [b_i]x R^t.
     """
 
+def points_3d_task_feature() -> TaskFeature:
+    """
+    3D points (eq. 16) back-projected from one camera's pixels and depths.
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def points_with_depth_pseudo_inverse(
     K: numpy.typing.ArrayLike, cTo: numpy.typing.ArrayLike, points_o: numpy.typing.ArrayLike
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, n]"]:
@@ -3962,6 +4416,15 @@ def points_with_depth_pseudo_inverse(
     ValueError for < 3 points, collinear points, non-finite input, a K that is not an
     intrinsic matrix (require_camera_matrix), a cTo whose rotation block is not a rotation, or a
     result that overflows.
+    """
+
+def points_with_depth_task_feature() -> TaskFeature:
+    """
+    Points with depth (eq. 4) of one camera, from the measured pixels and depths.
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def polar_point_interaction(
@@ -4328,6 +4791,44 @@ def rotation(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float
     numpy.ndarray, shape (3, 3)
     """
 
+def scheme(scheme: str) -> SchemeTraits:
+    """
+    The registry entry of one scheme.
+
+    Parameters
+    ----------
+    scheme : str
+        A scheme name (see `schemes`).
+
+    Returns
+    -------
+    SchemeTraits
+
+    Raises
+    ------
+    ValueError
+        For an unknown name (the message lists the valid ones).
+    """
+
+def schemes() -> list:
+    """
+    The scheme registry: every scheme's `SchemeTraits`, in a fixed order.
+
+    Every list of schemes in the package (the docstrings of `simulate` and `Servo`, the benchmark
+    suite, campaigns, the image loop) is read from it.
+
+    Returns
+    -------
+    list of SchemeTraits
+        One entry per scheme name that `Servo` takes; those with ``simulated`` run in `simulate`.
+
+    Examples
+    --------
+    >>> import visualservo as vs
+    >>> [s.name for s in vs.schemes() if s.stereo and not s.monocular]
+    ['stereo_ibvs', 'stereo_disparity']
+    """
+
 def simulate(
     scheme: typing.Any, target: typing.Any, cTo: typing.Any, cdTo: typing.Any, **kwargs
 ) -> SimulationResult:
@@ -4337,12 +4838,25 @@ def simulate(
     Parameters
     ----------
     scheme : str
-        'ibvs' (image points; see `interaction`), 'ibvs_depth' (points with depth, eq. 4),
-        'points3d' (3D points, eq. 16), 'stereo_ibvs' (left and right image points),
-        'stereo_disparity' (eq. 12), 'pose_fp' (object pose in F_p, eqs. 21-32), 'pbvs' (classic
-        camera-pose PBVS, straight camera path), 'pbvs_object' (object pose in the camera frame,
-        eq. 29), '2.5d' (2 1/2 D visual servoing, Malis, Chaumette and Boudet 1999: image point and
-        log-depth of the target centroid, u theta of c*Rc).
+        A scheme of the registry (`schemes`) with ``simulated``:
+
+        - 'ibvs': image points, eq. (2) (takes `interaction`).
+        - 'ibvs_depth': image points with their depths, eq. (4).
+        - 'points3d': 3D points, eq. (16) (triangulated by a rig, or back-projected pixels and
+          depths).
+        - 'stereo_ibvs': left and right image points (stereo rig) (takes `interaction`).
+        - 'stereo_disparity': stereo points (u, v, disparity), eq. (12) (stereo rig).
+        - 'pose_fp': object pose in the frame F_p, eqs. (21)-(32).
+        - 'pbvs': classic camera-pose PBVS (straight camera path).
+        - 'pbvs_object': object pose in the camera frame, eq. (29).
+        - '2.5d': 2 1/2 D (Malis, Chaumette and Boudet 1999): image point and log-depth of the
+          target centroid, u theta of c*Rc.
+        - 'polar': polar image points (rho, theta) (takes `interaction`).
+        - 'partitioned': partitioned IBVS (Corke and Hutchinson 2001), its partitioned law.
+        - 'moments': discrete image moments of the points (Tahri and Chaumette 2005).
+        - 'lines': image lines (rho, theta) of the target polygon's edges (takes `interaction`).
+        - 'ellipses': image ellipses of the circles through consecutive point triples (takes
+          `interaction`).
     target : array_like, shape (n, 3)
         Target points (n, 3) in the object frame o, metres.
     cTo, cdTo : array_like, shape (4, 4)
@@ -4612,6 +5126,26 @@ def stereo_pose(
     Returns
     -------
     StereoPoseEstimate
+    """
+
+def target_line_task_feature(
+    i: typing.SupportsInt | typing.SupportsIndex,
+    j: typing.SupportsInt | typing.SupportsIndex,
+    interaction: str = "current",
+) -> TaskFeature:
+    """
+    The image line (rho, theta) through target points i and j (LineFeatures), from the measured
+    pixels and depths (the points with a rig).
+
+    Parameters
+    ----------
+    i, j : int
+        Indices of the two target points (rows of the measured pixels), different, >= 0.
+    interaction : {'current', 'desired', 'mean'}, default 'current'
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def target_moment_matrix(points_o: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:

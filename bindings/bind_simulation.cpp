@@ -12,10 +12,10 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "scheme_docs.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/simulation/photometric_simulation.hpp"
 #include "visualservo/simulation/servo_simulation.hpp"
-#include "scheme_docs.hpp"
 #include "vs_doc.hpp"
 
 namespace visualservo::bindings {

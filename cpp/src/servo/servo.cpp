@@ -33,8 +33,8 @@
 #include "visualservo/geometry/rotation.hpp"
 #include "visualservo/geometry/targets.hpp"
 #include "visualservo/geometry/twist_transform.hpp"
-#include "visualservo/servo/task_feature.hpp"
 #include "visualservo/servo/matched_points.hpp"
+#include "visualservo/servo/task_feature.hpp"
 
 namespace visualservo {
 

@@ -238,6 +238,13 @@ ENTRIES: list[Entry] = [
     ),
     # control
     fn("AdaptiveGain", vs.AdaptiveGain, lambda_=0.5),
+    fn("RobustWeights", vs.RobustWeights, kind="tukey", tuning=4.0, min_scale=1e-6),
+    method(
+        "RobustWeights.compute",
+        lambda: vs.RobustWeights("huber"),
+        "compute",
+        residuals=np.array([0.1, -0.2, 0.05, 3.0, -0.1]),
+    ),
     fn(
         "AdaptiveGain.adaptive",
         vs.AdaptiveGain.adaptive,

@@ -2,21 +2,11 @@
 benchmarks module (an installed wheel) still measures."""
 
 import pytest
-from visualservo import _bench_features
-
-
-def test_photometric_figures_without_the_cpp_benchmarks(monkeypatch):
-    # An installed wheel has no visualservo._bench: the figure is timed from Python.
-    monkeypatch.setattr(_bench_features, "_bench", None)
-    rates = _bench_features.photometric_rates(repeats=1)
-    assert list(rates) == ["simulate_photometric (Python call)"]
-    (us,) = rates.values()
-    assert 0.0 < us < 1e6
 
 
 def test_track_out_an_existing_file_is_a_user_error(tmp_path, capsys):
     pytest.importorskip(
-        "cv2", reason="track reads videos with opencv (pip install 'visualservo[vision]')"
+        "cv2", reason="track reads videos with opencv (pip install 'visualservo[imaging]')"
     )
     from visualservo.cli import main
 

@@ -6,7 +6,7 @@ import pytest
 import visualservo as vs
 from visualservo import imaging as im
 
-pytest.importorskip("cv2", reason="the trackers need opencv (pip install 'visualservo[vision]')")
+pytest.importorskip("cv2", reason="the trackers need opencv (pip install 'visualservo[imaging]')")
 
 CAMERA = vs.Camera(600.0, 600.0, 320.0, 240.0, width=640, height=480)
 MODEL = np.array([[-0.05, -0.04, 0.0], [0.06, -0.04, 0.0], [-0.03, 0.05, 0.0], [0.04, 0.04, 0.0]])

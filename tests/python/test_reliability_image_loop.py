@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import visualservo as vs
 
-pytest.importorskip("cv2", reason="image sensing needs opencv (pip install 'visualservo[vision]')")
+pytest.importorskip("cv2", reason="image sensing needs opencv (pip install 'visualservo[imaging]')")
 
 CAMERA = vs.Camera(600.0, 600.0, 320.0, 240.0, width=640, height=480)
 SQUARE = vs.targets.square(0.1, center=True)

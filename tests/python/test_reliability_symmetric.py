@@ -7,7 +7,7 @@ import visualservo as vs
 from visualservo import imaging as im
 
 cv2 = pytest.importorskip(
-    "cv2", reason="the trackers need opencv (pip install 'visualservo[vision]')"
+    "cv2", reason="the trackers need opencv (pip install 'visualservo[imaging]')"
 )
 
 CAMERA = vs.Camera(600.0, 600.0, 320.0, 240.0, width=640, height=480)

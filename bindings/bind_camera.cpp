@@ -127,8 +127,7 @@ alpha=K[0, 1] / K[0, 0]) gives them (cv2.fisheye reads the skew from alpha, not 
             const py::array a = py::cast(c.distortion_jacobian(normalized));
             return a.attr("reshape")(normalized.rows(), 2, 2);
           },
-          py::arg("normalized"), named_errors, R"doc(Jacobian of the distortion.
-
+          py::arg("normalized"), named_errors, vs_doc(doc::Camera::distortion_jacobian, R"doc(
 Parameters
 ----------
 normalized : array_like, shape (n, 2)
@@ -138,15 +137,14 @@ Returns
 -------
 numpy.ndarray, shape (n, 2, 2)
     d(xd, yd)/d(x, y) per point (the identity without distortion).
-)doc")
+)doc"))
       .def(
           "normalize_jacobian",
           [](const Camera& c, const Eigen::Ref<const Points2>& pixels) {
             const py::array a = py::cast(c.normalize_jacobian(pixels));
             return a.attr("reshape")(pixels.rows(), 2, 2);
           },
-          py::arg("pixels"), named_errors, R"doc(Jacobian of normalize.
-
+          py::arg("pixels"), named_errors, vs_doc(doc::Camera::normalize_jacobian, R"doc(
 Parameters
 ----------
 pixels : array_like, shape (n, 2)
@@ -156,15 +154,14 @@ Returns
 -------
 numpy.ndarray, shape (n, 2, 2)
     d(x, y)/d(u, v) per pixel, 1/pixels.
-)doc")
+)doc"))
       .def(
           "project_jacobian",
           [](const Camera& c, const Eigen::Ref<const Points3>& points_c) {
             const py::array a = py::cast(c.project_jacobian(points_c));
             return a.attr("reshape")(points_c.rows(), 2, 3);
           },
-          py::arg("points_c"), named_errors, R"doc(Jacobian of project.
-
+          py::arg("points_c"), named_errors, vs_doc(doc::Camera::project_jacobian, R"doc(
 Parameters
 ----------
 points_c : array_like, shape (n, 3)
@@ -174,7 +171,7 @@ Returns
 -------
 numpy.ndarray, shape (n, 2, 3)
     d(u, v)/d(X, Y, Z) per point, pixels per metre.
-)doc")
+)doc"))
       .def_property_readonly("distortion", &Camera::distortion, doc::Camera::distortion)
       .def_property_readonly("has_distortion", &Camera::has_distortion, doc::Camera::has_distortion)
       .def("pinhole", &Camera::pinhole, doc::Camera::pinhole)

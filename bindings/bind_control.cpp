@@ -235,7 +235,7 @@ ControlOutput
                     "The M-estimator (RobustWeights) of compute_weighted.")
       .def_property_readonly(
           "weights", [](const ControlLaw& law) { return Eigen::VectorXd(law.weights()); },
-          "Row weights w (m,) of the last compute_weighted.")
+          doc::ControlLaw::weights)
       .def("compute_with_inverse", &ControlLaw::compute_with_inverse, py::arg("L_inverse"),
            py::arg("e"), named_errors, doc::ControlLaw::compute_with_inverse)
       .def("set_saturation", &ControlLaw::set_saturation, py::arg("max_linear_speed"),

@@ -97,11 +97,11 @@ void bind_pickling(py::module_& m) {
         [](const ServoOutput& o) {
           py::tuple arrays =
               py::make_tuple(Eigen::VectorXd(o.twist), Eigen::VectorXd(o.twist_e), o.error,
-                             Eigen::MatrixXd(o.interaction_matrix), o.qdot, o.qdot_secondary);
+                             Eigen::MatrixXd(o.interaction_matrix), o.qdot, o.qdot_secondary, o.weights);
           py::tuple scalars =
               py::make_tuple(static_cast<int>(o.status), o.error_norm, o.gain, o.condition_number,
                              o.rank, o.saturation_scale, static_cast<int>(o.control_status),
-                             o.norm_weight, o.time, o.has_time);
+                             o.norm_weight, o.time, o.has_time, o.matched_points);
           return versioned_state(py::make_tuple(arrays, scalars));
         },
         [](const py::object& state) {
@@ -111,7 +111,7 @@ void bind_pickling(py::module_& m) {
           }
           const auto a = p[py::int_(0)].cast<py::tuple>();
           const auto s = p[py::int_(1)].cast<py::tuple>();
-          if (py::len(a) != 6 || py::len(s) != 10) {
+          if (py::len(a) != 7 || py::len(s) != 11) {
             throw py::value_error("ServoOutput: cannot unpickle this state: not an output");
           }
           ServoOutput o;
@@ -137,6 +137,8 @@ void bind_pickling(py::module_& m) {
           o.norm_weight = s[7].cast<double>();
           o.time = s[8].cast<double>();
           o.has_time = s[9].cast<bool>();
+          o.weights = a[6].cast<Eigen::VectorXd>();
+          o.matched_points = s[10].cast<int>();
           return o;
         }));
     def_copy(c);

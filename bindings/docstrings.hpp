@@ -1760,6 +1760,7 @@ stack is then that member exactly), else nullptr.)doc";
 inline constexpr char scheme_takes_matched_points[] = R"doc(The point schemes measured per point (rows of L and e grouped by point, in the points'
 order): kIbvs, kIbvsDepth, kPolar, and kPoints3d with a monocular camera.)doc";
 namespace Servo {
+namespace MatchedPoints {
 inline constexpr char doc[] = R"doc(Servo's workspace for matched points (Measurement::ids).
 
 expand(m) returns the measurement of all n desired points: the matched ones with their
@@ -1778,6 +1779,7 @@ inline constexpr char all_rows[] = R"doc(Every row active (m,): the mask of a me
 inline constexpr char law[] = R"doc(The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
 matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.)doc";
 inline constexpr char min_points[] = R"doc(The fewest points for an update: `option` if > 0, else enough rows for rank 6.)doc";
+}  // namespace
 }  // namespace
 
 // cpp/include/visualservo/servo/measurement.hpp
@@ -1867,7 +1869,7 @@ Measurement::ids).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
 }  // namespace
 namespace Servo {
-inline constexpr char doc_2[] = R"doc(One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
+inline constexpr char doc[] = R"doc(One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
 the controller knows; the desired state is set from a desired pose (set_desired_pose) or
 taught by showing (set_desired_measurement); then per sample update(measurement, t).
 
@@ -1939,7 +1941,7 @@ inline constexpr char error[] = R"doc(e = s - s* of the last update (m,).)doc";
 inline constexpr char interaction_matrix[] = R"doc(L of the last update (m, 6).)doc";
 inline constexpr char feature_dimension[] = R"doc(Number of feature coordinates m (0 before a desired state).)doc";
 inline constexpr char output[] = R"doc(The output of the last update.)doc";
-inline constexpr char law_2[] = R"doc(The control law (gain, saturation, eTc, the last raw output).)doc";
+inline constexpr char law[] = R"doc(The control law (gain, saturation, eTc, the last raw output).)doc";
 inline constexpr char uses_rig[] = R"doc(True if the controlled frame is the rig's cyclopean frame.)doc";
 inline constexpr char camera[] = R"doc(The camera of the controlled frame (the model camera, or the rig's camera).)doc";
 inline constexpr char undistorted[] = R"doc(`m` itself without lens distortion; otherwise a copy (workspace ``undistorted_``) whose pixels

@@ -83,7 +83,9 @@ class Entity:
 # Reading the headers
 
 _DECL_END = re.compile(r"[;{]")
-_CLASS = re.compile(r"^(?:template\s*<.*>\s*)?(class|struct)\s+(?:\[\[\w+\]\]\s*)?(\w+)\b(?!\s*;)")
+_CLASS = re.compile(
+    r"^(?:template\s*<.*>\s*)?(class|struct)\s+(?:\[\[\w+\]\]\s*)?(\w+(?:::\w+)*)\b(?!\s*;)"
+)
 _ENUM = re.compile(r"^enum\s+(?:class\s+|struct\s+)?(\w+)")
 _ALIAS = re.compile(r"^(?:template\s*<.*>\s*)?using\s+(\w+)\s*=")
 _NAMESPACE = re.compile(r"^(?:inline\s+)?namespace\s*([\w:]*)\s*\{")
@@ -147,7 +149,9 @@ def read_header(path: Path, undocumented: list[Entity] | None = None) -> list[En
     n = len(lines)
 
     def scope() -> tuple[str, ...]:
-        return tuple(name for kind, name in stack if kind in {"class", "enum"})
+        return tuple(
+            part for kind, name in stack if kind in {"class", "enum"} for part in name.split("::")
+        )
 
     def in_enum() -> bool:
         return bool(stack) and stack[-1][0] == "enum"
@@ -261,7 +265,8 @@ def _entity_of(decl, comment, scope, stack, rel, line) -> list[Entity]:
     name = _function_name(head)
     m = _CLASS.match(head)
     if m and name is None:
-        return [Entity((*scope, m.group(2)), "doc", "class", comment, rel, line)]
+        # A nested class defined out of its class (class Servo::MatchedPoints) is scoped in it.
+        return [Entity((*scope, *m.group(2).split("::")), "doc", "class", comment, rel, line)]
     if name is not None:
         if name.startswith("operator") or name.startswith("~"):
             return []

@@ -45,6 +45,12 @@ import numpy as np
 from . import _core as core
 from . import paper, targets
 from ._extras import require
+
+# The scheme names and default options live below this module, so that the suite's platforms
+# (visualservo.sim._suite_platform) share them without importing it.
+from ._scheme_names import DEFAULT_OPTIONS as DEFAULT_OPTIONS
+from ._scheme_names import core_scheme_names as core_scheme_names
+from ._scheme_names import parse_scheme as parse_scheme
 from .paper._setups import StereoSetup
 from .paper._stereo_motion import stereo_motion
 
@@ -96,40 +102,6 @@ SCHEMES = (
 #: Platforms: a free-flying camera, the Cartesian gantry and the PA-10 arm (default limits and
 #: configurations of `CartesianGantry` and `Pa10Arm`, eTc = identity).
 PLATFORMS = ("free", "gantry", "pa10")
-
-#: Defaults of every benchmark run (ours): gain 0.5 1/s, 25 Hz control, 30 s, no noise, the
-#: default tolerances of `simulate` (0.1 mm, 0.01 deg), true 3D data.
-DEFAULT_OPTIONS = {"gain": 0.5, "dt": 0.04, "max_time": 30.0}
-
-
-def parse_scheme(name: str) -> tuple:
-    """('ibvs', {'interaction': 'desired'}) from 'ibvs:desired'; (name, {}) otherwise.
-
-    Raises
-    ------
-    ValueError
-        For an unknown scheme or interaction choice (naming ``scheme``).
-    """
-    if not isinstance(name, str):
-        raise TypeError(f"scheme: must be a str, not {type(name).__name__}")
-    base, _, choice = name.partition(":")
-    valid = core_scheme_names()
-    if base not in valid:
-        raise ValueError(f"scheme: unknown scheme '{name}'; valid: {', '.join(valid)}")
-    if not choice:
-        return base, {}
-    takes = [t.name for t in core.schemes() if t.simulated and t.interaction]
-    if base not in takes or choice not in ("current", "desired", "mean"):
-        raise ValueError(
-            f"scheme: '{name}': only {', '.join(takes)} take ':current', ':desired' or ':mean'"
-        )
-    return base, {"interaction": choice}
-
-
-def core_scheme_names() -> tuple:
-    """The scheme names of `visualservo.simulate`: the registry's (`visualservo.schemes`)
-    schemes with ``simulated``, in its order."""
-    return tuple(t.name for t in core.schemes() if t.simulated)
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ def _scenario(name, *extra):
     from visualservo import ros2
 
     env = dict(os.environ)
-    root = str(Path(ros2.__file__).resolve().parents[2])
+    root = str(Path(ros2.__file__).absolute().parents[2])  # not resolved: a dev build links
     env["PYTHONPATH"] = os.pathsep.join([root, str(HERE), env.get("PYTHONPATH", "")])
     env.setdefault("MUJOCO_GL", "egl")
     env.pop("CYCLONEDDS_URI", None)

@@ -19,7 +19,7 @@ HERE = Path(__file__).resolve().parent
 
 def _env():
     env = dict(os.environ)
-    root = str(Path(ros2.__file__).resolve().parents[2])
+    root = str(Path(ros2.__file__).absolute().parents[2])  # not resolved: a dev build links
     env["PYTHONPATH"] = os.pathsep.join([root, str(HERE), env.get("PYTHONPATH", "")])
     env.pop("CYCLONEDDS_URI", None)
     return env

@@ -9,7 +9,7 @@ import numpy as np
 from .. import _checks
 from .. import _core as core
 from ._latency import LatencyBuffer, predict
-from ._measurement import TrackingLost, copy_measurement, detect, update_servo
+from ._measurement import TrackingLost, copy_measurement, detect, measured_pixels, update_servo
 from ._result import Cycle, RunResult
 from ._safety import limit_joint_velocities, limit_twist
 from .protocols import Clock, InputError, JointLimits, Robot, WallClock
@@ -467,17 +467,6 @@ def run(
     return RunResult(status, history, metrics, rate, message)
 
 
-def _pixels(measurement):
-    """The (n, 2) pixels of a measurement, or None if it has none."""
-    if isinstance(measurement, dict):
-        measurement = measurement.get("pixels")
-    elif isinstance(measurement, tuple):
-        measurement = measurement[0] if measurement else None
-    if isinstance(measurement, np.ndarray) and measurement.ndim == 2 and measurement.shape[1] == 2:
-        return measurement
-    return None
-
-
 def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, camera) -> dict:
     truths = [c.true_cTo for c in history]
     have_truth = bool(history) and all(T is not None for T in truths)
@@ -504,7 +493,7 @@ def _metrics(history, cdTo, status, limits, ages, eye_to_hand, servo, camera) ->
     borders = []
     if camera is not None:
         for c in history:
-            pixels = _pixels(c.measurement)
+            pixels = measured_pixels(c.measurement)
             if pixels is not None:
                 borders.append(float(camera.border_distance(pixels)))
     distances = [_joint_limit_distance(c.q, limits) for c in history]

@@ -71,3 +71,14 @@ def update_servo(servo, measurement, t: float, *, eJe=None, q=None, bTe=None):
     if isinstance(measurement, dict):
         return servo.update(t=t, **extra, **measurement)
     return servo.update(measurement, t=t, **extra)
+
+
+def measured_pixels(measurement):
+    """The (n, 2) pixels of a measurement, or None if it has none."""
+    if isinstance(measurement, dict):
+        measurement = measurement.get("pixels")
+    elif isinstance(measurement, tuple):
+        measurement = measurement[0] if measurement else None
+    if isinstance(measurement, np.ndarray) and measurement.ndim == 2 and measurement.shape[1] == 2:
+        return measurement
+    return None

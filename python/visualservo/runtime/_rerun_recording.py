@@ -13,6 +13,7 @@ import os
 
 import numpy as np
 
+from ._measurement import measured_pixels
 from ._result import Cycle
 
 __all__ = ["RerunRecorder"]
@@ -56,7 +57,6 @@ class RerunRecorder:
     def append(self, cycle: Cycle, frame=None, frame_stamp=None) -> None:
         """Log one cycle (and the frame it grabbed, when it is an image)."""
         from ._bag_recording import _is_image
-        from ._loop import _pixels
 
         self._t = float(cycle.t)
         wTc = cycle.bTe if self._eTc is None else cycle.bTe @ self._eTc
@@ -64,7 +64,7 @@ class RerunRecorder:
         self._sink.log_cycle(
             cycle.t,
             image=frame if _is_image(frame) else None,
-            current=_pixels(cycle.measurement),
+            current=measured_pixels(cycle.measurement),
             wTc=wTc,
             error=cycle.error,
             qdot=cycle.command if joint else None,

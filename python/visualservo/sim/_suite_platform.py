@@ -23,6 +23,7 @@ import math
 import numpy as np
 
 from .. import _core as core
+from .. import _scheme_names
 
 __all__ = ["PLATFORM", "fit", "run_row", "simulate"]
 
@@ -158,10 +159,10 @@ def simulate(task, scheme: str, *, gain: float = 0.5, dt: float = 0.04, max_time
     ValueError
         A stereo scheme, or a task that does not fit (``fit``).
     """
-    from .. import runtime, tasks
+    from .. import runtime
     from .mujoco import PandaScene
 
-    base, extra = tasks.parse_scheme(scheme)
+    base, extra = _scheme_names.parse_scheme(scheme)
     if base not in _MONOCULAR or task.sensor == "rig":
         raise ValueError(f"scheme: {scheme} needs a stereo rig; the Panda carries one camera")
     q_start, _, wTo = fit(task)
@@ -195,7 +196,6 @@ def run_row(task, scheme: str, fields, **options) -> dict:
     does not fit, a stereo scheme or an option of ``simulate`` other than gain, dt and
     max_time is the status 'invalid_setup' with ``error``.
     """
-    from .. import tasks
     from .mujoco import PANDA
 
     row = dict.fromkeys(fields)
@@ -207,7 +207,7 @@ def run_row(task, scheme: str, fields, **options) -> dict:
             error=f"options: {unsupported} not supported on {PLATFORM} (gain, dt, max_time are)",
         )
         return row
-    settings = {**tasks.DEFAULT_OPTIONS, **options}
+    settings = {**_scheme_names.DEFAULT_OPTIONS, **options}
     try:
         result = simulate(task, scheme, **settings)
     except ValueError as error:

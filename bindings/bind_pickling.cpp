@@ -95,9 +95,9 @@ void bind_pickling(py::module_& m) {
     auto c = bound<ServoOutput>(m, "ServoOutput");
     c.def(py::pickle(
         [](const ServoOutput& o) {
-          py::tuple arrays =
-              py::make_tuple(Eigen::VectorXd(o.twist), Eigen::VectorXd(o.twist_e), o.error,
-                             Eigen::MatrixXd(o.interaction_matrix), o.qdot, o.qdot_secondary, o.weights);
+          py::tuple arrays = py::make_tuple(Eigen::VectorXd(o.twist), Eigen::VectorXd(o.twist_e),
+                                            o.error, Eigen::MatrixXd(o.interaction_matrix), o.qdot,
+                                            o.qdot_secondary, o.weights);
           py::tuple scalars =
               py::make_tuple(static_cast<int>(o.status), o.error_norm, o.gain, o.condition_number,
                              o.rank, o.saturation_scale, static_cast<int>(o.control_status),

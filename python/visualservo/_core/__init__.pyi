@@ -256,7 +256,9 @@ class Camera:
         """
     def distortion_jacobian(self, normalized: numpy.typing.ArrayLike) -> typing.Any:
         """
-        Jacobian of the distortion.
+        d(xd, yd)/d(x, y) per point (n, 4), rows (dxd/dx, dxd/dy, dyd/dx, dyd/dy), of undistorted
+        normalized coordinates (n, 2): the Jacobian of the distortion. Throws ValueError
+        naming "normalized" where the model is undefined.
 
         Parameters
         ----------
@@ -285,7 +287,8 @@ class Camera:
         """
     def normalize_jacobian(self, pixels: numpy.typing.ArrayLike) -> typing.Any:
         """
-        Jacobian of normalize.
+        d(x, y)/d(u, v) per pixel (n, 4), rows (dx/du, dx/dv, dy/du, dy/dv): the Jacobian of
+        normalize. Throws ValueError naming "pixels" as normalize does.
 
         Parameters
         ----------
@@ -324,7 +327,8 @@ class Camera:
         """
     def project_jacobian(self, points_c: numpy.typing.ArrayLike) -> typing.Any:
         """
-        Jacobian of project.
+        d(u, v)/d(X, Y, Z) per point (n, 6), rows (du/dX, du/dY, du/dZ, dv/dX, dv/dY, dv/dZ): the
+        Jacobian of project. Throws ValueError naming "points_c" as project does.
 
         Parameters
         ----------
@@ -2455,7 +2459,7 @@ class ControlLaw:
     @property
     def weights(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Row weights w (m,) of the last compute_weighted.
+        The row weights w (m,) of the last compute_weighted.
         """
 
 class PoseCandidate:
@@ -3650,13 +3654,34 @@ class ServoOutput:
 
 class Servo:
     """
-    Servo's workspace for matched points (Measurement::ids).
+    One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
+    the controller knows; the desired state is set from a desired pose (set_desired_pose) or
+    taught by showing (set_desired_measurement); then per sample update(measurement, t).
 
-    expand(m) returns the measurement of all n desired points: the matched ones with their
-    measured pixels (and depths, if given), the others at their desired pixels and depths; the
-    mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
-    as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
-    alone. No heap allocation once sized.
+    The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
+    inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
+    partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
+    form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
+    (configuration='eye_to_hand', set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
+    end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
+    the target). Joint space (set_joint_state every sample, ViSP's EYEINHAND_L_cVe_eJe): qdot =
+    -lambda J^+ e with J = L cVe eJe (m x n, any number n of joints; -L cVe eJe eye-to-hand; A and b
+    in place of L and e where the scheme's law has them, so that the camera twist of n >= 6
+    independent joints is the Cartesian law's), plus the secondary tasks (set_secondary_task,
+    joint-limit avoidance) projected by the Projector; twist and twist_e are then those the joint
+    velocities produce. The twist saturation applies to the Cartesian law only. With
+    three_d='estimated' the 3D part of each measurement (depths, 3D points, pose) is estimated
+    from its pixels, by POSIT or by the rig, exactly as in simulate(). A numerical failure is a
+    status of the output (never an exception, never NaN); bad input (wrong shapes or counts, NaN,
+    non-positive depths, update before a desired state) throws ValueError naming the
+    argument.
+
+    Pixels are given as the image shows them: with a model camera that has lens distortion
+    (Camera::has_distortion) Servo undistorts them (Camera::try_undistort) before POSIT and the
+    features, which work on undistorted pixels; without distortion they are used as given.
+
+    Per update there is no heap allocation once the first update has sized the workspaces
+    (three_d='true' or POSIT; the stereo rigid fit allocates small temporaries).
 
     Parameters
     ----------
@@ -3907,8 +3932,7 @@ class Servo:
     @property
     def law(self) -> ControlLaw:
         """
-        The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
-        matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.
+        The control law (gain, saturation, eTc, the last raw output).
         """
     @property
     def output(self) -> ServoOutput:

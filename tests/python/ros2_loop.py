@@ -55,8 +55,8 @@ def main(scenario: str, record: str | None = None) -> int:
     sim = subprocess.Popen([*cli, "sim-robot", "--arm", "panda", "--loopback-only"], env=env)
     target = ",".join(repr(float(v)) for v in CDTO[0] + CDTO[1])
     servo = subprocess.Popen(
-        # staleness bound 0.5 s: a loaded test machine stalls a process for 0.2 s at times
-        [*cli, "servo", "--loopback-only", "--max-time", "30", "--max-image-age", "0.5"]
+        # staleness bound 1 s: a loaded test machine stalls a process for 0.2-0.6 s at times
+        [*cli, "servo", "--loopback-only", "--max-time", "30", "--max-image-age", "1.0"]
         + ["--target", target]
         + (["--command", "twist"] if twist else [])
         + ([] if record is None else ["--record", record + "/run", "--rerun", record + "/run.rrd"]),

@@ -349,7 +349,13 @@ def test_joint_velocities_are_finite_or_refused(twist):
 
 @given(vec6_any)
 def test_free_flying_camera_accepts_any_finite_q(q):
+    # Any finite q whose rotation angle is a double; beyond that, a refusal naming q.
     robot = vs.FreeFlyingCamera()
+    scale = np.abs(q[3:]).max()
+    if scale > 0 and not np.isfinite(scale * np.linalg.norm(q[3:] / scale)):  # no overflow
+        with pytest.raises(ValueError, match="^q: "):
+            robot.q = q
+        return
     robot.q = q
     assert np.isfinite(robot.bTe).all() and np.isfinite(robot.q).all()
 

@@ -55,6 +55,10 @@ void FreeFlyingCamera::set_joint_limits(const JointVector&, const JointVector&) 
 
 Pose FreeFlyingCamera::forward_kinematics(const JointVector& q) const {
   require_finite_q(q, "q");
+  // Finite components near the largest double can still make a rotation angle beyond it.
+  if (!std::isfinite(q.tail<3>().stableNorm())) {
+    fail_argument("q", "the rotation vector q[3:6] has a norm beyond the largest double");
+  }
   return pose(q.head<3>(), q.tail<3>());
 }
 

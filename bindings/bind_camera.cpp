@@ -265,7 +265,7 @@ seed : int
   m.def("quantize", &quantize, py::arg("pixels"), py::arg("step") = 1.0, named_errors,
         doc::quantize);
 
-  // The per-iteration call of a Python loop, without pybind11's dispatcher (issue 14).
+  // The per-iteration call of a Python loop, without pybind11's dispatcher.
   fast_method(m.attr("Camera"), "project", &project_to_python);
 
   py::class_<StereoRig>(m, "StereoRig", vs_doc(doc::StereoRig::doc, R"doc(

@@ -25,7 +25,7 @@
 #include "visualservo/features/stereo_disparity_features.hpp"
 #include "visualservo/features/stereo_image_point_features.hpp"
 #include "vs_doc.hpp"
-// features-a
+// The polar, partitioned and moment families.
 #include "visualservo/features/degenerate_feature.hpp"
 #include "visualservo/features/partitioned_ibvs_features.hpp"
 #include "visualservo/features/point_moment_features.hpp"
@@ -91,8 +91,8 @@ void def_pixel_depth_methods(py::class_<F, LinearPointFeatures>& c) {
 
 }  // namespace
 
-void bind_features_a(py::module_& m);  // features-a: at the end of this file
-// --- features-b: lines, ellipses, textured plane and photometric features (issue 11) ---
+void bind_features_a(py::module_& m);  // the polar, partitioned and moment families: below
+// Lines, ellipses, the textured plane and the photometric features.
 
 namespace {
 
@@ -350,7 +350,6 @@ border : int, default 2
 }
 
 }  // namespace
-// --- end features-b ---
 
 void bind_features(py::module_& m) {
   py::class_<FeatureBase>(m, "FeatureBase", vs_doc(doc::FeatureBase::doc, R"doc(
@@ -593,10 +592,10 @@ dTo : array_like, shape (4, 4)
       },
       py::arg("A"), py::arg("p"), named_errors, doc::linear_point_interaction);
   bind_features_a(m);
-  bind_lines_ellipses_photometric(m);  // features-b
+  bind_lines_ellipses_photometric(m);
 }
 
-// --- features-a: polar points, partitioned IBVS, point moments (issue 11, items 1-3) ---
+// Polar points, partitioned IBVS, point moments.
 
 namespace {
 
@@ -829,6 +828,5 @@ ValueError
     A zero normal or a plane through the camera centre.
 )doc"));
 }
-// --- end features-a ---
 
 }  // namespace visualservo::bindings

@@ -130,7 +130,7 @@ Measurement measurement_from(const Servo& servo, const py::object& measurement,
       if (!pair || py::len(measurement) != 2)
         fail_argument("measurement", "scheme '" + std::string(scheme_name(scheme)) +
                                          "' measures (pixels, depths)");
-      if (PyTuple_CheckExact(measurement.ptr())) {  // no index objects (speed-sim, issue 14)
+      if (PyTuple_CheckExact(measurement.ptr())) {  // no index objects
         m.pixels = as_points2(PyTuple_GET_ITEM(measurement.ptr(), 0), "pixels");
         m.depths = as_depths(PyTuple_GET_ITEM(measurement.ptr(), 1), "depths");
       } else {
@@ -186,7 +186,7 @@ double time_from(py::handle t) {
 }
 
 /// The Python Servo: the C++ task with what the binding keeps per task for Servo.update
-/// (issue 14: the boundary was ~1.5 of the 2.2 us of the README's loop).
+/// (the boundary was most of the cost of a Python loop's iteration: benchmarks/README.md).
 /// - `input`: the measurement of the common call, update((pixels, depths)[, t]) or
 ///   update(pixels[, t]) with float64 arrays (any strides: `points[:, 2]` is a view), copied
 ///   into buffers sized at the first update (no allocation per update, no keyword parsing);
@@ -664,7 +664,7 @@ matched_points : int
           doc::ServoOutput::weights)
       .def_readonly("matched_points", &ServoOutput::matched_points)
       .def("__repr__", &output_repr);
-  // What a Python loop reads of every output, without pybind11's dispatcher (issue 14).
+  // What a Python loop reads of every output, without pybind11's dispatcher.
   const py::object output_class = m.attr("ServoOutput");
   fast_readonly(output_class, "status", &ServoOutput::status);
   fast_readonly(output_class, "twist", &ServoOutput::twist);

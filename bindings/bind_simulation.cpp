@@ -393,7 +393,7 @@ ValueError
 
 }  // namespace
 
-// --- features-b: photometric servoing (issue 11, item 5) ---
+// Photometric servoing.
 namespace {
 
 template <int N>
@@ -502,7 +502,6 @@ ValueError
 }
 
 }  // namespace
-// --- end features-b ---
 
 void bind_simulation(py::module_& m) {
   m.def(
@@ -687,14 +686,14 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
         }
         // The tasks are converted here, the GIL held, and added to the batch one by one while
         // its worker threads already run those added before: the conversion (~3,000
-        // instructions per task) is no longer a serial part ahead of the runs (speed-core,
-        // issue 14). A conversion error stops the batch (a run in progress finishes first).
+        // instructions per task) is no longer a serial part ahead of the runs. A conversion error
+        // stops the batch (a run in progress finishes first).
         const auto workers = static_cast<int>(thread_count);
         SimulationBatch batch(count, workers);
         if (override_dicts.empty() && count > 0) {
           // The keywords are the same for every task: read them once, then per task only the
           // poses and the seed (reading every keyword of every task on the calling thread, the
-          // GIL held, was a serial part of ~7 us per task; speed-sim, issue 14). The tasks are
+          // GIL held, was a serial part of ~7 us per task). The tasks are
           // validated by the batch on its threads.
           auto local = py::reinterpret_steal<py::dict>(PyDict_Copy(kwargs.ptr()));
           if (!kwargs.contains("record_history")) local["record_history"] = false;
@@ -865,7 +864,7 @@ Notes
                "', status='" + status_name(s.status()) + "', time=" + std::to_string(s.time()) +
                ")";
       });
-  bind_photometric_simulation(m);  // features-b
+  bind_photometric_simulation(m);
 }
 
 }  // namespace visualservo::bindings

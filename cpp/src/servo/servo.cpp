@@ -21,7 +21,7 @@
 #include "visualservo/features/stereo_disparity_features.hpp"
 #include "visualservo/features/stereo_image_point_features.hpp"
 #include "visualservo/features/two_and_half_d_features.hpp"
-// features-a
+// The polar, partitioned and moment families.
 #include "visualservo/features/degenerate_feature.hpp"
 #include "visualservo/features/partitioned_ibvs_features.hpp"
 #include "visualservo/features/photometric_features.hpp"
@@ -48,7 +48,7 @@ const Camera& controlled_camera(const ServoModel& model, const ServoOptions& opt
 
 // to = from, as one run of values when the sizes already agree (every update after the first):
 // Eigen's assignment of dynamic-size objects with its alignment steps cost ~260 instructions
-// for an 8 x 6 L (callgrind; speed-core, issue 14).
+// for an 8 x 6 L (callgrind).
 template <class Matrix>
 void copy_same_size(const Matrix& from, Matrix& to) {
   if (to.rows() == from.rows() && to.cols() == from.cols()) {
@@ -609,7 +609,7 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     joint_law(f);
   } else {
     const Matrix6d* L_inverse = task_->interaction_matrix_inverse();
-    const InteractionMatrix* A = task_->control_matrix();  // features-a: the partitioned law
+    const InteractionMatrix* A = task_->control_matrix();  // the partitioned law
     const ControlOutput& out = L_inverse ? law_.compute_with_inverse(*L_inverse, f.error())
                                : A && task_->partitioned_law()
                                    ? law_.compute_partitioned(*A, *task_->control_error())

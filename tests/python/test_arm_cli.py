@@ -57,7 +57,6 @@ def test_a_short_run_writes_its_figures_gif_and_recording(tmp_path, capsys):
         (["--gain", "0"], "--gain: expected a number > 0"),
         (["--max-time", "nan"], "--max-time: expected a number > 0"),
         (["--rate", "-25"], "--rate: expected a number > 0"),
-        (["--target", "aruco", "--configuration", "eye_to_hand"], "target: the scene cannot"),
     ],
 )
 def test_bad_values_exit_2_with_an_error(tmp_path, capsys, arguments, message):

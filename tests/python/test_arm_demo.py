@@ -118,3 +118,15 @@ def test_bad_arguments_name_themselves(kwargs, name):
 def test_a_name_of_the_wrong_type_is_a_type_error():
     with pytest.raises(TypeError, match="arm"):
         arm_demo.run_arm(arm=7)
+
+
+def test_a_marker_carried_by_the_hand_converges_eye_to_hand():
+    """The marker rides on the flange (a thin textured box: MuJoCo draws planes on static
+    bodies only) and the fixed camera servos it to the goal, judged on the physics' pose."""
+    error = _gl.renderer_error()
+    if error:
+        pytest.skip(error)
+    film = arm_demo.run_arm("ibvs", "aruco", "panda", "eye_to_hand")
+    assert film.result.status == "converged"
+    assert film.result.metrics["final_translation_error"] < 2e-3  # m
+    assert math.degrees(film.result.metrics["final_rotation_error"]) < 0.5

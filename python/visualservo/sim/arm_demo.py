@@ -337,16 +337,7 @@ def run_arm(
     cdTo = default_goal(configuration) if cdTo is None else np.array(_checks.pose(cdTo, "cdTo"))
     model, points, detector = _target_and_detector(target, camera)
     Scene = PandaScene if arm == "panda" else UR5eScene
-    try:
-        scene = Scene(camera, model, configuration=configuration)
-    except ValueError as error:
-        if target == "aruco" and configuration == "eye_to_hand":
-            # The scene draws a marker on a plane geom, which MuJoCo allows on static bodies.
-            raise ValueError(
-                f"target: the scene cannot put the marker on the hand ({error}); "
-                "eye-to-hand, use target='dots'"
-            ) from None
-        raise
+    scene = Scene(camera, model, configuration=configuration)
     options = dict(camera=camera, target=points, gain=gain, three_d="estimated", refine_pose=True)
     if configuration == "eye_in_hand":
         options["eTc"] = core.inverse(scene.wTe()) @ scene.wTc()

@@ -14,7 +14,7 @@
   ChArUco, one square of white margin) on a plate covering ``Board.extent``, so that the
   board's corner points (``Board.object_points``) lie where the texture draws them.
 
-A plate is a plane geom (a board on a moving body: a thin box) facing -z of the object frame,
+A plate is a plane geom (on a moving body, the hand: a thin box) facing -z of the object frame,
 the side the library's targets face (a camera looking along +z of the object sees them); its
 texture rows run along +y of the object and its columns along +x, as in ``TexturedPlane``.
 Target geoms take no part in contacts.
@@ -123,7 +123,7 @@ class DiscTarget:
 _TARGETS = (DotTarget, MarkerTarget, TexturedPlane, SegmentTarget, DiscTarget)
 
 
-_BOX_HALF_THICKNESS = 0.0005  # m: a board on a moving body is a box this half-thick
+_BOX_HALF_THICKNESS = 0.0005  # m: a plate on a moving body is a box this half-thick
 _TEXELS_PER_SQUARE = 64  # board texture resolution: texels per square side
 
 
@@ -303,7 +303,7 @@ def add_target(mujoco, spec, body, target, name: str = "target", moving: bool = 
         margin = int(round(target.margin * bits * _TEXELS_PER_BIT))
         grey = cv2.copyMakeBorder(marker, *(margin,) * 4, cv2.BORDER_CONSTANT, value=255)
         half = 0.5 * target.side * grey.shape[0] / marker.shape[0]
-        _plate(mujoco, spec, body, name, grey, half, half)
+        _plate(mujoco, spec, body, name, grey, half, half, moving=moving)
         return
     if isinstance(target, _board_class()):
         x0, y0, x1, y1 = target.extent
@@ -312,4 +312,4 @@ def add_target(mujoco, spec, body, target, name: str = "target", moving: bool = 
         _plate(mujoco, spec, body, name, grey, 0.5 * (x1 - x0), 0.5 * (y1 - y0), centre, moving)
         return
     grey = np.clip(np.rint(np.asarray(target.texture) * 255.0), 0, 255).astype(np.uint8)
-    _plate(mujoco, spec, body, name, grey, 0.5 * target.width, 0.5 * target.height)
+    _plate(mujoco, spec, body, name, grey, 0.5 * target.width, 0.5 * target.height, moving=moving)

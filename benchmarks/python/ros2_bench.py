@@ -32,8 +32,13 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "python"))
+
+def _package_parent() -> str:
+    """The folder that holds the visualservo package this process imports (installed or on
+    PYTHONPATH, a development build's links not resolved), for the child processes."""
+    import visualservo
+
+    return str(Path(visualservo.__file__).absolute().parents[1])
 
 
 def publish(frames: int, rate: float) -> int:
@@ -125,7 +130,7 @@ def loop(frames: int, rate: float) -> int:
     ros2.use_loopback_only()
     env = dict(os.environ)
     env.pop("CYCLONEDDS_URI", None)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "python"), env.get("PYTHONPATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join([_package_parent(), env.get("PYTHONPATH", "")])
     env.setdefault("MUJOCO_GL", "egl")
     cli = [sys.executable, "-m", "visualservo", "ros2", "sim-robot", "--loopback-only"]
     sim = subprocess.Popen([*cli, "--rate", str(rate)], env=env)

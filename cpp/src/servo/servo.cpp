@@ -89,13 +89,7 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
   if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
     estimator_ = std::make_unique<Estimator>(model_.target, options_.refine_pose);
   }
-  law_.set_saturation(options_.max_linear_speed, options_.max_angular_speed);
-  law_.set_eTc(model_.eTc);
-  law_.set_robust(
-      RobustWeights(options_.robust, options_.robust_tuning, options_.robust_min_scale));
-  matched_ = std::make_unique<MatchedPoints>();
-  V_ce_ = twist_transform(inverse(model_.eTc));
-  V_ec_eth_ = Matrix6d::Identity();
+  finish_construction();
 }
 
 namespace {
@@ -120,6 +114,12 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options, FeatureStack 
   if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
     estimator_ = std::make_unique<Estimator>(model_.target, options_.refine_pose);
   }
+  finish_construction();
+}
+
+// What both constructors set once the task is built: the law's saturation, eTc and robust
+// weights, the matched points' workspace and the twist transforms.
+void Servo::finish_construction() {
   law_.set_saturation(options_.max_linear_speed, options_.max_angular_speed);
   law_.set_eTc(model_.eTc);
   law_.set_robust(

@@ -187,6 +187,7 @@ class Servo {
   class MatchedPoints;
 
  private:
+  void finish_construction();
   void masked_law(const FeatureBase& f, double t);
   void size_output();
   /// `m` itself without lens distortion; otherwise a copy (workspace undistorted_) whose pixels

@@ -8,9 +8,12 @@ circle is the conic ``H^-T diag(1, 1, -R^2) H^-1`` (H maps the disc plane to the
 pixels), the image of a sphere the cone tangent to it. Pixel coverage is antialiased with
 the first-order signed distance ``F / |grad F|`` to the outline (a 1-px linear ramp), which is
 symmetric about the outline: the intensity centroid of a rendered dot is the centroid of its
-true outline to about 0.01 px. Markers are warped from their texture by the exact
-homography. Lens distortion: every image pixel is undistorted (``Camera.undistort``) and
-looked up in the distortion-free picture, so the distorted outline is exact too.
+true outline to about 0.01 px. A marker is drawn per image pixel: the pixel's ray meets the
+marker's plane (only points in front of the camera are seen, so a quiet zone reaching behind
+the camera is cut at its plane) and the marker's bits are averaged exactly over the pixel's
+footprint there; memory is bounded by the image, whatever the quiet zone. Lens distortion:
+every image pixel is undistorted (``Camera.undistort``) and looked up in the distortion-free
+picture, so the distorted outline is exact too.
 """
 
 from __future__ import annotations
@@ -282,6 +285,75 @@ def _composite(region: np.ndarray, coverage: np.ndarray, level: float) -> None:
         region += coverage * (np.float32(level) - region)
 
 
+#: Near plane (metres): the parts of a marker closer to the camera's centre plane are cut off.
+_NEAR = 1e-6
+
+
+def _clip_near(polygon: np.ndarray, near: float) -> np.ndarray:
+    """The part z >= near of a planar polygon (k, 3) in camera coordinates (Sutherland-Hodgman
+    against one plane), as its vertices (j, 3), in order; empty (0, 3) if none is in front."""
+    out = []
+    k = len(polygon)
+    for i in range(k):
+        a, b = polygon[i], polygon[(i + 1) % k]
+        a_in, b_in = a[2] >= near, b[2] >= near
+        if a_in:
+            out.append(a)
+        if a_in != b_in:
+            t = (near - a[2]) / (b[2] - a[2])
+            out.append(a + t * (b - a))
+    return np.array(out, dtype=np.float64).reshape(-1, 3)
+
+
+def _footprint(b: np.ndarray) -> np.ndarray:
+    """Half the width (in the units of `b`) of the box filter standing for one pixel's square
+    mapped by the grid values `b` (h + 2, w + 2: a one-pixel halo around the pixels), shape
+    (h, w): half the norm of (db/du, db/dv) (central differences). The box has the area of the
+    mapped square when the mapping is a rotation (the bounding box would have up to twice)."""
+    du = 0.5 * (b[1:-1, 2:] - b[1:-1, :-2])
+    dv = 0.5 * (b[2:, 1:-1] - b[:-2, 1:-1])
+    return np.maximum(0.5 * np.hypot(du, dv), 1e-9)
+
+
+def _overlap(a0, a1, lo: float, hi: float):
+    """Length of [a0, a1] inside [lo, hi] (element-wise)."""
+    return np.maximum(np.minimum(a1, hi) - np.maximum(a0, lo), 0.0)
+
+
+def _dark(deficit: np.ndarray, x0, x1, y0, y1) -> np.ndarray:
+    """Integral of the piecewise constant bit picture `deficit` (n, n) (cell [c, c + 1] x
+    [r, r + 1] holds deficit[r, c], zero outside) over the boxes [x0, x1] x [y0, y1] (bit
+    units, element-wise): exact, as the sum over the cells of their value times the box's
+    overlap with them. A box within one cell (most pixels) is that cell's value times its
+    area; the others (pixels across a bit's edge) are summed over all the cells."""
+    n = deficit.shape[0]
+    out = np.zeros(x0.shape)
+    touch = (x1 > 0) & (x0 < n) & (y1 > 0) & (y0 < n)
+    if not touch.any():
+        return out
+    x0, x1, y0, y1 = x0[touch], x1[touch], y0[touch], y1[touch]
+    c0, c1 = np.floor(x0), np.floor(x1)
+    r0, r1 = np.floor(y0), np.floor(y1)
+    single = (c0 == c1) & (r0 == r1) & (c0 >= 0) & (r0 >= 0)  # c0 < n, r0 < n: touching
+    value = np.empty(x0.shape)
+    value[single] = (
+        deficit[r0[single].astype(np.intp), c0[single].astype(np.intp)]
+        * ((x1 - x0) * (y1 - y0))[single]
+    )
+    across = ~single
+    if across.any():
+        edges = np.arange(n + 1, dtype=np.float64)
+        ox = np.maximum(
+            np.minimum(x1[across, None], edges[1:]) - np.maximum(x0[across, None], edges[:-1]), 0.0
+        )
+        oy = np.maximum(
+            np.minimum(y1[across, None], edges[1:]) - np.maximum(y0[across, None], edges[:-1]), 0.0
+        )
+        value[across] = ((oy @ deficit) * ox).sum(axis=1)
+    out[touch] = value
+    return out
+
+
 class Renderer:
     """Renders images of targets for one camera (precomputes what does not depend on the pose).
 
@@ -386,77 +458,74 @@ class Renderer:
 
     # -- markers -----------------------------------------------------------------------------
     def _draw_marker(self, image: np.ndarray, cTo: np.ndarray, target: MarkerTarget, scale):
-        cv2 = require("cv2")
-
-        cam = self.camera
-        s = target.side
-        full = s * (1.0 + 2.0 * target.margin)
-        corners = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * 0.5 * full
-        points_c = transform_points(cTo, corners)
-        if np.any(points_c[:, 2] <= 1e-9):
+        # Per output pixel (memory bounded by the image, whatever the margin): the pixel's ray
+        # meets the marker's plane at an object point; its colour is the marker's picture
+        # averaged over the pixel's footprint there (a box in the marker's bit units, from the
+        # local derivatives of the mapping), exactly (the overlap of that box with each bit).
+        box = self._marker_box(cTo, target)
+        if box is None:
             return
-        # Texture: the quiet zone and the marker, each bit k x k texels, k so that a texel is
-        # at most about one image pixel where the marker is largest.
-        pin = cam.pinhole().project(points_c)
-        extent = np.max(np.linalg.norm(pin - np.roll(pin, 1, axis=0), axis=1))
-        bits = target._bits
-        margin_bits = target.margin * bits
-        total_bits = bits + 2.0 * margin_bits
-        k = int(np.clip(np.ceil(extent / total_bits), 1, 64))
-        margin_texels = int(round(margin_bits * k))
-        marker = np.kron(target._texture, np.ones((k, k), np.uint8))
-        texture = cv2.copyMakeBorder(
-            marker, *(margin_texels,) * 4, cv2.BORDER_CONSTANT, value=255
-        ).astype(np.float32)
-        side_texels = bits * k  # texels across the black square
-        # Texture pixel centre (c, r) <-> object (x, y) = (c + 0.5 - m) * s / side_texels - s/2.
-        a = s / side_texels
-        T_obj_tex = np.array(
-            [
-                [a, 0.0, (0.5 - margin_texels) * a - 0.5 * s],
-                [0.0, a, (0.5 - margin_texels) * a - 0.5 * s],
-                [0.0, 0.0, 1.0],
-            ]
-        )
-        H_img_obj = cam.K @ np.column_stack([cTo[:3, 0], cTo[:3, 1], cTo[:3, 3]])
-        H = H_img_obj @ T_obj_tex  # texture pixels -> undistorted image pixels
-        ones = np.ones_like(texture)
-        if not cam.has_distortion:
-            box = self._box(pin, 2.0)
-            if box is None:
-                return
-            u0, u1, v0, v1 = box
-            shift = np.array([[1.0, 0.0, -u0], [0.0, 1.0, -v0], [0.0, 0.0, 1.0]])
-            size = (u1 - u0, v1 - v0)
-            # Border 0: bilinear weights at the texture's edge give the coverage (alpha) and
-            # the premultiplied colour.
-            warped = cv2.warpPerspective(texture, shift @ H, size, flags=cv2.INTER_LINEAR)
-            alpha = cv2.warpPerspective(ones, shift @ H, size, flags=cv2.INTER_LINEAR)
-        else:
+        u0, u1, v0, v1 = box
+        s, bits = target.side, target._bits
+        quiet = target.margin * bits  # the quiet zone's width, bits
+        deficit = 255.0 - target._texture.astype(np.float64)  # 0 on white bits
+        # Undistorted pixel m -> marker bit coordinates: the object point (x, y) of the plane
+        # is (Hinv m)[:2] / (Hinv m)[2] with H = K [r1 r2 t]; (Hinv m)[2] = 1 / depth > 0 for
+        # the points in front of the camera (the rest of the plane is not seen).
+        Hinv = np.linalg.inv(self.camera.K @ np.column_stack([cTo[:3, 0], cTo[:3, 1], cTo[:3, 3]]))
+        to_bits = np.array([[bits / s, 0.0, 0.5 * bits], [0.0, bits / s, 0.5 * bits], [0, 0, 1]])
+        G = to_bits @ Hinv
+        band = 64  # rows per pass: the temporaries stay a few MB
+        for va in range(v0, v1, band):
+            vb = min(va + band, v1)
+            # The band's pixels and a one-pixel halo (for the derivatives).
+            X, Y = np.broadcast_arrays(*self._grid(u0 - 1, u1 + 1, va - 1, vb + 1))
+            w = G[2, 0] * X + G[2, 1] * Y + G[2, 2]
+            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                ahead = w > 0
+                bx = np.where(ahead, (G[0, 0] * X + G[0, 1] * Y + G[0, 2]) / w, np.nan)
+                by = np.where(ahead, (G[1, 0] * X + G[1, 1] * Y + G[1, 2]) / w, np.nan)
+                # The footprint's half-widths (bits): half the pixel's extent along each axis.
+                fx, fy = _footprint(bx), _footprint(by)
+                bx, by = bx[1:-1, 1:-1], by[1:-1, 1:-1]
+                x0, x1, y0, y1 = bx - fx, bx + fx, by - fy, by + fy
+                area = (x1 - x0) * (y1 - y0)
+                lo, hi = -quiet, bits + quiet
+                cover = _overlap(x0, x1, lo, hi) * _overlap(y0, y1, lo, hi)
+                dark = _dark(deficit, x0, x1, y0, y1)
+                alpha = cover / area
+                colour = (255.0 * cover - dark) / area  # premultiplied by alpha
+            bad = ~(np.isfinite(alpha) & np.isfinite(colour))
+            alpha[bad] = 0.0
+            colour[bad] = 0.0
+            alpha = np.clip(alpha, 0.0, 1.0)
+            region = image[va:vb, u0:u1]
+            blended = region * (1.0 - alpha) + scale * np.clip(colour, 0.0, 255.0)
+            region[...] = (blended + 0.5).astype(np.uint8) if region.dtype == np.uint8 else blended
+
+    def _marker_box(self, cTo: np.ndarray, target: MarkerTarget):
+        """Pixel box of the visible part of the marker and its quiet zone, or None: the square
+        clipped at the near plane in camera coordinates, projected (and distorted)."""
+        cam = self.camera
+        full = target.side * (1.0 + 2.0 * target.margin)
+        corners = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * 0.5 * full
+        polygon = _clip_near(transform_points(cTo, corners), _NEAR)
+        if len(polygon) == 0:
+            return None
+        pin = cam.pinhole().project(polygon)
+        if cam.has_distortion:
             t = np.linspace(0.0, 1.0, 25)
             edges = np.concatenate(
-                [pin[j] + np.outer(t, pin[(j + 1) % 4] - pin[j]) for j in range(4)]
+                [pin[j] + np.outer(t, pin[(j + 1) % len(pin)] - pin[j]) for j in range(len(pin))]
             )
+            if np.max(np.abs(edges - cam.K[:2, 2])) > 10.0 * max(self.width, self.height):
+                # Far outside: distortion models are not monotonic there, take the whole image
+                return 0, self.width, 0, self.height
             try:
-                box = self._box(cam.distort(edges), 2.0)
+                pin = cam.distort(edges)
             except ValueError:
-                return
-            if box is None:
-                return
-            u0, u1, v0, v1 = box
-            X, Y = self._grid(u0, u1, v0, v1)
-            Hinv = np.linalg.inv(H)
-            w = Hinv[2, 0] * X + Hinv[2, 1] * Y + Hinv[2, 2]
-            with np.errstate(invalid="ignore", divide="ignore"):
-                mx = ((Hinv[0, 0] * X + Hinv[0, 1] * Y + Hinv[0, 2]) / w).astype(np.float32)
-                my = ((Hinv[1, 0] * X + Hinv[1, 1] * Y + Hinv[1, 2]) / w).astype(np.float32)
-            bad = ~np.isfinite(mx) | ~np.isfinite(my)
-            mx[bad] = my[bad] = -10.0
-            warped = cv2.remap(texture, mx, my, cv2.INTER_LINEAR)
-            alpha = cv2.remap(ones, mx, my, cv2.INTER_LINEAR)
-        region = image[v0:v1, u0:u1]
-        blended = region * (1.0 - alpha) + np.float32(scale) * warped
-        region[...] = (blended + 0.5).astype(np.uint8) if region.dtype == np.uint8 else blended
+                return 0, self.width, 0, self.height
+        return self._box(pin, 2.0)
 
     # -- the whole image ---------------------------------------------------------------------
     def render(

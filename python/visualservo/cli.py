@@ -91,6 +91,12 @@ def main(argv: list[str] | None = None) -> int:
     track.add_argument("--out", default="track", help="output folder (default: track)")
     track.add_argument("--gain", type=float, default=0.5, help="lambda (1/s)")
     track.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
+    track.add_argument(
+        "--prior",
+        default=None,
+        help="dots: the first frame's pose x,y,z,rx,ry,rz or a (4, 4) .npy/text file, or its "
+        "dots' pixels (n, 2) file in model order; resolves a symmetric model's order",
+    )
     calibrate = commands.add_parser(
         "calibrate",
         help="camera intrinsics from images of a chessboard or ChArUco board; write the OpenCV "
@@ -182,10 +188,19 @@ def main(argv: list[str] | None = None) -> int:
                 out=args.out,
                 gain=args.gain,
                 max_frames=args.max_frames,
+                prior=args.prior,
             )
         except _USER_ERRORS as error:
             parser.error(str(error))  # exits 2
         found = sum(1 for r in rows if r["valid"])
+        ambiguous = sum(1 for r in rows if r["state"] == "ambiguous")
+        if ambiguous and not found:
+            parser.error(
+                f"the dot model is symmetric: {ambiguous} frames fit several orders of its dots "
+                "with different poses, so nothing was commanded (rows in "
+                f"{args.out}/track.csv); pass --prior with the first frame's pose "
+                "(x,y,z,rx,ry,rz or a .npy) or its dots' pixels"
+            )
         print(
             f"{len(rows)} frames, target found in {found}; wrote {args.out}/track.csv and "
             f"{args.out}/annotated.avi"

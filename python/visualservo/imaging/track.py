@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import _checks
 from .. import _core as core
 from .._extras import require
 from ..calibration import read_camera
@@ -105,8 +106,21 @@ def _pose(model, pixels, camera):
     return estimate.cTo
 
 
-def _desired_pose(desired, camera, detector, model, first_pose):
-    """cdTo from None (the first frame's pose), an image file, a .npy (4, 4) or 'x,y,z,rx,ry,rz'."""
+def _is_image(desired) -> bool:
+    """True if `desired` names an image file (by its suffix)."""
+    return (
+        not isinstance(desired, np.ndarray)
+        and desired is not None
+        and Path(str(desired)).suffix.lower() in _IMAGE_SUFFIXES
+    )
+
+
+def _desired_pose(desired, camera, detector, model, first_pose, prior_cTo=None):
+    """cdTo from None (the first frame's pose), an image file, a .npy (4, 4) or 'x,y,z,rx,ry,rz'.
+
+    The dots of a desired image are associated to the model as the video's are: among the
+    orders a symmetric model fits equally, the one whose pose is nearest `prior_cTo` (the
+    user's prior, else the video's first pose)."""
     if desired is None:
         return first_pose
     if isinstance(desired, np.ndarray):
@@ -120,14 +134,24 @@ def _desired_pose(desired, camera, detector, model, first_pose):
         if image is None:
             raise ValueError(f"desired: cannot read the image {path}")
         if isinstance(detector, DotTracker):
-            found = DotTracker(camera, model).track(image)
+            found = DotTracker(
+                camera,
+                model,
+                prior_cTo=prior_cTo,
+                polarity=detector.polarity,
+                threshold=detector.threshold,
+                min_area=detector.min_area,
+                max_area=detector.max_area,
+                max_reprojection=detector.max_reprojection,
+            ).track(image)
         else:
             found = detector.detect(image)
         if found.state == "ambiguous":
             raise ValueError(
                 f"desired: the dot model is symmetric, so {path} fits several orders of its "
-                "dots with different poses; use an asymmetric model (or give the desired pose "
-                "as 'x,y,z,rx,ry,rz' or a .npy)"
+                "dots with different poses; pass a prior pose of the first frame (--prior "
+                "'x,y,z,rx,ry,rz' or a .npy, or its dots' pixels), use an asymmetric model, "
+                "or give the desired pose as 'x,y,z,rx,ry,rz' or a .npy"
             )
         if not found.valid:
             raise ValueError(f"desired: the target is not found in {path} ({found.state})")
@@ -151,6 +175,54 @@ def _desired_pose(desired, camera, detector, model, first_pose):
     return core.pose(values[:3], values[3:])
 
 
+def _prior(prior, n: int):
+    """(prior_cTo, initial_pixels) from a pose (4, 4) or pixels (n, 2): an array, a .npy or
+    text file of one of them, or 'x,y,z,rx,ry,rz' (metres, u theta radians)."""
+    if prior is None:
+        return None, None
+    if isinstance(prior, (str, os.PathLike)):
+        text = str(prior)
+        path = Path(text)
+        if path.suffix.lower() == ".npy" or path.is_file():
+            if not path.is_file():
+                raise ValueError(f"prior: no such file: {path}")
+            try:
+                if path.suffix.lower() == ".npy":
+                    value = np.load(path, allow_pickle=False)
+                else:
+                    value = np.loadtxt(path, delimiter=None, ndmin=2, comments="#")
+            except (ValueError, OSError) as error:
+                raise ValueError(f"prior: {path} holds no array of numbers ({error})") from None
+        else:
+            try:
+                values = [float(v) for v in text.split(",")]
+            except ValueError:
+                values = []
+            if len(values) != 6 or not all(math.isfinite(v) for v in values):
+                raise ValueError(
+                    "prior: expected a pose ('x,y,z,rx,ry,rz', metres and u theta radians, or a "
+                    f"(4, 4) .npy or text file) or the dots' pixels ((n, 2) file), got {text!r}"
+                )
+            return core.pose(values[:3], values[3:]), None
+    else:
+        value = prior
+    try:
+        value = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"prior: expected a pose (4, 4) or pixels ({n}, 2), got {prior!r}"
+        ) from None
+    if value.shape == (4, 4):
+        return _checks.pose(value, "prior"), None
+    if value.shape == (n, 2):
+        if not np.all(np.isfinite(value)):
+            raise ValueError("prior: the pixels must be finite")
+        return None, value
+    raise ValueError(
+        f"prior: expected a pose (4, 4) or the {n} dots' pixels ({n}, 2), got shape {value.shape}"
+    )
+
+
 def track_video(
     video,
     camera,
@@ -162,6 +234,7 @@ def track_video(
     gain: float = 0.5,
     max_frames: int | None = None,
     fps: float | None = None,
+    prior=None,
 ) -> list[dict]:
     """Detection, pose, error and the commanded twist for every frame of a video.
 
@@ -187,6 +260,16 @@ def track_video(
         Stop after this many frames (needed for a live camera).
     fps : float, optional
         Frame rate of the annotated video and of the time column; default the video's (or 25).
+    prior : None, str, path-like or array_like (4, 4) or (n, 2)
+        For a dot model: what resolves the association of its dots at the first frame when
+        the model is symmetric (a square, a regular tetrahedron fit several orders equally,
+        with different poses). A prior pose cTo of the first frame (array, ``.npy`` or text
+        file (4, 4), or 'x,y,z,rx,ry,rz'; the order whose pose is nearest it is taken), or the
+        dots' pixels (n, 2) at the first frame in model order (array, ``.npy`` or text file).
+        Without it, a desired pose given as a pose (not an image) is the prior. A desired
+        image is associated with the prior pose, else with the first frame's pose, so both
+        use the same order. A symmetric model with neither gives 'ambiguous' rows (no
+        command).
 
     Returns
     -------
@@ -230,6 +313,22 @@ def track_video(
     if not isinstance(camera, core.Camera):
         raise TypeError(f"camera: expected a Camera or a calibration file, got {camera!r}")
     detector, model = parse_target(target, camera) if isinstance(target, str) else target
+    prior_cTo, prior_pixels = _prior(prior, len(model))
+    if prior is not None and not isinstance(detector, DotTracker):
+        raise ValueError("prior: only a dot target needs one (a marker's corners are ordered)")
+    if isinstance(detector, DotTracker):
+        if prior_cTo is None and prior_pixels is None and desired is not None:
+            if not _is_image(desired):
+                # The desired pose resolves the first frame's order: the one nearest the goal.
+                given = _desired_pose(desired, camera, detector, model, None)
+                try:
+                    prior_cTo = _checks.pose(given, "desired")
+                except (TypeError, ValueError):
+                    prior_cTo = None  # refused below, by Servo.set_desired_pose
+        if prior_cTo is not None:
+            detector.prior_cTo = prior_cTo
+        if prior_pixels is not None:
+            detector.reset(initial_pixels=prior_pixels)
     if isinstance(video, cv2.VideoCapture):
         capture, name = video, "capture"
     else:
@@ -278,7 +377,14 @@ def track_video(
                     row[f"u{i}"], row[f"v{i}"] = float(u), float(v)
             if cTo is not None:
                 if servo is None:
-                    cdTo = _desired_pose(desired, camera, detector, model, cTo)
+                    cdTo = _desired_pose(
+                        desired,
+                        camera,
+                        detector,
+                        model,
+                        cTo,
+                        prior_cTo=cTo if prior_cTo is None else prior_cTo,
+                    )
                     servo = core.Servo(
                         scheme,
                         camera=camera,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -18,6 +19,19 @@ def _best_us(fn, number: int = 200, repeats: int = 5) -> float:
             fn()
         best = min(best, (time.perf_counter() - start) / number)
     return best * 1e6
+
+
+def _best_cpu_ms(fn, repeats: int) -> float:
+    """Milliseconds of this thread's CPU time of the fastest of `repeats` calls of fn(): on a
+    shared machine, what a call costs without the waits for a core (the wall time is that
+    times the oversubscription). OpenCV's worker threads are not counted: the figures are
+    taken with them off (``cv2.setNumThreads(1)``)."""
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.thread_time()
+        fn()
+        best = min(best, time.thread_time() - start)
+    return best * 1e3
 
 
 def run(print_fn=print) -> dict:
@@ -72,6 +86,22 @@ def run(print_fn=print) -> dict:
     figures["first_frame_8_dots_ms"] = 1e-3 * _best_us(
         lambda: imaging.DotTracker(camera, eight).track(eight_image), number=1, repeats=3
     )
+    # The tracker's goals in CPU time of one thread (see _best_cpu_ms), with the load average.
+    import cv2
+
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)
+    try:
+        figures["track_4_dots_cpu_ms"] = _best_cpu_ms(lambda: tracker.track(image), 30)
+        figures["track_specks_cpu_ms"] = _best_cpu_ms(
+            lambda: (crowd.reset(initial_pixels=guess), crowd.track(specks)), 5
+        )
+        figures["first_frame_8_dots_cpu_ms"] = _best_cpu_ms(
+            lambda: imaging.DotTracker(camera, eight).track(eight_image), 5
+        )
+    finally:
+        cv2.setNumThreads(threads)
+    figures["load_average"] = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print_fn("\nImages (640 x 480), microseconds per image")
     print_fn(f"  render, 4 dots (goal <= 1000)   {figures['render_4_dots_640x480_us']:8.0f}")
     print_fn(f"  DotTracker.track, 4 dots        {figures['track_4_dots_640x480_us']:8.0f}")
@@ -84,5 +114,11 @@ def run(print_fn=print) -> dict:
     print_fn(
         "  DotTracker first frame, 8 dots, no guess (goal <= 50 ms): "
         f"{figures['first_frame_8_dots_ms']:.1f} ms"
+    )
+    print_fn(
+        f"  CPU time of one thread, load average {figures['load_average']:.1f}: 4 dots "
+        f"{figures['track_4_dots_cpu_ms']:.1f} ms, "
+        f"{figures['blobs_in_specks_frame']} blobs {figures['track_specks_cpu_ms']:.1f} ms, "
+        f"first frame of 8 dots {figures['first_frame_8_dots_cpu_ms']:.1f} ms"
     )
     return figures

@@ -17,6 +17,7 @@ dot tracker does), so the bias acts as a small feature error.
 
 from __future__ import annotations
 
+import functools
 import itertools
 from dataclasses import dataclass
 
@@ -233,6 +234,89 @@ def _spread_basis(model: np.ndarray) -> list:
     return [a, b, c, d]
 
 
+def _predict_from_four(model: np.ndarray, basis: list, chosen: np.ndarray, K: np.ndarray):
+    """Undistorted pixels (T, n, 2) of every model point predicted by the pose that puts the
+    model points `basis` (4 indices) on the pixels `chosen` (T, 4, 2), for all T choices at
+    once; NaN where a choice gives no pose (degenerate, or points behind the camera).
+
+    A flat model (all points on one plane): the homography of the 4 correspondences (exact
+    under perspective) maps the plane's coordinates of every point. Otherwise: POSIT's
+    iterations (scaled orthographic projection corrected by the depths, DeMenthon and Davis
+    1995) on the 4 points, a few passes, then the pinhole projection of the model."""
+    centred = model - model.mean(axis=0)
+    _, sv, vt = np.linalg.svd(centred, full_matrices=False)
+    Kinv = np.linalg.inv(K)
+    T = len(chosen)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        if sv[2] <= 1e-9 * sv[0]:
+            plane = centred @ vt[:2].T  # (n, 2) coordinates in the model's plane
+            H = _square_to_quad(chosen) @ np.linalg.inv(_square_to_quad(plane[basis][None])[0])
+            h = np.einsum("tij,nj->tni", H, np.column_stack([plane, np.ones(len(model))]))
+            return h[:, :, :2] / h[:, :, 2:]
+        M = model[basis]
+        A = M[1:] - M[0]  # (3, 3), invertible: the basis is not flat
+        B = np.linalg.inv(A)
+        x = chosen @ Kinv[:2, :2].T + Kinv[:2, 2]  # normalised image coordinates (T, 4, 2)
+        eps = np.zeros((T, 3))
+        x0, y0 = x[:, :1, 0], x[:, :1, 1]
+        for _ in range(8):
+            row_i = (x[:, 1:, 0] * (1.0 + eps) - x0) @ B.T  # (f / Z0) times R's first row
+            row_j = (x[:, 1:, 1] * (1.0 + eps) - y0) @ B.T  # ... and its second
+            nI = np.sqrt(np.einsum("ti,ti->t", row_i, row_i))
+            nJ = np.sqrt(np.einsum("ti,ti->t", row_j, row_j))
+            i, j = row_i / nI[:, None], row_j / nJ[:, None]
+            k = _cross(i, j)
+            k /= np.sqrt(np.einsum("ti,ti->t", k, k))[:, None]
+            Z0 = 1.0 / np.sqrt(nI * nJ)
+            eps = (k @ A.T) / Z0[:, None]
+        R = np.stack([i, _cross(k, i), k], axis=1)  # (T, 3, 3), rows i, j, k
+        t = np.column_stack([x[:, 0, 0] * Z0, x[:, 0, 1] * Z0, Z0])
+        p = np.einsum("tij,nj->tni", R, model - M[0]) + t[:, None, :]
+        p[p[:, :, 2] <= 0] = np.nan
+        h = p @ K.T
+        return h[:, :, :2] / h[:, :, 2:]
+
+
+@functools.lru_cache(maxsize=8)
+def _ordered_choices(m: int) -> np.ndarray:
+    """Every ordered choice of 4 of m indices, (m! / (m - 4)!, 4) (read-only, cached)."""
+    out = np.array(list(itertools.permutations(range(m), 4)), dtype=np.intp).reshape(-1, 4)
+    out.flags.writeable = False
+    return out
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross products of (T, 3) arrays."""
+    return np.column_stack(
+        [
+            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
+        ]
+    )
+
+
+def _square_to_quad(q: np.ndarray) -> np.ndarray:
+    """Homographies (T, 3, 3) taking the unit square's corners (0, 0), (1, 0), (1, 1), (0, 1)
+    to the 4 points q (T, 4, 2) (Heckbert's closed form; inf or NaN when 3 are collinear)."""
+    x, y = q[..., 0], q[..., 1]
+    sx, sy = x[:, 0] - x[:, 1] + x[:, 2] - x[:, 3], y[:, 0] - y[:, 1] + y[:, 2] - y[:, 3]
+    dx1, dx2 = x[:, 1] - x[:, 2], x[:, 3] - x[:, 2]
+    dy1, dy2 = y[:, 1] - y[:, 2], y[:, 3] - y[:, 2]
+    den = dx1 * dy2 - dx2 * dy1
+    g = (sx * dy2 - dx2 * sy) / den
+    h = (dx1 * sy - sx * dy1) / den
+    H = np.empty((len(q), 3, 3))
+    H[:, 0] = np.column_stack(
+        [x[:, 1] - x[:, 0] + g * x[:, 1], x[:, 3] - x[:, 0] + h * x[:, 3], x[:, 0]]
+    )
+    H[:, 1] = np.column_stack(
+        [y[:, 1] - y[:, 0] + g * y[:, 1], y[:, 3] - y[:, 0] + h * y[:, 3], y[:, 0]]
+    )
+    H[:, 2] = np.column_stack([g, h, np.ones(len(q))])
+    return H
+
+
 def _blob_options(polarity, threshold, min_area, max_area):
     """The checked options of detect_blobs (also DotTracker's)."""
     if polarity not in ("dark", "bright"):
@@ -318,7 +402,8 @@ class DotTracker:
     Notes
     -----
     After the first frame each dot is predicted at constant velocity from the last two
-    frames and associated with the nearest blob. A lost frame is a state; the next call then
+    frames and associated with the nearest blob; only a window around the predictions (or
+    around a guess) is searched for blobs. A lost frame is a state; the next call then
     re-acquires from the last valid pixels. See the module notes on the centroid bias.
     """
 
@@ -410,7 +495,7 @@ class DotTracker:
         candidates = []
         perms = (
             itertools.permutations(range(m), n)
-            if n <= 5
+            if n <= 4
             else self._hypotheses(undistorted)  # 8! = 40,320 POSIT calls otherwise
         )
         for perm in perms:
@@ -442,39 +527,32 @@ class DotTracker:
         return np.array(min(candidates, key=lambda c: c[0])[1])
 
     def _hypotheses(self, undistorted: np.ndarray, keep_within: float = 3.0) -> list:
-        """Candidate orders of the blobs for a model of 6 or more points: every ordered choice
-        of 4 blobs for 4 well-spread model points gives a pose (unrefined POSIT), which
-        predicts where every dot is; each dot takes its nearest blob. The orders whose
-        prediction is within `keep_within` px RMS of the best are returned (a symmetric model
-        gives several), for the full refined POSIT."""
+        """Candidate orders of the blobs for a model of 5 or more points: every ordered choice
+        of 4 blobs for 4 well-spread model points gives a pose, which predicts where every dot
+        is; each dot takes its nearest blob. The orders whose prediction is within
+        `keep_within` px RMS of the best are returned (a symmetric model gives several), for
+        the full refined POSIT. All the choices at once (numpy, no loop per choice): a
+        homography for a flat model, scaled-orthographic iterations (POSIT's) otherwise."""
         model = self.model_points
-        n, m = len(model), len(undistorted)
-        basis = _spread_basis(model)
-        pinhole = self.camera.pinhole()
-        K = np.asarray(pinhole.K)
-        scored = []
-        for chosen in itertools.permutations(range(m), 4):
-            try:
-                estimate = posit(model[basis], undistorted[list(chosen)], pinhole)
-            except ValueError:
-                continue
-            if estimate.status not in ("converged", "max_iterations"):
-                continue
-            p = model @ estimate.cTo[:3, :3].T + estimate.cTo[:3, 3]
-            if np.any(p[:, 2] <= 0):
-                continue
-            h = p @ K.T
-            predicted = h[:, :2] / h[:, 2:]
-            d = np.linalg.norm(predicted[:, None, :] - undistorted[None, :, :], axis=2)
-            order = np.argmin(d, axis=1)
-            if len(set(order.tolist())) < n:
-                continue
-            rms = float(np.sqrt(np.mean(d[np.arange(n), order] ** 2)))
-            scored.append((rms, tuple(order.tolist())))
-        if not scored:
+        m = len(undistorted)
+        K = np.asarray(self.camera.pinhole().K)
+        tuples = _ordered_choices(m)
+        predicted = _predict_from_four(model, _spread_basis(model), undistorted[tuples], K)
+        with np.errstate(invalid="ignore", over="ignore"):
+            diff = predicted[:, :, None, :] - undistorted[None, None, :, :]
+            d = np.sqrt(np.einsum("tnmc,tnmc->tnm", diff, diff))
+        d[~np.isfinite(d)] = np.inf
+        order = np.argmin(d, axis=2)  # (T, n): the nearest blob of each predicted dot
+        nearest = np.take_along_axis(d, order[:, :, None], axis=2)[:, :, 0]
+        with np.errstate(invalid="ignore", over="ignore"):
+            rms = np.sqrt(np.mean(nearest**2, axis=1))
+        ranked = np.sort(order, axis=1)
+        ok = np.isfinite(rms) & np.all(np.diff(ranked, axis=1) > 0, axis=1)  # one blob each
+        if not ok.any():
             return []
-        best = min(r for r, _ in scored)
-        return sorted({order for r, order in scored if r <= best + keep_within})
+        best = rms[ok].min()
+        keep = ok & (rms <= best + keep_within)
+        return sorted({tuple(o) for o in order[keep].tolist()})
 
     def track(self, image) -> DotDetection:
         """Detect and associate the dots of one frame (uint8 grey, BGR or BGRA).
@@ -486,9 +564,17 @@ class DotTracker:
             the camera's. Losing the dots is a state of the result, not an error.
         """
         gray = as_gray(image, "image", self.camera)
-        blobs, areas, snr, fill = _blobs(
-            gray, self.polarity, self.threshold, self.min_area, self.max_area
-        )
+        window = self._window(gray.shape)
+        if window is None:
+            blobs, areas, snr, fill = _blobs(
+                gray, self.polarity, self.threshold, self.min_area, self.max_area
+            )
+        else:
+            u0, v0, u1, v1 = window
+            blobs, areas, snr, fill = _blobs(
+                gray[v0:v1, u0:u1], self.polarity, self.threshold, self.min_area, self.max_area
+            )
+            blobs = blobs + np.array([u0, v0], dtype=np.float64)
         # Only blobs that look like dots: clear of the local background's noise and compact
         # (a disc's image fills pi / 4 of its box; a speck of noise or a streak does not pass).
         dotlike = (snr >= MIN_CONTRAST_TO_NOISE) & (fill >= MIN_FILL)
@@ -539,6 +625,35 @@ class DotTracker:
         self._guess = None
         self.state = "tracking"
         return DotDetection(pixels.copy(), True, "tracking", areas[order].copy())
+
+    def _window(self, shape) -> tuple | None:
+        """Pixel box (u0, v0, u1, v1) where the dots can be in this frame, or None (the whole
+        image): around the predictions (and the last pixels) by the gate, the dots' size and
+        the ring that measures their background; around a guess by twice the gate and half the
+        dots' spacing (a dot is no larger, else two would merge). Blobs cut by the box's edge
+        are left out, as at the image's border. Everything the association looks at (the
+        nearest blob, a rival within the gate) is inside."""
+        if self._last is not None:
+            predicted = self._last if self._before is None else 2 * self._last - self._before
+            centres = np.vstack([predicted, self._last])
+            reach = self._gate(self._last) + 2.0 * float(np.sqrt(self._areas.max())) + 8.0
+        elif self._guess is not None:
+            centres = self._guess
+            d = np.linalg.norm(centres[:, None, :] - centres[None, :, :], axis=2)
+            d[np.diag_indices_from(d)] = np.inf
+            spacing = float(d.min()) if len(centres) > 1 else 0.0
+            reach = 2.0 * max(self._gate(centres), 3.0) + 0.5 * spacing + 8.0
+        else:
+            return None
+        h, w = shape
+        lo, hi = centres.min(axis=0) - reach, centres.max(axis=0) + reach
+        if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+            return None
+        u0, v0 = max(int(np.floor(lo[0])), 0), max(int(np.floor(lo[1])), 0)
+        u1, v1 = min(int(np.ceil(hi[0])) + 1, w), min(int(np.ceil(hi[1])) + 1, h)
+        if u1 - u0 < 3 or v1 - v0 < 3 or (u1 - u0) * (v1 - v0) > 0.5 * w * h:
+            return None  # off the image (the dots are lost anyway), or most of it
+        return u0, v0, u1, v1
 
     def _ambiguous(self, predicted, blobs, areas, order) -> bool:
         """True if some dot has, within the gate of its prediction, another blob at least half

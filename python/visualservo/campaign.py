@@ -338,7 +338,10 @@ class _Where:
 
 def load_spec(path) -> tuple:
     """Read a TOML spec; returns (spec dict, {dotted key: line}, path as str)."""
-    text = Path(path).read_text()
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError as error:
+        raise ValueError(f"spec: {path} is not UTF-8 text (TOML): {error}") from None
     try:
         spec = _toml_loads(text)
     except Exception as error:  # tomllib.TOMLDecodeError carries the line in its message
@@ -602,6 +605,8 @@ class Campaign:
                     raise ValueError(f"options: {error}") from None
                 except ValueError as error:
                     name = str(error).partition(":")[0]
+                    if name == "max_time" and name not in self.options and "dt" in self.options:
+                        name = "dt"  # too many steps of the spec's dt in the default max_time
                     if name in self.options or (name == "noise" and "noise_px" in self.options):
                         where.fail(f"options.{name if name != 'noise' else 'noise_px'}", str(error))
                     # Otherwise a problem of this task for this scheme: a row with its status.
@@ -638,7 +643,11 @@ class Campaign:
         done : numpy.ndarray of bool, shape (n_runs,), optional
             Runs already computed; they are left out.
         """
-        size = int(chunk_size or self.chunk_size)
+        if chunk_size is not None and (
+            isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer))
+        ):
+            raise TypeError(f"chunk_size: expected an integer, got {chunk_size!r}")
+        size = int(self.chunk_size if chunk_size is None else chunk_size)  # 0 is refused
         if size < 1:
             raise ValueError(f"chunk_size: must be >= 1, got {size}")
         out = []
@@ -1155,6 +1164,10 @@ def _connect(client, scheduler, workers, timeout):
         ) from None
 
 
+#: The most threads a campaign's chunk asks of simulate_many (its bound).
+_MAX_WORKERS = 4096
+
+
 def _run_on_threads(campaign: Campaign, chunks: list, threads: int, deliver) -> None:
     """Run `chunks` on `threads` local threads, delivering each chunk in this thread.
 
@@ -1260,6 +1273,9 @@ def run_campaign(
         raise TypeError(f"spec: must be a Campaign, dict or path, not {type(spec).__name__}")
     if workers is not None and (isinstance(workers, bool) or int(workers) < 1):
         raise ValueError(f"workers: must be >= 1, got {workers}")
+    if workers is not None and int(workers) > _MAX_WORKERS:
+        # simulate_many's own bound: beyond, every chunk would fall back to one run at a time.
+        raise ValueError(f"workers: must be <= {_MAX_WORKERS}, got {workers}")
     if out is None:
         return _run_in(
             campaign,

@@ -132,7 +132,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "demo":
         from . import demo as demo_module
 
-        summary = demo_module.run(args.out, seed=args.seed)
+        try:
+            summary = demo_module.run(args.out, seed=args.seed)
+        except _USER_ERRORS as error:  # --out an existing file, unwritable, ...
+            parser.error(str(error))
         print(json.dumps(summary, indent=2))
         print(f"wrote {args.out}/servo_run.gif, {args.out}/demo.png and {args.out}/demo.json")
     elif args.command == "benchmark":
@@ -210,9 +213,12 @@ def main(argv: list[str] | None = None) -> int:
     elif args.command == "reproduce":
         from .paper import experiments
 
-        result = experiments.reproduce(
-            args.out, quick=args.quick, progress=None if args.no_progress else _progress
-        )
+        try:
+            result = experiments.reproduce(
+                args.out, quick=args.quick, progress=None if args.no_progress else _progress
+            )
+        except _USER_ERRORS as error:  # --out an existing file, unwritable, ...
+            parser.error(str(error))
         for row in result["summary"]:
             print(
                 f"{row['experiment']:>22} {row['scheme']:<22} {row['status']:<20} "

@@ -71,7 +71,8 @@ class DotTarget:
             raise ValueError(
                 f"points: expected 1 or more points within 1e100 m, got {points.shape}"
             )
-        radius = _checks.real_number(self.radius, "radius", minimum=0.0, strict=True)
+        # Bounded as the coordinates are (1e100 m): its square stays a finite double.
+        radius = _checks.real_number(self.radius, "radius", minimum=0.0, maximum=1e100, strict=True)
         if self.shape not in ("disc", "sphere"):
             raise ValueError(f"shape: unknown '{self.shape}'; valid: 'disc', 'sphere'")
         normals = _checks.real_array(
@@ -128,7 +129,9 @@ class MarkerTarget:
     def __post_init__(self):
         dictionary = _dictionary(self.dictionary, "dictionary")
         object.__setattr__(
-            self, "side", _checks.real_number(self.side, "side", minimum=0.0, strict=True)
+            self,
+            "side",
+            _checks.real_number(self.side, "side", minimum=0.0, maximum=1e100, strict=True),
         )
         object.__setattr__(
             self, "margin", _checks.real_number(self.margin, "margin", minimum=0.0, maximum=1e6)
@@ -512,7 +515,20 @@ class Renderer:
         polygon = _clip_near(transform_points(cTo, corners), _NEAR)
         if len(polygon) == 0:
             return None
-        pin = cam.pinhole().project(polygon)
+        # The pinhole projection, the depths at least the near plane; far beyond the image,
+        # a bound keeps the box's arithmetic finite.
+        K = cam.K
+        with np.errstate(over="ignore", invalid="ignore"):
+            z = np.maximum(polygon[:, 2], _NEAR)
+            pin = np.column_stack(
+                [
+                    K[0, 0] * polygon[:, 0] / z + K[0, 1] * polygon[:, 1] / z + K[0, 2],
+                    K[1, 1] * polygon[:, 1] / z + K[1, 2],
+                ]
+            )
+        if not np.all(np.isfinite(pin)):
+            return None
+        pin = np.clip(pin, -1e9, 1e9)
         if cam.has_distortion:
             t = np.linspace(0.0, 1.0, 25)
             edges = np.concatenate(

@@ -115,9 +115,12 @@ def test_bad_priors_are_refused_naming_the_option(clip, tmp_path):
     folder, calibration, spec, model = clip
     video = folder / "clip.avi"
     np.save(tmp_path / "wrong.npy", np.zeros((3, 3)))
-    for prior in ("1,2,3", "a,b,c,d,e,f", tmp_path / "wrong.npy", tmp_path / "none.npy"):
+    for prior in ("1,2,3", "a,b,c,d,e,f", "nan,0,0.5,0,0,0", tmp_path / "wrong.npy"):
         with pytest.raises(ValueError, match="prior"):
             im.track_video(video, calibration, spec, "ibvs", prior=prior)
+    for missing in (tmp_path / "none.npy", tmp_path / "none.txt"):
+        with pytest.raises(ValueError, match="prior: no such file"):
+            im.track_video(video, calibration, spec, "ibvs", prior=missing)
     with pytest.raises(ValueError, match="prior"):
         im.track_video(video, calibration, spec, "ibvs", prior=np.full((len(model), 2), np.nan))
     with pytest.raises(ValueError, match="prior"):

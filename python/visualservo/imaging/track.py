@@ -9,6 +9,14 @@ and an annotated video (``cv2.VideoWriter``, Motion-JPEG AVI).
     visualservo track clip.avi --camera calib.yaml --target aruco:DICT_4X4_50:7:0.08 \\
         --scheme pbvs --desired desired.png --out tracked
 
+A dot model that is symmetric (a square, a regular tetrahedron) fits several orders of its
+dots equally, with different poses: give the first frame's pose or its dots' pixels with
+``--prior`` (or the desired pose as a pose rather than an image), else its frames are
+'ambiguous' and nothing is commanded::
+
+    visualservo track clip.avi --camera calib.yaml --target dots:square.txt \
+        --scheme ibvs --desired desired.png --prior 0.02,-0.01,0.5,0.1,-0.1,0.4
+
 From Python, ``track_video`` does the same; a live camera::
 
     import cv2
@@ -183,7 +191,7 @@ def _prior(prior, n: int):
     if isinstance(prior, (str, os.PathLike)):
         text = str(prior)
         path = Path(text)
-        if path.suffix.lower() == ".npy" or path.is_file():
+        if path.suffix.lower() in (".npy", ".txt", ".csv") or path.is_file():
             if not path.is_file():
                 raise ValueError(f"prior: no such file: {path}")
             try:

@@ -51,6 +51,10 @@ _MAX_SCAN_BYTES = 1 << 20
 _SINGLE_CHANNEL_TYPES = {"u", "c", "w", "s", "i", "f", "d", "h"}
 
 
+#: YAML's booleans, unquoted (a quoted one is a string, refused as such).
+_BOOLEAN = re.compile(r"(?<![\w.'\"])(true|false|True|False|TRUE|FALSE)(?![\w.'\"])")
+
+
 class _Source:
     """The file being read: its path, and the line where a key appears (for messages)."""
 
@@ -92,6 +96,24 @@ class _Source:
             start = number
         return f"{self.path}" if number is None else f"{self.path}, line {number + 1}"
 
+    def boolean_in(self, key: str) -> str | None:
+        """A YAML boolean ('true', 'false') written in the value of ``key`` (its line and the
+        more indented ones after it, comments left out), or None. OpenCV reads those as the
+        integers 1 and 0; a calibration holds numbers only."""
+        lines = self._text_lines()
+        where = self.where(key)
+        if not lines or ", line " not in where:
+            return None
+        start = int(where.rpartition(", line ")[2]) - 1
+        indent = len(lines[start]) - len(lines[start].lstrip())
+        text = [lines[start].partition(":")[2]]
+        for line in lines[start + 1 :]:
+            if line.strip() and len(line) - len(line.lstrip()) <= indent:
+                break
+            text.append(line)
+        found = _BOOLEAN.search(" ".join(t.partition("#")[0] for t in text))
+        return None if found is None else found.group(1)
+
     def refuse(self, key: str, why: str) -> ValueError:
         return ValueError(f"path: '{key}' of {self.where(key)} {why}")
 
@@ -111,7 +133,18 @@ def _numbers(seq, key: str, src: _Source) -> np.ndarray:
         raise src.refuse(
             key, f"has {seq.size()} values; a calibration matrix has at most {_MAX_DIM * _MAX_DIM}"
         )
-    return np.array([_number(seq.at(i), key, i, src) for i in range(seq.size())], dtype=np.float64)
+    values = np.array(
+        [_number(seq.at(i), key, i, src) for i in range(seq.size())], dtype=np.float64
+    )
+    _no_boolean(key, src)
+    return values
+
+
+def _no_boolean(key: str, src: _Source) -> None:
+    """Refuse a value of `key` written as a YAML boolean (OpenCV reads it as 1 or 0)."""
+    word = src.boolean_in(key)
+    if word is not None:
+        raise src.refuse(key, f"must hold numbers only; it has the boolean {word!r}")
 
 
 def _dimension(node, key: str, src: _Source) -> int:
@@ -165,6 +198,7 @@ def _integer(node, key: str, src: _Source) -> int:
     if not (node.isInt() or (node.isReal() and np.isfinite(value) and value.is_integer())):
         shown = repr(node.string()) if node.isString() else value
         raise src.refuse(key, f"must be an integer, got {shown}")
+    _no_boolean(key, src)
     return int(value)
 
 

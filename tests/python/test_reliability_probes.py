@@ -77,3 +77,22 @@ def test_out_an_existing_file_is_a_user_error(command, tmp_path, capsys):
     assert exit_.value.code == 2
     err = capsys.readouterr().err
     assert "error:" in err and "Traceback" not in err and str(a_file) in err
+
+
+@pytest.mark.parametrize(
+    ("width", "k22", "key"),
+    [(640, "true", "camera_matrix.data"), ("true", "1", "image_width")],
+)
+def test_read_camera_refuses_yaml_booleans(width, k22, key, tmp_path):
+    pytest.importorskip("cv2", reason="read_camera parses with opencv")
+    # OpenCV reads true / false as the integers 1 / 0: the camera was returned.
+    path = tmp_path / "camera.yaml"
+    path.write_text(
+        f"image_width: {width}\nimage_height: 480\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
+        f"  data: [600, 0, 320, 0, 600, 240,\n    0, 0, {k22}]  # true in a comment is fine\n"
+        "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: [0, 0, 0, 0, 0]\n"
+    )
+    with pytest.raises(ValueError, match=rf"'{key}' of .*line \d+ must hold numbers only.*'true'"):
+        vs.read_camera(path)
+    path.write_text(path.read_text().replace("true]", "1]").replace("width: true", "width: 640"))
+    assert vs.read_camera(path).width == 640

@@ -276,8 +276,9 @@ def track_video(
         dots' pixels (n, 2) at the first frame in model order (array, ``.npy`` or text file).
         Without it, a desired pose given as a pose (not an image) is the prior. A desired
         image is associated with the prior pose, else with the first frame's pose, so both
-        use the same order. A symmetric model with neither gives 'ambiguous' rows (no
-        command).
+        use the same order: of the goals that look alike, the one nearest the start (the
+        least motion); give the desired pose as a pose for a goal farther than half a
+        symmetry turn. A symmetric model with neither gives 'ambiguous' rows (no command).
 
     Returns
     -------

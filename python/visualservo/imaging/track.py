@@ -14,7 +14,7 @@ dots equally, with different poses: give the first frame's pose or its dots' pix
 ``--prior`` (or the desired pose as a pose rather than an image), else its frames are
 'ambiguous' and nothing is commanded::
 
-    visualservo track clip.avi --camera calib.yaml --target dots:square.txt \
+    visualservo track clip.avi --camera calib.yaml --target dots:square.txt \\
         --scheme ibvs --desired desired.png --prior 0.02,-0.01,0.5,0.1,-0.1,0.4
 
 From Python, ``track_video`` does the same; a live camera::

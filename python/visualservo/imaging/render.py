@@ -315,7 +315,7 @@ def _footprint(b: np.ndarray) -> np.ndarray:
     mapped square when the mapping is a rotation (the bounding box would have up to twice)."""
     du = 0.5 * (b[1:-1, 2:] - b[1:-1, :-2])
     dv = 0.5 * (b[2:, 1:-1] - b[:-2, 1:-1])
-    return np.maximum(0.5 * np.hypot(du, dv), 1e-9)
+    return np.maximum(0.5 * np.sqrt(du * du + dv * dv), 1e-9)
 
 
 def _overlap(a0, a1, lo: float, hi: float):
@@ -327,32 +327,41 @@ def _dark(deficit: np.ndarray, x0, x1, y0, y1) -> np.ndarray:
     """Integral of the piecewise constant bit picture `deficit` (n, n) (cell [c, c + 1] x
     [r, r + 1] holds deficit[r, c], zero outside) over the boxes [x0, x1] x [y0, y1] (bit
     units, element-wise): exact, as the sum over the cells of their value times the box's
-    overlap with them. A box within one cell (most pixels) is that cell's value times its
-    area; the others (pixels across a bit's edge) are summed over all the cells."""
+    overlap with them. A box narrower than a bit (a pixel where the bits look larger than a
+    pixel) meets at most 2 x 2 cells, summed directly; the others over all the cells."""
     n = deficit.shape[0]
     out = np.zeros(x0.shape)
     touch = (x1 > 0) & (x0 < n) & (y1 > 0) & (y0 < n)
     if not touch.any():
         return out
     x0, x1, y0, y1 = x0[touch], x1[touch], y0[touch], y1[touch]
-    c0, c1 = np.floor(x0), np.floor(x1)
-    r0, r1 = np.floor(y0), np.floor(y1)
-    single = (c0 == c1) & (r0 == r1) & (c0 >= 0) & (r0 >= 0)  # c0 < n, r0 < n: touching
+    c0, r0 = np.floor(x0), np.floor(y0)
+    small = (x1 < c0 + 2.0) & (y1 < r0 + 2.0)
     value = np.empty(x0.shape)
-    value[single] = (
-        deficit[r0[single].astype(np.intp), c0[single].astype(np.intp)]
-        * ((x1 - x0) * (y1 - y0))[single]
-    )
-    across = ~single
-    if across.any():
+    if small.any():
+        padded = np.zeros((n + 2, n + 2))  # a ring of zero cells around the marker
+        padded[1:-1, 1:-1] = deficit
+        c, r = c0[small], r0[small]
+        a0, a1, b0, b1 = x0[small], x1[small], y0[small], y1[small]
+        wx0, wx1 = np.minimum(a1, c + 1.0) - a0, np.maximum(a1 - (c + 1.0), 0.0)
+        wy0, wy1 = np.minimum(b1, r + 1.0) - b0, np.maximum(b1 - (r + 1.0), 0.0)
+        i0 = (np.clip(c, -1, n) + 1).astype(np.intp)
+        i1 = (np.clip(c + 1, -1, n) + 1).astype(np.intp)
+        j0 = (np.clip(r, -1, n) + 1).astype(np.intp)
+        j1 = (np.clip(r + 1, -1, n) + 1).astype(np.intp)
+        value[small] = (padded[j0, i0] * wx0 + padded[j0, i1] * wx1) * wy0 + (
+            padded[j1, i0] * wx0 + padded[j1, i1] * wx1
+        ) * wy1
+    large = ~small
+    if large.any():
         edges = np.arange(n + 1, dtype=np.float64)
         ox = np.maximum(
-            np.minimum(x1[across, None], edges[1:]) - np.maximum(x0[across, None], edges[:-1]), 0.0
+            np.minimum(x1[large, None], edges[1:]) - np.maximum(x0[large, None], edges[:-1]), 0.0
         )
         oy = np.maximum(
-            np.minimum(y1[across, None], edges[1:]) - np.maximum(y0[across, None], edges[:-1]), 0.0
+            np.minimum(y1[large, None], edges[1:]) - np.maximum(y0[large, None], edges[:-1]), 0.0
         )
-        value[across] = ((oy @ deficit) * ox).sum(axis=1)
+        value[large] = ((oy @ deficit) * ox).sum(axis=1)
     out[touch] = value
     return out
 
@@ -482,12 +491,12 @@ class Renderer:
         for va in range(v0, v1, band):
             vb = min(va + band, v1)
             # The band's pixels and a one-pixel halo (for the derivatives).
-            X, Y = np.broadcast_arrays(*self._grid(u0 - 1, u1 + 1, va - 1, vb + 1))
-            w = G[2, 0] * X + G[2, 1] * Y + G[2, 2]
+            X, Y = self._grid(u0 - 1, u1 + 1, va - 1, vb + 1)
             with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-                ahead = w > 0
-                bx = np.where(ahead, (G[0, 0] * X + G[0, 1] * Y + G[0, 2]) / w, np.nan)
-                by = np.where(ahead, (G[1, 0] * X + G[1, 1] * Y + G[1, 2]) / w, np.nan)
+                w = G[2, 0] * X + G[2, 1] * Y + G[2, 2]
+                inv = np.where(w > 0, 1.0 / w, np.nan)  # behind the camera: not seen
+                bx = (G[0, 0] * X + G[0, 1] * Y + G[0, 2]) * inv
+                by = (G[1, 0] * X + G[1, 1] * Y + G[1, 2]) * inv
                 # The footprint's half-widths (bits): half the pixel's extent along each axis.
                 fx, fy = _footprint(bx), _footprint(by)
                 bx, by = bx[1:-1, 1:-1], by[1:-1, 1:-1]

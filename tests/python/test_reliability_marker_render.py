@@ -1,6 +1,7 @@
 """Marker rendering: memory bounded by the image whatever the quiet zone, and a marker whose
 quiet zone reaches behind the camera drawn, cut at the camera's plane."""
 
+import importlib
 import tracemalloc
 
 import numpy as np
@@ -94,3 +95,25 @@ def test_a_marker_wholly_behind_the_camera_draws_nothing():
     cTo = vs.pose([0.0, 0.0, -0.3], [0.0, 0.0, 0.0])
     image = im.Renderer(CAMERA).render(cTo, im.MarkerTarget("DICT_4X4_50", 3, 0.08, margin=2))
     assert np.all(image == 235)
+
+
+def test_the_footprint_integral_of_the_bits_matches_sampling():
+    module = importlib.import_module("visualservo.imaging.render")  # (render is a function too)
+    rng = np.random.default_rng(7)
+    deficit = np.where(rng.random((6, 6)) > 0.5, 255.0, 0.0)
+    centres = rng.uniform(-1.0, 7.0, (60, 2))
+    half = rng.uniform(0.02, 2.5, (60, 2))  # narrower and wider than a bit
+    lo, hi = centres - half, centres + half
+    got = module._dark(deficit, lo[:, 0], hi[:, 0], lo[:, 1], hi[:, 1])
+    # Midpoint sampling of each box, 400 x 400 points.
+    t = (np.arange(400) + 0.5) / 400
+    for k in range(len(centres)):
+        xs = lo[k, 0] + t * (hi[k, 0] - lo[k, 0])
+        ys = lo[k, 1] + t * (hi[k, 1] - lo[k, 1])
+        cx, cy = np.floor(xs).astype(int), np.floor(ys).astype(int)
+        inside_x, inside_y = (cx >= 0) & (cx < 6), (cy >= 0) & (cy < 6)
+        values = deficit[np.clip(cy, 0, 5)][:, np.clip(cx, 0, 5)]
+        values = values * inside_y[:, None] * inside_x[None, :]
+        expected = values.mean() * (hi[k, 0] - lo[k, 0]) * (hi[k, 1] - lo[k, 1])
+        area = (hi[k, 0] - lo[k, 0]) * (hi[k, 1] - lo[k, 1])
+        assert abs(got[k] - expected) <= 255.0 * area * 0.01, k

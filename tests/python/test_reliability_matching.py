@@ -80,3 +80,29 @@ def test_the_search_window_follows_the_dots_and_ignores_what_is_outside():
             u0, v0, u1, v1 = tracker._window(image.shape)
             assert (u1 - u0) * (v1 - v0) < 0.5 * image.size
             assert np.all((found.pixels > [u0, v0]) & (found.pixels < [u1, v1]))
+
+
+@pytest.mark.parametrize(
+    "model",
+    [_model(np.random.default_rng(4), 4, True), vs.targets.square(0.1, center=True)],
+    ids=["asymmetric", "square"],
+)
+def test_a_lost_track_is_found_again_elsewhere_in_the_same_order(model):
+    # The dots leave the view and come back 80 px away, turned: they were searched for only
+    # near where they were lost, so the track never came back.
+    target = im.DotTarget(model, 0.005)
+    renderer = im.Renderer(CAMERA)
+    start = vs.pose([0.0, 0.0, 0.5], [0.05, -0.05, 0.2])
+    tracker = im.DotTracker(CAMERA, model, prior_cTo=start)
+    for _ in range(2):
+        assert tracker.track(renderer.render(start, target)).valid
+    blank = np.full((480, 640), 235, np.uint8)
+    assert tracker.track(blank).state == "missing"
+    assert tracker.track(blank).state == "not_found"
+    moved = vs.compose(vs.pose([0.07, 0.03, 0.0], [0.0, 0.0, 0.15]), start)
+    for _ in range(2):
+        found = tracker.track(renderer.render(moved, target))
+        assert found.valid, found.state
+        np.testing.assert_allclose(
+            found.pixels, im.dot_outline_centroids(CAMERA, moved, target), atol=0.1
+        )

@@ -404,7 +404,9 @@ class DotTracker:
     After the first frame each dot is predicted at constant velocity from the last two
     frames and associated with the nearest blob; only a window around the predictions (or
     around a guess) is searched for blobs. A lost frame is a state; the next call then
-    re-acquires from the last valid pixels. See the module notes on the centroid bias.
+    re-acquires from the last valid pixels, or, when the dots are no longer there, anywhere in
+    the image by POSIT matching (of the orders a symmetric model fits, the one nearest the pose
+    at which the dots were lost: the order is kept). See the module notes on the centroid bias.
     """
 
     def __init__(
@@ -446,6 +448,7 @@ class DotTracker:
         self._last = None
         self._before = None
         self._areas = None
+        self._lost_at = None  # the pose cTo at which the dots were last seen, once lost
         self.state = "not_found"
 
     def __repr__(self) -> str:
@@ -461,12 +464,13 @@ class DotTracker:
             if initial_pixels is None
             else _pixels(initial_pixels, "initial_pixels", len(self.model_points))
         )
-        self._last = self._before = self._areas = None
+        self._last = self._before = self._areas = self._lost_at = None
         self.state = "not_found"
 
     def _lost(self, state: str) -> DotDetection:
         if self._last is not None:
             self._guess = self._last  # re-acquire near the last valid pixels
+            self._lost_at = self._pose_of(self._last)  # ... or anywhere, in the same order
         self._last = self._before = None
         self.state = state
         return DotDetection(None, False, state, None)
@@ -484,7 +488,46 @@ class DotTracker:
             return np.array(best)
         return np.argmin(d, axis=1)
 
-    def _match_by_posit(self, blobs: np.ndarray):
+    def _pose_of(self, pixels: np.ndarray):
+        """The pose cTo (4, 4) that POSIT (refined) gives for `pixels` in model order, or None."""
+        if len(self.model_points) < 4:
+            return None
+        try:
+            estimate = posit(
+                self.model_points,
+                self.camera.undistort(pixels),
+                self.camera.pinhole(),
+                refine=True,
+            )
+        except ValueError:
+            return None
+        return estimate.cTo if estimate.status in ("converged", "max_iterations") else None
+
+    def _first(self, blobs: np.ndarray, guess, prior):
+        """The order of `blobs` (index per model point) without a previous frame: from `guess`
+        (pixels) or by POSIT matching (a symmetric model's order: the pose nearest `prior`);
+        or the state that says why not."""
+        n = len(self.model_points)
+        if len(blobs) < n:
+            return "not_found"
+        order = (
+            self._assign_to(guess, blobs)
+            if guess is not None
+            else self._match_by_posit(blobs, prior)
+        )
+        if order is None:
+            return "not_found"
+        if isinstance(order, str):
+            return order
+        if len(set(order.tolist())) < n:
+            return "merged"
+        if guess is not None:
+            gate = self._gate(guess)
+            if np.max(np.linalg.norm(blobs[order] - guess, axis=1)) > max(gate, 3.0) * 2:
+                return "not_found"
+        return order
+
+    def _match_by_posit(self, blobs: np.ndarray, prior=None):
         n, m = len(self.model_points), len(blobs)
         if m > 8:
             return None
@@ -510,16 +553,8 @@ class DotTracker:
         if best > self.max_reprojection:
             return None
         near = [c for c in candidates if c[0] <= best + 0.5]
-        if self.prior_cTo is not None and len(near) > 1:
-
-            def distance(c):
-                dR = c[2][:3, :3].T @ self.prior_cTo[:3, :3]
-                angle = np.arccos(np.clip(0.5 * (np.trace(dR) - 1.0), -1.0, 1.0))
-                return angle + np.linalg.norm(c[2][:3, 3] - self.prior_cTo[:3, 3]) / max(
-                    np.linalg.norm(self.prior_cTo[:3, 3]), 1e-9
-                )
-
-            return np.array(min(near, key=distance)[1])
+        if prior is not None and len(near) > 1:
+            return np.array(min(near, key=lambda c: _pose_distance(prior, c[2]))[1])
         if any(_pose_distance(c[2], near[0][2]) > 1e-2 for c in near[1:]):
             # A symmetric model (a square, a regular tetrahedron): several orders fit as well,
             # with different poses. Taking one would command a motion toward an arbitrary goal.
@@ -564,45 +599,25 @@ class DotTracker:
             the camera's. Losing the dots is a state of the result, not an error.
         """
         gray = as_gray(image, "image", self.camera)
-        window = self._window(gray.shape)
-        if window is None:
-            blobs, areas, snr, fill = _blobs(
-                gray, self.polarity, self.threshold, self.min_area, self.max_area
-            )
-        else:
-            u0, v0, u1, v1 = window
-            blobs, areas, snr, fill = _blobs(
-                gray[v0:v1, u0:u1], self.polarity, self.threshold, self.min_area, self.max_area
-            )
-            blobs = blobs + np.array([u0, v0], dtype=np.float64)
-        # Only blobs that look like dots: clear of the local background's noise and compact
-        # (a disc's image fills pi / 4 of its box; a speck of noise or a streak does not pass).
-        dotlike = (snr >= MIN_CONTRAST_TO_NOISE) & (fill >= MIN_FILL)
-        blobs, areas = blobs[dotlike], areas[dotlike]
+        blobs, areas = self._measure(gray, self._window(gray.shape))
         n = len(self.model_points)
-        if len(blobs) < n:
-            if self._last is None:
-                return self._lost("not_found")
+        guess = self._guess
+        if self._last is None:
+            order = self._first(blobs, guess, self.prior_cTo)
+            if isinstance(order, str) and self._lost_at is not None:
+                # Not where they were lost: the whole image, matched by POSIT, the order of a
+                # symmetric model being the one nearest the pose they were lost at.
+                everywhere, all_areas = self._measure(gray, None)
+                retry = self._first(everywhere, None, self._lost_at)
+                if not isinstance(retry, str):
+                    order, blobs, areas, guess = retry, everywhere, all_areas, None
+            if isinstance(order, str):
+                return self._lost(order)
+            pixels = blobs[order]
+        elif len(blobs) < n:
             # Fewer blobs: two dots in one (a blob much larger than any dot was) or one gone.
             grown = len(areas) and areas.max() > self._merge_area(self._areas.max())
             return self._lost("merged" if grown else "missing")
-        if self._last is None:
-            order = (
-                self._assign_to(self._guess, blobs)
-                if self._guess is not None
-                else self._match_by_posit(blobs)
-            )
-            if order is None:
-                return self._lost("not_found")
-            if isinstance(order, str):
-                return self._lost(order)
-            if len(set(order.tolist())) < n:
-                return self._lost("merged")
-            pixels = blobs[order]
-            if self._guess is not None:
-                gate = self._gate(self._guess)
-                if np.max(np.linalg.norm(pixels - self._guess, axis=1)) > max(gate, 3.0) * 2:
-                    return self._lost("not_found")
         else:
             prediction = self._last if self._before is None else 2 * self._last - self._before
             d = np.linalg.norm(prediction[:, None, :] - blobs[None, :, :], axis=2)
@@ -612,7 +627,7 @@ class DotTracker:
             if len(set(order.tolist())) < n or np.any(areas[order] > self._merge_area(self._areas)):
                 return self._lost("merged")  # two dots in one blob
             pixels = blobs[order]
-        predicted = self._guess if self._last is None else prediction
+        predicted = guess if self._last is None else prediction
         if predicted is not None and self._ambiguous(predicted, blobs, areas, order):
             # A second blob as near a prediction as the gate allows: which one is the dot is
             # unknown (clutter, a field of specks).
@@ -622,9 +637,20 @@ class DotTracker:
             return self._lost("not_found" if self._last is None else "jumped")
         self._before, self._last = self._last, pixels
         self._areas = areas[order]
-        self._guess = None
+        self._guess = self._lost_at = None
         self.state = "tracking"
         return DotDetection(pixels.copy(), True, "tracking", areas[order].copy())
+
+    def _measure(self, gray: np.ndarray, window):
+        """Centroids (m, 2) and areas (m,) of the dot-like blobs of `gray` in `window` (u0, v0,
+        u1, v1) or the whole image (None): clear of the local background's noise and compact
+        (a disc's image fills pi / 4 of its box; a speck of noise or a streak does not pass)."""
+        u0, v0, u1, v1 = (0, 0, gray.shape[1], gray.shape[0]) if window is None else window
+        blobs, areas, snr, fill = _blobs(
+            gray[v0:v1, u0:u1], self.polarity, self.threshold, self.min_area, self.max_area
+        )
+        dotlike = (snr >= MIN_CONTRAST_TO_NOISE) & (fill >= MIN_FILL)
+        return blobs[dotlike] + np.array([u0, v0], dtype=np.float64), areas[dotlike]
 
     def _window(self, shape) -> tuple | None:
         """Pixel box (u0, v0, u1, v1) where the dots can be in this frame, or None (the whole

@@ -1,6 +1,6 @@
-"""What an adversary still reached after the first fixes: sizes whose square overflows, a
-campaign's options that only the runs refused, a spec that is not text, and the CLI's
-remaining tracebacks."""
+"""Inputs at the edges: sizes whose square overflows, campaign options that only the runs
+would refuse, a spec that is not text, YAML booleans in a calibration, and CLI commands whose
+--out is a file."""
 
 import pytest
 import visualservo as vs

@@ -39,6 +39,45 @@ def test_camera_projects_as_opencv_with_the_camera_info(model, d):
 
 
 @pytest.mark.parametrize(
+    "d", [(0.0, 0.0, 0.0, 0.0), (0.08, -0.02, 0.004, -0.0007), (-0.05, 0.01, 0.0, 0.0)]
+)
+def test_equidistant_camera_projects_as_cv2_fisheye(d):
+    cv2 = pytest.importorskip("cv2", reason="OpenCV's fisheye is the independent projection")
+    info = _info("equidistant", d)
+    camera = ros2.camera_from_camera_info(info)
+    assert camera.model == "fisheye"
+    np.testing.assert_array_equal(camera.distortion, d)
+    rng = np.random.default_rng(7)
+    # rays up to ~60 deg off axis: a fisheye's reach beyond the pinhole's field
+    points = np.column_stack([rng.uniform(-1.2, 1.2, (60, 2)), rng.uniform(0.7, 2.0, 60)])
+    K = np.array(info.k).reshape(3, 3)
+    expected, _ = cv2.fisheye.projectPoints(
+        points.reshape(-1, 1, 3), np.zeros(3), np.zeros(3), K, np.array(d), alpha=K[0, 1] / K[0, 0]
+    )
+    np.testing.assert_allclose(camera.project(points), expected.reshape(-1, 2), atol=1e-7)
+
+
+@pytest.mark.parametrize("skew", [0.0, 0.75])
+def test_equidistant_camera_info_round_trip_is_exact(skew):
+    info = _info(
+        "equidistant",
+        (0.0831, -0.0213, 0.00417, -0.000713),
+        k=[612.25, skew, 319.5, 0.0, 611.75, 241.125, 0.0, 0.0, 1.0],
+    )
+    camera = ros2.camera_from_camera_info(info)
+    back = ros2.camera_info_from_camera(camera)
+    assert back.distortion_model == "equidistant"
+    assert list(back.d) == list(info.d)
+    assert list(back.k) == list(info.k)
+    assert (back.width, back.height) == (info.width, info.height)
+    # and the other way: Camera -> CameraInfo (through its CDR bytes) -> Camera
+    again = ros2.camera_from_camera_info(ros2.CameraInfo.deserialize(back.serialize()))
+    assert again.model == "fisheye"
+    np.testing.assert_array_equal(again.K, camera.K)
+    np.testing.assert_array_equal(again.distortion, camera.distortion)
+
+
+@pytest.mark.parametrize(
     "dist", [None, [0.1, -0.05, 0.001, 0.002], [0.1, 0, 0, 0, 0.2, 0.3, 0.1, 0.05]]
 )
 def test_camera_info_round_trip(dist):
@@ -61,7 +100,11 @@ def test_camera_info_round_trip(dist):
 @pytest.mark.parametrize(
     ("info", "field"),
     [
-        (_info("equidistant", (0.1, 0.0, 0.0, 0.0)), "distortion_model"),
+        (_info("equidistant", (0.1, 0.0, 0.0)), "camera_info.d"),
+        (_info("equidistant", (0.1, 0.0, 0.0, 0.0, 0.0)), "camera_info.d"),
+        (_info("equidistant", (0.1, np.inf, 0.0, 0.0)), "camera_info.d"),
+        # theta_d stops growing at 47 deg, before the image's corners: the model folds
+        (_info("equidistant", (-0.5, 0.0, 0.0, 0.0)), "camera_info.d"),
         (_info("kannala_brandt"), "distortion_model"),
         (_info("plumb_bob", (0.1, 0.2)), "camera_info.d"),
         (_info("plumb_bob", (0.1, np.nan, 0, 0, 0)), "camera_info.d"),

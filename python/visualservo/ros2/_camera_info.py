@@ -3,8 +3,10 @@
 ROS gives the raw (distorted) image's intrinsics in ``k`` (3 x 3, row-major) and the distortion
 in ``d`` with ``distortion_model``: ``plumb_bob`` is OpenCV's (k1, k2, p1, p2, k3) and
 ``rational_polynomial`` its (k1, k2, p1, p2, k3, k4, k5, k6), the orders ``visualservo.Camera``
-takes. ``equidistant`` (the fisheye model) has no ``Camera`` counterpart and is refused.
-A camera without distortion is written as ``plumb_bob`` with five zeros, as ROS's calibrators do.
+takes; ``equidistant`` is OpenCV's fisheye model (``cv2.fisheye``, Kannala-Brandt) with its four
+(k1, k2, k3, k4), ``visualservo.Camera``'s ``model="fisheye"``.
+A pinhole camera without distortion is written as ``plumb_bob`` with five zeros, as ROS's
+calibrators do.
 """
 
 import math
@@ -13,7 +15,7 @@ import numpy as np
 
 __all__ = ["camera_from_camera_info", "camera_info_from_camera"]
 
-_LENGTHS = {"plumb_bob": (5,), "rational_polynomial": (8,)}
+_LENGTHS = {"plumb_bob": (5,), "rational_polynomial": (8,), "equidistant": (4,)}
 
 
 def camera_from_camera_info(info):
@@ -32,20 +34,16 @@ def camera_from_camera_info(info):
     Raises
     ------
     ValueError
-        Naming the field: an unknown or unsupported ``distortion_model`` (``equidistant``
-        included), ``d`` of the wrong length or not finite, ``k`` with a zero, negative or
-        non-finite focal length or a last row other than (0, 0, 1), a zero ``width``/``height``,
-        or ``binning_x``/``binning_y``/``roi`` other than the full image.
+        Naming the field: an unknown ``distortion_model``; ``d`` of the wrong length, not
+        finite, or fisheye (``equidistant``) coefficients whose image radius folds inside the
+        image; ``k`` with a zero, negative or non-finite focal length or a last row other than
+        (0, 0, 1); a zero ``width``/``height``; or ``binning_x``/``binning_y``/``roi`` other
+        than the full image.
     """
     import visualservo as vs
 
     model = info.distortion_model
     d = np.asarray(list(info.d), dtype=np.float64)
-    if model == "equidistant":
-        raise ValueError(
-            "camera_info.distortion_model: 'equidistant' (fisheye) has no visualservo.Camera "
-            "model yet; use plumb_bob or rational_polynomial"
-        )
     if model in ("", "none") and not d.any():
         distortion = None
     elif model in _LENGTHS:
@@ -56,8 +54,8 @@ def camera_from_camera_info(info):
         distortion = d
     else:
         raise ValueError(
-            f"camera_info.distortion_model: unknown model {model!r}, expected plumb_bob or "
-            "rational_polynomial"
+            f"camera_info.distortion_model: unknown model {model!r}, expected plumb_bob, "
+            "rational_polynomial or equidistant"
         )
     if distortion is not None and not np.all(np.isfinite(distortion)):
         raise ValueError("camera_info.d: coefficients must be finite")
@@ -84,16 +82,22 @@ def camera_from_camera_info(info):
         full = full and roi.width == info.width and roi.height == info.height
         if not full:
             raise ValueError("camera_info.roi: a region of interest is not supported")
-    return vs.Camera(
-        K[0, 0],
-        K[1, 1],
-        K[0, 2],
-        K[1, 2],
-        K[0, 1],
-        width=int(info.width),
-        height=int(info.height),
-        distortion=distortion,
-    )
+    intrinsics = (K[0, 0], K[1, 1], K[0, 2], K[1, 2], K[0, 1])
+    size = {"width": int(info.width), "height": int(info.height)}
+    if model != "equidistant":
+        return vs.Camera(*intrinsics, **size, distortion=distortion)
+    try:
+        return vs.Camera(*intrinsics, **size, distortion=distortion, model="fisheye")
+    except ValueError as error:
+        # the camera names its own argument ("distortion"); the message's field is d
+        raise ValueError(f"camera_info.d: equidistant coefficients refused: {error}") from None
+
+
+def _pinhole_model(dist):
+    """ROS's pinhole model name and its coefficients of OpenCV's first eight."""
+    if dist.size > 5 and np.any(dist[5:] != 0):
+        return "rational_polynomial", np.pad(dist, (0, 8 - dist.size))
+    return "plumb_bob", np.pad(dist[:5], (0, 5 - min(dist.size, 5)))
 
 
 def camera_info_from_camera(camera, *, stamp: float = 0.0, frame_id: str = ""):
@@ -110,8 +114,9 @@ def camera_info_from_camera(camera, *, stamp: float = 0.0, frame_id: str = ""):
     Returns
     -------
     visualservo.ros2.CameraInfo
-        ``plumb_bob`` (5 coefficients, zeros without distortion) or ``rational_polynomial``
-        (8); ``r`` the identity and ``p`` = [K | 0] (a monocular camera).
+        ``plumb_bob`` (5 coefficients, zeros without distortion), ``rational_polynomial``
+        (8) or, for a fisheye camera, ``equidistant`` (k1, k2, k3, k4); ``r`` the identity
+        and ``p`` = [K | 0] (a monocular camera).
 
     Raises
     ------
@@ -125,15 +130,14 @@ def camera_info_from_camera(camera, *, stamp: float = 0.0, frame_id: str = ""):
     if not isinstance(camera, vs.Camera):
         raise TypeError(f"camera: expected visualservo.Camera, got {type(camera).__name__}")
     dist = np.asarray(camera.distortion, dtype=np.float64).ravel()
-    if dist.size > 8 and np.any(dist[8:] != 0):
+    if str(camera.model) == "fisheye":
+        model, d = "equidistant", dist
+    elif dist.size > 8 and np.any(dist[8:] != 0):
         raise ValueError(
             "camera: thin-prism/tilt coefficients (s1..s4) have no ROS distortion model"
         )
-    dist = dist[:8]
-    if dist.size > 5 and np.any(dist[5:] != 0):
-        model, d = "rational_polynomial", np.pad(dist, (0, 8 - dist.size))
     else:
-        model, d = "plumb_bob", np.pad(dist[:5], (0, 5 - min(dist.size, 5)))
+        model, d = _pinhole_model(dist[:8])
     K = np.asarray(camera.K, dtype=np.float64)
     P = np.hstack([K, np.zeros((3, 1))])
     if not math.isfinite(float(stamp)):

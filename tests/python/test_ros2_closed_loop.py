@@ -74,7 +74,7 @@ def test_the_arm_converges_on_the_physics_true_pose_and_is_left_at_zero(tmp_path
     assert status.message == "converged" and status.level == 0
     rr = pytest.importorskip("rerun", reason="the Rerun recording needs rerun-sdk")
     entities = {c.entity_path for c in rr.chunk.RrdReader(tmp_path / "run.rrd").stream()}
-    assert {"/error/norm", "/joints/qdot/0", "/world/camera_path"} <= entities
+    assert {"/error/norm", "/joints/qdot/0", "/world/camera_path", "/world/arm"} <= entities
 
 
 def test_the_arm_converges_on_twist_commands_and_is_left_at_zero():

@@ -91,6 +91,43 @@ def test_joint_states_are_mapped_by_name_and_the_kinematics_come_from_the_urdf(n
     np.testing.assert_array_equal(limits.qdot_max, [2, 2, 0.5])
 
 
+def _rz(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+
+
+def _rx(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
+
+
+def test_the_arm_is_drawn_through_the_urdf_links(node):
+    q1, q2, q3 = 0.5, -0.7, 0.1
+    # the URDF's chain by hand: base, a (0.3 up), b (0.4 along a's x), tool (0.3 + q3 along b's x)
+    o_a = np.array([0, 0, 0.3])
+    o_b = o_a + _rz(q1) @ [0.4, 0, 0]
+    R_b = _rz(q1) @ _rx(math.pi / 2) @ _rz(q2)
+    o_tool = o_b + R_b @ [0.3, 0, 0] + R_b @ _ry(0.2) @ [q3, 0, 0]
+    chain = ros2.UrdfChain(URDF)
+    robot = ros2.Ros2Robot(node, chain, joint_states_topic="/t9/js", command_topic="/t9/cmd")
+    np.testing.assert_allclose(
+        robot.link_origins([q1, q2, q3]), [np.zeros(3), o_a, o_b, o_tool], atol=1e-12
+    )
+    elbow = ros2.Ros2Robot(
+        node, chain, joint_states_topic="/t9/js", command_topic="/t9/cmd2", ee_link="b"
+    )
+    np.testing.assert_allclose(
+        elbow.link_origins([q1, q2, q3]), [np.zeros(3), o_a, o_b], atol=1e-12
+    )
+    with pytest.raises(ValueError, match="q"):
+        robot.link_origins([q1, math.nan, q3])
+
+
 @pytest.mark.parametrize(
     ("names", "position", "dt", "status"),
     [

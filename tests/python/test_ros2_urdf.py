@@ -74,6 +74,15 @@ def test_jacobian_matches_finite_differences_of_the_kinematics(seed):
         )
 
 
+def test_the_base_link_is_the_identity_with_a_zero_jacobian():
+    rng = np.random.default_rng(11)
+    chain = ros2.UrdfChain(_random_urdf(rng, 4), tip_link="tool")
+    q = rng.uniform(-1.5, 1.5, 4)
+    np.testing.assert_array_equal(chain.forward_kinematics(q, chain.base_link), np.eye(4))
+    np.testing.assert_array_equal(chain.jacobian(q, chain.base_link), np.zeros((6, 4)))
+    assert not np.allclose(chain.forward_kinematics(q), np.eye(4))
+
+
 def test_rpy_round_trip_and_urdf_convention():
     rng = np.random.default_rng(1)
     for _ in range(50):

@@ -301,6 +301,23 @@ class Ros2Robot:
         eJe = self.chain.jacobian(q, self.ee_link)
         return RobotState(t=stamp, q=q.copy(), qdot=qdot.copy(), bTe=bTe, eJe=eJe)
 
+    def link_origins(self, q) -> np.ndarray:
+        """The arm drawn as a polyline: the URDF chain's link origins, base to end effector.
+
+        Parameters
+        ----------
+        q : array_like, shape (n,)
+            Joint positions (rad or m), in the chain's order.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, 3)
+            The origins (m) in the base frame of ``chain.links`` up to ``ee_link``, from the
+            URDF's forward kinematics; the last row is ``bTe(q)``'s translation.
+        """
+        links = self.chain.links[: self.chain.links.index(self.ee_link) + 1]
+        return np.array([self.chain.forward_kinematics(q, link)[:3, 3] for link in links])
+
     def command_joint_velocities(self, qdot) -> None:
         """Publish joint velocities (n,) (rad/s, the chain's order) in the controller's order."""
         from ._messages import Float64MultiArray, MultiArrayDimension, MultiArrayLayout

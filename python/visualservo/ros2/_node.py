@@ -239,7 +239,7 @@ def run_servo(
         A ROS 2 bag (directory, MCAP storage) of the images, camera_info, joint states and
         commands the node took and sent, its status and ``/tf`` (the simulator's true pose).
     rerun : str or os.PathLike, optional
-        A Rerun ``.rrd`` of the run (error, joint velocities, the camera's path).
+        A Rerun ``.rrd`` of the run (error, joint velocities, the camera's path, the arm).
     target_points : array_like, shape (n, 3), optional
         The target's dots (m, target frame), tracked by ``DotTracker``; default the simulated
         target's ``SIM_TARGET_POINTS``.
@@ -406,6 +406,7 @@ def run_servo(
             sink.log_run(
                 result,
                 wTc=lambda cycle: chain.forward_kinematics(cycle.q),
+                arm=lambda cycle: robot.link_origins(cycle.q),
                 qdot_max=robot.limits.qdot_max,
             )
     return result

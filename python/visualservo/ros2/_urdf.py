@@ -225,6 +225,8 @@ class UrdfChain:
             raise ValueError(f"link: {link!r} is not on the chain {self.links}")
         q = self._q(q)
         T, k, moving = np.eye(4), 0, []
+        if link == self.base_link:  # no joint has the base as its child: the walk would not end
+            return T, moving
         for joint in self._joints:
             T = T @ joint.origin
             if joint.type in _MOVING:

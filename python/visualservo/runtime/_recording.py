@@ -184,7 +184,8 @@ def open_recorder(path, *, servo, rate, joint_space, configuration, sensor=None,
 
     ``.mcap``: a ROS 2 bag (the ros2 extra); ``.rrd``: a Rerun recording (rerun-sdk, in the
     ros2 extra); any other (``.parquet``): the Parquet recording. The sensor's ``camera`` and
-    the robot's ``joint_names``, when they have them, go in the bag and the Rerun file.
+    the robot's ``joint_names``, when they have them, go in the bag and the Rerun file, and the
+    robot's ``link_origins(q)`` draws the arm in the Rerun file.
     """
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"record: expected a path, got {type(path).__name__}")
@@ -214,6 +215,7 @@ def open_recorder(path, *, servo, rate, joint_space, configuration, sensor=None,
             eTc=None if configuration == "eye_to_hand" else np.asarray(servo.law.eTc),
             camera=camera,
             qdot_max=getattr(limits, "qdot_max", None),
+            link_origins=getattr(robot, "link_origins", None),
         )
     return Recorder(
         path, servo=servo, rate=rate, joint_space=joint_space, configuration=configuration

@@ -2,7 +2,9 @@
 
 The entities are those of ``visualservo.ros2.RerunSink``: the camera image (when the sensor
 gives one) with the measured image points drawn on it, the camera's pose ``bTc = bTe eTc`` and
-path (eye-in-hand; the end effector's eye-to-hand), the task error and its norm, the joint
+path (eye-in-hand; the end effector's eye-to-hand), the arm in 3D when the robot draws itself
+(its ``link_origins(q) -> (k, 3)``, the links' origins in the base frame from base to end
+effector: the MuJoCo scenes' and ``ros2.Ros2Robot``'s), the task error and its norm, the joint
 velocities sent against their limits, and the status. A Rerun file is for viewing: ``replay``
 reads the Parquet and ``.mcap`` recordings.
 """
@@ -32,9 +34,12 @@ class RerunRecorder:
         Draws the camera's frustum.
     qdot_max : array_like, shape (n,), optional
         The joint speed limits drawn beside the joint velocities (rad/s or m/s).
+    link_origins : callable, optional
+        ``link_origins(q) -> (k, 3)``: the arm's link origins in the base frame (m) at the
+        joint positions q, base to end effector; the arm is drawn each cycle at ``cycle.q``.
     """
 
-    def __init__(self, path, *, eTc=None, camera=None, qdot_max=None):
+    def __init__(self, path, *, eTc=None, camera=None, qdot_max=None, link_origins=None):
         if not isinstance(path, (str, os.PathLike)):
             raise TypeError(f"record: expected a path, got {type(path).__name__}")
         try:
@@ -49,6 +54,7 @@ class RerunRecorder:
         self.path = os.fspath(path)
         self._eTc = None if eTc is None else np.asarray(eTc, dtype=np.float64)
         self._qdot_max = None if qdot_max is None else np.asarray(qdot_max, dtype=np.float64)
+        self._link_origins = link_origins
         self._t = 0.0
 
     def __repr__(self) -> str:
@@ -66,6 +72,7 @@ class RerunRecorder:
             image=frame if _is_image(frame) else None,
             current=measured_pixels(cycle.measurement),
             wTc=wTc,
+            arm=None if self._link_origins is None else self._link_origins(cycle.q),
             error=cycle.error,
             qdot=cycle.command if joint else None,
             qdot_max=self._qdot_max if joint else None,

@@ -10,7 +10,9 @@ arm, the library's kinematic robots and a real robot (docs/conventions.md: SI un
 Ground truth is optional: a sensor or robot that knows the true pose of the target in the
 camera frame has ``true_cTo() -> (4, 4)``, and the runtime then judges convergence on it; a
 sensor that knows whether the whole target is in the image has ``true_in_view() -> bool``, and
-the runtime ends a run 'left_field_of_view' when it is not (docs/runtime.md).
+the runtime ends a run 'left_field_of_view' when it is not (docs/runtime.md). A robot that can
+draw itself has ``link_origins(q) -> (k, 3)``, its links' origins in the base frame from the
+base to the end effector, and a Rerun recording then shows the arm in 3D.
 
 Bad input is named: a sensor's ``grab`` or a robot's ``state`` that receives data it cannot use
 (an image of an unknown encoding, joint states missing a joint, NaN, an old stamp) raises

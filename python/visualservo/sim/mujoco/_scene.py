@@ -400,6 +400,7 @@ class ArmScene:
         self._set_gains()
         self._qdot_cmd = np.zeros(self._n)
         self._renderer = None
+        self._fk_data = None  # link_origins' copy of the state, made when first asked
         self._maps = _camera.distortion_maps(self.camera)
 
         self._self_pairs = self._self_collision_pairs()
@@ -571,6 +572,42 @@ class ArmScene:
     def bTe(self) -> np.ndarray:
         """Forward kinematics: the end effector in the base frame (4, 4)."""
         return inverse(self.wTb()) @ self.wTe()
+
+    def link_origins(self, q=None) -> np.ndarray:
+        """The arm drawn as a polyline: its bodies' origins from the base to the end effector.
+
+        MuJoCo's own forward kinematics (``mj_kinematics``) of the arm at ``q``, on a copy of
+        the simulation's state, so that the physics is untouched.
+
+        Parameters
+        ----------
+        q : array_like, shape (n,), optional
+            Joint positions (rad or m); default the physics' ``q`` now.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, 3)
+            In the base frame b (m): the base body's origin, every body of the chain to the
+            end effector's body, then the end effector's origin (the last row: ``bTe(q)``'s
+            translation).
+        """
+        mujoco, m = self._mujoco, self.model
+        if self._fk_data is None:
+            chain, body = [], self._site_body
+            while body != self._base_body and body > 0:
+                chain.append(body)
+                body = int(m.body_parentid[body])
+            self._fk_chain = [self._base_body] + chain[::-1]
+            self._fk_data = mujoco.MjData(m)
+        scratch = self._fk_data
+        scratch.qpos[:] = self.data.qpos
+        if q is not None:
+            scratch.qpos[self._qadr] = _checks.real_array(q, "q", (self._n,))
+        mujoco.mj_kinematics(m, scratch)
+        b = self._base_body
+        bRw = scratch.xmat[b].reshape(3, 3).T
+        w_points = np.vstack([scratch.xpos[self._fk_chain], scratch.site_xpos[self._site_e]])
+        return (w_points - scratch.xpos[b]) @ bRw.T
 
     def _site_jacobian(self, site: int) -> np.ndarray:
         mujoco, m, d = self._mujoco, self.model, self.data

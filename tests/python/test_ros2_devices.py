@@ -255,3 +255,93 @@ def test_the_servo_node_refuses_a_bad_target_before_it_starts(points):
 
     with pytest.raises(ValueError, match="target_points"):
         run_servo(cdTo=np.eye(4), target_points=points)
+
+
+class FakeCamera:
+    """An image stream on a fake clock: images at the times of ``arrivals`` (s)."""
+
+    def __init__(self, clock, arrivals):
+        self.clock, self.arrivals, self.timeouts = clock, sorted(arrivals), []
+
+    def wait_for_image(self, timeout):
+        assert timeout >= 0
+        self.timeouts.append(timeout)
+        pending = [a for a in self.arrivals if a <= self.clock.t + timeout]
+        if pending:
+            self.clock.t = max(self.clock.t, pending[0])
+            return True
+        self.clock.t += timeout
+        return False
+
+
+@pytest.mark.parametrize(
+    ("arrivals", "woken"),
+    [
+        ([0.7], 0.7),  # an image inside the window starts the cycle on its arrival
+        ([0.3], 0.5),  # one that came before the window: the window's start, not earlier
+        ([], 1.0),  # none: the deadline
+        ([1.4], 1.0),  # one after the deadline: the deadline
+    ],
+)
+def test_the_clock_wakes_on_an_image_within_its_window(monkeypatch, arrivals, woken):
+    from visualservo.ros2 import _devices
+
+    clock = FakeTime(0.2)
+    camera = FakeCamera(clock, arrivals)
+
+    def sleep(seconds):
+        assert seconds >= 0
+        clock.t += seconds
+
+    monkeypatch.setattr(_devices.time, "sleep", sleep)
+    locked = ros2.Ros2Clock(clock, trigger=camera.wait_for_image, window=0.5)
+    locked.wait_until(1.0)
+    assert clock.t == pytest.approx(woken, abs=1e-12)
+    assert all(timeout <= 0.5 + 1e-12 for timeout in camera.timeouts)  # never past the deadline
+    plain = ros2.Ros2Clock(clock)
+    plain.wait_until(clock.t + 0.25)
+    assert clock.t == pytest.approx(woken + 0.25, abs=1e-12)
+    assert "window=0.5" in repr(locked) and "window" not in repr(plain)
+
+
+def test_the_clock_refuses_a_bad_trigger_or_window():
+    with pytest.raises(TypeError, match="trigger"):
+        ros2.Ros2Clock(trigger=3)
+    for window in (-0.1, math.nan, math.inf):
+        with pytest.raises(ValueError, match="window"):
+            ros2.Ros2Clock(trigger=lambda timeout: False, window=window)
+
+
+def test_reuse_freed_memory_sets_glibcs_heap_or_says_it_cannot():
+    import ctypes.util
+
+    is_glibc = False
+    try:
+        ctypes.CDLL(ctypes.util.find_library("c")).gnu_get_libc_version  # noqa: B018
+        is_glibc = True
+    except (OSError, AttributeError, TypeError):
+        pass
+    assert ros2.reuse_freed_memory() is is_glibc
+    if is_glibc:
+        import resource
+
+        def one_message():  # the copies of a 640 x 480 rgb8 image alive at once, then freed
+            blocks = [np.ones(640 * 480 * 3 // 8) for _ in range(3)]
+            del blocks
+
+        one_message()
+        before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+        for _ in range(10):
+            one_message()
+        faults = resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
+        # glibc's default heap faults some 4400 pages in here (the blocks' memory given back
+        # and mapped anew); reused memory none
+        assert faults < 500, faults
+    with pytest.raises(ValueError, match="mmap_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=1024)
+    with pytest.raises(ValueError, match="mmap_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=64 << 20)
+    with pytest.raises(ValueError, match="trim_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=1 << 20, trim_threshold=1 << 19)
+    with pytest.raises(TypeError, match="mmap_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=1.5e6)

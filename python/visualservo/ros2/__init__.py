@@ -11,6 +11,7 @@ The parts, each in its own private module and imported when first used:
   ``TFMessage``, ``DiagnosticArray``, ...), their CDR equal to ROS 2's;
 - ``qos_profile`` (``"default"``, ``"sensor_data"``, ``"latched"``);
 - ``Participant`` / ``Publisher`` / ``Subscription`` and ``use_loopback_only``;
+  ``reuse_freed_memory`` (the heap setting that takes page faults out of image latency);
 - ``camera_from_camera_info`` / ``camera_info_from_camera`` and ``image_from_msg`` /
   ``msg_from_image``;
 - ``UrdfChain`` (serial chains of a URDF: forward kinematics and Jacobians) and ``arm_urdf``;
@@ -53,6 +54,7 @@ _LAZY = {
     "_urdf": ["UrdfChain", "arm_urdf", "rpy_from_matrix"],
     "_bag": ["BagCamera", "BagMessage", "BagWriter", "read_bag"],
     "_rerun_sink": ["RerunSink"],
+    "_memory": ["reuse_freed_memory"],
     "_devices": ["Ros2Camera", "Ros2Clock", "Ros2InputError", "Ros2Robot"],
     "_transport": [
         "LOOPBACK_CONFIG",

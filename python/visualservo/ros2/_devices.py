@@ -36,27 +36,65 @@ class Ros2InputError(InputError):
 class Ros2Clock:
     """The runtime's Clock on ROS's time: ``now()`` is ``time.time()`` (s), ``wait_until`` sleeps.
 
+    With a ``trigger`` (a camera's ``wait_for_image``) the wait ends as soon as a new image is
+    there, once within ``window`` of the deadline: a loop at the camera's rate then starts each
+    cycle on the image's arrival instead of on a phase of its own, and uses images a transport's
+    delay old rather than up to a period (and, when the two phases cross, more) old.
+
     Parameters
     ----------
     time_source : callable, default time.time
         Seconds of the clock the stamps are on.
+    trigger : callable, optional
+        ``trigger(timeout) -> bool``: blocks until an image is ready or ``timeout`` (s) passes,
+        True if one is (``Ros2Camera.wait_for_image``); ``trigger(0)`` polls.
+    window : float, default 0
+        How long before a deadline (s, at most the loop's period) a new image may start the
+        cycle; 0 (or no trigger): the plain sleep.
+
+    Raises
+    ------
+    ValueError
+        If ``window`` is negative or not finite.
+    TypeError
+        If ``trigger`` is not callable.
     """
 
-    def __init__(self, time_source=time.time):
+    def __init__(self, time_source=time.time, *, trigger=None, window: float = 0.0):
+        if trigger is not None and not callable(trigger):
+            raise TypeError(f"trigger: expected a callable, got {type(trigger).__name__}")
+        window = float(window)
+        if not math.isfinite(window) or window < 0:
+            raise ValueError(f"window: expected a finite time >= 0 (s), got {window}")
         self._time = time_source
+        self._trigger = trigger
+        self.window = window
 
     def __repr__(self) -> str:
-        return f"Ros2Clock({getattr(self._time, '__name__', self._time)!r})"
+        name = getattr(self._time, "__name__", self._time)
+        if self._trigger is None:
+            return f"Ros2Clock({name!r})"
+        return f"Ros2Clock({name!r}, window={self.window:g} s on a trigger)"
 
     def now(self) -> float:
         """Seconds on the stamps' clock."""
         return float(self._time())
 
     def wait_until(self, t: float) -> None:
-        """Sleep until ``now() >= t``."""
-        delay = float(t) - self.now()
-        if delay > 0:
-            time.sleep(delay)
+        """Sleep until ``now() >= t``, or, with a trigger, until an image is ready after
+        ``t - window``."""
+        t = float(t)
+        earliest = t - self.window
+        while True:
+            now = self.now()
+            if now >= t:
+                return
+            if self._trigger is None or self.window <= 0:
+                time.sleep(t - now)
+            elif now < earliest:
+                time.sleep(earliest - now)
+            elif self._trigger(t - now):
+                return
 
 
 class Ros2Camera:

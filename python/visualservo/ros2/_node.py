@@ -106,6 +106,7 @@ def run_sim_robot(
 
     from ._camera_info import camera_info_from_camera
     from ._images import msg_from_image
+    from ._memory import reuse_freed_memory
     from ._messages import (
         Float64MultiArray,
         Header,
@@ -122,6 +123,7 @@ def run_sim_robot(
     if arm not in ("panda", "ur5e"):
         raise ValueError(f"arm: expected 'panda' or 'ur5e', got {arm!r}")
     _terminate_as_interrupt()
+    reuse_freed_memory()  # each image's copies in reused memory, not freshly faulted in
     camera = vs.Camera(
         _SIM_CAMERA["fx"], _SIM_CAMERA["fy"], _SIM_CAMERA["cx"], _SIM_CAMERA["cy"],
         width=_SIM_CAMERA["width"], height=_SIM_CAMERA["height"],
@@ -212,6 +214,7 @@ def run_servo(
     twist_topic: str = "/servo_node/delta_twist_cmds",
     max_linear_speed: float = 0.1,
     max_angular_speed: float = 0.5,
+    lock_to_images: bool = True,
 ):
     """Servo a ROS 2 robot on a target of dots until the run ends; stop it.
 
@@ -254,6 +257,10 @@ def run_servo(
     twist_topic : str, default "/servo_node/delta_twist_cmds"
     max_linear_speed, max_angular_speed : float, default 0.1 m/s, 0.5 rad/s
         Twist commands: the speed limits (one common scale keeps the screw axis).
+    lock_to_images : bool, default True
+        Start each cycle on an image's arrival, up to half a period before its time
+        (``Ros2Clock``'s trigger): the images used are the transport's delay old. False: the
+        loop keeps a phase of its own, and uses images up to a period older.
 
     Returns
     -------
@@ -265,6 +272,7 @@ def run_servo(
 
     from ._bag import BagWriter
     from ._devices import Ros2Camera, Ros2Clock, Ros2InputError, Ros2Robot
+    from ._memory import reuse_freed_memory
     from ._messages import (
         DiagnosticArray,
         DiagnosticStatus,
@@ -292,6 +300,7 @@ def run_servo(
     ):
         raise ValueError(f"target_points: expected (n >= 4, 3) finite metres, got {points.shape}")
     _terminate_as_interrupt()
+    reuse_freed_memory()  # each image's copies in reused memory, not freshly faulted in
     node = Participant(domain_id, loopback_only=loopback_only)
     descriptions = node.subscription("/robot_description", String, "latched")
     status_pub = node.publisher(status_topic, DiagnosticArray)
@@ -321,6 +330,12 @@ def run_servo(
         twist_topic=twist_topic, ee_link="flange" if "flange" in chain.links else None,
         clock=clock, max_state_age=max_image_age, record=bag,
     )  # fmt: skip
+    # The loop's cycles start on the images' arrival (within half a period of their time): with
+    # its own phase, a loop at the camera's rate would use images up to a period (and, when the
+    # phases cross, two) old.
+    window = 0.5 / rate if isinstance(rate, (int, float)) and rate > 0 else 0.0
+    window = window if lock_to_images else 0.0
+    loop_clock = Ros2Clock(trigger=camera.wait_for_image, window=window)
     deadline = time.monotonic() + wait
     while camera.camera is None and time.monotonic() < deadline:
         camera.wait_for_image(0.5)
@@ -387,7 +402,7 @@ def run_servo(
 
     try:
         result = runtime.run(
-            servo, camera, robot, tracker, rate=rate, max_time=max_time, clock=clock,
+            servo, camera, robot, tracker, rate=rate, max_time=max_time, clock=loop_clock,
             max_measurement_age=max_image_age, error_tolerance=error_tolerance, stop=every_cycle,
             joint_space=command == "joint", max_linear_speed=max_linear_speed,
             max_angular_speed=max_angular_speed,

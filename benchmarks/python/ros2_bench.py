@@ -196,6 +196,9 @@ def loop(frames: int, rate: float) -> int:
             sim.wait(timeout=30)
         ages = np.array([c.t - c.stamp for c in result.history if c.updated]) * 1e3
         name = "cycles on the images' arrival" if lock else "a phase of its own         "
+        if ages.size == 0:
+            print(f"  {name}: no update ({result.status}: {result.message})")
+            continue
         print(
             f"  {name}: median {np.median(ages):.1f}, p99 {np.percentile(ages, 99):.1f}, "
             f"max {ages.max():.1f} = {np.median(ages) / period:.2f} / "

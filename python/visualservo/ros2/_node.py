@@ -374,6 +374,9 @@ def run_servo(
             tracker.reset()
         else:
             tracker.detect(frame)
+    # and the loop's first cycle on an image after that one: a warm detector returns within
+    # the camera's period, and a first cycle without a new image has no measurement at all
+    camera.wait_for_image(max(deadline - time.monotonic(), 0.1))
     iteration = [0]
 
     def publish_status(status: str, level: int, error_norm: float) -> None:

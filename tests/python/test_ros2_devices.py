@@ -7,6 +7,7 @@ import pytest
 
 pytest.importorskip("cyclonedds", reason="the ROS 2 bridge needs pip install 'visualservo[ros2]'")
 
+from ros2_isolation import loopback_namespace
 from visualservo import ros2
 
 URDF = """<robot name="three">
@@ -25,8 +26,9 @@ URDF = """<robot name="three">
 
 @pytest.fixture(scope="module")
 def node():
-    ros2.use_loopback_only()
-    return ros2.Participant(0)
+    with loopback_namespace():  # as root: a network namespace with only loopback up
+        ros2.use_loopback_only()
+        yield ros2.Participant(0)
 
 
 class FakeTime:

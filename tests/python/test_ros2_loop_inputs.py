@@ -9,6 +9,7 @@ import pytest
 pytest.importorskip("cyclonedds", reason="the ROS 2 bridge needs pip install 'visualservo[ros2]'")
 
 import visualservo as vs
+from ros2_isolation import loopback_namespace
 from visualservo import ros2
 from visualservo import runtime as rt
 
@@ -27,26 +28,32 @@ CASES = {
     # status: (joint states sent [(names, positions, stamp offset)], image kwargs, camera info)
     "bad_image": ([GOOD_JOINTS + (0.0,)], {"encoding": "yuv422"}, "good"),
     "bad_image/step": ([GOOD_JOINTS + (0.0,)], {"step": 10}, "good"),
+    "bad_image/data": ([GOOD_JOINTS + (0.0,)], {"cut": 1}, "good"),
     "bad_camera_info": ([GOOD_JOINTS + (0.0,)], {}, "zero_focal"),
     "bad_camera_info/model": ([GOOD_JOINTS + (0.0,)], {}, "unknown_model"),
     "missing_joint": ([(["shoulder"], [0.1], 0.0)], {}, "good"),
     "bad_joint_state": ([(["shoulder", "elbow"], [0.1, math.nan], 0.0)], {}, "good"),
     "stale_joint_state": ([GOOD_JOINTS + (0.0,), GOOD_JOINTS + (-0.5,)], {}, "good"),
+    # stamped in the past: a minute old, beyond the robot's max_state_age of 30 s
+    "stale_joint_state/old": ([GOOD_JOINTS + (-60.0,)], {}, "good"),
 }
 
 
 @pytest.fixture(scope="module")
 def node():
-    ros2.use_loopback_only()
-    return ros2.Participant(0)
+    with loopback_namespace():  # as root: a network namespace with only loopback up
+        ros2.use_loopback_only()
+        yield ros2.Participant(0)
 
 
-def _image(encoding=None, step=None):
+def _image(encoding=None, step=None, cut=0):
     msg = ros2.msg_from_image(np.zeros((24, 32, 3), np.uint8), "rgb8", stamp=time.time())
     if encoding is not None:
         msg.encoding = encoding
     if step is not None:
         msg.step = step  # shorter than a row of 32 rgb8 pixels
+    if cut:
+        msg.data = msg.data[:-cut]  # not step * height bytes
     return msg
 
 

@@ -12,6 +12,7 @@ import pytest
 pytest.importorskip("cyclonedds", reason="the ROS 2 bridge needs pip install 'visualservo[ros2]'")
 pytest.importorskip("rosbags", reason="the ROS 2 bridge needs pip install 'visualservo[ros2]'")
 
+from ros2_isolation import interface_names, loopback_namespace
 from visualservo import ros2
 
 HERE = Path(__file__).resolve().parent
@@ -122,3 +123,19 @@ def test_every_message_type_crosses_between_two_processes():
     )
     assert out.returncode == 0, out.stdout + out.stderr
     assert out.stdout.count("received 3 equal=True") == 8, out.stdout
+
+
+def test_in_process_dds_tests_run_where_only_loopback_exists():
+    import threading
+
+    before = interface_names()
+    with loopback_namespace() as isolated:
+        if not isolated:
+            pytest.skip("not root: the loopback-only configuration is the only guard here")
+        assert interface_names() == ["lo"]
+        seen = []  # a thread started inside (as Cyclone's are) is in the namespace too
+        thread = threading.Thread(target=lambda: seen.append(interface_names()))
+        thread.start()
+        thread.join()
+        assert seen == [["lo"]]
+    assert interface_names() == before

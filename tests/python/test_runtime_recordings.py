@@ -165,6 +165,47 @@ def test_a_bag_cut_short_replays_up_to_its_last_complete_cycle_with_a_warning(tm
         assert np.array_equal(out.qdot, c.qdot)
 
 
+def test_a_run_bag_with_foreign_topics_replays_with_a_warning_naming_it(tmp_path):
+    pytest.importorskip("cyclonedds", reason="ROS 2 bags need pip install 'visualservo[ros2]'")
+    rosbag2 = pytest.importorskip("rosbags.rosbag2", reason="needs 'visualservo[ros2]'")
+    typesys = pytest.importorskip("rosbags.typesys", reason="needs 'visualservo[ros2]'")
+    path, result, _ = _run(tmp_path, "run.mcap")
+    # the run's bag, copied message for message by rosbags, with an IMU's topic among them
+    store = typesys.get_typestore(typesys.Stores.ROS2_JAZZY)
+    foreign = tmp_path / "with_imu"  # the bag directory of record="with_imu.mcap"
+    writer = rosbag2.Writer(foreign, version=9, storage_plugin=rosbag2.StoragePlugin.MCAP)
+    writer.open()
+    imu = writer.add_connection("/imu", "sensor_msgs/msg/Imu", typestore=store)
+    Imu = store.types["sensor_msgs/msg/Imu"]
+    Header, Time = store.types["std_msgs/msg/Header"], store.types["builtin_interfaces/msg/Time"]
+    Vector3 = store.types["geometry_msgs/msg/Vector3"]
+    Quaternion = store.types["geometry_msgs/msg/Quaternion"]
+    zero = np.zeros(9)
+    reading = Imu(
+        Header(Time(0, 0), "imu"), Quaternion(0.0, 0.0, 0.0, 1.0), zero, Vector3(0.0, 0.0, 0.0),
+        zero, Vector3(0.0, 0.0, 9.81), zero,
+    )  # fmt: skip
+    raw_imu = bytes(store.serialize_cdr(reading, "sensor_msgs/msg/Imu"))
+    with rosbag2.Reader(tmp_path / "run") as reader:
+        copies = {
+            c.id: writer.add_connection(c.topic, c.msgtype, typestore=store)
+            for c in reader.connections
+        }
+        for connection, log_time, raw in reader.messages():
+            writer.write(copies[connection.id], log_time, raw)
+            writer.write(imu, log_time, raw_imu)
+    writer.close()
+    with pytest.warns(UserWarning, match=r"with_imu.*/imu \(sensor_msgs/msg/Imu\)"):
+        outputs = rt.replay(foreign, make_servo())  # the directory, as ros2 bag tools name it
+    updated = [c for c in result.history if c.updated]
+    assert len(outputs) == len(updated) > 10
+    for c, out in zip(updated, outputs):
+        assert out.status == c.status
+        for name in ("error", "twist", "twist_e", "qdot"):
+            a, b = getattr(out, name), getattr(c, name)
+            assert (a is None and b is None) or np.array_equal(a, b), name
+
+
 def test_an_existing_bag_is_refused_before_the_robot_moves(tmp_path):
     pytest.importorskip("cyclonedds", reason="ROS 2 bags need pip install 'visualservo[ros2]'")
     pytest.importorskip("rosbags", reason="needs 'visualservo[ros2]'")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+from pathlib import Path
 
 import numpy as np
 
@@ -263,7 +264,7 @@ def read_recording(path) -> tuple[list[Cycle], dict]:
     ----------
     path : str or os.PathLike
         A file written by ``run(..., record=path)``: ``.parquet`` or ``.mcap`` (the ROS 2 bag,
-        read through the ros2 extra).
+        read through the ros2 extra; its directory, ``run`` for ``run.mcap``, too).
 
     Returns
     -------
@@ -278,7 +279,11 @@ def read_recording(path) -> tuple[list[Cycle], dict]:
     ValueError
         `path` is not a readable recording (a damaged or foreign file), naming it.
     """
-    if isinstance(path, (str, os.PathLike)) and _suffix(path) in (".mcap", ".rrd"):
+    is_bag = isinstance(path, (str, os.PathLike)) and (
+        _suffix(path) in (".mcap", ".rrd")
+        or (os.path.isdir(path) and any(Path(path).glob("*.mcap")))  # a bag's directory
+    )
+    if is_bag:
         if _suffix(path) == ".rrd":
             raise ValueError(
                 f"path: '{os.fspath(path)}' is a Rerun recording, for viewing (rerun "

@@ -79,7 +79,8 @@ def run_sim_robot(
     ----------
     arm : {"panda", "ur5e"}
     rate : float, default 25
-        Publishing and physics rate (Hz): each period steps the physics by 1 / rate.
+        Publishing rate (Hz). The physics follows the wall clock: it steps up to each frame's
+        time, and up to each command's arrival before it executes that command.
     max_time : float, default inf
     command_timeout : float, default 0.25
         A command older than this (s) is taken as zero.
@@ -100,6 +101,9 @@ def run_sim_robot(
     flange in the flange's frame (``/servo_node/delta_twist_cmds``, through the Jacobian at
     each step), the newest of either.
     """
+    from cyclonedds.core import WaitSet
+    from cyclonedds.util import duration
+
     import visualservo as vs
     from visualservo.imaging import DotTarget
     from visualservo.sim import mujoco as vsm
@@ -147,27 +151,48 @@ def run_sim_robot(
     twists = node.subscription(f"{prefix}/servo_node/delta_twist_cmds", TwistStamped)
     names = [f"joint{i + 1}" for i in range(description.n)]
     period = 1.0 / rate
-    qdot, twist_e, commanded_at = np.zeros(description.n), None, -math.inf
-    start = time.monotonic()
+    held = {"qdot": np.zeros(description.n), "twist_e": None, "at": -math.inf}
+    # one wait for either command, so that each is executed from its arrival on, as a real
+    # robot's controller does, not from the next frame's period
+    inbox = WaitSet(node._dp)
+    inbox.attach(commands._condition)
+    inbox.attach(twists._condition)
+
+    def take_commands() -> None:
+        for msg in commands.take():
+            data = np.asarray(msg.data, dtype=np.float64)
+            if data.shape == (description.n,) and np.all(np.isfinite(data)):
+                held.update(qdot=data, twist_e=None, at=time.monotonic())
+        for msg in twists.take():
+            v, w = msg.twist.linear, msg.twist.angular
+            data = np.array([v.x, v.y, v.z, w.x, w.y, w.z], dtype=np.float64)
+            if np.all(np.isfinite(data)):
+                held.update(twist_e=data, at=time.monotonic())
+
+    def step_to(until: float) -> None:
+        """The physics, under the command held, up to the wall time ``until`` (s)."""
+        if time.monotonic() - held["at"] > command_timeout:
+            held.update(qdot=np.zeros(description.n), twist_e=None)
+        if held["twist_e"] is not None:
+            # A Cartesian controller (MoveIt Servo's part): the flange's twist through the
+            # current Jacobian, at every command and frame.
+            held["qdot"] = np.linalg.lstsq(scene.eJe(), held["twist_e"], rcond=None)[0]
+        dt = (until - start) - (scene.now() - sim_start)
+        if dt > 0:
+            scene.step(held["qdot"], dt)
+
+    start, sim_start = time.monotonic(), scene.now()
     k = 0
     try:
         while time.monotonic() - start < max_time:
-            for msg in commands.take():
-                data = np.asarray(msg.data, dtype=np.float64)
-                if data.shape == (description.n,) and np.all(np.isfinite(data)):
-                    qdot, twist_e, commanded_at = data, None, time.monotonic()
-            for msg in twists.take():
-                v, w = msg.twist.linear, msg.twist.angular
-                data = np.array([v.x, v.y, v.z, w.x, w.y, w.z], dtype=np.float64)
-                if np.all(np.isfinite(data)):
-                    twist_e, commanded_at = data, time.monotonic()
-            if twist_e is not None:
-                # A Cartesian controller (MoveIt Servo's part): the flange's twist through the
-                # current Jacobian, every step.
-                qdot = np.linalg.lstsq(scene.eJe(), twist_e, rcond=None)[0]
-            if time.monotonic() - commanded_at > command_timeout:
-                qdot, twist_e = np.zeros(description.n), None
-            scene.step(qdot, period)
+            frame_at = start + (k + 1) * period
+            while True:
+                now = time.monotonic()
+                step_to(min(now, frame_at))  # under the command held until now
+                take_commands()  # then those that came meanwhile (even when behind time)
+                if now >= frame_at:
+                    break
+                inbox.wait(duration(seconds=frame_at - now))
             stamp = time.time()
             header = Header(stamp=Time.from_sec(stamp), frame_id="camera_optical_frame")
             image = msg_from_image(scene.render(), "bgr8", stamp=stamp, frame_id=header.frame_id)
@@ -182,7 +207,6 @@ def run_sim_robot(
             infos.write(info)
             tf.write(_tf_message(scene.true_cTo(), stamp))
             k += 1
-            time.sleep(max(0.0, start + k * period - time.monotonic()))
     except KeyboardInterrupt:
         pass
     finally:

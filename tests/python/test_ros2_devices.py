@@ -280,9 +280,10 @@ class FakeCamera:
     ("arrivals", "woken"),
     [
         ([0.7], 0.7),  # an image inside the window starts the cycle on its arrival
+        ([1.4], 1.4),  # after the deadline too, within the window
         ([0.3], 0.5),  # one that came before the window: the window's start, not earlier
-        ([], 1.0),  # none: the deadline
-        ([1.4], 1.0),  # one after the deadline: the deadline
+        ([], 1.5),  # none: the window's end
+        ([1.6], 1.5),  # one after the window: the window's end
     ],
 )
 def test_the_clock_wakes_on_an_image_within_its_window(monkeypatch, arrivals, woken):
@@ -299,7 +300,7 @@ def test_the_clock_wakes_on_an_image_within_its_window(monkeypatch, arrivals, wo
     locked = ros2.Ros2Clock(clock, trigger=camera.wait_for_image, window=0.5)
     locked.wait_until(1.0)
     assert clock.t == pytest.approx(woken, abs=1e-12)
-    assert all(timeout <= 0.5 + 1e-12 for timeout in camera.timeouts)  # never past the deadline
+    assert all(timeout <= 1.0 + 1e-12 for timeout in camera.timeouts)  # never past the window
     plain = ros2.Ros2Clock(clock)
     plain.wait_until(clock.t + 0.25)
     assert clock.t == pytest.approx(woken + 0.25, abs=1e-12)

@@ -36,10 +36,11 @@ class Ros2InputError(InputError):
 class Ros2Clock:
     """The runtime's Clock on ROS's time: ``now()`` is ``time.time()`` (s), ``wait_until`` sleeps.
 
-    With a ``trigger`` (a camera's ``wait_for_image``) the wait ends as soon as a new image is
-    there, once within ``window`` of the deadline: a loop at the camera's rate then starts each
-    cycle on the image's arrival instead of on a phase of its own, and uses images a transport's
-    delay old rather than up to a period (and, when the two phases cross, more) old.
+    With a ``trigger`` (a camera's ``wait_for_image``) the wait ends on the first image that is
+    there within ``window`` of the deadline, before or after it (at ``t + window`` if none
+    comes): a loop at the camera's rate then starts each cycle on an image's arrival instead of
+    on a phase of its own, and uses images a transport's delay old rather than up to a period
+    older. The rate holds: a cycle starts at most ``window`` from its time, either way.
 
     Parameters
     ----------
@@ -47,10 +48,10 @@ class Ros2Clock:
         Seconds of the clock the stamps are on.
     trigger : callable, optional
         ``trigger(timeout) -> bool``: blocks until an image is ready or ``timeout`` (s) passes,
-        True if one is (``Ros2Camera.wait_for_image``); ``trigger(0)`` polls.
+        True if one is (``Ros2Camera.wait_for_image``).
     window : float, default 0
-        How long before a deadline (s, at most the loop's period) a new image may start the
-        cycle; 0 (or no trigger): the plain sleep.
+        How far from a deadline (s, half the loop's period for a camera at the loop's rate) an
+        image may start the cycle; 0 (or no trigger): the plain sleep until the deadline.
 
     Raises
     ------
@@ -81,19 +82,18 @@ class Ros2Clock:
         return float(self._time())
 
     def wait_until(self, t: float) -> None:
-        """Sleep until ``now() >= t``, or, with a trigger, until an image is ready after
-        ``t - window``."""
+        """Sleep until ``now() >= t``; with a trigger, until an image is ready between
+        ``t - window`` and ``t + window`` (or ``t + window`` passes)."""
         t = float(t)
-        earliest = t - self.window
+        locked = self._trigger is not None and self.window > 0
+        earliest, latest = (t - self.window, t + self.window) if locked else (t, t)
         while True:
             now = self.now()
-            if now >= t:
+            if now >= latest:
                 return
-            if self._trigger is None or self.window <= 0:
-                time.sleep(t - now)
-            elif now < earliest:
+            if now < earliest:
                 time.sleep(earliest - now)
-            elif self._trigger(t - now):
+            elif self._trigger(latest - now):
                 return
 
 

@@ -282,7 +282,7 @@ def run_servo(
     max_linear_speed, max_angular_speed : float, default 0.1 m/s, 0.5 rad/s
         Twist commands: the speed limits (one common scale keeps the screw axis).
     lock_to_images : bool, default True
-        Start each cycle on an image's arrival, up to half a period before its time
+        Start each cycle on an image's arrival, within half a period of its time either way
         (``Ros2Clock``'s trigger): the images used are the transport's delay old. False: the
         loop keeps a phase of its own, and uses images up to a period older.
 

@@ -69,6 +69,8 @@ def test_conflicting_or_bad_options_are_refused(tmp_path):
         _parse("--command", "cartesian")
     with pytest.raises(ValueError, match="command: expected 'joint' or 'twist'"):
         _node.run_servo(cdTo=np.eye(4), command="cartesian")
+    with pytest.raises(TypeError, match="lock_to_images"):
+        _node.run_servo(cdTo=np.eye(4), lock_to_images="yes")
     with pytest.raises(ValueError, match="target: give target or target_points"):
         _node.run_servo(
             cdTo=np.eye(4), target="aruco:DICT_4X4_50:7:0.08", target_points=np.eye(4, 3)

@@ -313,6 +313,8 @@ def run_servo(
         raise ValueError(f"command: expected 'joint' or 'twist', got {command!r}")
     if target is not None and target_points is not None:
         raise ValueError("target: give target or target_points, not both")
+    if not isinstance(lock_to_images, bool):
+        raise TypeError(f"lock_to_images: expected a bool, got {type(lock_to_images).__name__}")
     if target is not None and not isinstance(target, str):
         raise TypeError(f"target: expected a str like 'aruco:DICT:ID:SIDE', got {type(target)}")
     points = SIM_TARGET_POINTS if target_points is None else np.asarray(target_points, float)

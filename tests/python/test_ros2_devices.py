@@ -7,6 +7,7 @@ import pytest
 
 pytest.importorskip("cyclonedds", reason="the ROS 2 bridge needs pip install 'visualservo[ros2]'")
 
+from ros2_isolation import loopback_namespace
 from visualservo import ros2
 
 URDF = """<robot name="three">
@@ -25,8 +26,9 @@ URDF = """<robot name="three">
 
 @pytest.fixture(scope="module")
 def node():
-    ros2.use_loopback_only()
-    return ros2.Participant(0)
+    with loopback_namespace():  # as root: a network namespace with only loopback up
+        ros2.use_loopback_only()
+        yield ros2.Participant(0)
 
 
 class FakeTime:
@@ -89,6 +91,43 @@ def test_joint_states_are_mapped_by_name_and_the_kinematics_come_from_the_urdf(n
     limits = robot.limits
     np.testing.assert_array_equal(limits.q_max, [3, 2, 0.2])
     np.testing.assert_array_equal(limits.qdot_max, [2, 2, 0.5])
+
+
+def _rz(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+
+
+def _rx(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
+
+
+def test_the_arm_is_drawn_through_the_urdf_links(node):
+    q1, q2, q3 = 0.5, -0.7, 0.1
+    # the URDF's chain by hand: base, a (0.3 up), b (0.4 along a's x), tool (0.3 + q3 along b's x)
+    o_a = np.array([0, 0, 0.3])
+    o_b = o_a + _rz(q1) @ [0.4, 0, 0]
+    R_b = _rz(q1) @ _rx(math.pi / 2) @ _rz(q2)
+    o_tool = o_b + R_b @ [0.3, 0, 0] + R_b @ _ry(0.2) @ [q3, 0, 0]
+    chain = ros2.UrdfChain(URDF)
+    robot = ros2.Ros2Robot(node, chain, joint_states_topic="/t9/js", command_topic="/t9/cmd")
+    np.testing.assert_allclose(
+        robot.link_origins([q1, q2, q3]), [np.zeros(3), o_a, o_b, o_tool], atol=1e-12
+    )
+    elbow = ros2.Ros2Robot(
+        node, chain, joint_states_topic="/t9/js", command_topic="/t9/cmd2", ee_link="b"
+    )
+    np.testing.assert_allclose(
+        elbow.link_origins([q1, q2, q3]), [np.zeros(3), o_a, o_b], atol=1e-12
+    )
+    with pytest.raises(ValueError, match="q"):
+        robot.link_origins([q1, math.nan, q3])
 
 
 @pytest.mark.parametrize(
@@ -218,3 +257,94 @@ def test_the_servo_node_refuses_a_bad_target_before_it_starts(points):
 
     with pytest.raises(ValueError, match="target_points"):
         run_servo(cdTo=np.eye(4), target_points=points)
+
+
+class FakeCamera:
+    """An image stream on a fake clock: images at the times of ``arrivals`` (s)."""
+
+    def __init__(self, clock, arrivals):
+        self.clock, self.arrivals, self.timeouts = clock, sorted(arrivals), []
+
+    def wait_for_image(self, timeout):
+        assert timeout >= 0
+        self.timeouts.append(timeout)
+        pending = [a for a in self.arrivals if a <= self.clock.t + timeout]
+        if pending:
+            self.clock.t = max(self.clock.t, pending[0])
+            return True
+        self.clock.t += timeout
+        return False
+
+
+@pytest.mark.parametrize(
+    ("arrivals", "woken"),
+    [
+        ([0.7], 0.7),  # an image inside the window starts the cycle on its arrival
+        ([1.4], 1.4),  # after the deadline too, within the window
+        ([0.3], 0.5),  # one that came before the window: the window's start, not earlier
+        ([], 1.5),  # none: the window's end
+        ([1.6], 1.5),  # one after the window: the window's end
+    ],
+)
+def test_the_clock_wakes_on_an_image_within_its_window(monkeypatch, arrivals, woken):
+    from visualservo.ros2 import _devices
+
+    clock = FakeTime(0.2)
+    camera = FakeCamera(clock, arrivals)
+
+    def sleep(seconds):
+        assert seconds >= 0
+        clock.t += seconds
+
+    monkeypatch.setattr(_devices.time, "sleep", sleep)
+    locked = ros2.Ros2Clock(clock, trigger=camera.wait_for_image, window=0.5)
+    locked.wait_until(1.0)
+    assert clock.t == pytest.approx(woken, abs=1e-12)
+    assert all(timeout <= 1.0 + 1e-12 for timeout in camera.timeouts)  # never past the window
+    plain = ros2.Ros2Clock(clock)
+    plain.wait_until(clock.t + 0.25)
+    assert clock.t == pytest.approx(woken + 0.25, abs=1e-12)
+    assert "window=0.5" in repr(locked) and "window" not in repr(plain)
+
+
+def test_the_clock_refuses_a_bad_trigger_or_window():
+    with pytest.raises(TypeError, match="trigger"):
+        ros2.Ros2Clock(trigger=3)
+    for window in (-0.1, math.nan, math.inf):
+        with pytest.raises(ValueError, match="window"):
+            ros2.Ros2Clock(trigger=lambda timeout: False, window=window)
+
+
+def test_reuse_freed_memory_sets_glibcs_heap_or_says_it_cannot():
+    import ctypes.util
+
+    is_glibc = False
+    try:
+        ctypes.CDLL(ctypes.util.find_library("c")).gnu_get_libc_version  # noqa: B018
+        is_glibc = True
+    except (OSError, AttributeError, TypeError):
+        pass
+    assert ros2.reuse_freed_memory() is is_glibc
+    if is_glibc:
+        import resource
+
+        def one_message():  # the copies of a 640 x 480 rgb8 image alive at once, then freed
+            blocks = [np.ones(640 * 480 * 3 // 8) for _ in range(3)]
+            del blocks
+
+        one_message()
+        before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+        for _ in range(10):
+            one_message()
+        faults = resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
+        # glibc's default heap faults some 4400 pages in here (the blocks' memory given back
+        # and mapped anew); reused memory none
+        assert faults < 500, faults
+    with pytest.raises(ValueError, match="mmap_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=1024)
+    with pytest.raises(ValueError, match="mmap_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=64 << 20)
+    with pytest.raises(ValueError, match="trim_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=1 << 20, trim_threshold=1 << 19)
+    with pytest.raises(TypeError, match="mmap_threshold"):
+        ros2.reuse_freed_memory(mmap_threshold=1.5e6)

@@ -36,27 +36,65 @@ class Ros2InputError(InputError):
 class Ros2Clock:
     """The runtime's Clock on ROS's time: ``now()`` is ``time.time()`` (s), ``wait_until`` sleeps.
 
+    With a ``trigger`` (a camera's ``wait_for_image``) the wait ends on the first image that is
+    there within ``window`` of the deadline, before or after it (at ``t + window`` if none
+    comes): a loop at the camera's rate then starts each cycle on an image's arrival instead of
+    on a phase of its own, and uses images a transport's delay old rather than up to a period
+    older. The rate holds: a cycle starts at most ``window`` from its time, either way.
+
     Parameters
     ----------
     time_source : callable, default time.time
         Seconds of the clock the stamps are on.
+    trigger : callable, optional
+        ``trigger(timeout) -> bool``: blocks until an image is ready or ``timeout`` (s) passes,
+        True if one is (``Ros2Camera.wait_for_image``).
+    window : float, default 0
+        How far from a deadline (s, half the loop's period for a camera at the loop's rate) an
+        image may start the cycle; 0 (or no trigger): the plain sleep until the deadline.
+
+    Raises
+    ------
+    ValueError
+        If ``window`` is negative or not finite.
+    TypeError
+        If ``trigger`` is not callable.
     """
 
-    def __init__(self, time_source=time.time):
+    def __init__(self, time_source=time.time, *, trigger=None, window: float = 0.0):
+        if trigger is not None and not callable(trigger):
+            raise TypeError(f"trigger: expected a callable, got {type(trigger).__name__}")
+        window = float(window)
+        if not math.isfinite(window) or window < 0:
+            raise ValueError(f"window: expected a finite time >= 0 (s), got {window}")
         self._time = time_source
+        self._trigger = trigger
+        self.window = window
 
     def __repr__(self) -> str:
-        return f"Ros2Clock({getattr(self._time, '__name__', self._time)!r})"
+        name = getattr(self._time, "__name__", self._time)
+        if self._trigger is None:
+            return f"Ros2Clock({name!r})"
+        return f"Ros2Clock({name!r}, window={self.window:g} s on a trigger)"
 
     def now(self) -> float:
         """Seconds on the stamps' clock."""
         return float(self._time())
 
     def wait_until(self, t: float) -> None:
-        """Sleep until ``now() >= t``."""
-        delay = float(t) - self.now()
-        if delay > 0:
-            time.sleep(delay)
+        """Sleep until ``now() >= t``; with a trigger, until an image is ready between
+        ``t - window`` and ``t + window`` (or ``t + window`` passes)."""
+        t = float(t)
+        locked = self._trigger is not None and self.window > 0
+        earliest, latest = (t - self.window, t + self.window) if locked else (t, t)
+        while True:
+            now = self.now()
+            if now >= latest:
+                return
+            if now < earliest:
+                time.sleep(earliest - now)
+            elif self._trigger(latest - now):
+                return
 
 
 class Ros2Camera:
@@ -300,6 +338,23 @@ class Ros2Robot:
         bTe = self.chain.forward_kinematics(q, self.ee_link)
         eJe = self.chain.jacobian(q, self.ee_link)
         return RobotState(t=stamp, q=q.copy(), qdot=qdot.copy(), bTe=bTe, eJe=eJe)
+
+    def link_origins(self, q) -> np.ndarray:
+        """The arm drawn as a polyline: the URDF chain's link origins, base to end effector.
+
+        Parameters
+        ----------
+        q : array_like, shape (n,)
+            Joint positions (rad or m), in the chain's order.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, 3)
+            The origins (m) in the base frame of ``chain.links`` up to ``ee_link``, from the
+            URDF's forward kinematics; the last row is ``bTe(q)``'s translation.
+        """
+        links = self.chain.links[: self.chain.links.index(self.ee_link) + 1]
+        return np.array([self.chain.forward_kinematics(q, link)[:3, 3] for link in links])
 
     def command_joint_velocities(self, qdot) -> None:
         """Publish joint velocities (n,) (rad/s, the chain's order) in the controller's order."""

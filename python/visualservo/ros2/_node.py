@@ -79,7 +79,8 @@ def run_sim_robot(
     ----------
     arm : {"panda", "ur5e"}
     rate : float, default 25
-        Publishing and physics rate (Hz): each period steps the physics by 1 / rate.
+        Publishing rate (Hz). The physics follows the wall clock: it steps up to each frame's
+        time, and up to each command's arrival before it executes that command.
     max_time : float, default inf
     command_timeout : float, default 0.25
         A command older than this (s) is taken as zero.
@@ -100,12 +101,16 @@ def run_sim_robot(
     flange in the flange's frame (``/servo_node/delta_twist_cmds``, through the Jacobian at
     each step), the newest of either.
     """
+    from cyclonedds.core import WaitSet
+    from cyclonedds.util import duration
+
     import visualservo as vs
     from visualservo.imaging import DotTarget
     from visualservo.sim import mujoco as vsm
 
     from ._camera_info import camera_info_from_camera
     from ._images import msg_from_image
+    from ._memory import reuse_freed_memory
     from ._messages import (
         Float64MultiArray,
         Header,
@@ -122,6 +127,7 @@ def run_sim_robot(
     if arm not in ("panda", "ur5e"):
         raise ValueError(f"arm: expected 'panda' or 'ur5e', got {arm!r}")
     _terminate_as_interrupt()
+    reuse_freed_memory()  # each image's copies in reused memory, not freshly faulted in
     camera = vs.Camera(
         _SIM_CAMERA["fx"], _SIM_CAMERA["fy"], _SIM_CAMERA["cx"], _SIM_CAMERA["cy"],
         width=_SIM_CAMERA["width"], height=_SIM_CAMERA["height"],
@@ -145,27 +151,48 @@ def run_sim_robot(
     twists = node.subscription(f"{prefix}/servo_node/delta_twist_cmds", TwistStamped)
     names = [f"joint{i + 1}" for i in range(description.n)]
     period = 1.0 / rate
-    qdot, twist_e, commanded_at = np.zeros(description.n), None, -math.inf
-    start = time.monotonic()
+    held = {"qdot": np.zeros(description.n), "twist_e": None, "at": -math.inf}
+    # one wait for either command, so that each is executed from its arrival on, as a real
+    # robot's controller does, not from the next frame's period
+    inbox = WaitSet(node._dp)
+    inbox.attach(commands._condition)
+    inbox.attach(twists._condition)
+
+    def take_commands() -> None:
+        for msg in commands.take():
+            data = np.asarray(msg.data, dtype=np.float64)
+            if data.shape == (description.n,) and np.all(np.isfinite(data)):
+                held.update(qdot=data, twist_e=None, at=time.monotonic())
+        for msg in twists.take():
+            v, w = msg.twist.linear, msg.twist.angular
+            data = np.array([v.x, v.y, v.z, w.x, w.y, w.z], dtype=np.float64)
+            if np.all(np.isfinite(data)):
+                held.update(twist_e=data, at=time.monotonic())
+
+    def step_to(until: float) -> None:
+        """The physics, under the command held, up to the wall time ``until`` (s)."""
+        if time.monotonic() - held["at"] > command_timeout:
+            held.update(qdot=np.zeros(description.n), twist_e=None)
+        if held["twist_e"] is not None:
+            # A Cartesian controller (MoveIt Servo's part): the flange's twist through the
+            # current Jacobian, at every command and frame.
+            held["qdot"] = np.linalg.lstsq(scene.eJe(), held["twist_e"], rcond=None)[0]
+        dt = (until - start) - (scene.now() - sim_start)
+        if dt > 0:
+            scene.step(held["qdot"], dt)
+
+    start, sim_start = time.monotonic(), scene.now()
     k = 0
     try:
         while time.monotonic() - start < max_time:
-            for msg in commands.take():
-                data = np.asarray(msg.data, dtype=np.float64)
-                if data.shape == (description.n,) and np.all(np.isfinite(data)):
-                    qdot, twist_e, commanded_at = data, None, time.monotonic()
-            for msg in twists.take():
-                v, w = msg.twist.linear, msg.twist.angular
-                data = np.array([v.x, v.y, v.z, w.x, w.y, w.z], dtype=np.float64)
-                if np.all(np.isfinite(data)):
-                    twist_e, commanded_at = data, time.monotonic()
-            if twist_e is not None:
-                # A Cartesian controller (MoveIt Servo's part): the flange's twist through the
-                # current Jacobian, every step.
-                qdot = np.linalg.lstsq(scene.eJe(), twist_e, rcond=None)[0]
-            if time.monotonic() - commanded_at > command_timeout:
-                qdot, twist_e = np.zeros(description.n), None
-            scene.step(qdot, period)
+            frame_at = start + (k + 1) * period
+            while True:
+                now = time.monotonic()
+                step_to(min(now, frame_at))  # under the command held until now
+                take_commands()  # then those that came meanwhile (even when behind time)
+                if now >= frame_at:
+                    break
+                inbox.wait(duration(seconds=frame_at - now))
             stamp = time.time()
             header = Header(stamp=Time.from_sec(stamp), frame_id="camera_optical_frame")
             image = msg_from_image(scene.render(), "bgr8", stamp=stamp, frame_id=header.frame_id)
@@ -180,7 +207,6 @@ def run_sim_robot(
             infos.write(info)
             tf.write(_tf_message(scene.true_cTo(), stamp))
             k += 1
-            time.sleep(max(0.0, start + k * period - time.monotonic()))
     except KeyboardInterrupt:
         pass
     finally:
@@ -212,6 +238,7 @@ def run_servo(
     twist_topic: str = "/servo_node/delta_twist_cmds",
     max_linear_speed: float = 0.1,
     max_angular_speed: float = 0.5,
+    lock_to_images: bool = True,
 ):
     """Servo a ROS 2 robot on a target of dots until the run ends; stop it.
 
@@ -239,7 +266,7 @@ def run_servo(
         A ROS 2 bag (directory, MCAP storage) of the images, camera_info, joint states and
         commands the node took and sent, its status and ``/tf`` (the simulator's true pose).
     rerun : str or os.PathLike, optional
-        A Rerun ``.rrd`` of the run (error, joint velocities, the camera's path).
+        A Rerun ``.rrd`` of the run (error, joint velocities, the camera's path, the arm).
     target_points : array_like, shape (n, 3), optional
         The target's dots (m, target frame), tracked by ``DotTracker``; default the simulated
         target's ``SIM_TARGET_POINTS``.
@@ -254,6 +281,10 @@ def run_servo(
     twist_topic : str, default "/servo_node/delta_twist_cmds"
     max_linear_speed, max_angular_speed : float, default 0.1 m/s, 0.5 rad/s
         Twist commands: the speed limits (one common scale keeps the screw axis).
+    lock_to_images : bool, default True
+        Start each cycle on an image's arrival, within half a period of its time either way
+        (``Ros2Clock``'s trigger): the images used are the transport's delay old. False: the
+        loop keeps a phase of its own, and uses images up to a period older.
 
     Returns
     -------
@@ -265,6 +296,7 @@ def run_servo(
 
     from ._bag import BagWriter
     from ._devices import Ros2Camera, Ros2Clock, Ros2InputError, Ros2Robot
+    from ._memory import reuse_freed_memory
     from ._messages import (
         DiagnosticArray,
         DiagnosticStatus,
@@ -281,6 +313,8 @@ def run_servo(
         raise ValueError(f"command: expected 'joint' or 'twist', got {command!r}")
     if target is not None and target_points is not None:
         raise ValueError("target: give target or target_points, not both")
+    if not isinstance(lock_to_images, bool):
+        raise TypeError(f"lock_to_images: expected a bool, got {type(lock_to_images).__name__}")
     if target is not None and not isinstance(target, str):
         raise TypeError(f"target: expected a str like 'aruco:DICT:ID:SIDE', got {type(target)}")
     points = SIM_TARGET_POINTS if target_points is None else np.asarray(target_points, float)
@@ -292,6 +326,7 @@ def run_servo(
     ):
         raise ValueError(f"target_points: expected (n >= 4, 3) finite metres, got {points.shape}")
     _terminate_as_interrupt()
+    reuse_freed_memory()  # each image's copies in reused memory, not freshly faulted in
     node = Participant(domain_id, loopback_only=loopback_only)
     descriptions = node.subscription("/robot_description", String, "latched")
     status_pub = node.publisher(status_topic, DiagnosticArray)
@@ -321,6 +356,12 @@ def run_servo(
         twist_topic=twist_topic, ee_link="flange" if "flange" in chain.links else None,
         clock=clock, max_state_age=max_image_age, record=bag,
     )  # fmt: skip
+    # The loop's cycles start on the images' arrival (within half a period of their time): with
+    # its own phase, a loop at the camera's rate would use images up to a period (and, when the
+    # phases cross, two) old.
+    window = 0.5 / rate if isinstance(rate, (int, float)) and rate > 0 else 0.0
+    window = window if lock_to_images else 0.0
+    loop_clock = Ros2Clock(trigger=camera.wait_for_image, window=window)
     deadline = time.monotonic() + wait
     while camera.camera is None and time.monotonic() < deadline:
         camera.wait_for_image(0.5)
@@ -359,6 +400,9 @@ def run_servo(
             tracker.reset()
         else:
             tracker.detect(frame)
+    # and the loop's first cycle on an image after that one: a warm detector returns within
+    # the camera's period, and a first cycle without a new image has no measurement at all
+    camera.wait_for_image(max(deadline - time.monotonic(), 0.1))
     iteration = [0]
 
     def publish_status(status: str, level: int, error_norm: float) -> None:
@@ -387,7 +431,7 @@ def run_servo(
 
     try:
         result = runtime.run(
-            servo, camera, robot, tracker, rate=rate, max_time=max_time, clock=clock,
+            servo, camera, robot, tracker, rate=rate, max_time=max_time, clock=loop_clock,
             max_measurement_age=max_image_age, error_tolerance=error_tolerance, stop=every_cycle,
             joint_space=command == "joint", max_linear_speed=max_linear_speed,
             max_angular_speed=max_angular_speed,
@@ -406,6 +450,7 @@ def run_servo(
             sink.log_run(
                 result,
                 wTc=lambda cycle: chain.forward_kinematics(cycle.q),
+                arm=lambda cycle: robot.link_origins(cycle.q),
                 qdot_max=robot.limits.qdot_max,
             )
     return result

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+from pathlib import Path
 
 import numpy as np
 
@@ -184,7 +185,8 @@ def open_recorder(path, *, servo, rate, joint_space, configuration, sensor=None,
 
     ``.mcap``: a ROS 2 bag (the ros2 extra); ``.rrd``: a Rerun recording (rerun-sdk, in the
     ros2 extra); any other (``.parquet``): the Parquet recording. The sensor's ``camera`` and
-    the robot's ``joint_names``, when they have them, go in the bag and the Rerun file.
+    the robot's ``joint_names``, when they have them, go in the bag and the Rerun file, and the
+    robot's ``link_origins(q)`` draws the arm in the Rerun file.
     """
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"record: expected a path, got {type(path).__name__}")
@@ -214,6 +216,7 @@ def open_recorder(path, *, servo, rate, joint_space, configuration, sensor=None,
             eTc=None if configuration == "eye_to_hand" else np.asarray(servo.law.eTc),
             camera=camera,
             qdot_max=getattr(limits, "qdot_max", None),
+            link_origins=getattr(robot, "link_origins", None),
         )
     return Recorder(
         path, servo=servo, rate=rate, joint_space=joint_space, configuration=configuration
@@ -261,7 +264,7 @@ def read_recording(path) -> tuple[list[Cycle], dict]:
     ----------
     path : str or os.PathLike
         A file written by ``run(..., record=path)``: ``.parquet`` or ``.mcap`` (the ROS 2 bag,
-        read through the ros2 extra).
+        read through the ros2 extra; its directory, ``run`` for ``run.mcap``, too).
 
     Returns
     -------
@@ -276,7 +279,11 @@ def read_recording(path) -> tuple[list[Cycle], dict]:
     ValueError
         `path` is not a readable recording (a damaged or foreign file), naming it.
     """
-    if isinstance(path, (str, os.PathLike)) and _suffix(path) in (".mcap", ".rrd"):
+    is_bag = isinstance(path, (str, os.PathLike)) and (
+        _suffix(path) in (".mcap", ".rrd")
+        or (os.path.isdir(path) and any(Path(path).glob("*.mcap")))  # a bag's directory
+    )
+    if is_bag:
         if _suffix(path) == ".rrd":
             raise ValueError(
                 f"path: '{os.fspath(path)}' is a Rerun recording, for viewing (rerun "

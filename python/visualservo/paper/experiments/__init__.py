@@ -40,9 +40,11 @@ classic task suite (`visualservo.tasks`) builds on them too; ``_runs`` (the expe
 towards the border of the image", measured per scheme over focal length and target size),
 ``_pose_noise`` (POSIT's pose error from the experiments' pixels, behind the tolerances),
 ``_stereo_findings``, ``_robustness`` (report section 5: calibration errors), ``_analytic`` (the
-closed forms of Sections 2-3 on the runs), ``_figures``, ``_report`` (the prose of report.md) and
-``_reproduce`` (`reproduce`). Import from ``visualservo.paper.experiments``, never from the private
-modules.
+closed forms of Sections 2-3 on the runs), ``_figures``, ``_report`` (report.md: the
+introduction and the sections in order, one module per section: ``_report_table1``,
+``_report_stereo``, ``_report_table2``, ``_report_analytic``, with ``_report_sweeps`` and
+``_report_text`` shared by them) and ``_reproduce`` (`reproduce`). Import from
+``visualservo.paper.experiments``, never from the private modules.
 """
 
 from .._setups import (

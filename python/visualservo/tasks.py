@@ -43,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core as core
-from . import paper, targets
+from . import _task_literature, paper, targets
 from ._extras import require
 
 # The scheme names and default options live below this module, so that the suite's platforms
@@ -586,6 +586,8 @@ SCORE_FIELDS = (
     "final_rotation_error_deg",
     "converged_late_s",
     "note",
+    "literature",
+    "agrees_with_literature",
 )
 
 #: Status of a run whose error vanished at a pose that looks like the goal (`lookalike`): the
@@ -813,10 +815,54 @@ def run(schemes=SCHEMES, tasks=None, platforms=PLATFORMS, progress=None, **optio
                         if not reachable:
                             row["note"] = _gantry_note(q)
                 row.update(task=task.name, scheme=scheme, platform=platform)
+                row.update(_literature_columns(task.name, scheme, platform, row["status"]))
                 rows.append(row)
     if progress is not None:
         progress(total, total, "done")
     return rows
+
+
+def _literature_columns(task: str, scheme: str, platform: str, status: str) -> dict:
+    """The scoreboard's 'literature' (what is reported, with the reference) and
+    'agrees_with_literature' (None where the literature reports nothing)."""
+    entry = _task_literature.expected(task, scheme, platform)
+    if entry is None:
+        return {"literature": None, "agrees_with_literature": None}
+    outcome, what, reference = entry
+    return {
+        "literature": f"{what} ({reference})",
+        "agrees_with_literature": _task_literature.agrees(outcome, status),
+    }
+
+
+def _literature_lines(rows) -> list[str]:
+    """benchmark.md's comparison with the literature, with the reason of every disagreement
+    computed from the run's metrics."""
+    lines = [
+        "",
+        "## Against the literature",
+        "",
+        "What the papers report for the kind of task (their sizes differ from ours), against the",
+        "run; the reason of a disagreement comes from the run's own metrics.",
+        "",
+        "| task | platform | scheme | expected from the literature | status | agrees | reason |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    agree = total = 0
+    for r in rows:
+        entry = _task_literature.expected(r["task"], r["scheme"], r["platform"])
+        if entry is None:
+            continue
+        ok = _task_literature.agrees(entry[0], r["status"])
+        total += 1
+        agree += ok
+        reason = "" if ok else _task_literature.disagreement_reason(entry[0], r)
+        lines.append(
+            f"| {r['task']} | {r['platform']} | {r['scheme']} | {entry[1]} ({entry[2]}) | "
+            f"{r['status']} | {'yes' if ok else 'no'} | {reason} |"
+        )
+    lines += ["", f"{agree} of {total} runs agree with the literature."]
+    return lines
 
 
 _STATUS_COLORS = {
@@ -920,7 +966,9 @@ def _scoreboard_html(rows, tasks, schemes, platforms, perturbed=None) -> str:
         "th{background:#eee}</style></head><body>",
         "<h1>Classic visual-servoing problems: scoreboard</h1>",
         "<p>Cells: time to converge (s), or the status; in parentheses the time to converge with "
-        f"{LATE_BUDGET_FACTOR:g} times the budget of a run that ended max_time.</p>",
+        f"{LATE_BUDGET_FACTOR:g} times the budget of a run that ended max_time. A dashed outline: "
+        "the run disagrees with what the literature reports (the reference in the cell's "
+        "tooltip; the reasons in benchmark.md).</p>",
     ]
     for platform in platforms:
         parts.append(f"<h2>{html.escape(platform)}</h2><table><tr><th>task</th>")
@@ -935,9 +983,15 @@ def _scoreboard_html(rows, tasks, schemes, platforms, perturbed=None) -> str:
                     continue
                 colour = _STATUS_COLORS.get(r["status"], "#cccccc")
                 text = _cell_label(r).replace("\n", " ")
-                title = html.escape(r.get("note") or r["status"])
+                title = r.get("note") or r["status"]
+                style = f"background:{colour}"
+                if r.get("literature"):
+                    title += f"; literature: {r['literature']}"
+                    if r.get("agrees_with_literature") is False:
+                        style += ";outline:2px dashed #000;outline-offset:-3px"
+                        text += " (disagrees with the literature)"
                 parts.append(
-                    f"<td style='background:{colour}' title='{title}'>{html.escape(text)}</td>"
+                    f"<td style='{style}' title='{html.escape(title)}'>{html.escape(text)}</td>"
                 )
             parts.append("</tr>")
         parts.append("</table>")
@@ -1102,6 +1156,7 @@ def write_report(rows: list[dict], out_dir, perturbed=None, partitioned=None) ->
                 f"  - {platform}: solved by {', '.join(solved) or 'none'}"
                 + (f"; fails: {', '.join(failed)}" if failed else "")
             )
+    lines += _literature_lines(rows)
     notes = _notes(rows)
     if notes:
         lines += ["", "## Notes", ""]
@@ -1130,7 +1185,7 @@ def write_report(rows: list[dict], out_dir, perturbed=None, partitioned=None) ->
         files.append("perturbed.csv")
         lines += _perturbed_lines(perturbed)
     lines += ["", "## Scoreboard", ""]
-    shown = [c for c in columns if c not in ("converged", "note")]
+    shown = [c for c in columns if c not in ("converged", "note", "literature")]
     lines.append("| " + " | ".join(shown) + " |")
     lines.append("|" + "---|" * len(shown))
     for r in rows:

@@ -257,3 +257,49 @@ def test_stereo_task_docstring_gives_the_square_it_builds():
     side_cm = float(re.search(r"the (\d+) cm\s+square", benchmarks.stereo_experiment.__doc__)[1])
     extent = np.ptp(task.target[:, :2], axis=0)  # the corners' spread in the square's plane
     np.testing.assert_allclose(extent, [side_cm / 100, side_cm / 100], rtol=1e-12)
+
+
+def test_literature_column_and_the_reason_of_each_disagreement(tmp_path):
+    from visualservo import _task_literature as literature
+
+    rows = benchmarks.run(
+        schemes=["ibvs", "pbvs"],
+        tasks=["chaumette_local_minimum", "table2"],
+        platforms=["free", "gantry"],
+    )
+    for r in rows:
+        entry = literature.expected(r["task"], r["scheme"], r["platform"])
+        if entry is None:
+            assert r["literature"] is None and r["agrees_with_literature"] is None
+            continue
+        assert entry[2] in r["literature"]
+        # Agreement from the statuses, independently of `agrees`.
+        outcome = entry[0]
+        wanted = {"converges": "converged", "local_minimum": "max_time"}.get(outcome, outcome)
+        assert r["agrees_with_literature"] == (r["status"] == wanted)
+    benchmarks.write_report(rows, tmp_path)
+    md = (tmp_path / "benchmark.md").read_text()
+    section = md[md.index("## Against the literature") :]
+    listed = [r for r in rows if r["literature"]]
+    assert (
+        f"{sum(r['agrees_with_literature'] for r in listed)} of {len(listed)} runs agree" in section
+    )
+    for r in listed:
+        line = next(
+            x
+            for x in section.splitlines()
+            if x.startswith(f"| {r['task']} | {r['platform']} | {r['scheme']} |")
+        )
+        if r["agrees_with_literature"]:
+            assert line.endswith("| yes |  |")
+        else:
+            # The reason quotes the run's own metrics.
+            assert f"ends {r['status']}" in line
+            if r["status"] == "converged" and r["literature"].startswith("loses the target"):
+                assert f"{r['min_border_distance_px']:.0f} px inside the image" in line
+    with pytest.raises(ValueError, match="outcome"):
+        literature.agrees("wins", "converged")
+    html = (tmp_path / "scoreboard.html").read_text()
+    assert ("disagrees with the literature" in html) == any(
+        r["agrees_with_literature"] is False for r in rows
+    )

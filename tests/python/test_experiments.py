@@ -81,8 +81,11 @@ def test_summary_files_hold_every_experiment_and_scheme(quick):
     expected += [("object_pose_fov_case", s) for s in experiments.MONOCULAR_SCHEMES["object_pose"]]
     expected += [
         (e, label)
-        for e in ("stereo", "stereo_noise_free", "stereo_exact_pixels")
+        for e in ("stereo", "stereo_noise_free", "stereo_exact_pixels", "stereo_image")
         for label, _, _ in experiments.STEREO_RUNS
+    ]
+    expected += [  # the same experiments with image sensing
+        (f"{e}_image", s) for e, schemes in experiments.MONOCULAR_SCHEMES.items() for s in schemes
     ]
     assert sorted((r["experiment"], r["scheme"]) for r in table) == sorted(expected)
     assert sorted((r["experiment"], r["scheme"]) for r in data["summary"]) == sorted(expected)
@@ -253,8 +256,24 @@ def test_report_embeds_the_figures_and_states_partial_outcomes(quick):
         "## 3. Object pose",
     ):
         assert heading in report
-    assert "holds nowhere in the swept space" in report
-    assert "holds only for a gantry travel of" in report
+    # Where PBVS loses the target in the Table 2 sweeps, computed from the sweep rows: the
+    # report names the cells, or says it happens nowhere, accordingly.
+    lost = [
+        (p, r["value"])
+        for p, rows in result["sweeps"]["object_pose"].items()
+        for r in rows
+        if r["scheme"] == "pbvs" and r["status"] == "left_field_of_view"
+    ]
+    assert ("holds nowhere in the swept space" in report) == (not lost)
+    for p, v in lost:
+        assert f"{experiments.SWEEP_LABELS[p]} = {v:g}" in report
+    travel = {(r["scheme"], r["value"]): r for r in result["sweeps"]["object_pose"]["travel_m"]}
+    band = [
+        v
+        for (s, v), r in travel.items()
+        if s == "ibvs" and r["status"] == "joint_limit" and travel[("pose_fp", v)]["converged"] == 1
+    ]
+    assert ("holds only for a gantry travel of" in report) == bool(band)
     assert re.search(r"\bnan\b", report, re.IGNORECASE) is None
     # The sweep tables show each median with its interquartile range, as in the CSV files.
     with (out / "sweep_pixels_and_depth_focal_px.csv").open() as f:
@@ -296,3 +315,136 @@ def test_cli_reproduce_wiring_and_progress(monkeypatch, tmp_path, capsys):
     assert "report.md" in captured.out
     with pytest.raises(SystemExit):
         cli.main(["reproduce", "--bogus"])
+
+
+def test_report_opens_with_a_summary_table_computed_from_the_runs(quick):
+    out, result, _ = quick
+    report = (out / "report.md").read_text()
+    head = report[: report.index("## 1. Pixels and depth")]
+    assert "## Summary" in head
+    table = [line for line in head.splitlines() if line.startswith("| ")]
+    assert table[0] == "| claim | paper | reproduced | verdict |"
+    verdicts = {line.split(" | ")[0][2:]: line.rstrip(" |").split(" | ")[-1] for line in table[1:]}
+    by = rows_by_key(result["summary"])
+    # Table 1, straighter with 3D information: on the task and in every swept cell where the
+    # three schemes converge (an independent count over the sweep rows).
+    t1 = {s: by[("pixels_and_depth", s)]["path_ratio"] for s in ("ibvs", "ibvs_depth", "points3d")}
+    on_task = max(t1["ibvs_depth"], t1["points3d"]) < t1["ibvs"]
+    cells = []
+    for rows in result["sweeps"]["pixels_and_depth"].values():
+        for value in {r["value"] for r in rows}:
+            g = {r["scheme"]: r for r in rows if r["value"] == value}
+            if all(g[s]["converged"] == 1.0 for s in t1):
+                cells.append(
+                    max(g["ibvs_depth"]["path_ratio"], g["points3d"]["path_ratio"])
+                    < g["ibvs"]["path_ratio"]
+                )
+    expected = (
+        "holds"
+        if on_task and all(cells)
+        else ("holds in part" if on_task or any(cells) else "does not hold")
+    )
+    assert (
+        verdicts["Table 1: camera path straighter with depth and with 3D points (Fig. 3)"]
+        == expected
+    )
+    # Table 2, PBVS loses the target: on the task, or on part of the seeded search's tasks.
+    pbvs_lost = by[("object_pose", "pbvs")]["status"] == "left_field_of_view"
+    searched = result["fov_search"]["pbvs_lost"] > 0
+    assert verdicts["Table 2: PBVS loses the target (Fig. 9)"] == (
+        "holds"
+        if pbvs_lost and searched
+        else "holds in part"
+        if pbvs_lost or searched
+        else "does not hold"
+    )
+    # Stereo, always converging: over every motion of the sweep.
+    rows = result["stereo_motion_sweep"]
+    always = all(r["converged"] == 1.0 for r in rows)
+    assert verdicts["Stereo: convergence is always achieved"] == (
+        "holds" if always else "holds in part"
+    )
+    # The count line adds up.
+    n = len(table) - 1
+    assert f"{n} claims: " in head
+
+
+def test_stereo_paired_counts_and_seeds_are_stated_from_the_sweep(quick):
+    out, result, _ = quick
+    report = (out / "report.md").read_text()
+    with (out / "sweep_stereo_motion.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    cell = {(r["scheme"], r["value"]): r for r in rows}
+    paired = straighter = nearer = 0
+    for (scheme, value), r in cell.items():
+        if scheme != "stereo_ibvs":
+            continue
+        d = cell[("stereo_disparity", value)]
+        if float(r["converged"]) == 1.0 and float(d["converged"]) == 1.0:
+            paired += 1
+            straighter += float(d["path_ratio"]) < float(r["path_ratio"])
+            nearer += float(d["min_joint_limit_distance"]) < float(r["min_joint_limit_distance"])
+    motions = len({r["value"] for r in rows})
+    seeds = sorted({r["runs"] for r in rows})
+    assert f"Each motion runs with {' and '.join(seeds)} noise seed(s)" in report
+    assert (
+        f"On the {paired} of {motions} motions where stereo image points and disparity both "
+        f"converge, disparity's path is the straighter on {straighter} and comes nearer a PA-10 "
+        f"joint limit (smaller `min_joint_limit_distance`) on {nearer}"
+    ) in report
+
+
+def test_image_sensing_rows_beside_the_geometric_ones(quick):
+    out, result, _ = quick
+    by = rows_by_key(result["summary"])
+    report = (out / "report.md").read_text()
+    for e in ("pixels_and_depth", "object_pose", "stereo"):
+        image = {s: r for (x, s), r in by.items() if x == f"{e}_image"}
+        points = {s for (x, s) in by if x == e}
+        assert set(image) and set(image) <= points
+        assert f"rows `{e}_image` of `summary.csv`" in report
+        same = sum(by[(e, s)]["status"] == r["status"] for s, r in image.items())
+        assert f"The outcome is the same for {same} of {len(image)} schemes." in report
+
+
+def test_delay_sweep_and_its_sentence_from_the_rows(quick):
+    out, result, _ = quick
+    report = (out / "report.md").read_text()
+    for e in experiments.MONOCULAR_SCHEMES:
+        rows = result["sweeps"][e]["delay"]
+        assert {r["value"] for r in rows} == {0.0, 1.0}
+        assert (out / f"sweep_{e}_delay.csv").stat().st_size > 0
+    assert report.count("**Loop delay.** With the pixels one control step (0.04 s) late") == 2
+    with pytest.raises(ValueError, match="delay"):
+        experiments.MonocularSetup(delay=2).kwargs()
+
+
+def test_a_one_step_delay_feeds_the_law_the_previous_pixels():
+    # Noise-free, unquantized pixels: without delay the measured pixels at step k are the
+    # projection of the target at the pose of step k; with the setup's delay = 1, at the pose
+    # of step k - 1 (an independent projection of the recorded poses).
+    from dataclasses import replace
+
+    setup = experiments.MonocularSetup(noise_px=0.0, quantization=0.0, max_time=0.4)
+    cTo, cdTo = experiments.TASKS["pixels_and_depth"]
+    camera, target = setup.camera(), setup.target()
+    for delay, lag in ((0.0, 0), (1.0, 1)):
+        run = vs.simulate("ibvs", target, cTo, cdTo, **replace(setup, delay=delay).kwargs())
+        poses, pixels = np.asarray(run.cTo), np.asarray(run.pixels)
+        assert len(poses) > 5
+        for k in range(1, len(poses)):
+            expected = camera.project(vs.transform_points(poses[k - lag], target))
+            np.testing.assert_allclose(pixels[k], expected, atol=1e-9)
+
+
+def test_image_sensing_runs_track_the_rendered_dots():
+    from visualservo.paper.experiments import _image_sensing
+
+    runs = _image_sensing.monocular_image_runs("object_pose")
+    assert set(runs) == set(experiments.MONOCULAR_SCHEMES["object_pose"])
+    for run in runs.values():
+        detected, true = np.asarray(run.pixels), np.asarray(run.true_pixels)
+        assert detected.shape == true.shape and len(detected) > 10
+        # The dot centroids against the projection of the true vertices, every sample.
+        assert np.abs(detected - true).max() < 1.0
+        assert run.status in ("converged", "max_time", "joint_limit", "left_field_of_view")

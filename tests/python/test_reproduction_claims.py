@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import visualservo as vs
 from visualservo import paper, plotting
-from visualservo.paper import _setups
+from visualservo.paper import _setups, experiments
 from visualservo.paper.experiments import _analytic, _sweeps
 
 
@@ -358,3 +358,55 @@ def test_fov_search_counts_and_criterion():
         setup.target(), _setups.FOV_CASE_TASK[1], setup.camera()
     )
     assert border >= _fov_search.FOV_SEARCH_MARGIN_PX
+
+
+def test_noise_free_slow_stereo_run_stalls_in_a_quantization_dead_zone():
+    from visualservo.paper.experiments import _stereo_findings as sf
+
+    setup = _setups.StereoSetup()
+    motion = experiments.stereo_motion(setup)
+    runs = experiments.stereo(setup, noise=False)
+    run = runs["stereo_ibvs_lambda0.1"]
+    s = sf.stall(run, motion["cdTo"])
+    assert s["status"] == run.status
+    t, e = np.asarray(run.t), np.linalg.norm(np.asarray(run.error), axis=1)
+    after = t >= s["constant_since_s"]
+    # The error norm is the same from then on, and it changed just before.
+    np.testing.assert_allclose(e[after], e[-1], rtol=1e-9)
+    assert abs(e[~after][-1] - e[-1]) > 1e-9 * e[-1]
+    final = np.asarray(motion["cdTo"]) @ vs.inverse(np.asarray(run.cTo)[-1])
+    assert s["translation_error_mm"] == pytest.approx(1000 * np.linalg.norm(final[:3, 3]))
+    if run.status == "max_time":
+        # Stalled outside the tolerance, with a budget long enough for lambda = 0.1.
+        assert s["translation_error_mm"] > 1000 * setup.tolerance_translation
+        assert t[-1] - s["constant_since_s"] > 10.0
+
+
+def test_literal_reading_is_infeasible_at_every_desired_depth_tried():
+    from visualservo.paper.experiments import _stereo_findings as sf
+
+    lit = sf.literal_reading(directions=200)
+    assert lit["desired_depth_m"] == 0.5
+    assert set(lit["by_depth"]) == set(sf.LITERAL_DEPTHS_M)
+    assert lit["by_depth"][0.5] == lit["best_border_px"]
+    # Independently: the rig's border distance of both images for one direction at each depth
+    # is never above the reported best (the best over the seeded directions).
+    rig = paper.stereo_rig()
+    square = vs.targets.square(paper.STEREO_SQUARE_SIDE_M, center=True)
+    R = (
+        vs.rotation([0, 0, math.radians(50)])
+        @ vs.rotation([0, math.radians(57), 0])
+        @ vs.rotation([math.radians(72), 0, 0])
+    )
+    for depth, best in lit["by_depth"].items():
+        cdTo = vs.pose([0.0, 0.0, depth], [0.0, 0.0, 0.0])
+        for d in np.eye(3):
+            dTc = np.eye(4)
+            dTc[:3, :3], dTc[:3, 3] = R, 0.25 * d
+            points = vs.transform_points(vs.inverse(dTc) @ cdTo, square)
+            if np.any(points[:, 2] <= 0):
+                continue
+            left, right = rig.project(points)
+            border = min(rig.camera.border_distance(left), rig.camera.border_distance(right))
+            assert border <= best + 1e-9 or best is None
+        assert best is None or best < 0

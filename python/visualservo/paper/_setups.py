@@ -60,6 +60,9 @@ class MonocularSetup:
     tolerance_rotation_deg: float = 0.5
     max_time: float = 40.0
     seed: int = 1
+    #: Measurement delay in control steps: 0, or 1 (the pixels reach the controller one step
+    #: late, as on a platform with image-processing latency).
+    delay: float = 0.0
 
     def camera(self) -> core.Camera:
         return paper.monocular_camera(self.focal_px, self.image_size)
@@ -87,7 +90,13 @@ class MonocularSetup:
             tolerance_translation=self.tolerance_translation,
             tolerance_rotation=math.radians(self.tolerance_rotation_deg),
             max_time=self.max_time,
+            delay=self._delay(),
         )
+
+    def _delay(self) -> bool:
+        if self.delay not in (0, 1):
+            raise ValueError(f"delay: 0 or 1 control step, got {self.delay!r}")
+        return bool(self.delay)
 
 
 @dataclass(frozen=True)

@@ -59,7 +59,9 @@ def _figure_trajectories(
     plt = require("matplotlib.pyplot")
 
     count = len(results)
-    fig = plt.figure(figsize=(4.6 * (count + 1), 4.8))
+    fig = plt.figure(figsize=(4.6 * (count + 1), 5.4))
+    # Room above the 3D panels for the titles and below them for the legends.
+    fig.subplots_adjust(left=0.02, right=0.97, top=0.9, bottom=0.2, wspace=0.2)
     ax = fig.add_subplot(1, count + 1, 1, projection="3d")
     plot_camera_trajectories(
         list(results.values()),
@@ -83,7 +85,6 @@ def _figure_trajectories(
             title=label,
             goal=goal,
         )
-    fig.tight_layout()
     return _save(fig, out, name)
 
 

@@ -8,6 +8,7 @@ from pathlib import Path
 from .._setups import LIBRARY_TOLERANCES
 from ._report_analytic import _analytic_block
 from ._report_stereo import _stereo_section
+from ._report_summary import claim_rows, summary_block
 from ._report_table1 import _pixels_and_depth_section
 from ._report_table2 import _object_pose_section
 
@@ -31,9 +32,10 @@ def _report(
     """Write report.md from the runs, one section after the other; return its text."""
     by = {(r["experiment"], r["scheme"]): r for r in summary}
     lines = _header_section(quick, elapsed, setting)
+    lines += summary_block(claim_rows(by, sweeps, stereo_rows, search, analytic, border))
     lines += _pixels_and_depth_section(by, summary, figures, sweeps, border, setting)
     if motion is not None:
-        lines += _stereo_section(by, summary, figures, motion, stereo_rows, findings)
+        lines += _stereo_section(by, summary, figures, motion, stereo_rows, findings, setting)
     lines += _object_pose_section(by, summary, figures, sweeps, search, setting)
     if analytic:
         lines += _analytic_block(analytic, summary)

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ... import paper
 from .._setups import STEREO_RUNS
-from ._report_text import _and, _fmt, _status_line
+from ._report_summary import paired_stereo_motions
+from ._report_text import _and, _fmt, _image_sensing_block, _status_line
 from ._stereo_findings import SATURATION_DEG_S, SATURATION_M_S
 
 
@@ -16,9 +18,11 @@ def _stereo_section(
     motion: dict,
     stereo_rows: list | None,
     findings: dict | None,
+    setting: dict | None = None,
 ) -> list:
     """Section 2 (Figs. 4 to 8): our reading of the motion, the outcome against the paper, the
-    noise's share of the path ratios, the motion sweep and the findings."""
+    noise's share of the path ratios, the runs that stall, the motion sweep, the paper's noise
+    against the noise levels of section 5, and the findings."""
     lines = ["## 2. Pixels and stereo disparity (Figs. 4 to 8)", ""]
     lines += [
         f"Our reading of the motion (the paper gives only its size): a rotation of "
@@ -26,8 +30,11 @@ def _stereo_section(
         f"deg) about an axis {motion['tilt_deg']:.1f} deg from the optical axis and a "
         f"{motion['translation_m'] * 1000:.0f} mm translation, chosen by a seeded "
         "search so that the square stays in both 200 x 200 images at both ends "
-        f"(initial border distance {motion['border_px']:.1f} px); the literal "
-        "roll-pitch-yaw tilt would put the target out of the rig's narrow view.",
+        f"(initial border distance {motion['border_px']:.1f} px), ending at a desired view "
+        "that the paper does not give either: the square facing the rig, centred, "
+        f"{_fmt(_desired_depth(motion), 2)} m ahead (`StereoSetup.desired_depth_m`). The "
+        "literal roll-pitch-yaw tilt would put the target out of the rig's narrow view (see "
+        "below).",
         "",
     ]
     for f in figures["stereo"]:
@@ -65,8 +72,16 @@ def _stereo_section(
         "",
     ]
     lines += _stereo_noise_line(by)
+    lines += _image_sensing_block(by, "stereo", "stereo_image")
+    st = (setting or {}).get("stereo_setup")
+    lines += _stall_line(
+        (setting or {}).get("stereo_stalls") or {},
+        by,
+        st.tolerance_translation if st is not None else None,
+    )
     if stereo_rows:
         lines += _stereo_motion_sweep_block(motion, stereo_rows, figures)
+    lines += _noise_levels_line(((setting or {}).get("robustness") or {}).get("stereo"))
     if findings:
         lines += _stereo_findings_block(findings)
     return lines
@@ -98,6 +113,17 @@ def _stereo_motion_sweep_block(motion: dict, stereo_rows: list, figures: dict) -
             )
             + "."
         )
+    pairs = paired_stereo_motions(stereo_rows)
+    lines += [
+        "",
+        f"Each motion runs with {_and([str(s) for s in pairs['seeds']])} noise seed(s) "
+        "(column `runs`). On the "
+        f"{pairs['paired']} of {pairs['motions']} motions where stereo image points and "
+        "disparity both converge, disparity's path is the straighter on "
+        f"{pairs['straighter']} and comes nearer a PA-10 joint limit (smaller "
+        f"`min_joint_limit_distance`) on {pairs['smaller_margin']}: its advantage in path and "
+        "its cost in joint margin hold on those counts, not on every motion.",
+    ]
     for f in figures.get("stereo_motion_sweep", []):
         lines += ["", f"![{f}]({f})"]
     always = [
@@ -113,6 +139,87 @@ def _stereo_motion_sweep_block(motion: dict, stereo_rows: list, figures: dict) -
         + (", and only on part of them for the others." if len(always) < len(STEREO_RUNS) else "."),
         "",
     ]
+    return lines
+
+
+def _noise_levels_line(summary) -> list:
+    """The paper's pixel noise (+-1 px on u, +-2 px on v: the nominal runs) against section 5's
+    pixel-noise levels, which put the same noise on u and v (`robustness.csv`)."""
+    if summary is None or len(summary) == 0:
+        return []
+    u_px, v_px = paper.STEREO_NOISE_PX
+    rows = summary.to_dict("records")
+    base = {
+        r["scheme"]: r for r in rows if r["perturbation"] == "focal_length" and r["level"] == 0.0
+    }
+    noise = {(r["scheme"], r["level"]): r for r in rows if r["perturbation"] == "pixel_noise"}
+    levels = sorted({lv for _, lv in noise})
+    parts = []
+    for scheme in dict.fromkeys(r["scheme"] for r in rows):
+        if scheme not in base:
+            continue
+        cells = [
+            f"+-{lv:g} px {noise[(scheme, lv)]['converged']}/{noise[(scheme, lv)]['runs']}"
+            for lv in levels
+            if (scheme, lv) in noise
+        ]
+        parts.append(
+            f"{scheme}: paper's noise {base[scheme]['converged']}/{base[scheme]['runs']}, "
+            + ", ".join(cells)
+        )
+    text = (
+        f"**The paper's noise against the noise levels of section 5.** The nominal runs use "
+        f"the paper's noise, +-{u_px:g} px on u and +-{v_px:g} px on v; section 5's pixel-noise "
+        "levels put the same noise on u and v (converged / runs, `robustness.csv`): "
+        + "; ".join(parts)
+        + "."
+    )
+    d = "stereo_disparity"
+    same_v = (d, v_px) in noise and d in base
+    if same_v:
+        at_v, nominal = noise[(d, v_px)], base[d]
+        text += (
+            f" The +-{v_px:g} px level differs from the paper's noise only by the noise on u "
+            f"(+-{v_px:g} against +-{u_px:g} px), so "
+            + (
+                f"disparity's drop from {nominal['converged']}/{nominal['runs']} to "
+                f"{at_v['converged']}/{at_v['runs']} there comes from the noise on u, the "
+                "coordinate the disparity u_left - u_right is made of."
+                if at_v["rate"] < nominal["rate"]
+                else "disparity does not suffer from the larger noise on u."
+            )
+        )
+    return [text, ""]
+
+
+def _desired_depth(motion: dict) -> float:
+    """Distance (m) of the square from the rig in the desired view of the motion."""
+    return float(np.linalg.norm(np.asarray(motion["cdTo"])[:3, 3]))
+
+
+def _stall_line(stalls: dict, by: dict, tolerance_m: float | None) -> list:
+    """Why a noise-free stereo run ends without converging (`_stereo_findings.stall`)."""
+    lines = []
+    for (experiment, label), s in stalls.items():
+        exact = by.get(("stereo_exact_pixels", label))
+        noisy = by.get(("stereo", label))
+        text = (
+            f"`{experiment}` {label} ends {s['status']}: from {s['constant_since_s']:.1f} s on "
+            f"its feature error stays at {s['error_norm']:.2f} px (unchanged to 1e-9), the rig "
+            f"{s['translation_error_mm']:.1f} mm from the goal"
+            + ("" if tolerance_m is None else f" (tolerance {1000 * tolerance_m:g} mm)")
+            + f" and "
+            f"{s['creep_mm']:.2f} mm nearer at the end: a dead zone of the 1-px quantization "
+            "(whole-pixel residuals whose commanded motion is too small to change any pixel)"
+        )
+        if exact is not None and exact["status"] == "converged":
+            text += f"; without quantization it converges in {_fmt(exact['time_s'], 1)} s"
+        if noisy is not None and noisy["status"] == "converged":
+            text += (
+                f", and with the paper's noise in {_fmt(noisy['time_s'], 1)} s (the noise "
+                "dithers the quantization)"
+            )
+        lines += [text + ".", ""]
     return lines
 
 
@@ -181,12 +288,21 @@ def _stereo_findings_block(f: dict) -> list:
             f"{r['candidates']} feasible (best border {_fmt(r['best_border_px'], 1)} px)"
             for r in feas
         )
-        + ". The literal roll-pitch-yaw reading (axis "
-        f"{lit['tilt_deg']:.1f} deg from the optical axis) is infeasible for every "
-        f"translation direction tried (best border {lit['best_border_px']:.0f} px)."
-        if lit["best_border_px"] < 0
-        else ". The literal roll-pitch-yaw reading is feasible for some translation "
-        f"directions (best border {lit['best_border_px']:.0f} px).",
+        + (
+            ". The literal roll-pitch-yaw reading (axis "
+            f"{lit['tilt_deg']:.1f} deg from the optical axis) is infeasible for every "
+            f"translation direction tried (best border {lit['best_border_px']:.0f} px), with the "
+            f"desired view of our reading (square facing the rig, centred, "
+            f"{lit.get('desired_depth_m', 0.5):g} m ahead); ending instead "
+            + ", ".join(
+                f"{d:g} m ahead: best border {_fmt(b, 0)} px"
+                for d, b in lit.get("by_depth", {}).items()
+            )
+            + "."
+            if lit["best_border_px"] < 0
+            else ". The literal roll-pitch-yaw reading is feasible for some translation "
+            f"directions (best border {lit['best_border_px']:.0f} px)."
+        ),
         "",
         "Across the feasible tilts (the "
         + _and(sorted({str(r["motions"]) for r in f["spread"]}) or ["0"])

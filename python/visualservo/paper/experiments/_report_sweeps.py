@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from .._setups import INFEASIBLE
-from ._report_text import _markdown_table, _where, _with_iqr
+from ._report_text import _fmt, _markdown_table, _where, _with_iqr
 from ._sweeps import SWEEP_LABELS
 
 
@@ -13,6 +13,8 @@ def _sweep_block(sweeps: dict, experiment: str, figures: dict) -> list:
         return lines
     lines += ["### Sensitivity", ""]
     lines += _sweep_sentences(sweeps, experiment)
+    if "delay" in sweeps:
+        lines += ["", _delay_sentence(sweeps["delay"])]
     lines += [
         "",
         "In the tables, `statuses` counts the seeds' outcomes and `converged` is the fraction "
@@ -80,3 +82,25 @@ def _sweep_sentences(sweeps: dict, experiment: str) -> list:
             parts.append(text)
         out.append("; ".join(parts) + ".")
     return out
+
+
+def _delay_sentence(rows: list) -> str:
+    """What one control step of measurement delay changes, per scheme (the paper's platform
+    has latency; the other sections run without it)."""
+    cell = {(r["scheme"], r["value"]): r for r in rows}
+    parts = []
+    for scheme in dict.fromkeys(r["scheme"] for r in rows):
+        a, b = cell.get((scheme, 0.0)), cell.get((scheme, 1.0))
+        if a is None or b is None:
+            continue
+        parts.append(
+            f"{scheme} converges on {b['converged'] * b['runs']:.0f} of {b['runs']} seeds "
+            f"(without delay {a['converged'] * a['runs']:.0f} of {a['runs']}), path ratio "
+            f"{_fmt(a['path_ratio'])} -> {_fmt(b['path_ratio'])}, time {_fmt(a['time_s'], 1)} "
+            f"-> {_fmt(b['time_s'], 1)} s"
+        )
+    return (
+        "**Loop delay.** With the pixels one control step (0.04 s) late: "
+        + "; ".join(parts)
+        + " (medians over the converged seeds; `sweep_<experiment>_delay.csv`)."
+    )

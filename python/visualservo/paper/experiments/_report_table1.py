@@ -5,7 +5,14 @@ from __future__ import annotations
 from .._setups import INFEASIBLE, MONOCULAR_SCHEMES
 from ._border import first_crossing
 from ._report_sweeps import _sweep_block
-from ._report_text import _and, _fmt, _ranges, _status_line, _two_and_half_d_line
+from ._report_text import (
+    _and,
+    _fmt,
+    _image_sensing_block,
+    _ranges,
+    _status_line,
+    _two_and_half_d_line,
+)
 from ._sweeps import SWEEP_LABELS
 
 
@@ -70,6 +77,7 @@ def _pixels_and_depth_section(
         "",
     ]
     lines += _two_and_half_d_line(by, e)
+    lines += _image_sensing_block(by, "pixels_and_depth", "pixels_and_depth_image")
     if border:
         lines += _border_block(border)
     lines += _pixels_and_depth_claims(sweeps.get(e, {}))

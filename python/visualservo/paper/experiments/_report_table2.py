@@ -4,7 +4,14 @@ from __future__ import annotations
 
 from .._setups import FOV_CASE_TASK, INFEASIBLE, MONOCULAR_SCHEMES
 from ._report_sweeps import _sweep_block
-from ._report_text import _fmt, _ranges, _status_line, _task_geometry, _two_and_half_d_line
+from ._report_text import (
+    _fmt,
+    _image_sensing_block,
+    _ranges,
+    _status_line,
+    _task_geometry,
+    _two_and_half_d_line,
+)
 from ._sweeps import SWEEP_LABELS
 
 
@@ -45,9 +52,12 @@ def _object_pose_section(
         f"{fp['status']}. The object origin's path in the camera frame (eq. 26: a straight "
         "line for pose_fp) strays from the straight segment by at most "
         f"{_fmt(fp['origin_line_deviation_mm'])} mm with pose_fp against "
-        f"{_fmt(ib['origin_line_deviation_mm'])} mm with IBVS; its image path strays by "
-        f"{_fmt(fp['origin_image_deviation_px'], 1)} px with pose_fp and "
-        f"{_fmt(ib['origin_image_deviation_px'], 1)} px with IBVS: "
+        f"{_fmt(ib['origin_line_deviation_mm'])} mm with IBVS and "
+        f"{_fmt(pb['origin_line_deviation_mm'])} mm with PBVS (which moves the camera, not the "
+        "object origin, on a straight line); its image path strays by "
+        f"{_fmt(fp['origin_image_deviation_px'], 1)} px with pose_fp, "
+        f"{_fmt(ib['origin_image_deviation_px'], 1)} px with IBVS and "
+        f"{_fmt(pb['origin_image_deviation_px'], 1)} px with PBVS: "
         + (
             "in the image IBVS's path is the straighter one (image points are what IBVS "
             "controls; pose_fp's image path is straight only up to the pose noise of POSIT)."
@@ -62,6 +72,8 @@ def _object_pose_section(
         "",
     ]
     lines += _two_and_half_d_line(by, e)
+    lines += _image_sensing_block(by, "object_pose", "object_pose_image")
+    lines += _real_robot_gap(sweeps.get(e, {}).get("delay"))
     lines += _object_pose_claims(sweeps.get(e, {}))
     for f in figures.get(f"{e}_joints", []):
         lines += [f"![{f}]({f})", ""]
@@ -217,3 +229,53 @@ def _object_pose_claims(sweeps: dict) -> list:
                 "nowhere in the swept gantry travel."
             )
     return lines + [""]
+
+
+def _real_robot_gap(delay_rows: list | None) -> list:
+    """What separates these simulated runs from the paper's runs on the real gantry (Figs. 9c
+    and 10), with the share of it measured here: the loop delay (the delay sweep), the
+    calibration (section 5); the arm's dynamics are not simulated on the gantry."""
+    if not delay_rows:
+        return []
+    cell = {(r["scheme"], r["value"]): r for r in delay_rows}
+    parts = []
+    for scheme in dict.fromkeys(r["scheme"] for r in delay_rows):
+        a, b = cell.get((scheme, 0.0)), cell.get((scheme, 1.0))
+        if a is None or b is None or a["path_ratio"] is None or b["path_ratio"] is None:
+            continue
+        parts.append(
+            f"{scheme} {100 * (b['path_ratio'] - a['path_ratio']) / a['path_ratio']:+.1f} %"
+        )
+    return [
+        "**Simulation against the paper's real runs (Figs. 9c and 10).** These runs leave out "
+        "three things of the real gantry: its latency, its calibration errors and its "
+        "dynamics (the simulated gantry follows the commanded twist exactly). The first two "
+        "are measured here: one control step of measurement delay changes the path ratio by "
+        + (", ".join(parts) if parts else "an amount not measured (no scheme converged)")
+        + " (sensitivity table below), and section 5 gives the calibration errors each scheme "
+        "tolerates. The shapes of the real curves can thus differ from the simulated ones by "
+        "at least these amounts. " + _delay_outcomes(cell),
+        "",
+    ]
+
+
+def _delay_outcomes(cell: dict) -> str:
+    """Whether the delay brings about the paper's real outcomes (PBVS losing the target, IBVS
+    at a joint limit) on this task."""
+    pbvs, ibvs = cell.get(("pbvs", 1.0)), cell.get(("ibvs", 1.0))
+    if pbvs is None or ibvs is None:
+        return ""
+    lost = "left_field_of_view" in pbvs["statuses"]
+    limit = "joint_limit" in ibvs["statuses"]
+    return (
+        "With the delay, PBVS "
+        + ("loses the target on some seeds" if lost else "keeps the target on every seed")
+        + f" ({pbvs['statuses']}) and IBVS "
+        + ("stops at a joint limit on some seeds" if limit else "reaches no joint limit")
+        + f" ({ibvs['statuses']}): "
+        + (
+            "the delay alone does not explain the paper's real outcomes on this task."
+            if not (lost or limit)
+            else "the delay brings about part of the paper's real outcomes."
+        )
+    )

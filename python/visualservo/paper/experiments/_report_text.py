@@ -136,3 +136,46 @@ def _with_iqr(row: dict) -> dict:
             continue
         out[key] = f"{_fmt(median)} [{_fmt(q25)}, {_fmt(q75)}]"
     return out
+
+
+def _image_sensing_block(by: dict, experiment: str, image_experiment: str) -> list:
+    """The experiment's runs on projected points beside the same runs with image sensing
+    (rendered dots, detected and tracked; summary rows `image_experiment`)."""
+    schemes = [s for (e, s) in by if e == image_experiment]
+    if not schemes:
+        return []
+    rows = []
+    for s in schemes:
+        g, i = by.get((experiment, s)), by[(image_experiment, s)]
+        row = {"scheme": s}
+        for key, r in (("points", g), ("image", i)):
+            if r is None:
+                continue
+            row[f"{key}: status"] = r["status"]
+            row[f"{key}: time (s)"] = _fmt(r["time_s"], 1)
+            row[f"{key}: path ratio"] = _fmt(r["path_ratio"]) if r["status"] == "converged" else "-"
+        rows.append(row)
+    same = sum(
+        by.get((experiment, s), {}).get("status") == by[(image_experiment, s)]["status"]
+        for s in schemes
+    )
+    return [
+        f"**Image sensing beside the geometric runs** (rows `{image_experiment}` of "
+        "`summary.csv`): the same runs with the target's dots rendered, detected and tracked "
+        '(`simulate(..., sensing="image")`: sub-pixel dot centroids, no added noise nor '
+        f"quantization). The outcome is the same for {same} of {len(schemes)} schemes.",
+        "",
+        _markdown_table(
+            rows,
+            [
+                "scheme",
+                "points: status",
+                "points: time (s)",
+                "points: path ratio",
+                "image: status",
+                "image: time (s)",
+                "image: path ratio",
+            ],
+        ),
+        "",
+    ]

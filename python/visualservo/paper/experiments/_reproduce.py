@@ -42,6 +42,7 @@ from ._figures import (
     _figure_trajectories,
 )
 from ._fov_search import fov_search
+from ._image_sensing import IMAGE_EXPERIMENTS, monocular_image_runs, stereo_image_runs
 from ._pose_noise import pose_noise
 from ._report import _report
 from ._runs import object_pose, object_pose_fov_case, pixels_and_depth, run_monocular, stereo
@@ -50,6 +51,7 @@ from ._stereo_findings import (
     feasibility_by_tilt,
     literal_reading,
     spread_runs,
+    stall,
 )
 from ._summary import SUMMARY_FIELDS, _json_safe, summary_row
 from ._sweeps import SWEEP_LABELS, SWEEP_VALUES, _quick_values, sweep, sweep_stereo_motions
@@ -180,14 +182,25 @@ def reproduce(
     summary += [summary_row("stereo", k, r, gantry_robot=False) for k, r in runs2.items()]
     # The same runs without the pixel noise, and without noise nor quantization: how much of
     # each metric the measurement errors make (summary rows, no figures).
+    stalls = {}
     for experiment, kwargs in (
         ("stereo_noise_free", {"noise": False}),
         ("stereo_exact_pixels", {"noise": False, "quantized": False}),
     ):
+        for k, r in stereo(stereo_setup, **kwargs).items():
+            summary.append(summary_row(experiment, k, r, gantry_robot=False))
+            if not r.converged:
+                stalls[(experiment, k)] = stall(r, motion["cdTo"])
+    # Each experiment again with image sensing: rendered dots, detected and tracked.
+    for e in ("pixels_and_depth", "object_pose"):
         summary += [
-            summary_row(experiment, k, r, gantry_robot=False)
-            for k, r in stereo(stereo_setup, **kwargs).items()
+            summary_row(IMAGE_EXPERIMENTS[e], k, r, camera=setup.camera())
+            for k, r in monocular_image_runs(e, setup).items()
         ]
+    summary += [
+        summary_row(IMAGE_EXPERIMENTS["stereo"], k, r, gantry_robot=False)
+        for k, r in stereo_image_runs(stereo_setup).items()
+    ]
     figs = []
     square = targets.square(paper.STEREO_SQUARE_SIDE_M, center=True)
     rig = stereo_setup.kwargs(0.5)["rig"]
@@ -352,6 +365,8 @@ def reproduce(
             "pose_noise": pose_noise(TASKS["pixels_and_depth"][1], setup),
             "setup": setup,
             "stereo_setup": stereo_setup,
+            "stereo_stalls": stalls,
+            "robustness": {k: s for k, (_, s) in robustness.items()},
             "travel_m": setup.travel_m,
             "tolerance_translation": setup.tolerance_translation,
             "object_pose": {

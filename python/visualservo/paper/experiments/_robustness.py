@@ -245,7 +245,7 @@ def write(out_dir, results: dict) -> tuple:
         s = summary.drop(columns=["time_to_converge_count"])
         s.insert(0, "experiment", name)
         frames.append(s)
-        figs = campaign_module.plot(summary, out, prefix=f"robustness_{name}")
+        figs = campaign_module.plot(summary, out, prefix=f"robustness_{name}", units=UNITS)
         files += figs
         figures[name] = figs
     table = pd.concat(frames, ignore_index=True)

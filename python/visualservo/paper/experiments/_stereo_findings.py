@@ -54,18 +54,17 @@ def feasibility_by_tilt(setup: StereoSetup | None = None) -> list:
     return rows
 
 
-def literal_reading(setup: StereoSetup | None = None, directions: int = 2000, seed: int = 9):
-    """The paper's motion read literally: roll-pitch-yaw (72, 57, 50) deg, 250 mm along each of
-    `directions` seeded directions: the best initial border distance over them (px; negative:
-    the square is out of an image whatever the direction) and the axis tilt (deg)."""
-    setup = setup or StereoSetup()
-    rig = paper.stereo_rig()
-    square = targets.square(paper.STEREO_SQUARE_SIDE_M, center=True)
-    cdTo = core.pose([0.0, 0.0, setup.desired_depth_m], [0.0, 0.0, 0.0])
-    R = _rpy(72.0, 57.0, 50.0)
-    tu = core.thetau(R)
+#: Desired depths (m) of the square, facing the rig and centred, at which the literal reading is
+#: tried besides the setup's: the paper does not give its desired view.
+LITERAL_DEPTHS_M = (0.3, 0.5, 0.7, 1.0, 1.5)
+
+
+def _best_literal_border(rig, square, cdTo, directions: int, seed: int):
+    """Best initial border distance (px, None when behind the rig) of the literal motion over
+    `directions` seeded translation directions, ending at cdTo."""
+    tu = core.thetau(_rpy(72.0, 57.0, 50.0))
     rng = np.random.default_rng(seed)
-    best = None  # None if the square is behind the rig in every direction
+    best = None
     for _ in range(directions):
         d = rng.normal(size=3)
         d /= np.linalg.norm(d)
@@ -73,7 +72,76 @@ def literal_reading(setup: StereoSetup | None = None, directions: int = 2000, se
         border = _stereo_border(rig, square, core.inverse(dTc) @ cdTo)
         if border is not None and (best is None or border > best):
             best = border
-    return {"best_border_px": best, "tilt_deg": _tilt_deg(tu / np.linalg.norm(tu))}
+    return best
+
+
+def literal_reading(setup: StereoSetup | None = None, directions: int = 2000, seed: int = 9):
+    """The paper's motion read literally: roll-pitch-yaw (72, 57, 50) deg, 250 mm along each of
+    `directions` seeded directions, ending at the desired view of the setup (the square facing
+    the rig, centred, ``desired_depth_m`` ahead).
+
+    Returns
+    -------
+    dict
+        'best_border_px': the best initial border distance over the directions (px; negative:
+        the square is out of an image whatever the direction; None: behind the rig),
+        'tilt_deg': the rotation axis's tilt from the optical axis, 'desired_depth_m', and
+        'by_depth': {depth (m): best border (px)} for the same motion ending at the desired
+        views `LITERAL_DEPTHS_M` (facing and centred), since the paper gives no desired view.
+    """
+    setup = setup or StereoSetup()
+    rig = paper.stereo_rig()
+    square = targets.square(paper.STEREO_SQUARE_SIDE_M, center=True)
+    tu = core.thetau(_rpy(72.0, 57.0, 50.0))
+
+    def best(depth):
+        cdTo = core.pose([0.0, 0.0, depth], [0.0, 0.0, 0.0])
+        return _best_literal_border(rig, square, cdTo, directions, seed)
+
+    return {
+        "best_border_px": best(setup.desired_depth_m),
+        "tilt_deg": _tilt_deg(tu / np.linalg.norm(tu)),
+        "desired_depth_m": float(setup.desired_depth_m),
+        "by_depth": {float(d): best(d) for d in LITERAL_DEPTHS_M},
+    }
+
+
+def stall(result, cdTo, relative: float = 1e-9) -> dict:
+    """Where a run that ended without converging stood still: the final feature error, since
+    when it has not changed, and how far the controlled frame was from the goal then and at the
+    end.
+
+    Parameters
+    ----------
+    result : SimulationResult
+    cdTo : array_like (4, 4)
+        The desired pose of the object in the controlled frame.
+    relative : float
+        The error counts as unchanged while its norm is within this fraction of the final one.
+
+    Returns
+    -------
+    dict
+        'status', 'error_norm' (final norm of the feature error, the features' units: px),
+        'constant_since_s' (s), 'translation_error_mm' at the end and 'creep_mm' (how much it
+        shrank over the constant stretch).
+    """
+    e = np.linalg.norm(np.asarray(result.error), axis=1)
+    t = np.asarray(result.t)
+    final = e[-1]
+    same = np.abs(e - final) <= relative * max(final, 1e-300)
+    first = len(e) - 1
+    while first > 0 and same[first - 1]:
+        first -= 1
+    cdTo = np.asarray(cdTo)
+    dist = [float(np.linalg.norm((cdTo @ core.inverse(np.asarray(T)))[:3, 3])) for T in result.cTo]
+    return {
+        "status": result.status,
+        "error_norm": float(final),
+        "constant_since_s": float(t[first]),
+        "translation_error_mm": 1000 * dist[-1],
+        "creep_mm": 1000 * (dist[first] - dist[-1]),
+    }
 
 
 def spread_runs(setup: StereoSetup | None = None, per_bin: int = 4, seeds=(1, 2, 3)) -> list:

@@ -86,9 +86,10 @@ def summary_row(
         "path_ratio": _number(m["path_ratio"]),
         "end_distance_m": end_distance,
         "path_ratio_to_end": float(m["path_length"]) / end_distance if end_distance > 0 else None,
-        "max_pixel_excursion_px": float(m["max_pixel_excursion"]),
-        "min_border_distance_px": _number(m["min_border_distance"]),
-        "min_joint_limit_distance": _number(m["min_joint_limit_distance"]),
+        # Image-sensing runs do not record these three (None: not measured).
+        "max_pixel_excursion_px": _number(m.get("max_pixel_excursion")),
+        "min_border_distance_px": _number(m.get("min_border_distance")),
+        "min_joint_limit_distance": _number(m.get("min_joint_limit_distance")),
         "max_translation_joint_m": float(np.abs(q[:, :3]).max()) if q is not None else None,
         "max_wrist_joint_deg": float(np.degrees(np.abs(q[:, 3:]).max())) if q is not None else None,
         "origin_line_deviation_mm": line_mm,

@@ -39,11 +39,13 @@ SWEEP_VALUES = {
     ),
     "edge_m": (0.04, 0.06, 0.08, 0.10, 0.12, 0.14, 0.16, 0.20),
     "travel_m": (0.20, 0.24, 0.26, 0.28, 0.30, 0.31, 0.32, 0.33, 0.35, 0.40, 0.60, 1.00),
+    "delay": (0.0, 1.0),
 }
 SWEEP_LABELS = {
     "focal_px": "focal length (px), 640 x 480 image",
     "edge_m": "tetrahedron edge (m)",
     "travel_m": "gantry travel +- (m)",
+    "delay": "measurement delay (control steps of 0.04 s)",
 }
 
 
@@ -128,7 +130,7 @@ def sweep(
     Parameters
     ----------
     experiment : {'pixels_and_depth', 'object_pose'}
-    parameter : {'focal_px', 'edge_m', 'travel_m'} or any numeric field of MonocularSetup
+    parameter : {'focal_px', 'edge_m', 'travel_m', 'delay'} or any numeric field of MonocularSetup
     values : sequence of float
     seeds : sequence of int
         Pixel-noise seeds; each (value, scheme) cell runs once per seed via simulate_many.

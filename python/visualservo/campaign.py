@@ -1561,17 +1561,22 @@ def plot(
             axes[0][c].set_title(str(task), fontsize=10)
             axes[0][c].set_ylim(-0.04, 1.04)
             unit = units.get(name, "")
-            axes[1][c].set_xlabel(f"{name} level ({unit})" if unit else f"{name} level (1)")
+            axes[1][c].set_xlabel(f"{_readable(name)} ({unit or 1})")
         axes[0][0].set_ylabel("success rate (1)\nWilson 95% band")
         axes[1][0].set_ylabel(f"median {metric.replace('_', ' ')} ({metric_unit})\nconverged runs")
         fig.legend(loc="outside right upper", fontsize=8, title="scheme", title_fontsize=8)
-        fig.suptitle(f"perturbation: {name}", fontsize=11)
+        fig.suptitle(f"perturbation: {_readable(name)}", fontsize=11)
         stem = f"{prefix}_{re.sub(r'[^A-Za-z0-9_]+', '_', name)}"
         for ext in ("png", "svg"):
             fig.savefig(out / f"{stem}.{ext}", dpi=130 if ext == "png" else None)
             files.append(f"{stem}.{ext}")
         plt.close(fig)
     return files
+
+
+def _readable(name: str) -> str:
+    """An identifier as words for a figure ('hand_eye_rotation' -> 'hand-eye rotation')."""
+    return str(name).replace("hand_eye", "hand-eye").replace("_", " ")
 
 
 def _chunk_note(campaign: Campaign) -> str:

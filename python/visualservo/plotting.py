@@ -13,6 +13,7 @@ import numpy as np
 from . import _checks, imaging
 from . import _core as core
 from ._extras import require
+from .palette import scheme_color
 
 __all__ = [
     "ERROR_UNITS",
@@ -141,7 +142,8 @@ def plot_image_trajectories(
     ax.set_aspect("equal")
     ax.set_xlabel("u (px)")
     ax.set_ylabel("v (px)")
-    ax.legend(fontsize=7, loc="lower right")
+    # Outside the axes: inside, it would hide a corner of the image and the paths there.
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     ax.set_title(title or f"{result.scheme}: {'right' if right else 'image'} ({result.status})")
     every = pixels.reshape(-1, 2) if d is None else np.vstack([pixels.reshape(-1, 2), d])
     every = every[np.isfinite(every).all(axis=1)]
@@ -149,13 +151,24 @@ def plot_image_trajectories(
     small = (hi - lo)[0] < 0.25 * width and (hi - lo)[1] < 0.25 * height
     if zoom is True or (zoom == "auto" and small):
         margin = 0.08 * max(float((hi - lo).max()), 2.0)
-        inset = ax.inset_axes([0.02, 0.02, 0.42, 0.42])
+        # In the corner of the image away from the trajectories, its tick labels on the sides
+        # that face the middle of the axes, off the main axis's own ticks.
+        centre = 0.5 * (lo + hi)
+        left, top = centre[0] > 0.5 * width, centre[1] > 0.5 * height  # v grows downwards
+        inset = ax.inset_axes([0.1 if left else 0.5, 0.5 if top else 0.1, 0.4, 0.4])
         draw(inset, False)
         inset.set_xlim(lo[0] - margin, hi[0] + margin)
         inset.set_ylim(hi[1] + margin, lo[1] - margin)
         inset.set_aspect("equal")
         inset.tick_params(labelsize=6)
-        inset.set_title("zoom (px)", fontsize=6)
+        inset.locator_params(nbins=3)  # a narrow panel: few ticks, no colliding labels
+        if left:
+            inset.yaxis.tick_right()
+        if not top:
+            inset.xaxis.tick_top()
+            inset.set_xlabel("zoom (px)", fontsize=6)
+        else:
+            inset.set_title("zoom (px)", fontsize=6)
         ax.indicate_inset_zoom(inset, edgecolor="0.5")
     return ax
 
@@ -403,7 +416,17 @@ def plot_camera_trajectories(
     ax.plot(*np.c_[start[:3, 3], goal[:3, 3]], "k:", lw=1.0, label="straight line")
     for k, (r, poses) in enumerate(zip(results, paths)):
         label = labels[k] if labels is not None else f"{r.scheme} ({r.status})"
-        line = ax.plot(poses[:, 0, 3], poses[:, 1, 3], poses[:, 2, 3], lw=1.2, label=label)[0]
+        # The scheme's colour of the one palette; paths that coincide stay visible: each one
+        # drawn narrower than the one before, over it.
+        width = max(2.6 - 0.5 * k, 0.8) if len(results) > 1 else 1.2
+        line = ax.plot(
+            poses[:, 0, 3],
+            poses[:, 1, 3],
+            poses[:, 2, 3],
+            lw=width,
+            label=label,
+            color=scheme_color(label),
+        )[0]
         _frustum(ax, poses[-1], 0.6 * size, line.get_color())
     if target is not None:
         pose = np.eye(4) if wTo is None else np.asarray(wTo, float)
@@ -411,10 +434,16 @@ def plot_camera_trajectories(
         ax.scatter(points[:, 0], points[:, 1], points[:, 2], color="k", s=12, label="target")
         everything.append(points)
     set_equal_aspect_3d(ax, np.concatenate(everything))
+    ticker = require("matplotlib.ticker")
+    # Few ticks (3D tick labels crowd each other), none at the corner where x and y meet.
+    ax.xaxis.set_major_locator(ticker.MaxNLocator(4, prune="upper"))
+    ax.yaxis.set_major_locator(ticker.MaxNLocator(4, prune="both"))
+    ax.zaxis.set_major_locator(ticker.MaxNLocator(4))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_zlabel("z (m)")
-    ax.legend(fontsize=7)
+    ax.set_zlabel("z (m)", labelpad=10)  # clear of the z tick labels
+    # Below the axes: a legend inside a 3D axes hides its ticks and the paths behind it.
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
     ax.set_title(title or ("end-effector" if end_effector else "camera") + " trajectories")
     return ax
 

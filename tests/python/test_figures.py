@@ -225,3 +225,129 @@ def test_analytic_predicted_paths_figure(tmp_path, saved):
     assert len(fig.legends) == 2  # one per panel, below them (check_figure: off the axes)
     widths = [line.get_linewidth() for line in fig.axes[0].lines[:2]]
     assert widths[0] > widths[1]  # coinciding paths: the first drawn wider, visible beneath
+
+
+def _robustness_summary():
+    rows = []
+    for pert, levels in (("focal_length", (0.0, 0.2, 0.4)), ("pixel_noise", (1.0, 2.0, 4.0))):
+        for scheme in ("stereo_ibvs", "points3d", "stereo_disparity"):
+            for level in levels:
+                # Two schemes at 1.0 everywhere: their curves coincide unless offset.
+                rate = 1.0 if scheme != "stereo_disparity" else max(0.0, 1.0 - level / 4)
+                n = 20
+                rows.append(
+                    {
+                        "scheme": scheme,
+                        "task": "stereo_motion",
+                        "perturbation": pert,
+                        "level": level,
+                        "runs": n,
+                        "converged": int(rate * n),
+                        "rate": rate,
+                        "rate_low": max(0.0, rate - 0.15),
+                        "rate_high": min(1.0, rate + 0.05),
+                        "time_to_converge_count": int(rate * n),
+                        "time_to_converge_median": 12.0 + level,
+                        "time_to_converge_low": 11.0 + level,
+                        "time_to_converge_high": 13.0 + level,
+                        "statuses": f"converged:{int(rate * n)}",
+                    }
+                )
+    return pd.DataFrame(rows)
+
+
+def test_robustness_figures_have_readable_labels_with_units(tmp_path, saved):
+    from visualservo.paper.experiments import _robustness
+
+    summary = _robustness_summary()
+    files, lines = _robustness.write(tmp_path, {"stereo": (None, summary)})
+    _svg_beside_every_png(files)
+    fig = saved["robustness_stereo_pixel_noise.png"]
+    check_figure(fig)
+    xlabels = [ax.get_xlabel() for ax in fig.axes if ax.get_xlabel()]
+    assert xlabels == ["pixel noise (px)"]  # words and the unit, no raw identifier
+    assert "_" not in fig._suptitle.get_text()
+    # Curves at 1.0 stay apart: stereo_ibvs and points3d are offset sideways.
+    top = {line.get_label(): line.get_xdata() for line in fig.axes[0].lines}
+    assert not np.allclose(top["stereo_ibvs"], top["points3d"])
+    assert saved["robustness_stereo_focal_length.png"].axes[1].get_xlabel() == (
+        "focal length (relative)"
+    )
+
+
+def _table1_runs():
+    import visualservo as vs
+    from visualservo import paper
+
+    cTo = vs.inverse(paper.TABLE1_INITIAL_oTc)
+    cdTo = vs.inverse(paper.TABLE1_DESIRED_oTc)
+    camera = paper.monocular_camera()
+    target = vs.targets.tetrahedron(0.1)
+    runs = {
+        s: vs.simulate(s, target, cTo, cdTo, camera=camera) for s in ("ibvs", "points3d", "pose_fp")
+    }
+    return runs, target, cTo, cdTo, camera
+
+
+def test_3d_trajectories_legends_below_the_panels_palette_colours(tmp_path, saved):
+    import visualservo as vs
+
+    runs, target, cTo, cdTo, _ = _table1_runs()
+    wTo = np.asarray(runs["ibvs"].wTc[0]) @ cTo
+    files = _figures._figure_trajectories(
+        runs, "table1", tmp_path, "traj", target, wTo, goal=wTo @ vs.inverse(cdTo)
+    )
+    _svg_beside_every_png(files)
+    fig = saved["traj.png"]
+    check_figure(fig)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        box = legend.get_window_extent(renderer)
+        # Below the panel's 3D box: off its ticks and paths.
+        assert box.y1 <= ax.get_window_extent(renderer).y0 + 0.25 * ax.bbox.height
+        for t in ax.get_xticklabels() + ax.get_yticklabels() + ax.zaxis.get_ticklabels():
+            if t.get_text():
+                assert not _overlaps(box, t.get_window_extent(renderer)), t.get_text()
+        for line in ax.lines:
+            name = line.get_label().split(" ")[0]
+            if name in runs:
+                assert line.get_color() == palette.scheme_color(name)
+    # Overlaid paths: each drawn narrower than the one before it, so none hides another.
+    widths = [
+        line.get_linewidth() for line in fig.axes[0].lines if line.get_label().split(" ")[0] in runs
+    ]
+    assert widths == sorted(widths, reverse=True) and len(set(widths)) == len(runs)
+
+
+def test_zoom_inset_keeps_off_the_main_axis_ticks():
+    import matplotlib.pyplot as plt
+    import visualservo as vs
+    from visualservo import paper, plotting
+
+    # A small motion: the image paths fill little of the image, so the inset zooms on them.
+    camera = paper.monocular_camera()
+    target = vs.targets.tetrahedron(0.1)
+    cTo = vs.pose([0.05, 0.03, 0.6], [0.0, 0.0, 0.0])
+    cdTo = vs.pose([0.06, 0.02, 0.58], [0.0, 0.0, 0.05])
+    runs = {"ibvs": vs.simulate("ibvs", target, cTo, cdTo, camera=camera)}
+    desired = camera.project(vs.transform_points(cdTo, target))
+    fig, ax = plt.subplots()
+    plotting.plot_image_trajectories(runs["ibvs"], ax, desired=desired)
+    fig.tight_layout()  # as the reproduction's figures: room for the legend beside the image
+    check_figure(fig)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    (inset,) = ax.child_axes
+    box = inset.get_tightbbox(renderer)
+    for t in ax.get_xticklabels() + ax.get_yticklabels():
+        if t.get_text():
+            assert not _overlaps(box, t.get_window_extent(renderer)), t.get_text()
+    # Nor over the trajectories' own region of the image: the corner away from them.
+    pixels = np.asarray(runs["ibvs"].pixels).reshape(-1, 2)
+    centre = ax.transData.transform(pixels.mean(axis=0))
+    assert not (box.x0 < centre[0] < box.x1 and box.y0 < centre[1] < box.y1)
+    plt.close(fig)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from .._setups import INFEASIBLE, MONOCULAR_SCHEMES
 from ._border import first_crossing
+from ._report_arm import _arm_block
 from ._report_sweeps import _sweep_block
 from ._report_text import (
     _and,
@@ -78,6 +79,7 @@ def _pixels_and_depth_section(
     ]
     lines += _two_and_half_d_line(by, e)
     lines += _image_sensing_block(by, "pixels_and_depth", "pixels_and_depth_image")
+    lines += _arm_block(by, (setting or {}).get("arm", []), "pixels_and_depth")
     if border:
         lines += _border_block(border)
     lines += _pixels_and_depth_claims(sweeps.get(e, {}))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .._setups import FOV_CASE_TASK, INFEASIBLE, MONOCULAR_SCHEMES
+from ._report_arm import _arm_block
 from ._report_sweeps import _sweep_block
 from ._report_text import (
     _fmt,
@@ -73,6 +74,7 @@ def _object_pose_section(
     ]
     lines += _two_and_half_d_line(by, e)
     lines += _image_sensing_block(by, "object_pose", "object_pose_image")
+    lines += _arm_block(by, (setting or {}).get("arm", []), "object_pose")
     lines += _real_robot_gap(sweeps.get(e, {}).get("delay"))
     lines += _object_pose_claims(sweeps.get(e, {}))
     for f in figures.get(f"{e}_joints", []):

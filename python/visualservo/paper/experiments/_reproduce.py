@@ -32,6 +32,7 @@ from ._analytic import (
     predicted_paths,
     rotation_speed_rows,
 )
+from ._arm import ARM_FIELDS, arm_rows
 from ._border import BORDER_VALUES, border_sweep, figure_border, view_geometry
 from ._figures import (
     _figure_images,
@@ -301,6 +302,11 @@ def reproduce(
         },
         "sweeps": border_sweeps,
     }
+    # Tables 1 and 2 on the simulated Panda arm (when MuJoCo is installed).
+    arm = arm_rows(setup)
+    if arm is not None:
+        _write_csv(out / "panda.csv", arm, ARM_FIELDS)
+        files.append("panda.csv")
     tick("robustness to calibration errors and noise (campaigns)")
     robustness = _robustness.run(seeds=10 if quick else 100, quick=quick)
     robustness_files, robustness_lines = _robustness.write(out, robustness)
@@ -366,6 +372,7 @@ def reproduce(
             "setup": setup,
             "stereo_setup": stereo_setup,
             "stereo_stalls": stalls,
+            "arm": arm,
             "robustness": {k: s for k, (_, s) in robustness.items()},
             "travel_m": setup.travel_m,
             "tolerance_translation": setup.tolerance_translation,

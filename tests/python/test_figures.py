@@ -351,3 +351,28 @@ def test_zoom_inset_keeps_off_the_main_axis_ticks():
     centre = ax.transData.transform(pixels.mean(axis=0))
     assert not (box.x0 < centre[0] < box.x1 and box.y0 < centre[1] < box.y1)
     plt.close(fig)
+
+
+def test_sweep_figure_of_a_few_levels_ticks_at_the_levels(tmp_path, saved):
+    rows = [
+        {
+            "scheme": scheme,
+            "value": value,
+            "converged": 1.0,
+            "converged_low": 0.7,
+            "converged_high": 1.0,
+            "status": "converged",
+            "min_border_distance_px": 9.0,
+            "min_joint_limit_distance": 0.34,
+            "path_ratio": 1.1 + 0.02 * value,
+            "desired_border_px": 7.9,
+        }
+        for scheme in ("pbvs", "ibvs", "pose_fp")
+        for value in (0.0, 1.0)
+    ]
+    _figures._figure_sweep(rows, "object_pose", "delay", tmp_path, "sweep_delay")
+    fig = saved["sweep_delay.png"]
+    check_figure(fig)
+    for ax in fig.axes:
+        assert list(ax.get_xticks()) == [0.0, 1.0]
+        assert ax.get_xlabel() == "measurement delay (control steps of 0.04 s)"

@@ -217,6 +217,10 @@ def _figure_sweep(rows: list, experiment: str, parameter: str, out: Path, name: 
         ax.set_title(t, fontsize=9)
         ax.set_ylabel(yl, fontsize=9)
         ax.set_xlabel(SWEEP_LABELS.get(parameter, parameter), fontsize=9)
+    swept = sorted({float(r["value"]) for r in rows})
+    if len(swept) <= 3:  # a few levels (the delay's 0 / 1 step): ticks at them only
+        for ax in axes:
+            ax.set_xticks(swept)
     axes[0].set_ylim(-0.05, 1.05)
     handles, labels = axes[0].get_legend_handles_labels()
     more, more_labels = axes[1].get_legend_handles_labels()

@@ -78,26 +78,20 @@ __all__ = [
     "write_report",
 ]
 
-#: Schemes of the scoreboard. "ibvs:desired" and "ibvs:mean" are IBVS with the interaction
-#: matrix at the desired pose and the mean of the current and desired ones (Chaumette 1998
-#: discusses both); plain "ibvs" uses the current one. "moments": the discrete image moments
-#: of Tahri and Chaumette 2005 with the invariants for symmetric objects (`PointMomentFeatures`);
-#: they converge on the square's approach, tilt and local-minimum tasks and on the tetrahedron's
-#: Tables 1 and 2; a rotation about the optical axis that is a symmetry of the target (90 or
-#: 180 degrees for the square) leaves s unchanged, so those runs end ``max_time`` at the pose
-#: that looks the same; on the PBVS field-of-view task s -> s* at another pose (an alias).
+#: Schemes of the scoreboard: every simulated scheme of the registry (`visualservo.schemes`), so
+#: that a new scheme appears by itself, plus two IBVS variants. "ibvs:desired" and "ibvs:mean" are
+#: IBVS with the interaction matrix at the desired pose and the mean of the current and desired ones
+#: (Chaumette 1998 discusses both); plain "ibvs" uses the current one. "moments": the discrete image
+#: moments of Tahri and Chaumette 2005 with the invariants for symmetric objects
+#: (`PointMomentFeatures`); they converge on the square's approach, tilt and local-minimum tasks and
+#: on the tetrahedron's Tables 1 and 2; a rotation about the optical axis that is a symmetry of the
+#: target (90 or 180 degrees for the square) leaves s unchanged, so those runs end ``max_time`` at
+#: the pose that looks the same; on the PBVS field-of-view task s -> s* at another pose (an alias).
 SCHEMES = (
     "ibvs",
     "ibvs:desired",
     "ibvs:mean",
-    "ibvs_depth",
-    "points3d",
-    "pose_fp",
-    "pbvs",
-    "pbvs_object",
-    "stereo_ibvs",
-    "stereo_disparity",
-    "moments",
+    *(name for name in core_scheme_names() if name != "ibvs"),
 )
 #: Platforms: a free-flying camera, the Cartesian gantry and the PA-10 arm (default limits and
 #: configurations of `CartesianGantry` and `Pa10Arm`, eTc = identity).

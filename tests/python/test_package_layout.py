@@ -126,7 +126,7 @@ def _late(modules: dict) -> list:
 
 def test_the_package_imports_have_no_cycle():
     graph = _graph(_modules())
-    assert "visualservo.tasks" in graph["visualservo.campaign"]  # the walk sees the imports
+    assert "visualservo.tasks" in graph["visualservo.campaign._spec"]  # the walk sees imports
     assert "visualservo.paper._setups" in graph["visualservo.tasks"]
     cycles = _cycles(graph)
     assert cycles == [], "import cycles: " + "; ".join(" -> ".join(c) for c in cycles)

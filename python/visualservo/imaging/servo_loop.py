@@ -16,9 +16,8 @@ import math
 import numpy as np
 
 from .. import _core as core
-from .dots import DotTracker
-from .markers import MarkerDetector
-from .render import DotTarget, MarkerTarget, Renderer
+from ._image_sensing import _ImageSensing
+from .render import DotTarget, MarkerTarget
 
 __all__ = ["ImageSimulationResult", "simulate_images"]
 
@@ -170,6 +169,84 @@ def simulate_images(
     from the true projections of the first and the desired images, as a user would click the
     dots; from then on they track frame to frame.
     """
+    setup = _setup(
+        scheme,
+        target,
+        cTo,
+        cdTo,
+        camera=camera,
+        rig=rig,
+        image_target=image_target,
+        dot_radius=dot_radius,
+        render_options=render_options,
+        gain=gain,
+        dt=dt,
+        max_time=max_time,
+        interaction=interaction,
+        three_d=three_d,
+        refine_pose=refine_pose,
+        robot=robot,
+        eTc=eTc,
+        controller_camera=controller_camera,
+        tolerance_translation=tolerance_translation,
+        tolerance_rotation=tolerance_rotation,
+        max_linear_speed=max_linear_speed,
+        max_angular_speed=max_angular_speed,
+        divergence_factor=divergence_factor,
+        seed=seed,
+    )
+    history = _loop(
+        setup,
+        robot.clone() if robot is not None else None,
+        dt=dt,
+        max_time=max_time,
+        tolerance_translation=tolerance_translation,
+        tolerance_rotation=tolerance_rotation,
+        divergence_factor=divergence_factor,
+    )
+    return _result(setup, history)
+
+
+class _Setup:
+    """A run ready to start: the checked inputs, the task with its desired features taught,
+    the sensing and the detectors placed at the initial pose."""
+
+    def __init__(self, **fields):
+        self.__dict__.update(fields)
+
+    def __repr__(self) -> str:
+        return f"_Setup(scheme='{self.scheme}', stereo={self.stereo})"
+
+
+def _setup(
+    scheme,
+    target,
+    cTo,
+    cdTo,
+    *,
+    camera,
+    rig,
+    image_target,
+    dot_radius,
+    render_options,
+    gain,
+    dt,
+    max_time,
+    interaction,
+    three_d,
+    refine_pose,
+    robot,
+    eTc,
+    controller_camera,
+    tolerance_translation,
+    tolerance_rotation,
+    max_linear_speed,
+    max_angular_speed,
+    divergence_factor,
+    seed,
+) -> _Setup:
+    """Check the inputs (the errors of ``simulate``, before the first image), build the task,
+    teach it the desired features by showing the desired image, and place the detectors."""
     traits = core.scheme(scheme)  # ValueError naming `scheme` for an unknown name
     if not traits.simulated:
         raise ValueError(
@@ -236,71 +313,74 @@ def simulate_images(
         max_linear_speed=max_linear_speed,
         max_angular_speed=max_angular_speed,
     )
-    renderer = Renderer(true_camera)
-    views = [core.inverse(rig.cTl), core.inverse(rig.cTr)] if stereo else [np.eye(4)]
-
-    def project(T):
-        """True pixels in each view (None if a point is behind a camera)."""
-        out = []
-        for V in views:
-            p = core.transform_points(V @ T, points)
-            if np.any(p[:, 2] <= 0):
-                return None
-            out.append(true_camera.project(p))
-        return out
-
-    def make_detectors(T):
-        if isinstance(image_target, MarkerTarget):
-            return [
-                MarkerDetector(
-                    image_target.dictionary, image_target.marker_id, image_target.side, true_camera
-                )
-                for _ in views
-            ]
-        guess = project(T)
-        if guess is None:
-            raise ValueError("cTo: the target is not in front of the camera")
-        return [DotTracker(true_camera, points, initial_pixels=g) for g in guess]
-
-    def detect(detectors, T, k):
-        found = []
-        for V, d in zip(views, detectors):
-            image = renderer.render(V @ T, image_target, seed=seed + 1 + k, **render_options)
-            result = d.track(image) if isinstance(d, DotTracker) else d.detect(image)
-            found.append(result)
-        return found
-
-    def measurement(found, T):
-        if three_d == "estimated":
-            return (found[0].pixels, found[1].pixels) if stereo else found[0].pixels
-        p = core.transform_points(T, points)
-        if traits.pose:
-            return {"cTo": T}
-        if stereo and scheme == "points3d":
-            return {"points": p}
-        if stereo:
-            return (found[0].pixels, found[1].pixels)
-        return (found[0].pixels, p[:, 2])
+    sensing = _ImageSensing(
+        scheme,
+        traits,
+        stereo,
+        points,
+        true_camera,
+        rig,
+        image_target,
+        render_options,
+        three_d,
+        seed,
+    )
 
     # Desired features, taught by showing the rendered desired image.
-    goal = project(cdTo)
+    goal = sensing.project(cdTo)
     if goal is None or not all(true_camera.all_in_view(g) for g in goal):
         raise ValueError("cdTo: the target is not entirely in the image at the desired pose")
-    desired = detect(make_detectors(cdTo), cdTo, -1)
+    desired = sensing.detect(sensing.make_detectors(cdTo), cdTo, -1)
     if not all(d.valid for d in desired):
         raise ValueError("cdTo: the target cannot be detected in the desired image")
-    d_meas = measurement(desired, cdTo)
+    d_meas = sensing.measurement(desired, cdTo)
     if isinstance(d_meas, dict):
         servo.set_desired_measurement(**d_meas)
     else:
         servo.set_desired_measurement(d_meas)
-    if project(cTo) is None:
+    if sensing.project(cTo) is None:
         raise ValueError("cTo: the target is not in front of the camera at the initial pose")
-    detectors = make_detectors(cTo)
+    detectors = sensing.make_detectors(cTo)
+    return _Setup(
+        scheme=scheme,
+        stereo=stereo,
+        cTo=cTo,
+        cdTo=cdTo,
+        eTc=eTc,
+        true_camera=true_camera,
+        servo=servo,
+        sensing=sensing,
+        detectors=detectors,
+    )
 
+
+class _History:
+    """What a run recorded, sample by sample, and how it ended."""
+
+    def __init__(self, **fields):
+        self.__dict__.update(fields)
+
+    def __repr__(self) -> str:
+        return f"_History(status='{self.status}', samples={len(self.h['t'])})"
+
+
+def _loop(
+    setup: _Setup,
+    robot,
+    *,
+    dt,
+    max_time,
+    tolerance_translation,
+    tolerance_rotation,
+    divergence_factor,
+) -> _History:
+    """The closed loop: image, detection, task update and motion (of the camera, or of
+    `robot`, which it moves) until a status ends the run; every sample recorded."""
+    cTo, cdTo, eTc = setup.cTo, setup.cdTo, setup.eTc
+    servo, sensing, detectors = setup.servo, setup.sensing, setup.detectors
+    true_camera, stereo = setup.true_camera, setup.stereo
     # The world: the object frame for a free-flying camera, the robot base otherwise.
     if robot is not None:
-        robot = robot.clone()
         wTo = robot.bTe @ eTc @ cTo
     else:
         wTo = np.eye(4)
@@ -352,13 +432,13 @@ def simulate_images(
 
     zero = np.zeros(6)
     for k in range(steps + 1):
-        truth = project(T)
+        truth = sensing.project(T)
         in_view = truth is not None and all(true_camera.all_in_view(p) for p in truth)
         if not in_view:
             record(None, truth, zero, None)
             status = "left_field_of_view"
             break
-        found = detect(detectors, T, k)
+        found = sensing.detect(detectors, T, k)
         et, er = _pose_error(T, cdTo)
         if et < tolerance_translation and er < tolerance_rotation:
             record(found, truth, zero, None)
@@ -372,7 +452,7 @@ def simulate_images(
             record(found, truth, zero, None)
             status = "max_time"
             break
-        meas = measurement(found, T)
+        meas = sensing.measurement(found, T)
         out = servo.update(**meas) if isinstance(meas, dict) else servo.update(meas)
         if out.status != "ok":
             record(found, truth, zero, None)
@@ -391,18 +471,35 @@ def simulate_images(
             if stepped.limit_reached:
                 T = core.inverse(wTc) @ wTo
                 path_length += float(np.linalg.norm(wTc[:3, 3] - before))
-                record(found, project(T), zero, None)
+                record(found, sensing.project(T), zero, None)
                 status = "joint_limit"
                 break
         T = core.inverse(wTc) @ wTo
         path_length += float(np.linalg.norm(wTc[:3, 3] - before))
         if np.linalg.norm(T[:3, 3]) > divergence_factor * reference:
-            record(None, project(T), zero, None)
+            record(None, sensing.project(T), zero, None)
             status = "diverged"
             break
     assert status in _STATUSES, status
-    straight = float(np.linalg.norm(goal_wTc[:3, 3] - start[:3, 3]))
-    et, er = _pose_error(T, cdTo)
+    return _History(
+        status=status,
+        h=h,
+        states=states,
+        path_length=path_length,
+        T=T,
+        start=start,
+        goal_wTc=goal_wTc,
+        robot=robot,
+    )
+
+
+def _result(setup: _Setup, history: _History) -> ImageSimulationResult:
+    """The run's result: the history as arrays and the metrics of ``simulate``."""
+    status, h, states, robot = history.status, history.h, history.states, history.robot
+    path_length, T = history.path_length, history.T
+    scheme, stereo, true_camera = setup.scheme, setup.stereo, setup.true_camera
+    straight = float(np.linalg.norm(history.goal_wTc[:3, 3] - history.start[:3, 3]))
+    et, er = _pose_error(T, setup.cdTo)
     detected = np.array(h["pixels"])
     true_px = np.array(h["true"])
     both = np.array(h["detected"]) & np.array(h["front"])

@@ -47,9 +47,7 @@ std::pair<int, int> image_size_from_python(const py::object& obj, const std::str
   }
 }
 
-}  // namespace
-
-void bind_camera(py::module_& m) {
+void def_camera(py::module_& m) {
   py::class_<Camera>(m, "Camera", vs_doc(doc::Camera::doc, R"doc(
 Parameters
 ----------
@@ -236,7 +234,9 @@ ValueError
       .def_property_readonly("horizontal_fov", &Camera::horizontal_fov, doc::Camera::horizontal_fov)
       .def_property_readonly("vertical_fov", &Camera::vertical_fov, doc::Camera::vertical_fov)
       .def("__repr__", &Camera::repr);
+}
 
+void def_pixel_noise(py::module_& m) {
   py::class_<PixelNoise>(m, "PixelNoise", vs_doc(doc::PixelNoise::doc, R"doc(
 Parameters
 ----------
@@ -261,13 +261,9 @@ seed : int
       .def_property_readonly("amplitude_v", &PixelNoise::amplitude_v)
       .def_property_readonly("seed", &PixelNoise::seed)
       .def("__repr__", &PixelNoise::repr);
+}
 
-  m.def("quantize", &quantize, py::arg("pixels"), py::arg("step") = 1.0, named_errors,
-        doc::quantize);
-
-  // The per-iteration call of a Python loop, without pybind11's dispatcher.
-  fast_method(m.attr("Camera"), "project", &project_to_python);
-
+void def_stereo_rig(py::module_& m) {
   py::class_<StereoRig>(m, "StereoRig", vs_doc(doc::StereoRig::doc, R"doc(
 Parameters
 ----------
@@ -299,6 +295,21 @@ Returns
       .def("disparity_features", &StereoRig::disparity_features, py::arg("left"), py::arg("right"),
            named_errors, doc::StereoRig::disparity_features)
       .def("__repr__", &StereoRig::repr);
+}
+
+}  // namespace
+
+void bind_camera(py::module_& m) {
+  def_camera(m);
+  def_pixel_noise(m);
+
+  m.def("quantize", &quantize, py::arg("pixels"), py::arg("step") = 1.0, named_errors,
+        doc::quantize);
+
+  // The per-iteration call of a Python loop, without pybind11's dispatcher.
+  fast_method(m.attr("Camera"), "project", &project_to_python);
+
+  def_stereo_rig(m);
 }
 
 }  // namespace visualservo::bindings

@@ -66,9 +66,7 @@ times : array_like, shape (N,)
     Seconds, >= 0.
 )doc";
 
-}  // namespace
-
-void bind_control(py::module_& m) {
+void def_adaptive_gain(py::module_& m) {
   py::class_<AdaptiveGain>(m, "AdaptiveGain", doc::AdaptiveGain::doc)
       .def(py::init([](double lambda_) {
              return renaming({{"lambda", "lambda_"}}, [&] { return AdaptiveGain(lambda_); });
@@ -85,7 +83,9 @@ void bind_control(py::module_& m) {
       .def_property_readonly("gain_at_infinity", &AdaptiveGain::gain_at_infinity)
       .def_property_readonly("slope_at_zero", &AdaptiveGain::slope_at_zero)
       .def("__repr__", &AdaptiveGain::repr);
+}
 
+void def_control_output(py::module_& m) {
   py::class_<ControlOutput>(m, "ControlOutput", vs_doc(doc::ControlOutput::doc, R"doc(
 Attributes
 ----------
@@ -111,8 +111,9 @@ saturation_scale : float
       .def_readonly("saturation_scale", &ControlOutput::saturation_scale,
                     doc::ControlOutput::saturation_scale)
       .def("__repr__", &output_repr);
+}
 
-  // Before ControlLaw, whose `robust` property returns one.
+void def_robust_weights(py::module_& m) {
   py::class_<RobustWeights>(m, "RobustWeights", vs_doc(doc::RobustWeights::doc, R"doc(
 Parameters
 ----------
@@ -152,7 +153,9 @@ numpy.ndarray, shape (m,)
       .def_property_readonly("scale", &RobustWeights::scale, doc::RobustWeights::scale)
       .def_property_readonly("median", &RobustWeights::median)
       .def("__repr__", &RobustWeights::repr);
+}
 
+void def_control_law(py::module_& m) {
   py::class_<ControlLaw>(m, "ControlLaw", vs_doc(doc::ControlLaw::doc, R"doc(
 Parameters
 ----------
@@ -252,6 +255,15 @@ ControlOutput
           [](const ControlLaw& law) { return Vector6d(law.pseudo_inverse().singular_values()); },
           "Singular values (6,) of L in the last compute().")
       .def("__repr__", &ControlLaw::repr);
+}
+
+}  // namespace
+
+void bind_control(py::module_& m) {
+  def_adaptive_gain(m);
+  def_control_output(m);
+  def_robust_weights(m);  // before ControlLaw, whose `robust` property returns one
+  def_control_law(m);
 
   m.def("pseudo_inverse", &pseudo_inverse, py::arg("L"), py::arg("relative_threshold") = 1e-6,
         named_errors, doc::pseudo_inverse);

@@ -68,9 +68,7 @@ refine_tolerance : float, default 1e-8
     Step size ``|omega| + |v| / mean depth`` below which the refinement stops.
 )doc";
 
-}  // namespace
-
-void bind_estimation(py::module_& m) {
+void def_pose_candidate(py::module_& m) {
   py::class_<PoseCandidate>(m, "PoseCandidate", doc::PoseCandidate::doc)
       .def_readonly("cTo", &PoseCandidate::cTo, doc::PoseCandidate::cTo)
       .def_readonly("reprojection_rms", &PoseCandidate::reprojection_rms,
@@ -84,7 +82,9 @@ void bind_estimation(py::module_& m) {
            << "], reprojection_rms=" << c.reprojection_rms << ")";
         return os.str();
       });
+}
 
+void def_pose_estimate(py::module_& m) {
   py::class_<PoseEstimate>(m, "PoseEstimate", vs_doc(doc::PoseEstimate::doc, R"doc(
 Attributes
 ----------
@@ -125,7 +125,9 @@ candidates : list of PoseCandidate
           },
           doc::PoseEstimate::candidates)
       .def("__repr__", &PoseEstimate::repr);
+}
 
+void def_posit(py::module_& m) {
   py::class_<Posit>(m, "Posit", vs_doc(doc::Posit::doc, R"doc(
 Parameters
 ----------
@@ -178,6 +180,41 @@ ValueError
       .def_property_readonly("object_points", &Posit::object_points, doc::Posit::object_points)
       .def_property_readonly("extents", &Posit::extents, doc::Posit::extents)
       .def("__repr__", &Posit::repr);
+}
+
+void def_stereo_pose_estimate(py::module_& m) {
+  py::class_<StereoPoseEstimate>(m, "StereoPoseEstimate",
+                                 vs_doc(doc::StereoPoseEstimate::doc, R"doc(
+Attributes
+----------
+cTo : numpy.ndarray, shape (4, 4)
+points_c : numpy.ndarray, shape (n, 3)
+    Triangulated points, cyclopean frame, metres.
+residual_rms : float
+reprojection_rms : float
+    RMS reprojection error over both images, pixels; 1e300 (status 'behind_camera') when cTo
+    puts a point at or behind a camera.
+status : str
+refinement_iterations : int
+)doc"))
+      .def_readonly("cTo", &StereoPoseEstimate::cTo, doc::StereoPoseEstimate::cTo)
+      .def_readonly("points_c", &StereoPoseEstimate::points_c, doc::StereoPoseEstimate::points_c)
+      .def_readonly("residual_rms", &StereoPoseEstimate::residual_rms,
+                    doc::StereoPoseEstimate::residual_rms)
+      .def_readonly("reprojection_rms", &StereoPoseEstimate::reprojection_rms,
+                    doc::StereoPoseEstimate::reprojection_rms)
+      .def_readonly("status", &StereoPoseEstimate::status, doc::StereoPoseEstimate::status)
+      .def_readonly("refinement_iterations", &StereoPoseEstimate::refinement_iterations,
+                    doc::StereoPoseEstimate::refinement_iterations)
+      .def("__repr__", &StereoPoseEstimate::repr);
+}
+
+}  // namespace
+
+void bind_estimation(py::module_& m) {
+  def_pose_candidate(m);
+  def_pose_estimate(m);
+  def_posit(m);
 
   m.def(
       "posit",
@@ -289,30 +326,7 @@ numpy.ndarray, shape (4, 4)
     cTo, a proper rigid transform (never a reflection).
 )doc"));
 
-  py::class_<StereoPoseEstimate>(m, "StereoPoseEstimate",
-                                 vs_doc(doc::StereoPoseEstimate::doc, R"doc(
-Attributes
-----------
-cTo : numpy.ndarray, shape (4, 4)
-points_c : numpy.ndarray, shape (n, 3)
-    Triangulated points, cyclopean frame, metres.
-residual_rms : float
-reprojection_rms : float
-    RMS reprojection error over both images, pixels; 1e300 (status 'behind_camera') when cTo
-    puts a point at or behind a camera.
-status : str
-refinement_iterations : int
-)doc"))
-      .def_readonly("cTo", &StereoPoseEstimate::cTo, doc::StereoPoseEstimate::cTo)
-      .def_readonly("points_c", &StereoPoseEstimate::points_c, doc::StereoPoseEstimate::points_c)
-      .def_readonly("residual_rms", &StereoPoseEstimate::residual_rms,
-                    doc::StereoPoseEstimate::residual_rms)
-      .def_readonly("reprojection_rms", &StereoPoseEstimate::reprojection_rms,
-                    doc::StereoPoseEstimate::reprojection_rms)
-      .def_readonly("status", &StereoPoseEstimate::status, doc::StereoPoseEstimate::status)
-      .def_readonly("refinement_iterations", &StereoPoseEstimate::refinement_iterations,
-                    doc::StereoPoseEstimate::refinement_iterations)
-      .def("__repr__", &StereoPoseEstimate::repr);
+  def_stereo_pose_estimate(m);
 
   m.def(
       "stereo_pose",

@@ -174,6 +174,132 @@ ValueError
     (constant, or empty).
 )doc";
 
+void def_line_features(py::module_& m) {
+  py::class_<LineFeatures, FeatureBase>(m, "LineFeatures", vs_doc(doc::LineFeatures::doc, R"doc(
+Parameters
+----------
+interaction : {'current', 'desired', 'mean'}, default 'current'
+)doc"))
+      .def(py::init([](const std::string& interaction) {
+             return LineFeatures(interaction_choice_from_name(interaction));
+           }),
+           py::arg("interaction") = "current")
+      .def("set_desired", &LineFeatures::set_desired, py::arg("rho_theta"), py::arg("planes"),
+           named_errors, vs_doc(doc::LineFeatures::set_desired, kRhoThetaDoc))
+      .def("set_desired_from_lines", &LineFeatures::set_desired_from_lines, py::arg("lines_d"),
+           named_errors, vs_doc(doc::LineFeatures::set_desired_from_lines, kLinesDoc))
+      .def("update", &LineFeatures::update, py::arg("rho_theta"), py::arg("planes"), named_errors,
+           vs_doc(doc::LineFeatures::update, kRhoThetaDoc))
+      .def("update_from_lines", &LineFeatures::update_from_lines, py::arg("lines_c"), named_errors,
+           vs_doc(doc::LineFeatures::update_from_lines, kLinesDoc))
+      .def_property_readonly("line_count", &LineFeatures::line_count)
+      .def_property_readonly(
+          "interaction", [](const LineFeatures& f) { return interaction_choice_name(f.choice()); })
+      .def("__repr__", &LineFeatures::repr);
+}
+
+void def_ellipse_features(py::module_& m) {
+  py::class_<EllipseFeatures, FeatureBase>(m, "EllipseFeatures",
+                                           vs_doc(doc::EllipseFeatures::doc, R"doc(
+Parameters
+----------
+interaction : {'current', 'desired', 'mean'}, default 'current'
+)doc"))
+      .def(py::init([](const std::string& interaction) {
+             return EllipseFeatures(interaction_choice_from_name(interaction));
+           }),
+           py::arg("interaction") = "current")
+      .def("set_desired", &EllipseFeatures::set_desired, py::arg("ellipses"), py::arg("planes"),
+           named_errors, vs_doc(doc::EllipseFeatures::set_desired, kEllipsesDoc))
+      .def("set_desired_from_circles", &EllipseFeatures::set_desired_from_circles,
+           py::arg("circles_d"), named_errors,
+           vs_doc(doc::EllipseFeatures::set_desired_from_circles, kCirclesDoc))
+      .def("update", &EllipseFeatures::update, py::arg("ellipses"), py::arg("planes"), named_errors,
+           vs_doc(doc::EllipseFeatures::update, kEllipsesDoc))
+      .def("update_from_circles", &EllipseFeatures::update_from_circles, py::arg("circles_c"),
+           named_errors, vs_doc(doc::EllipseFeatures::update_from_circles, kCirclesDoc))
+      .def_property_readonly("ellipse_count", &EllipseFeatures::ellipse_count)
+      .def_property_readonly(
+          "interaction",
+          [](const EllipseFeatures& f) { return interaction_choice_name(f.choice()); })
+      .def("__repr__", &EllipseFeatures::repr);
+}
+
+void def_textured_plane(py::module_& m) {
+  py::class_<TexturedPlane>(m, "TexturedPlane", vs_doc(doc::TexturedPlane::doc, R"doc(
+Parameters
+----------
+texture : array_like, shape (rows, cols)
+    Grey levels (float64; any real dtype is converted).
+width, height : float
+    Size of the textured area, metres (> 0).
+background : float, default 0
+)doc"))
+      .def(py::init<const GrayImage&, double, double, double>(), py::arg("texture"),
+           py::arg("width"), py::arg("height"), py::arg("background") = 0.0, named_errors,
+           doc::TexturedPlane::ctor)
+      .def(
+          "render",
+          [](const TexturedPlane& p, const Camera& camera, const Pose& cTo) {
+            return p.render(camera, cTo);
+          },
+          py::arg("camera"), py::arg("cTo"), named_errors, doc::TexturedPlane::render)
+      .def(
+          "coverage",
+          [](const TexturedPlane& p, const Camera& camera, const Pose& cTo) {
+            GrayImage image;
+            return p.render_into(camera, cTo, image);
+          },
+          py::arg("camera"), py::arg("cTo"), named_errors,
+          "Fraction of the camera's pixels that see the texture at cTo (4, 4).")
+      .def_static("inverse_depth_plane", &TexturedPlane::inverse_depth_plane, py::arg("cTo"),
+                  named_errors, vs_doc(doc::TexturedPlane::inverse_depth_plane, R"doc(
+Raises
+------
+ValueError
+    The plane passes through the optical centre.
+)doc"))
+      .def_property_readonly("texture", &TexturedPlane::texture)
+      .def_property_readonly("width", &TexturedPlane::width)
+      .def_property_readonly("height", &TexturedPlane::height)
+      .def_property_readonly("background", &TexturedPlane::background)
+      .def("__repr__", &TexturedPlane::repr);
+}
+
+void def_photometric_features(py::module_& m) {
+  py::class_<PhotometricFeatures, FeatureBase>(
+      m, "PhotometricFeatures",
+      vs_doc(doc::PhotometricFeatures::doc,
+             std::string(R"doc(
+Parameters
+----------
+camera : Camera
+border : int, default 2
+)doc") + vs_entry(doc::PhotometricOptions::border) +
+                 R"doc(interaction : {'desired', 'current', 'mean'}, default 'desired'
+)doc"))
+      .def(py::init([](const Camera& camera, int border, const std::string& interaction) {
+             return PhotometricFeatures(camera, border, interaction_choice_from_name(interaction));
+           }),
+           py::arg("camera"), py::arg("border") = 2, py::arg("interaction") = "desired",
+           doc::PhotometricFeatures::ctor)
+      .def("set_desired", &PhotometricFeatures::set_desired, py::arg("image"), py::arg("plane"),
+           named_errors, vs_doc(doc::PhotometricFeatures::set_desired, kImageDoc))
+      .def("update", &PhotometricFeatures::update, py::arg("image"), py::arg("plane"), named_errors,
+           vs_doc(doc::PhotometricFeatures::update, kImageDoc))
+      .def_property_readonly("normal_matrix", &PhotometricFeatures::normal_matrix,
+                             doc::PhotometricFeatures::normal_matrix)
+      .def_property_readonly("projected_error", &PhotometricFeatures::projected_error,
+                             doc::PhotometricFeatures::projected_error)
+      .def_property_readonly("cost", &PhotometricFeatures::cost, doc::PhotometricFeatures::cost)
+      .def_property_readonly("camera", &PhotometricFeatures::camera)
+      .def_property_readonly("border", &PhotometricFeatures::border)
+      .def_property_readonly(
+          "interaction",
+          [](const PhotometricFeatures& f) { return interaction_choice_name(f.choice()); })
+      .def("__repr__", &PhotometricFeatures::repr);
+}
+
 void bind_lines_ellipses_photometric(py::module_& m) {
   py::module_ targets = m.attr("targets").cast<py::module_>();
   targets.def("square_lines", &square_lines, py::arg("side"), named_errors, doc::square_lines);
@@ -230,128 +356,13 @@ planes : numpy.ndarray, shape (n, 3)
 )doc",
              kCirclesDoc));
 
-  py::class_<LineFeatures, FeatureBase>(m, "LineFeatures", vs_doc(doc::LineFeatures::doc, R"doc(
-Parameters
-----------
-interaction : {'current', 'desired', 'mean'}, default 'current'
-)doc"))
-      .def(py::init([](const std::string& interaction) {
-             return LineFeatures(interaction_choice_from_name(interaction));
-           }),
-           py::arg("interaction") = "current")
-      .def("set_desired", &LineFeatures::set_desired, py::arg("rho_theta"), py::arg("planes"),
-           named_errors, vs_doc(doc::LineFeatures::set_desired, kRhoThetaDoc))
-      .def("set_desired_from_lines", &LineFeatures::set_desired_from_lines, py::arg("lines_d"),
-           named_errors, vs_doc(doc::LineFeatures::set_desired_from_lines, kLinesDoc))
-      .def("update", &LineFeatures::update, py::arg("rho_theta"), py::arg("planes"), named_errors,
-           vs_doc(doc::LineFeatures::update, kRhoThetaDoc))
-      .def("update_from_lines", &LineFeatures::update_from_lines, py::arg("lines_c"), named_errors,
-           vs_doc(doc::LineFeatures::update_from_lines, kLinesDoc))
-      .def_property_readonly("line_count", &LineFeatures::line_count)
-      .def_property_readonly(
-          "interaction", [](const LineFeatures& f) { return interaction_choice_name(f.choice()); })
-      .def("__repr__", &LineFeatures::repr);
-
-  py::class_<EllipseFeatures, FeatureBase>(m, "EllipseFeatures",
-                                           vs_doc(doc::EllipseFeatures::doc, R"doc(
-Parameters
-----------
-interaction : {'current', 'desired', 'mean'}, default 'current'
-)doc"))
-      .def(py::init([](const std::string& interaction) {
-             return EllipseFeatures(interaction_choice_from_name(interaction));
-           }),
-           py::arg("interaction") = "current")
-      .def("set_desired", &EllipseFeatures::set_desired, py::arg("ellipses"), py::arg("planes"),
-           named_errors, vs_doc(doc::EllipseFeatures::set_desired, kEllipsesDoc))
-      .def("set_desired_from_circles", &EllipseFeatures::set_desired_from_circles,
-           py::arg("circles_d"), named_errors,
-           vs_doc(doc::EllipseFeatures::set_desired_from_circles, kCirclesDoc))
-      .def("update", &EllipseFeatures::update, py::arg("ellipses"), py::arg("planes"), named_errors,
-           vs_doc(doc::EllipseFeatures::update, kEllipsesDoc))
-      .def("update_from_circles", &EllipseFeatures::update_from_circles, py::arg("circles_c"),
-           named_errors, vs_doc(doc::EllipseFeatures::update_from_circles, kCirclesDoc))
-      .def_property_readonly("ellipse_count", &EllipseFeatures::ellipse_count)
-      .def_property_readonly(
-          "interaction",
-          [](const EllipseFeatures& f) { return interaction_choice_name(f.choice()); })
-      .def("__repr__", &EllipseFeatures::repr);
-
-  py::class_<TexturedPlane>(m, "TexturedPlane", vs_doc(doc::TexturedPlane::doc, R"doc(
-Parameters
-----------
-texture : array_like, shape (rows, cols)
-    Grey levels (float64; any real dtype is converted).
-width, height : float
-    Size of the textured area, metres (> 0).
-background : float, default 0
-)doc"))
-      .def(py::init<const GrayImage&, double, double, double>(), py::arg("texture"),
-           py::arg("width"), py::arg("height"), py::arg("background") = 0.0, named_errors,
-           doc::TexturedPlane::ctor)
-      .def(
-          "render",
-          [](const TexturedPlane& p, const Camera& camera, const Pose& cTo) {
-            return p.render(camera, cTo);
-          },
-          py::arg("camera"), py::arg("cTo"), named_errors, doc::TexturedPlane::render)
-      .def(
-          "coverage",
-          [](const TexturedPlane& p, const Camera& camera, const Pose& cTo) {
-            GrayImage image;
-            return p.render_into(camera, cTo, image);
-          },
-          py::arg("camera"), py::arg("cTo"), named_errors,
-          "Fraction of the camera's pixels that see the texture at cTo (4, 4).")
-      .def_static("inverse_depth_plane", &TexturedPlane::inverse_depth_plane, py::arg("cTo"),
-                  named_errors, vs_doc(doc::TexturedPlane::inverse_depth_plane, R"doc(
-Raises
-------
-ValueError
-    The plane passes through the optical centre.
-)doc"))
-      .def_property_readonly("texture", &TexturedPlane::texture)
-      .def_property_readonly("width", &TexturedPlane::width)
-      .def_property_readonly("height", &TexturedPlane::height)
-      .def_property_readonly("background", &TexturedPlane::background)
-      .def("__repr__", &TexturedPlane::repr);
-
-  py::class_<PhotometricFeatures, FeatureBase>(
-      m, "PhotometricFeatures",
-      vs_doc(doc::PhotometricFeatures::doc,
-             std::string(R"doc(
-Parameters
-----------
-camera : Camera
-border : int, default 2
-)doc") + vs_entry(doc::PhotometricOptions::border) +
-                 R"doc(interaction : {'desired', 'current', 'mean'}, default 'desired'
-)doc"))
-      .def(py::init([](const Camera& camera, int border, const std::string& interaction) {
-             return PhotometricFeatures(camera, border, interaction_choice_from_name(interaction));
-           }),
-           py::arg("camera"), py::arg("border") = 2, py::arg("interaction") = "desired",
-           doc::PhotometricFeatures::ctor)
-      .def("set_desired", &PhotometricFeatures::set_desired, py::arg("image"), py::arg("plane"),
-           named_errors, vs_doc(doc::PhotometricFeatures::set_desired, kImageDoc))
-      .def("update", &PhotometricFeatures::update, py::arg("image"), py::arg("plane"), named_errors,
-           vs_doc(doc::PhotometricFeatures::update, kImageDoc))
-      .def_property_readonly("normal_matrix", &PhotometricFeatures::normal_matrix,
-                             doc::PhotometricFeatures::normal_matrix)
-      .def_property_readonly("projected_error", &PhotometricFeatures::projected_error,
-                             doc::PhotometricFeatures::projected_error)
-      .def_property_readonly("cost", &PhotometricFeatures::cost, doc::PhotometricFeatures::cost)
-      .def_property_readonly("camera", &PhotometricFeatures::camera)
-      .def_property_readonly("border", &PhotometricFeatures::border)
-      .def_property_readonly(
-          "interaction",
-          [](const PhotometricFeatures& f) { return interaction_choice_name(f.choice()); })
-      .def("__repr__", &PhotometricFeatures::repr);
+  def_line_features(m);
+  def_ellipse_features(m);
+  def_textured_plane(m);
+  def_photometric_features(m);
 }
 
-}  // namespace
-
-void bind_features(py::module_& m) {
+void def_feature_base(py::module_& m) {
   py::class_<FeatureBase>(m, "FeatureBase", vs_doc(doc::FeatureBase::doc, R"doc(
 Notes
 -----
@@ -369,7 +380,9 @@ The arrays (``value``, ``desired``, ``error``, ``interaction_matrix``) are copie
       .def("__repr__", [](const FeatureBase& f) {
         return "FeatureBase(dimension=" + std::to_string(f.dimension()) + ")";
       });
+}
 
+void def_linear_point_features(py::module_& m) {
   py::class_<LinearPointFeatures, FeatureBase>(m, "LinearPointFeatures",
                                                doc::LinearPointFeatures::doc)
       .def("set_desired_from_points", &LinearPointFeatures::set_desired_from_points,
@@ -386,7 +399,9 @@ The arrays (``value``, ``desired``, ``error``, ``interaction_matrix``) are copie
       .def("__repr__", [](const LinearPointFeatures& f) {
         return "LinearPointFeatures(points=" + std::to_string(f.point_count()) + ")";
       });
+}
 
+void def_image_point_features(py::module_& m) {
   py::class_<ImagePointFeatures, FeatureBase>(m, "ImagePointFeatures",
                                               vs_doc(doc::ImagePointFeatures::doc, R"doc(
 Parameters
@@ -411,32 +426,35 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
                              doc::ImagePointFeatures::point_count)
       .def_property_readonly("interaction", &ImagePointFeatures::choice)
       .def("__repr__", &ImagePointFeatures::repr);
+}
 
-  {
-    py::class_<PointsWithDepthFeatures, LinearPointFeatures> c(
-        m, "PointsWithDepthFeatures", vs_doc(doc::PointsWithDepthFeatures::doc, R"doc(
+void def_points_with_depth_features(py::module_& m) {
+  py::class_<PointsWithDepthFeatures, LinearPointFeatures> c(
+      m, "PointsWithDepthFeatures", vs_doc(doc::PointsWithDepthFeatures::doc, R"doc(
 Parameters
 ----------
 camera : Camera
 )doc"));
-    c.def(py::init<const Camera&>(), py::arg("camera"));
-    def_pixel_depth_methods(c);
-    c.def("__repr__", &PointsWithDepthFeatures::repr);
-  }
-  {
-    py::class_<Points3DFeatures, LinearPointFeatures> c(m, "Points3DFeatures",
-                                                        vs_doc(doc::Points3DFeatures::doc, R"doc(
+  c.def(py::init<const Camera&>(), py::arg("camera"));
+  def_pixel_depth_methods(c);
+  c.def("__repr__", &PointsWithDepthFeatures::repr);
+}
+
+void def_points_3d_features(py::module_& m) {
+  py::class_<Points3DFeatures, LinearPointFeatures> c(m, "Points3DFeatures",
+                                                      vs_doc(doc::Points3DFeatures::doc, R"doc(
 Parameters
 ----------
 camera : Camera
-    Used only to back-project pixels and depths (update / set_desired); update_from_points
-    takes points from any reconstruction (triangulation, pose estimation).
+  Used only to back-project pixels and depths (update / set_desired); update_from_points
+  takes points from any reconstruction (triangulation, pose estimation).
 )doc"));
-    c.def(py::init<const Camera&>(), py::arg("camera"), doc::Points3DFeatures::ctor);
-    def_pixel_depth_methods(c);
-    c.def("__repr__", &Points3DFeatures::repr);
-  }
+  c.def(py::init<const Camera&>(), py::arg("camera"), doc::Points3DFeatures::ctor);
+  def_pixel_depth_methods(c);
+  c.def("__repr__", &Points3DFeatures::repr);
+}
 
+void def_stereo_image_point_features(py::module_& m) {
   py::class_<StereoImagePointFeatures, FeatureBase>(
       m, "StereoImagePointFeatures", vs_doc(doc::StereoImagePointFeatures::doc, R"doc(
 Parameters
@@ -459,7 +477,9 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
       .def_property_readonly("point_count", &StereoImagePointFeatures::point_count)
       .def_property_readonly("interaction", &StereoImagePointFeatures::choice)
       .def("__repr__", &StereoImagePointFeatures::repr);
+}
 
+void def_stereo_disparity_features(py::module_& m) {
   py::class_<StereoDisparityFeatures, LinearPointFeatures>(
       m, "StereoDisparityFeatures", vs_doc(doc::StereoDisparityFeatures::doc, R"doc(
 Parameters
@@ -473,26 +493,33 @@ rig : StereoRig
            named_errors, vs_doc(doc::StereoDisparityFeatures::update, kLeftRightDoc))
       .def_property_readonly("rig", &StereoDisparityFeatures::rig)
       .def("__repr__", &StereoDisparityFeatures::repr);
+}
 
+void def_pose_feature_base(py::module_& m) {
   py::class_<PoseFeatureBase, FeatureBase>(m, "PoseFeatureBase", doc::PoseFeatureBase::doc)
       .def_property_readonly("dTo", &PoseFeatureBase::dTo, doc::PoseFeatureBase::dTo)
       .def_property_readonly("interaction_matrix_inverse",
                              &PoseFeatureBase::interaction_matrix_inverse,
                              doc::PoseFeatureBase::interaction_matrix_inverse)
       .def("__repr__", [](const PoseFeatureBase&) { return std::string("PoseFeatureBase()"); });
+}
 
-  const std::string kUpdatePoseDoc = std::string(R"doc(
+/// The parameters and errors of the pose families' `update`.
+std::string update_pose_doc() {
+  return std::string(R"doc(
 Parameters
 ----------
 cTo : array_like, shape (4, 4)
 )doc") + vs_entry(doc::PbvsCameraPoseFeatures::update) +
-                                     R"doc(
+         R"doc(
 Raises
 ------
 ValueError
     Wrong shape, NaN/inf, or a rotation block that is not a rotation.
 )doc";
+}
 
+void def_pose_fp_features(py::module_& m) {
   py::class_<PoseFpFeatures, PoseFeatureBase>(m, "PoseFpFeatures",
                                               vs_doc(doc::PoseFpFeatures::doc, std::string(R"doc(
 Parameters
@@ -501,7 +528,7 @@ dTo : array_like, shape (4, 4)
 )doc") + vs_entry(doc::PoseFeatureBase::dTo) + R"doc()doc"))
       .def(py::init<const Pose&>(), py::arg("dTo"), named_errors, doc::PoseFpFeatures::ctor)
       .def("update", &PoseFpFeatures::update, py::arg("cTo"), named_errors,
-           vs_doc(doc::PoseFpFeatures::update, kUpdatePoseDoc))
+           vs_doc(doc::PoseFpFeatures::update, update_pose_doc()))
       .def_property_readonly("pTo", &PoseFpFeatures::pTo, doc::PoseFpFeatures::pTo)
       .def_property_readonly("interaction_matrix_fp", &PoseFpFeatures::interaction_matrix_fp,
                              doc::PoseFpFeatures::interaction_matrix_fp)
@@ -509,7 +536,9 @@ dTo : array_like, shape (4, 4)
                              &PoseFpFeatures::interaction_matrix_fp_inverse,
                              doc::PoseFpFeatures::interaction_matrix_fp_inverse)
       .def("__repr__", &PoseFpFeatures::repr);
+}
 
+void def_pbvs_camera_pose_features(py::module_& m) {
   py::class_<PbvsCameraPoseFeatures, PoseFeatureBase>(
       m, "PbvsCameraPoseFeatures", vs_doc(doc::PbvsCameraPoseFeatures::doc, R"doc(
 Parameters
@@ -518,10 +547,12 @@ dTo : array_like, shape (4, 4)
 )doc"))
       .def(py::init<const Pose&>(), py::arg("dTo"), named_errors)
       .def("update", &PbvsCameraPoseFeatures::update, py::arg("cTo"), named_errors,
-           vs_doc(doc::PbvsCameraPoseFeatures::update, kUpdatePoseDoc))
+           vs_doc(doc::PbvsCameraPoseFeatures::update, update_pose_doc()))
       .def_property_readonly("dTc", &PbvsCameraPoseFeatures::dTc, doc::PbvsCameraPoseFeatures::dTc)
       .def("__repr__", &PbvsCameraPoseFeatures::repr);
+}
 
+void def_two_and_half_d_features(py::module_& m) {
   py::class_<TwoAndHalfDFeatures, PoseFeatureBase>(
       m, "TwoAndHalfDFeatures",
       vs_doc(doc::TwoAndHalfDFeatures::doc,
@@ -537,7 +568,7 @@ dTo : array_like, shape (4, 4)
            py::arg("reference_o") = Eigen::Vector3d::Zero(), named_errors,
            doc::TwoAndHalfDFeatures::ctor)
       .def("update", &TwoAndHalfDFeatures::update, py::arg("cTo"), named_errors,
-           vs_doc(doc::TwoAndHalfDFeatures::update, kUpdatePoseDoc))
+           vs_doc(doc::TwoAndHalfDFeatures::update, update_pose_doc()))
       .def("update_from_ratio", &TwoAndHalfDFeatures::update_from_ratio, py::arg("x"), py::arg("y"),
            py::arg("depth_ratio"), py::arg("dRc"), named_errors,
            doc::TwoAndHalfDFeatures::update_from_ratio)
@@ -547,7 +578,9 @@ dTo : array_like, shape (4, 4)
       .def_property_readonly("reference_o", &TwoAndHalfDFeatures::reference_o,
                              doc::TwoAndHalfDFeatures::reference_o)
       .def("__repr__", &TwoAndHalfDFeatures::repr);
+}
 
+void def_pbvs_object_pose_features(py::module_& m) {
   py::class_<PbvsObjectPoseFeatures, PoseFeatureBase>(
       m, "PbvsObjectPoseFeatures", vs_doc(doc::PbvsObjectPoseFeatures::doc, R"doc(
 Parameters
@@ -556,8 +589,25 @@ dTo : array_like, shape (4, 4)
 )doc"))
       .def(py::init<const Pose&>(), py::arg("dTo"), named_errors)
       .def("update", &PbvsObjectPoseFeatures::update, py::arg("cTo"), named_errors,
-           vs_doc(doc::PbvsObjectPoseFeatures::update, kUpdatePoseDoc))
+           vs_doc(doc::PbvsObjectPoseFeatures::update, update_pose_doc()))
       .def("__repr__", &PbvsObjectPoseFeatures::repr);
+}
+
+}  // namespace
+
+void bind_features(py::module_& m) {
+  def_feature_base(m);
+  def_linear_point_features(m);
+  def_image_point_features(m);
+  def_points_with_depth_features(m);
+  def_points_3d_features(m);
+  def_stereo_image_point_features(m);
+  def_stereo_disparity_features(m);
+  def_pose_feature_base(m);
+  def_pose_fp_features(m);
+  def_pbvs_camera_pose_features(m);
+  def_two_and_half_d_features(m);
+  def_pbvs_object_pose_features(m);
 
   m.def(
       "normalized_point_interaction",
@@ -657,19 +707,14 @@ void def_features_a_updates(C& c, const UpdateDocs& docs) {
       .def("__repr__", &F::repr);
 }
 
-}  // namespace
-
-void bind_features_a(py::module_& m) {
-  py::register_exception<DegenerateFeature>(m, "DegenerateFeature", PyExc_ValueError);
-
-  {
-    py::class_<PolarPointFeatures, FeatureBase> c(m, "PolarPointFeatures",
-                                                  vs_doc(doc::PolarPointFeatures::doc, R"doc(
+void def_polar_point_features(py::module_& m) {
+  py::class_<PolarPointFeatures, FeatureBase> c(m, "PolarPointFeatures",
+                                                vs_doc(doc::PolarPointFeatures::doc, R"doc(
 Parameters
 ----------
 camera : Camera
 interaction : {'current', 'desired', 'mean'}, default 'current'
-    L at the current features and depths, at the desired ones (constant L*), or (L + L*) / 2.
+  L at the current features and depths, at the desired ones (constant L*), or (L + L*) / 2.
 
 Notes
 -----
@@ -677,22 +722,129 @@ A point at the principal point (rho < minimum_radius, normalized units) has no a
 set_desired / update raise DegenerateFeature (a ValueError); in a Servo task or a simulate run
 it is the status 'singular'.
 )doc"));
-    c.def(py::init([](const Camera& camera, const std::string& interaction) {
-            return PolarPointFeatures(camera, interaction_choice_from_name(interaction));
-          }),
-          py::arg("camera"), py::arg("interaction") = "current");
-    def_features_a_updates<PolarPointFeatures>(
-        c, {doc::PolarPointFeatures::set_desired, doc::PolarPointFeatures::set_desired_from_points,
-            doc::PolarPointFeatures::update, doc::PolarPointFeatures::update_from_points,
-            doc::PolarPointFeatures::camera});
-    c.def_property_readonly(
-         "interaction",
-         [](const PolarPointFeatures& f) { return interaction_choice_name(f.choice()); })
-        .def_property_readonly_static(
-            "minimum_radius",
-            [](const py::object&) { return PolarPointFeatures::minimum_radius(); },
-            doc::PolarPointFeatures::minimum_radius);
-  }
+  c.def(py::init([](const Camera& camera, const std::string& interaction) {
+          return PolarPointFeatures(camera, interaction_choice_from_name(interaction));
+        }),
+        py::arg("camera"), py::arg("interaction") = "current");
+  def_features_a_updates<PolarPointFeatures>(
+      c, {doc::PolarPointFeatures::set_desired, doc::PolarPointFeatures::set_desired_from_points,
+          doc::PolarPointFeatures::update, doc::PolarPointFeatures::update_from_points,
+          doc::PolarPointFeatures::camera});
+  c.def_property_readonly(
+       "interaction",
+       [](const PolarPointFeatures& f) { return interaction_choice_name(f.choice()); })
+      .def_property_readonly_static(
+          "minimum_radius", [](const py::object&) { return PolarPointFeatures::minimum_radius(); },
+          doc::PolarPointFeatures::minimum_radius);
+}
+
+void def_partitioned_ibvs_features(py::module_& m) {
+  py::class_<PartitionedIbvsFeatures, FeatureBase> c(
+      m, "PartitionedIbvsFeatures", vs_doc(doc::PartitionedIbvsFeatures::doc, R"doc(
+Parameters
+----------
+camera : Camera
+
+Notes
+-----
+Collinear image points (no polygon area) raise DegenerateFeature (a ValueError); in a Servo
+task or a simulate run it is the status 'singular'. The camera does not retreat on the
+optical-axis rotation tasks (tests: at most 0.35 mm against 5 cm to unbounded for classic IBVS).
+)doc"));
+  c.def(py::init<const Camera&>(), py::arg("camera"));
+  def_features_a_updates<PartitionedIbvsFeatures>(
+      c,
+      {doc::PartitionedIbvsFeatures::set_desired,
+       doc::PartitionedIbvsFeatures::set_desired_from_points, doc::PartitionedIbvsFeatures::update,
+       doc::PartitionedIbvsFeatures::update_from_points, doc::PartitionedIbvsFeatures::camera});
+  c.def_property_readonly("control_matrix", &PartitionedIbvsFeatures::control_matrix,
+                          doc::PartitionedIbvsFeatures::control_matrix)
+      .def_property_readonly("control_error", &PartitionedIbvsFeatures::control_error,
+                             doc::PartitionedIbvsFeatures::control_error)
+      .def_property_readonly(
+          "segment",
+          [](const PartitionedIbvsFeatures& f) {
+            return py::make_tuple(f.segment_first(), f.segment_second());
+          },
+          doc::PartitionedIbvsFeatures::segment_first)
+      .def_property_readonly("area", &PartitionedIbvsFeatures::area,
+                             doc::PartitionedIbvsFeatures::area)
+      .def_property_readonly("desired_area", &PartitionedIbvsFeatures::desired_area)
+      .def_property_readonly("hull_size", &PartitionedIbvsFeatures::hull_size,
+                             doc::PartitionedIbvsFeatures::hull_size);
+}
+
+void def_point_moment_features(py::module_& m) {
+  py::class_<PointMomentFeatures, FeatureBase> c(m, "PointMomentFeatures",
+                                                 vs_doc(doc::PointMomentFeatures::doc, R"doc(
+Parameters
+----------
+camera : Camera
+orientation : {'auto', 'second', 'third', 'fourth'}, default 'auto'
+  The complex moment c_20, c_30 or c_40 of alpha; 'auto': chosen from the desired points.
+invariants : {'auto', 'asymmetric', 'symmetric'}, default 'auto'
+  (P_x, P_y) of Tahri and Chaumette or (S_x, S_y) from c_30; 'auto': chosen from the desired
+  points.
+
+Notes
+-----
+Coincident points, or an orientation moment that vanishes (e.g. c_20 of a square seen
+fronto-parallel with orientation='second'; no moment up to order 4 with 'auto') raise
+DegenerateFeature (a ValueError; in a run the status 'singular'). Six features of 2n point
+coordinates do not determine the pose globally: from large tilts a servo can converge to another
+pose with the same moments (see the tests), and a symmetric target's symmetry is one of s.
+)doc"));
+  c.def(py::init([](const Camera& camera, const std::string& orientation,
+                    const std::string& invariants) {
+          return PointMomentFeatures(camera, enum_from_name<MomentOrientation>(orientation),
+                                     enum_from_name<MomentInvariants>(invariants));
+        }),
+        py::arg("camera"), py::arg("orientation") = "auto", py::arg("invariants") = "auto",
+        doc::PointMomentFeatures::ctor);
+  def_features_a_updates<PointMomentFeatures>(
+      c, {doc::PointMomentFeatures::set_desired, doc::PointMomentFeatures::set_desired_from_points,
+          doc::PointMomentFeatures::update, doc::PointMomentFeatures::update_from_points,
+          doc::PointMomentFeatures::camera});
+  c.def("update_with_plane", &PointMomentFeatures::update_with_plane, py::arg("pixels"),
+        py::arg("plane"), named_errors, vs_doc(doc::PointMomentFeatures::update_with_plane, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+plane : array_like, shape (3,)
+  (A, B, C) with 1/Z = A x + B y + C for normalized (x, y), 1/m (plane_inverse_depth).
+
+Raises
+------
+ValueError
+  Wrong shapes, NaN/inf, or a plane that puts a point at or behind the camera.
+)doc"))
+      .def_property_readonly("second_order_moments", &PointMomentFeatures::second_order_moments,
+                             doc::PointMomentFeatures::second_order_moments)
+      .def_property_readonly(
+          "centroid", [](const PointMomentFeatures& f) { return Eigen::VectorXd(f.centroid()); },
+          doc::PointMomentFeatures::centroid)
+      .def_property_readonly("desired_depth", &PointMomentFeatures::desired_depth,
+                             doc::PointMomentFeatures::desired_depth)
+      .def_property_readonly(
+          "orientation",
+          [](const PointMomentFeatures& f) { return std::string(enum_name(f.orientation())); },
+          doc::PointMomentFeatures::orientation)
+      .def_property_readonly(
+          "invariants",
+          [](const PointMomentFeatures& f) { return std::string(enum_name(f.invariants())); },
+          doc::PointMomentFeatures::invariants)
+      .def_property_readonly("full_turn", &PointMomentFeatures::full_turn,
+                             doc::PointMomentFeatures::full_turn)
+      .def_property_readonly("alpha_period", &PointMomentFeatures::alpha_period,
+                             doc::PointMomentFeatures::alpha_period);
+}
+
+}  // namespace
+
+void bind_features_a(py::module_& m) {
+  py::register_exception<DegenerateFeature>(m, "DegenerateFeature", PyExc_ValueError);
+
+  def_polar_point_features(m);
   m.def(
       "polar_point_interaction",
       [](double rho, double theta, double Z) {
@@ -715,106 +867,8 @@ Z : float
     Depth, metres, > 0.
 )doc"));
 
-  {
-    py::class_<PartitionedIbvsFeatures, FeatureBase> c(
-        m, "PartitionedIbvsFeatures", vs_doc(doc::PartitionedIbvsFeatures::doc, R"doc(
-Parameters
-----------
-camera : Camera
-
-Notes
------
-Collinear image points (no polygon area) raise DegenerateFeature (a ValueError); in a Servo
-task or a simulate run it is the status 'singular'. The camera does not retreat on the
-optical-axis rotation tasks (tests: at most 0.35 mm against 5 cm to unbounded for classic IBVS).
-)doc"));
-    c.def(py::init<const Camera&>(), py::arg("camera"));
-    def_features_a_updates<PartitionedIbvsFeatures>(
-        c, {doc::PartitionedIbvsFeatures::set_desired,
-            doc::PartitionedIbvsFeatures::set_desired_from_points,
-            doc::PartitionedIbvsFeatures::update, doc::PartitionedIbvsFeatures::update_from_points,
-            doc::PartitionedIbvsFeatures::camera});
-    c.def_property_readonly("control_matrix", &PartitionedIbvsFeatures::control_matrix,
-                            doc::PartitionedIbvsFeatures::control_matrix)
-        .def_property_readonly("control_error", &PartitionedIbvsFeatures::control_error,
-                               doc::PartitionedIbvsFeatures::control_error)
-        .def_property_readonly(
-            "segment",
-            [](const PartitionedIbvsFeatures& f) {
-              return py::make_tuple(f.segment_first(), f.segment_second());
-            },
-            doc::PartitionedIbvsFeatures::segment_first)
-        .def_property_readonly("area", &PartitionedIbvsFeatures::area,
-                               doc::PartitionedIbvsFeatures::area)
-        .def_property_readonly("desired_area", &PartitionedIbvsFeatures::desired_area)
-        .def_property_readonly("hull_size", &PartitionedIbvsFeatures::hull_size,
-                               doc::PartitionedIbvsFeatures::hull_size);
-  }
-
-  {
-    py::class_<PointMomentFeatures, FeatureBase> c(m, "PointMomentFeatures",
-                                                   vs_doc(doc::PointMomentFeatures::doc, R"doc(
-Parameters
-----------
-camera : Camera
-orientation : {'auto', 'second', 'third', 'fourth'}, default 'auto'
-    The complex moment c_20, c_30 or c_40 of alpha; 'auto': chosen from the desired points.
-invariants : {'auto', 'asymmetric', 'symmetric'}, default 'auto'
-    (P_x, P_y) of Tahri and Chaumette or (S_x, S_y) from c_30; 'auto': chosen from the desired
-    points.
-
-Notes
------
-Coincident points, or an orientation moment that vanishes (e.g. c_20 of a square seen
-fronto-parallel with orientation='second'; no moment up to order 4 with 'auto') raise
-DegenerateFeature (a ValueError; in a run the status 'singular'). Six features of 2n point
-coordinates do not determine the pose globally: from large tilts a servo can converge to another
-pose with the same moments (see the tests), and a symmetric target's symmetry is one of s.
-)doc"));
-    c.def(py::init([](const Camera& camera, const std::string& orientation,
-                      const std::string& invariants) {
-            return PointMomentFeatures(camera, enum_from_name<MomentOrientation>(orientation),
-                                       enum_from_name<MomentInvariants>(invariants));
-          }),
-          py::arg("camera"), py::arg("orientation") = "auto", py::arg("invariants") = "auto",
-          doc::PointMomentFeatures::ctor);
-    def_features_a_updates<PointMomentFeatures>(
-        c, {doc::PointMomentFeatures::set_desired,
-            doc::PointMomentFeatures::set_desired_from_points, doc::PointMomentFeatures::update,
-            doc::PointMomentFeatures::update_from_points, doc::PointMomentFeatures::camera});
-    c.def("update_with_plane", &PointMomentFeatures::update_with_plane, py::arg("pixels"),
-          py::arg("plane"), named_errors, vs_doc(doc::PointMomentFeatures::update_with_plane, R"doc(
-Parameters
-----------
-pixels : array_like, shape (n, 2)
-plane : array_like, shape (3,)
-    (A, B, C) with 1/Z = A x + B y + C for normalized (x, y), 1/m (plane_inverse_depth).
-
-Raises
-------
-ValueError
-    Wrong shapes, NaN/inf, or a plane that puts a point at or behind the camera.
-)doc"))
-        .def_property_readonly("second_order_moments", &PointMomentFeatures::second_order_moments,
-                               doc::PointMomentFeatures::second_order_moments)
-        .def_property_readonly(
-            "centroid", [](const PointMomentFeatures& f) { return Eigen::VectorXd(f.centroid()); },
-            doc::PointMomentFeatures::centroid)
-        .def_property_readonly("desired_depth", &PointMomentFeatures::desired_depth,
-                               doc::PointMomentFeatures::desired_depth)
-        .def_property_readonly(
-            "orientation",
-            [](const PointMomentFeatures& f) { return std::string(enum_name(f.orientation())); },
-            doc::PointMomentFeatures::orientation)
-        .def_property_readonly(
-            "invariants",
-            [](const PointMomentFeatures& f) { return std::string(enum_name(f.invariants())); },
-            doc::PointMomentFeatures::invariants)
-        .def_property_readonly("full_turn", &PointMomentFeatures::full_turn,
-                               doc::PointMomentFeatures::full_turn)
-        .def_property_readonly("alpha_period", &PointMomentFeatures::alpha_period,
-                               doc::PointMomentFeatures::alpha_period);
-  }
+  def_partitioned_ibvs_features(m);
+  def_point_moment_features(m);
   m.def("plane_inverse_depth", &plane_inverse_depth, py::arg("p_c"), py::arg("n_c"), named_errors,
         vs_doc(doc::plane_inverse_depth, R"doc(
 Parameters

@@ -60,9 +60,7 @@ max_damping : float, default 0.05
     max_damping^2 below the threshold. With max_damping >= singular_threshold / sqrt(2) (as
     with the defaults) ``|qdot| <= |twist| / singular_threshold``.)doc";
 
-}  // namespace
-
-void bind_robots(py::module_& m) {
+void def_joint_limits(py::module_& m) {
   py::class_<JointLimits>(m, "JointLimits", vs_doc(doc::JointLimits::doc, R"doc(
 Parameters
 ----------
@@ -92,7 +90,9 @@ velocity : array_like, shape (6,)
         return "JointLimits(lower=" + vector_text(l.lower) + ", upper=" + vector_text(l.upper) +
                ", velocity=" + vector_text(l.velocity) + ")";
       });
+}
 
+void def_joint_velocities(py::module_& m) {
   py::class_<JointVelocities>(m, "JointVelocities", vs_doc(doc::JointVelocities::doc, R"doc(
 Attributes
 ----------
@@ -131,7 +131,9 @@ velocity_limited : bool
            << ", velocity_scale=" << r.velocity_scale << ")";
         return os.str();
       });
+}
 
+void def_step_result(py::module_& m) {
   py::class_<StepResult>(m, "StepResult", vs_doc(doc::StepResult::doc, R"doc(
 Attributes
 ----------
@@ -151,7 +153,9 @@ velocity_scale : float
            << ", joint=" << r.joint << ", velocity_scale=" << r.velocity_scale << ")";
         return os.str();
       });
+}
 
+void def_inverse_kinematics_result(py::module_& m) {
   py::class_<InverseKinematicsResult>(m, "InverseKinematicsResult",
                                       vs_doc(doc::InverseKinematicsResult::doc, R"doc(
 Attributes
@@ -181,7 +185,9 @@ rotation_error : float
            << ")";
         return os.str();
       });
+}
 
+void def_robot(py::module_& m) {
   py::class_<Robot>(m, "Robot", doc::Robot::doc)
       .def_property_readonly("name", &Robot::name, doc::Robot::name)
       .def_property_readonly("dof", &Robot::dof, doc::Robot::dof)
@@ -292,7 +298,9 @@ InverseKinematicsResult
           "__deepcopy__", [](const Robot& r, const py::object&) { return r.clone(); },
           py::arg("memo"))
       .def("__repr__", &Robot::repr);
+}
 
+void def_free_flying_camera(py::module_& m) {
   py::class_<FreeFlyingCamera, Robot>(m, "FreeFlyingCamera",
                                       vs_doc(doc::FreeFlyingCamera::doc, R"doc(
 Parameters
@@ -310,7 +318,9 @@ velocity_limits : array_like, shape (6,), keyword-only, optional
            named_errors, doc::FreeFlyingCamera::ctor)
       .def_property("bTe", &FreeFlyingCamera::bTe, setter(&FreeFlyingCamera::set_bTe, "bTe"),
                     doc::FreeFlyingCamera::bTe);
+}
 
+void def_cartesian_gantry(py::module_& m) {
   py::class_<CartesianGantry, Robot>(m, "CartesianGantry", vs_doc(doc::CartesianGantry::doc, R"doc(
 Parameters
 ----------
@@ -333,7 +343,9 @@ lower_limits, upper_limits, velocity_limits : array_like, shape (6,), keyword-on
       .def_static("home", &CartesianGantry::home, doc::CartesianGantry::home)
       .def("inverse_kinematics", &CartesianGantry::inverse_kinematics, py::arg("bTe"), named_errors,
            doc::CartesianGantry::inverse_kinematics);
+}
 
+void def_pa10_arm(py::module_& m) {
   py::class_<Pa10Arm, Robot>(m, "Pa10Arm", vs_doc(doc::Pa10Arm::doc, R"doc(
 Parameters
 ----------
@@ -372,7 +384,9 @@ numpy.ndarray, shape (6, 4)
       .def_property_readonly_static("a2", [](const py::object&) { return Pa10Arm::kA2; })
       .def_property_readonly_static("d4", [](const py::object&) { return Pa10Arm::kD4; })
       .def_property_readonly_static("d6", [](const py::object&) { return Pa10Arm::kD6; });
+}
 
+void def_eye_in_hand(py::module_& m) {
   py::class_<EyeInHand>(m, "EyeInHand", vs_doc(doc::EyeInHand::doc, std::string(R"doc(
 Parameters
 ----------
@@ -420,6 +434,20 @@ JointVelocities
     achieved_twist is the end-effector twist; camera_twist(achieved_twist) is the camera's.
 )doc"))
       .def("__repr__", &EyeInHand::repr);
+}
+
+}  // namespace
+
+void bind_robots(py::module_& m) {
+  def_joint_limits(m);
+  def_joint_velocities(m);
+  def_step_result(m);
+  def_inverse_kinematics_result(m);
+  def_robot(m);
+  def_free_flying_camera(m);
+  def_cartesian_gantry(m);
+  def_pa10_arm(m);
+  def_eye_in_hand(m);
 }
 
 }  // namespace visualservo::bindings

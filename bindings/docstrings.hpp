@@ -122,9 +122,6 @@ through its model, each half at most max_angle()).)doc";
 inline constexpr char vertical_fov[] = R"doc(Full vertical field of view, radians.)doc";
 }  // namespace
 inline constexpr char lens_model_name[] = R"doc("pinhole", "fisheye".)doc";
-inline constexpr char require_camera_matrix[] = R"doc(Throws ValueError naming `name` unless K is a valid intrinsic matrix
-[[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
-Camera::from_matrix accepts.)doc";
 
 // cpp/include/visualservo/camera/pixel_noise.hpp
 namespace NoiseKind {
@@ -449,13 +446,6 @@ inline constexpr char scale[] = R"doc(sigma and med of the last compute.)doc";
 }  // namespace
 inline constexpr char median_in_place[] = R"doc(The median of the first n entries of `values`, reordered in place (n > 0).)doc";
 
-// cpp/include/visualservo/core/all_finite.hpp
-inline constexpr char all_finite[] = R"doc(True if every coefficient of `m` is finite: the answer of Eigen's allFinite(), computed as
-sum(m * 0) == 0 (a product of 0 with inf or NaN is NaN, with a finite value +-0), which Eigen
-vectorises where allFinite() tests one coefficient at a time (perf on visualservo_bench: the
-allFinite() tests of L, s and e were about a fifth of a 4-point IBVS iteration). No
-allocation; true for an empty matrix.)doc";
-
 // cpp/include/visualservo/core/checks.hpp
 inline constexpr char fail_argument[] = R"doc(Throws ValueError("<name>: <what>").)doc";
 inline constexpr char fail_argument_2[] = R"doc(Throws ValueError("<name>: <what>"); the per-iteration form (the strings are
@@ -473,6 +463,28 @@ inline constexpr char require_bounded_coordinates[] = R"doc(Requires every coeff
 inline constexpr char require_finite_3[] = R"doc(Requires a finite scalar.)doc";
 inline constexpr char require_positive[] = R"doc(Requires a finite value > 0.)doc";
 inline constexpr char require_non_negative[] = R"doc(Requires a finite value >= 0.)doc";
+inline constexpr char all_finite[] = R"doc(True if every coefficient of `m` is finite: the answer of Eigen's allFinite(), computed as
+sum(m * 0) == 0 (a product of 0 with inf or NaN is NaN, with a finite value +-0), which Eigen
+vectorises where allFinite() tests one coefficient at a time (perf on visualservo_bench: the
+allFinite() tests of L, s and e were about a fifth of a 4-point IBVS iteration). No
+allocation; true for an empty matrix.)doc";
+inline constexpr char fail_not_finite[] = R"doc(Throws ValueError("<name>: contains NaN or inf").)doc";
+inline constexpr char require_point_count[] = R"doc(Throws ValueError naming `name` if `count` < `minimum` points.)doc";
+inline constexpr char require_same_count[] = R"doc(Throws ValueError naming `name` if `count` differs from `expected` (the number
+of points of the desired features).)doc";
+inline constexpr char require_positive_depths[] = R"doc(Throws ValueError naming `name` unless every depth is finite and > 0.)doc";
+inline constexpr char require_points_in_front[] = R"doc(Throws ValueError naming `name` unless every point is finite with Z > 0.)doc";
+inline constexpr char require_target_in_front[] = R"doc(Throws ValueError naming `name` unless every point of a target seen from a pose
+(finite coordinates, checked before) has Z > 0: its message says the pose puts a target
+point at or behind the camera.)doc";
+inline constexpr char require_pixels_and_depths[] = R"doc(The checks of a measurement of points as pixels (n, 2) and depths (n,) (metres): `expected`
+points (with expected < 0, a desired value: at least 3, as many depths as pixels), finite
+pixels, finite depths > 0; throws ValueError naming "pixels" or "depths".)doc";
+inline constexpr char fail_pixel_overflow[] = R"doc(Throws ValueError naming `name`: a pixel of its points overflows (a point too close
+to the plane Z = 0).)doc";
+inline constexpr char require_camera_matrix[] = R"doc(Throws ValueError naming `name` unless K is a valid intrinsic matrix
+[[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
+Camera::from_matrix accepts (defined with the camera, in camera.cpp).)doc";
 
 // cpp/include/visualservo/core/enum_names.hpp
 inline constexpr char EnumNames[] = R"doc(Specialised once per enumeration (see the file comment).)doc";
@@ -480,6 +492,9 @@ inline constexpr char enum_name[] = R"doc(The name of `value` ("unknown" for a v
 inline constexpr char enum_name_list[] = R"doc(Every name, quoted and comma separated ("'a', 'b', 'c'"), for messages.)doc";
 inline constexpr char enum_from_name[] = R"doc(The value named `name`; throws ValueError("<argument>: unknown <noun> '<name>';
 valid: ...") otherwise.)doc";
+
+// cpp/include/visualservo/core/interaction_matrix.hpp
+inline constexpr char InteractionMatrix[] = R"doc(A stacked interaction matrix: one row per feature coordinate, 6 columns (v, omega).)doc";
 
 // cpp/include/visualservo/core/random.hpp
 namespace Random {
@@ -800,7 +815,6 @@ are finite: the degenerate case of every family whose value is not representable
 DegenerateFeature (a ValueError: ValueError in Python). Servo turns it into the
 status non_finite (every other DegenerateFeature into singular).)doc";
 }  // namespace
-inline constexpr char InteractionMatrix[] = R"doc(A stacked interaction matrix: one row per feature coordinate, 6 columns (v, omega).)doc";
 namespace InteractionChoice {
 inline constexpr char doc[] = R"doc(Where an image-point interaction matrix is evaluated (Chaumette 1998): at the current
 features and depths, at the desired ones (constant L*), or the mean (L + L*) / 2.)doc";
@@ -846,18 +860,6 @@ inline constexpr char clearing_value_on_error[] = R"doc(Runs `body()`, the compu
 configuration found midway), clears the value first, so that no half-written s or L (nor
 the previous value) is left behind. No cost unless it throws.)doc";
 }  // namespace
-inline constexpr char require_point_count[] = R"doc(Throws ValueError naming `name` if `count` < `minimum` points.)doc";
-inline constexpr char require_same_count[] = R"doc(Throws ValueError naming `name` if `count` differs from `expected` (the number
-of points of the desired features).)doc";
-inline constexpr char require_pixels_and_depths[] = R"doc(The checks of a measurement of points as pixels (n, 2) and depths (n,) (metres): `expected`
-points (with expected < 0, a desired value: at least 3, as many depths as pixels), finite
-pixels, finite depths > 0; throws ValueError naming "pixels" or "depths".)doc";
-inline constexpr char require_positive_depths[] = R"doc(Throws ValueError naming `name` unless every depth is finite and > 0.)doc";
-inline constexpr char require_points_in_front[] = R"doc(Throws ValueError naming `name` unless every point is finite with Z > 0.)doc";
-inline constexpr char require_all_finite[] = R"doc(Throws ValueError naming `name` unless every coefficient is finite. Builds no
-string unless it throws (safe on the per-iteration path).)doc";
-inline constexpr char fail_pixel_overflow[] = R"doc(Throws ValueError naming `name`: a pixel of its points overflows (a point too close
-to the plane Z = 0).)doc";
 inline constexpr char interaction_choice_name[] = R"doc(Name of an InteractionChoice: "current", "desired", "mean".)doc";
 inline constexpr char interaction_choice_from_name[] = R"doc(The InteractionChoice of a name; throws ValueError for an unknown name.)doc";
 inline constexpr char naming_errors[] = R"doc(Runs `body()`; an error it throws is thrown again with "<name>: " before its message and its

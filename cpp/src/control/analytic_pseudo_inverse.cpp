@@ -3,7 +3,6 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "visualservo/camera/camera.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/geometry/rotation.hpp"
 #include "visualservo/geometry/skew.hpp"

@@ -39,4 +39,58 @@ void require_non_negative(double value, const std::string& name) {
   }
 }
 
+void require_point_count(Eigen::Index count, Eigen::Index minimum, const char* name) {
+  if (count < minimum) {
+    std::ostringstream os;
+    os << "has " << count << " points; this feature needs at least " << minimum;
+    fail_argument(name, os.str());
+  }
+}
+
+void require_same_count(Eigen::Index count, Eigen::Index expected, const char* name) {
+  if (count != expected) {
+    std::ostringstream os;
+    os << "has " << count << " points but the desired features have " << expected;
+    fail_argument(name, os.str());
+  }
+}
+
+void require_positive_depths(const Eigen::Ref<const Eigen::VectorXd>& depths, const char* name) {
+  for (Eigen::Index i = 0; i < depths.size(); ++i) {
+    if (!std::isfinite(depths(i))) fail_not_finite(name);
+    if (!(depths(i) > 0.0)) {
+      std::ostringstream os;
+      os << "depth " << i << " is " << depths(i)
+         << " <= 0: the point is not in front of the camera";
+      fail_argument(name, os.str());
+    }
+  }
+}
+
+void require_points_in_front(const Eigen::Ref<const Points3>& points, const char* name) {
+  if (!points.allFinite()) fail_not_finite(name);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (!(points(i, 2) > 0.0)) {
+      std::ostringstream os;
+      os << "point " << i << " has Z = " << points(i, 2) << " <= 0: it is at or behind the camera";
+      fail_argument(name, os.str());
+    }
+  }
+}
+
+void fail_not_finite(const char* name) { fail_argument(name, "contains NaN or inf"); }
+
+void fail_pixel_overflow(const char* name) {
+  fail_argument(name, "a pixel overflows (a point too close to the plane Z = 0)");
+}
+
+void require_target_in_front(const Points3& points, const char* name) {
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (!(points(i, 2) > 0.0)) {
+      fail_argument(name, "target point " + std::to_string(i) +
+                              " is at or behind the camera (Z <= 0) at this pose");
+    }
+  }
+}
+
 }  // namespace visualservo

@@ -11,7 +11,7 @@ namespace {
 
 Eigen::Vector3d centroid(const Eigen::Ref<const Points3>& points, const char* name) {
   if (points.rows() < 1) fail_argument(name, "needs at least one point");
-  require_all_finite(points, name);
+  require_finite(points, name);
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   for (Eigen::Index i = 0; i < points.rows(); ++i) g += points.row(i).transpose();
   g /= static_cast<double>(points.rows());

@@ -34,7 +34,7 @@ Eigen::Matrix<double, 5, 6> ellipse_interaction(const Eigen::Matrix<double, 1, 5
 
 void require_ellipses(const Eigen::Ref<const Ellipses>& ellipses, const char* name,
                       bool degenerate) {
-  require_all_finite(ellipses, name);
+  require_finite(ellipses, name);
   for (Eigen::Index i = 0; i < ellipses.rows(); ++i) {
     const double n20 = ellipses(i, 2), n11 = ellipses(i, 3), n02 = ellipses(i, 4);
     const double tr = n20 + n02;
@@ -57,7 +57,7 @@ void EllipseFeatures::set_desired(const Eigen::Ref<const Ellipses>& ellipses,
     fail_argument("planes", "must have one row per ellipse");
   }
   require_ellipses(ellipses, "ellipses");
-  require_all_finite(planes, "planes");
+  require_finite(planes, "planes");
   const Eigen::Index n = ellipses.rows();
   s_star_.resize(5 * n);
   L_star_.resize(5 * n, 6);
@@ -85,7 +85,7 @@ void EllipseFeatures::update(const Eigen::Ref<const Ellipses>& ellipses,
   if (ellipses.rows() != n) fail_argument("ellipses", "must have one row per desired ellipse");
   if (planes.rows() != n) fail_argument("planes", "must have one row per desired ellipse");
   require_ellipses(ellipses, "ellipses", true);
-  require_all_finite(planes, "planes");
+  require_finite(planes, "planes");
   update_with_choice("ellipses, planes", [&] {
     for (Eigen::Index i = 0; i < n; ++i) {
       s_.segment<5>(5 * i) = ellipses.row(i).transpose();

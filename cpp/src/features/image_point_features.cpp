@@ -45,7 +45,7 @@ void ImagePointFeatures::update(const Eigen::Ref<const Points2>& pixels,
   const Eigen::Index n = point_count();
   require_same_count(pixels.rows(), n, "pixels");
   require_same_count(depths.size(), n, "depths");
-  require_all_finite(pixels, "pixels");
+  require_finite(pixels, "pixels");
   require_positive_depths(depths, "depths");
   update_with_choice("pixels, depths", [&] {
     for (Eigen::Index i = 0; i < n; ++i) {

@@ -24,7 +24,7 @@ LineFeatures::LineFeatures(InteractionChoice choice) : ChoiceFeatureBase(choice)
 
 void LineFeatures::require_planes(const Eigen::Ref<const Planes4>& planes, const char* name,
                                   bool degenerate) const {
-  require_all_finite(planes, name);
+  require_finite(planes, name);
   for (Eigen::Index i = 0; i < planes.rows(); ++i) {
     const double abc2 = planes.row(i).head<3>().squaredNorm();
     if (!(abc2 > 0.0) || !(planes(i, 3) * planes(i, 3) > 1e-24 * abc2)) {
@@ -44,7 +44,7 @@ void LineFeatures::set_desired(const Eigen::Ref<const Points2>& rho_theta,
   if (planes.rows() != rho_theta.rows()) {
     fail_argument("planes", "must have one row per line of rho_theta");
   }
-  require_all_finite(rho_theta, "rho_theta");
+  require_finite(rho_theta, "rho_theta");
   require_planes(planes, "planes");
   const Eigen::Index n = rho_theta.rows();
   s_star_.resize(2 * n);
@@ -74,7 +74,7 @@ void LineFeatures::update(const Eigen::Ref<const Points2>& rho_theta,
   const Eigen::Index n = line_count();
   if (rho_theta.rows() != n) fail_argument("rho_theta", "must have one row per desired line");
   if (planes.rows() != n) fail_argument("planes", "must have one row per desired line");
-  require_all_finite(rho_theta, "rho_theta");
+  require_finite(rho_theta, "rho_theta");
   require_planes(planes, "planes", true);
   update_with_choice("rho_theta, planes", [&] {
     for (Eigen::Index i = 0; i < n; ++i) {

@@ -37,7 +37,7 @@ void PhotometricFeatures::require_image(const Eigen::Ref<const GrayImage>& image
        << camera_.height() << ", " << camera_.width() << ")";
     fail_argument(name, os.str());
   }
-  require_all_finite(image, name);
+  require_finite(image, name);
 }
 
 void PhotometricFeatures::fill_interaction(const Eigen::Ref<const GrayImage>& image,
@@ -84,7 +84,7 @@ void PhotometricFeatures::fill_interaction(const Eigen::Ref<const GrayImage>& im
 void PhotometricFeatures::set_desired(const Eigen::Ref<const GrayImage>& image,
                                       const Eigen::Vector3d& plane) {
   require_image(image, "image");
-  require_all_finite(plane, "plane");
+  require_finite(plane, "plane");
   const int b = border_;
   const Eigen::Index h = camera_.height() - 2 * b, w = camera_.width() - 2 * b;
   const Eigen::Index n = h * w;
@@ -108,7 +108,7 @@ void PhotometricFeatures::update(const Eigen::Ref<const GrayImage>& image,
                                  const Eigen::Vector3d& plane) {
   require_desired("update");
   require_image(image, "image");
-  require_all_finite(plane, "plane");
+  require_finite(plane, "plane");
   const int b = border_;
   const Eigen::Index h = camera_.height() - 2 * b, w = camera_.width() - 2 * b;
   for (Eigen::Index r = 0; r < h; ++r) s_.segment(r * w, w) = image.row(r + b).segment(b, w);

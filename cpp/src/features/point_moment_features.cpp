@@ -361,8 +361,8 @@ void PointMomentFeatures::update_with_plane(const Eigen::Ref<const Points2>& pix
                                             const Eigen::Vector3d& plane) {
   require_desired("update_with_plane");
   require_same_count(pixels.rows(), n_, "pixels");
-  require_all_finite(pixels, "pixels");
-  require_all_finite(plane, "plane");
+  require_finite(pixels, "pixels");
+  require_finite(plane, "plane");
   for (Eigen::Index k = 0; k < n_; ++k) {
     const double y = (pixels(k, 1) - camera_.cy()) * inverse_fy_;
     const double x = (pixels(k, 0) - camera_.cx() - camera_.skew() * y) * inverse_fx_;

@@ -37,7 +37,7 @@ void TwoAndHalfDFeatures::update_from_ratio(double x, double y, double depth_rat
   require_finite(x, "x");
   require_finite(y, "y");
   require_positive(depth_ratio, "depth_ratio");
-  require_all_finite(dRc, "dRc");
+  require_finite(dRc, "dRc");
   require_rotation(dRc, "dRc");
   depth_ = depth_ratio * desired_depth_;
   const double Z = depth_;

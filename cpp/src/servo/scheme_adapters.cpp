@@ -160,7 +160,7 @@ class LineTask final : public TaskFeature {
 
  private:
   void points(const Measurement& m) {
-    require_all_finite(m.pixels, "pixels");
+    require_finite(m.pixels, "pixels");
     if (!uses_rig_) require_positive_depths(m.depths, "depths");
     if (!uses_rig_ && m.depths.size() != m.pixels.rows()) {
       fail_argument("depths", "must have one depth per pixel");
@@ -204,7 +204,7 @@ class EllipseTask final : public TaskFeature {
 
  private:
   bool circles(const Measurement& m) {
-    require_all_finite(m.pixels, "pixels");
+    require_finite(m.pixels, "pixels");
     if (!uses_rig_) require_positive_depths(m.depths, "depths");
     if (!uses_rig_ && m.depths.size() != m.pixels.rows()) {
       fail_argument("depths", "must have one depth per pixel");
@@ -322,7 +322,7 @@ class TargetLineTask final : public TaskFeature {
                      "; the measurement has " + std::to_string(n))
                         .c_str());
     }
-    require_all_finite(m.pixels, "pixels");
+    require_finite(m.pixels, "pixels");
     if (!uses_rig_) {
       if (m.depths.size() != m.pixels.rows()) {
         fail_argument("depths", "must have one depth per pixel");
@@ -360,7 +360,7 @@ class CentroidDepthTask final : public TaskFeature {
  private:
   void points(const Measurement& m) {
     if (!uses_rig_) {
-      require_all_finite(m.pixels, "pixels");
+      require_finite(m.pixels, "pixels");
       if (m.depths.size() != m.pixels.rows()) {
         fail_argument("depths", "must have one depth per pixel");
       }

@@ -362,13 +362,13 @@ void Servo::set_joint_state(const Eigen::Ref<const Eigen::MatrixXd>& eJe,
     fail_argument("eJe", "must be 6 x n (n >= 1 joints), got " + std::to_string(eJe.rows()) +
                              " x " + std::to_string(eJe.cols()));
   }
-  require_all_finite(eJe, "eJe");
+  require_finite(eJe, "eJe");
   const Eigen::Index n = eJe.cols();
   if (q.size() != 0 && q.size() != n) {
     fail_argument("q", "must have one position per joint (" + std::to_string(n) + "), got " +
                            std::to_string(q.size()));
   }
-  require_all_finite(q, "q");
+  require_finite(q, "q");
   if (options_.joint_limit_avoidance.enabled) {
     if (q.size() != n) fail_argument("q", "joint-limit avoidance needs the joint positions");
     if (model_.joint_lower.size() != n) {
@@ -396,7 +396,7 @@ void Servo::clear_joint_state() {
 }
 
 void Servo::set_secondary_task(const Eigen::Ref<const Eigen::VectorXd>& g) {
-  require_all_finite(g, "g");
+  require_finite(g, "g");
   g_ = g;
 }
 

@@ -74,15 +74,6 @@ void append_rows(std::vector<double>& out, const Matrix& m) {
   append_values(out, m.data(), static_cast<std::size_t>(m.size()));
 }
 
-void require_in_front(const Points3& points, const char* name) {
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    if (!(points(i, 2) > 0.0)) {
-      fail_argument(name, "target point " + std::to_string(i) +
-                              " is at or behind the camera (Z <= 0) at this pose");
-    }
-  }
-}
-
 }  // namespace
 
 namespace {
@@ -182,8 +173,8 @@ void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
   }
   const Points3 initial = transform_points(s.cTo, s.target);
   const Points3 desired = transform_points(s.cdTo, s.target);
-  require_in_front(initial, "cTo");
-  require_in_front(desired, "cdTo");
+  require_target_in_front(initial, "cTo");
+  require_target_in_front(desired, "cdTo");
   const bool rig = uses_rig(s, o);
   const Camera& camera = rig ? s.rig->camera() : *s.camera;
   Points2 left, right;

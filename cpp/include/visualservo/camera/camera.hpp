@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "visualservo/core/checks.hpp"  // require_camera_matrix, defined in camera.cpp
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 
@@ -246,10 +247,5 @@ class Camera {
 
 /// "pinhole", "fisheye".
 const char* lens_model_name(LensModel model);
-
-/// Throws std::invalid_argument naming `name` unless K is a valid intrinsic matrix
-/// [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
-/// Camera::from_matrix accepts.
-void require_camera_matrix(const Eigen::Matrix3d& K, const char* name);
 
 }  // namespace visualservo

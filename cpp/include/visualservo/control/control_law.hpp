@@ -10,8 +10,8 @@
 #include "visualservo/control/robust_weights.hpp"
 #include "visualservo/core/decompositions.hpp"
 #include "visualservo/core/enum_names.hpp"
+#include "visualservo/core/interaction_matrix.hpp"
 #include "visualservo/core/types.hpp"
-#include "visualservo/features/feature_base.hpp"
 
 namespace visualservo {
 

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 
 #include "visualservo/core/decompositions.hpp"
+#include "visualservo/core/interaction_matrix.hpp"
 #include "visualservo/core/types.hpp"
-#include "visualservo/features/feature_base.hpp"
 
 namespace visualservo {
 

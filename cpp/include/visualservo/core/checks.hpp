@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "visualservo/core/types.hpp"
+
 namespace visualservo {
 
 /// Throws std::invalid_argument("<name>: <what>").
@@ -60,5 +62,62 @@ void require_positive(double value, const std::string& name);
 
 /// Requires a finite value >= 0.
 void require_non_negative(double value, const std::string& name);
+
+/// True if every coefficient of `m` is finite: the answer of Eigen's allFinite(), computed as
+/// sum(m * 0) == 0 (a product of 0 with inf or NaN is NaN, with a finite value +-0), which Eigen
+/// vectorises where allFinite() tests one coefficient at a time (perf on visualservo_bench: the
+/// allFinite() tests of L, s and e were about a fifth of a 4-point IBVS iteration). No
+/// allocation; true for an empty matrix.
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& m) {
+  return (m.derived().array() * 0.0).sum() == 0.0;
+}
+
+/// Throws std::invalid_argument("<name>: contains NaN or inf").
+[[noreturn]] void fail_not_finite(const char* name);
+
+/// Throws std::invalid_argument naming `name` if `count` < `minimum` points.
+void require_point_count(Eigen::Index count, Eigen::Index minimum, const char* name);
+
+/// Throws std::invalid_argument naming `name` if `count` differs from `expected` (the number
+/// of points of the desired features).
+void require_same_count(Eigen::Index count, Eigen::Index expected, const char* name);
+
+/// Throws std::invalid_argument naming `name` unless every depth is finite and > 0.
+void require_positive_depths(const Eigen::Ref<const Eigen::VectorXd>& depths, const char* name);
+
+/// Throws std::invalid_argument naming `name` unless every point is finite with Z > 0.
+void require_points_in_front(const Eigen::Ref<const Points3>& points, const char* name);
+
+/// Throws std::invalid_argument naming `name` unless every point of a target seen from a pose
+/// (finite coordinates, checked before) has Z > 0: its message says the pose puts a target
+/// point at or behind the camera.
+void require_target_in_front(const Points3& points, const char* name);
+
+/// The checks of a measurement of points as pixels (n, 2) and depths (n,) (metres): `expected`
+/// points (with expected < 0, a desired value: at least 3, as many depths as pixels), finite
+/// pixels, finite depths > 0; throws std::invalid_argument naming "pixels" or "depths".
+inline void require_pixels_and_depths(const Eigen::Ref<const Points2>& pixels,
+                                      const Eigen::Ref<const Eigen::VectorXd>& depths,
+                                      Eigen::Index expected = -1) {
+  if (expected < 0) {
+    require_point_count(pixels.rows(), 3, "pixels");
+    require_same_count(depths.size(), pixels.rows(), "depths");
+  } else {
+    require_same_count(pixels.rows(), expected, "pixels");
+    require_same_count(depths.size(), expected, "depths");
+  }
+  require_finite(pixels, "pixels");
+  require_positive_depths(depths, "depths");
+}
+
+/// Throws std::invalid_argument naming `name`: a pixel of its points overflows (a point too close
+/// to the plane Z = 0).
+[[noreturn]] void fail_pixel_overflow(const char* name);
+
+/// Throws std::invalid_argument naming `name` unless K is a valid intrinsic matrix
+/// [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
+/// Camera::from_matrix accepts (defined with the camera, in camera.cpp).
+void require_camera_matrix(const Eigen::Matrix3d& K, const char* name);
 
 }  // namespace visualservo

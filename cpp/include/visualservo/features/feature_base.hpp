@@ -29,7 +29,9 @@
 #include <utility>
 
 #include "visualservo/camera/camera.hpp"
+#include "visualservo/core/checks.hpp"
 #include "visualservo/core/enum_names.hpp"
+#include "visualservo/core/interaction_matrix.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/degenerate_feature.hpp"
 
@@ -43,9 +45,6 @@ class FeatureOverflow : public DegenerateFeature {
  public:
   using DegenerateFeature::DegenerateFeature;
 };
-
-/// A stacked interaction matrix: one row per feature coordinate, 6 columns (v, omega).
-using InteractionMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6>;
 
 /// Where an image-point interaction matrix is evaluated (Chaumette 1998): at the current
 /// features and depths, at the desired ones (constant L*), or the mean (L + L*) / 2.
@@ -146,41 +145,10 @@ class FeatureBase {
   bool has_value_ = false;
 };
 
-/// Throws std::invalid_argument naming `name` if `count` < `minimum` points.
-void require_point_count(Eigen::Index count, Eigen::Index minimum, const char* name);
-
-/// Throws std::invalid_argument naming `name` if `count` differs from `expected` (the number
-/// of points of the desired features).
-void require_same_count(Eigen::Index count, Eigen::Index expected, const char* name);
-
-/// The checks of a measurement of points as pixels (n, 2) and depths (n,) (metres): `expected`
-/// points (with expected < 0, a desired value: at least 3, as many depths as pixels), finite
-/// pixels, finite depths > 0; throws std::invalid_argument naming "pixels" or "depths".
-inline void require_pixels_and_depths(const Eigen::Ref<const Points2>& pixels,
-                                      const Eigen::Ref<const Eigen::VectorXd>& depths,
-                                      Eigen::Index expected = -1);
-
-/// Throws std::invalid_argument naming `name` unless every depth is finite and > 0.
-void require_positive_depths(const Eigen::Ref<const Eigen::VectorXd>& depths, const char* name);
-
-/// Throws std::invalid_argument naming `name` unless every point is finite with Z > 0.
-void require_points_in_front(const Eigen::Ref<const Points3>& points, const char* name);
-
-/// Throws std::invalid_argument naming `name` unless every coefficient is finite. Builds no
-/// string unless it throws (safe on the per-iteration path).
-template <typename Derived>
-void require_all_finite(const Eigen::DenseBase<Derived>& m, const char* name);
-
-/// Throws std::invalid_argument naming `name`: a pixel of its points overflows (a point too close
-/// to the plane Z = 0).
-[[noreturn]] void fail_pixel_overflow(const char* name);
-
 /// Name of an InteractionChoice: "current", "desired", "mean".
 const char* interaction_choice_name(InteractionChoice choice);
 /// The InteractionChoice of a name; throws std::invalid_argument for an unknown name.
 InteractionChoice interaction_choice_from_name(const std::string& name);
-
-[[noreturn]] void fail_not_finite(const char* name);
 
 /// Runs `body()`; an error it throws is thrown again with "<name>: " before its message and its
 /// type kept (DegenerateFeature, FeatureOverflow, or std::invalid_argument). The forms that take
@@ -198,11 +166,6 @@ void naming_errors(const char* name, Body&& body) {
   } catch (const std::invalid_argument& error) {
     throw std::invalid_argument(std::string(name) + ": " + error.what());
   }
-}
-
-template <typename Derived>
-void require_all_finite(const Eigen::DenseBase<Derived>& m, const char* name) {
-  if (!m.allFinite()) fail_not_finite(name);
 }
 
 template <typename SetDesired>
@@ -231,20 +194,6 @@ void FeatureBase::update_from_projection(const Camera& camera,
   }
   depths = points_c.col(2);
   naming_errors("points_c", std::forward<Update>(update));
-}
-
-inline void require_pixels_and_depths(const Eigen::Ref<const Points2>& pixels,
-                                      const Eigen::Ref<const Eigen::VectorXd>& depths,
-                                      Eigen::Index expected) {
-  if (expected < 0) {
-    require_point_count(pixels.rows(), 3, "pixels");
-    require_same_count(depths.size(), pixels.rows(), "depths");
-  } else {
-    require_same_count(pixels.rows(), expected, "pixels");
-    require_same_count(depths.size(), expected, "depths");
-  }
-  require_all_finite(pixels, "pixels");
-  require_positive_depths(depths, "depths");
 }
 
 }  // namespace visualservo

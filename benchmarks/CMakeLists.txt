@@ -1,5 +1,5 @@
 # benchmarks/: speed figures, never installed. visualservo_bench prints the C++ figures;
-# visualservo._bench (with the Python module) gives them to `python -m visualservo bench`.
+# visualservo._bench (with the Python module) gives them to `python benchmarks/python/bench.py`.
 add_library(visualservo_benchmarks STATIC control_iteration.cpp estimation_timing.cpp
                                           photometric_timing.cpp reference_tasks.cpp
                                           simulation_timing.cpp)

@@ -1,4 +1,4 @@
-// visualservo._bench: the C++ timings of benchmarks/ for `python -m visualservo bench`. Built
+// visualservo._bench: the C++ timings of benchmarks/ for `python benchmarks/python/bench.py`. Built
 // in the build tree next to visualservo._core, never installed (see benchmarks/README.md).
 
 #include <pybind11/pybind11.h>

@@ -2,7 +2,7 @@
 /// Timings of the whole simulated servo loop: one simulated 4-point IBVS
 /// iteration of simulate() (sensing, features, L, pseudo-inverse, twist, integration, status
 /// checks), a whole 500-iteration run with its history, and simulate_many on 1 and 2 threads.
-/// The task is that of `python -m visualservo bench` (bench._task): the tetrahedron of edge
+/// The task is that of `python benchmarks/python/bench.py` (bench._task): the tetrahedron of edge
 /// 0.1 m, a 500 px camera (640 x 480), lambda = 0.5, dt = 0.04 s, tolerances 1e-300 so that every
 /// run takes exactly its `iterations` steps. Part of benchmarks/ (not of the installed library).
 

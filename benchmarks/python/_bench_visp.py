@@ -1,4 +1,5 @@
-"""The ViSP reference of ``visualservo bench``: measured in the same run, or said unavailable.
+"""The ViSP reference of ``python benchmarks/python/bench.py``: measured in the same run, or said
+unavailable.
 
 benchmarks/visp/ builds ``visualservo_visp_reference`` (ViSP 3.5 and visualservo side by side
 on the same points, interleaved batches) when CMake finds ViSP; CI builds without it and a

@@ -11,7 +11,7 @@ POSIT, coplanar POSIT and POSIT + refinement, timed inside C++ (benchmarks/: no 
 overhead; only in a build tree, where the module ``visualservo._bench`` is built) and from
 Python (``Posit.estimate``: what a Python servo loop pays), and OpenCV's ``cv2.solvePnP``
 (ITERATIVE, EPNP, SQPNP) from Python when cv2 is importable. Run with
-``python -m visualservo.bench_pose``.
+``python benchmarks/python/bench_pose.py``.
 
 The scene: a camera with f = 800 px, random targets in a 20 cm box (a 20 cm square for the
 coplanar rows) about 1 m ahead, 0.5 px Gaussian noise, a fixed seed.

@@ -1,5 +1,5 @@
 """The benchmarks of benchmarks/ (module visualservo._bench, built in a build tree only) and the
-Python fallback of ``python -m visualservo bench`` in an installed package."""
+Python fallback of ``python benchmarks/python/bench.py`` against an installed package."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""`visualservo.bench_pose` (the pose rows of ``python -m visualservo bench``), run once in a short
+"""`bench_pose` (the pose rows of ``python benchmarks/python/bench.py``), run once in a short
 mode to keep it working: the figures are printed, never asserted against a speed."""
 
 import math

@@ -1,4 +1,4 @@
-"""The ViSP reference line of ``python -m visualservo bench`` (visualservo._bench_visp): the
+"""The ViSP reference line of ``python benchmarks/python/bench.py`` (_bench_visp.py): the
 figures of benchmarks/visp/'s side-by-side program measured in the same run, or a line saying
 that the reference is not available and how to build it, never a typed figure."""
 

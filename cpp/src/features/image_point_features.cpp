@@ -41,7 +41,7 @@ void ImagePointFeatures::update(const Eigen::Ref<const Points2>& pixels,
                                 const Eigen::Ref<const Eigen::VectorXd>& depths) {
   require_desired("update");
   // require_pixels_and_depths(pixels, depths, n) written out: its call costs ~10 instructions a
-  // 4-point update (callgrind), on the path that python -m visualservo bench times.
+  // 4-point update (callgrind), on the path that benchmarks/python/bench.py times.
   const Eigen::Index n = point_count();
   require_same_count(pixels.rows(), n, "pixels");
   require_same_count(depths.size(), n, "depths");

@@ -580,7 +580,7 @@ class Renderer:
 def render(camera: Camera, cTo, target, **options) -> np.ndarray:
     """The image of `target` seen by `camera` at pose `cTo`; see ``Renderer.render``.
 
-    A 640 x 480 image of a 4-dot target takes about 0.5 ms (``python -m visualservo bench``);
+    A 640 x 480 image of a 4-dot target takes about 0.5 ms (``python benchmarks/python/bench.py``);
     build a ``Renderer`` once to render many images with one camera.
     """
     return Renderer(camera).render(cTo, target, **options)

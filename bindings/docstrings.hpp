@@ -126,6 +126,13 @@ inline constexpr char require_camera_matrix[] = R"doc(Throws ValueError naming `
 [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
 Camera::from_matrix accepts.)doc";
 
+// cpp/include/visualservo/camera/distortion_bound.hpp
+inline constexpr char kMaxDistortionCoefficient[] = R"doc(Largest magnitude of a distortion coefficient: 1e6, for each of OpenCV's k1, k2, p1, p2, k3,
+k4, k5, k6, s1, s2, s3, s4 and the fisheye k1..k4. Calibrated lenses stay within a few
+thousand, even with the rational model; far beyond it the polynomials overflow over the image
+(k1 = 1e300 gives infinite pixels). Camera's constructors throw ValueError naming
+"distortion" and the coefficient ("k1 (coefficient 0) must be in [-1e+06, 1e+06]") otherwise.)doc";
+
 // cpp/include/visualservo/camera/pixel_noise.hpp
 namespace NoiseKind {
 inline constexpr char doc[] = R"doc(Kind of noise: none, uniform in [-amplitude, amplitude), or Gaussian with standard deviation

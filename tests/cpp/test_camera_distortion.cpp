@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "visualservo/camera/camera.hpp"
+#include "visualservo/camera/distortion_bound.hpp"
 
 namespace vs = visualservo;
 
@@ -122,4 +124,37 @@ TEST(CameraDistortion, RejectsBadCoefficientsAndUninvertiblePixels) {
   EXPECT_FALSE(camera.try_undistort(far, out));
   far << 50.0 + 100.0 * 0.5, 50.0;
   EXPECT_NEAR(camera.denormalize(camera.normalize(far))(0, 0), far(0, 0), 1e-9);
+}
+
+// Every coefficient is bounded by kMaxDistortionCoefficient, the message naming it: k1 = 1e300
+// overflowed the polynomial to infinite pixels; the bound itself is accepted and projects where
+// the formula puts it.
+TEST(CameraDistortion, CoefficientsBeyondTheBoundAreRefusedByName) {
+  const char* names[] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6", "s1", "s2", "s3", "s4"};
+  for (int i = 0; i < 12; ++i) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(12);
+    d(i) = 1e300;
+    try {
+      vs::Camera(500.0, 500.0, 320.0, 240.0, 0.0, 640, 480, d);
+      ADD_FAILURE() << names[i] << " = 1e300 accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string("distortion: ") + names[i] + " (", 0), 0u)
+          << e.what();
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    Eigen::VectorXd k = Eigen::VectorXd::Zero(4);
+    k(i) = -1e300;
+    EXPECT_THROW(vs::Camera(500.0, 500.0, 320.0, 240.0, 0.0, 640, 480, k, vs::LensModel::kFisheye),
+                 std::invalid_argument);
+  }
+  Eigen::VectorXd at_bound = Eigen::VectorXd::Zero(4);
+  at_bound(0) = vs::kMaxDistortionCoefficient;
+  const vs::Camera camera(500.0, 500.0, 320.0, 240.0, 0.0, 640, 480, at_bound);
+  vs::Points3 p(1, 3);
+  p << -0.64, -0.48, 1.0;  // the ray of the image corner (0, 0)
+  const double radial = 1.0 + vs::kMaxDistortionCoefficient * (0.64 * 0.64 + 0.48 * 0.48);
+  const vs::Points2 uv = camera.project(p);
+  EXPECT_NEAR(uv(0, 0), 500.0 * -0.64 * radial + 320.0, 1e-6 * std::abs(500.0 * 0.64 * radial));
+  EXPECT_NEAR(uv(0, 1), 500.0 * -0.48 * radial + 240.0, 1e-6 * std::abs(500.0 * 0.48 * radial));
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "visualservo/camera/distortion_bound.hpp"
 #include "visualservo/core/checks.hpp"
 
 namespace visualservo {
@@ -15,6 +16,19 @@ namespace {
   fail_argument(name, "pixel " + std::to_string(i) +
                           " lies where the distortion model cannot be inverted (outside the "
                           "region the calibration covers, or beyond the lens model's field)");
+}
+
+/// Refuses a coefficient of magnitude above kMaxDistortionCoefficient, naming it.
+void require_bounded_coefficients(const Eigen::Ref<const Eigen::VectorXd>& distortion,
+                                  const char* const* names) {
+  for (Eigen::Index i = 0; i < distortion.size(); ++i) {
+    if (std::abs(distortion(i)) > kMaxDistortionCoefficient) {
+      std::ostringstream os;
+      os << names[i] << " (coefficient " << i << ") must be in [-" << kMaxDistortionCoefficient
+         << ", " << kMaxDistortionCoefficient << "], got " << distortion(i);
+      fail_argument("distortion", os.str());
+    }
+  }
 }
 
 }  // namespace
@@ -70,6 +84,9 @@ void Camera::set_distortion(const Eigen::Ref<const Eigen::VectorXd>& distortion)
                       std::to_string(n));
   }
   require_finite(distortion, "distortion");
+  static constexpr const char* kNames[] = {"k1", "k2", "p1", "p2", "k3", "k4",    "k5",
+                                           "k6", "s1", "s2", "s3", "s4", "tau_x", "tau_y"};
+  require_bounded_coefficients(distortion, kNames);
   if (n == 14 && (distortion(12) != 0.0 || distortion(13) != 0.0)) {
     fail_argument("distortion", "the tilted-sensor terms tau_x, tau_y must be 0 (not modelled)");
   }
@@ -91,6 +108,8 @@ Camera::Camera(double fx, double fy, double cx, double cy, double skew, int widt
                                     std::to_string(distortion.size()));
   }
   require_finite(distortion, "distortion");
+  static constexpr const char* kNames[] = {"k1", "k2", "k3", "k4"};
+  require_bounded_coefficients(distortion, kNames);
   set_up_fisheye(distortion);
 }
 

@@ -106,6 +106,25 @@ def _pose_error(cTo: np.ndarray, cdTo: np.ndarray) -> tuple[float, float]:
     return float(np.linalg.norm(np.linalg.inv(dT)[:3, 3])), angle
 
 
+def _finite_or_none(compute, *args):
+    """The array `compute(*args)` returns, or None if it is not finite or the core refuses it."""
+    try:
+        value = compute(*args)
+    except ValueError:  # a non-finite pose or twist refused by the core
+        return None
+    return value if np.all(np.isfinite(value)) else None
+
+
+def _moved(wTc: np.ndarray, twist: np.ndarray, dt: float) -> np.ndarray:
+    """wTc after the camera moves with `twist` (camera frame) for `dt` seconds."""
+    return wTc @ core.exp_twist(twist, dt)
+
+
+def _object_pose(wTc: np.ndarray, wTo: np.ndarray) -> np.ndarray:
+    """cTo of the object at wTo seen from the camera at wTc."""
+    return core.inverse(wTc) @ wTo
+
+
 def simulate_images(
     scheme: str,
     target,
@@ -382,20 +401,32 @@ def simulate_images(
             break
         record(found, truth, out.twist, out)
         before = wTc[:3, 3].copy()
-        if robot is None:
-            wTc = wTc @ core.exp_twist(out.twist, dt)
-        else:
-            jv = robot.joint_velocities(out.twist_e)
-            stepped = robot.step(jv.qdot, dt)
-            wTc = robot.bTe @ eTc
-            if stepped.limit_reached:
-                T = core.inverse(wTc) @ wTo
-                path_length += float(np.linalg.norm(wTc[:3, 3] - before))
-                record(found, project(T), zero, None)
-                status = "joint_limit"
-                break
-        T = core.inverse(wTc) @ wTo
-        path_length += float(np.linalg.norm(wTc[:3, 3] - before))
+        wTc_before = wTc
+        # An enormous twist (gain=1e300, say) overflows the step: as the C++ loop does, the run
+        # keeps its last finite state and ends diverged, without numpy's overflow warnings.
+        with np.errstate(over="ignore", invalid="ignore"):
+            limit_reached = False
+            if robot is None:
+                wTc = _finite_or_none(_moved, wTc, out.twist, dt)
+            else:
+                jv = robot.joint_velocities(out.twist_e)
+                if np.all(np.isfinite(jv.qdot)):
+                    limit_reached = robot.step(jv.qdot, dt).limit_reached
+                    wTc = robot.bTe @ eTc
+                else:
+                    wTc = None
+            T_next = None if wTc is None else _finite_or_none(_object_pose, wTc, wTo)
+            moved = np.inf if T_next is None else float(np.linalg.norm(wTc[:3, 3] - before))
+        if not math.isfinite(path_length + moved):
+            wTc = wTc_before
+            status = "diverged"
+            break
+        T = T_next
+        path_length += moved
+        if limit_reached:
+            record(found, project(T), zero, None)
+            status = "joint_limit"
+            break
         if np.linalg.norm(T[:3, 3]) > divergence_factor * reference:
             record(None, project(T), zero, None)
             status = "diverged"

@@ -5,6 +5,7 @@
 #include "bind_areas.hpp"
 #include "casters.hpp"
 #include "fast_function.hpp"
+#include "integer_caster.hpp"
 #include "visualservo/camera/camera.hpp"
 #include "visualservo/camera/pixel_noise.hpp"
 #include "visualservo/camera/stereo_rig.hpp"
@@ -40,12 +41,29 @@ std::pair<int, int> image_size_from_python(const py::object& obj, const std::str
     throw py::value_error(name + ": expected (width, height)");
   }
   const py::sequence seq = obj;
-  try {
-    return {py::cast<int>(seq[0]), py::cast<int>(seq[1])};
-  } catch (const py::cast_error&) {
-    throw py::value_error(name + ": expected two integers (width, height)");
-  }
+  // Any Python integer is read (2**31 too), so that a side out of range is refused with its
+  // bound rather than as "not an integer".
+  const auto side = [&](py::handle v, const char* which) {
+    if (PyBool_Check(v.ptr()) || !PyIndex_Check(v.ptr())) {
+      throw py::type_error(name + ": " + which + " must be an integer, got " +
+                           Py_TYPE(v.ptr())->tp_name);
+    }
+    const auto i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
+    if (!i) throw py::error_already_set();
+    if (i < py::int_(1) || i > py::int_(Camera::kMaxImageSide)) {
+      throw py::value_error(name + ": " + which + " must be in [1, " +
+                            std::to_string(Camera::kMaxImageSide) + "], got " +
+                            std::string(py::str(i)));
+    }
+    return i.cast<int>();
+  };
+  return {side(seq[0], "width"), side(seq[1], "height")};
 }
+
+/// An image side: an integer in [1, Camera::kMaxImageSide].
+using ImageSide = Integer<int, 1, Camera::kMaxImageSide>;
+/// A generator's seed: any integer in [0, 2**64).
+using Seed = Integer<std::uint64_t>;
 
 }  // namespace
 
@@ -65,19 +83,20 @@ distortion : array_like, optional, keyword-only
     OpenCV's coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2, s3, s4[, tau_x, tau_y]]]])
     (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none. For ``model="fisheye"`` the 4
     coefficients (k1, k2, k3, k4) of ``cv2.fisheye`` (default zeros: the equidistant model).
+    Each of magnitude at most 1e6 (ValueError naming the coefficient beyond).
 model : {'pinhole', 'fisheye'}, default 'pinhole', keyword-only
     The lens model: OpenCV's standard one, or its fisheye (Kannala-Brandt) model, whose
     ``cv2.fisheye`` alpha is skew / fx.
 )doc"))
-      .def(py::init([](double fx, double fy, double cx, double cy, double skew, int width,
-                       int height, const py::object& distortion, LensModel model) {
+      .def(py::init([](double fx, double fy, double cx, double cy, double skew, ImageSide width,
+                       ImageSide height, const py::object& distortion, LensModel model) {
              Eigen::VectorXd d = distortion_from_python(distortion, "distortion");
              if (model == LensModel::kFisheye && distortion.is_none()) d = Eigen::VectorXd::Zero(4);
              return Camera(fx, fy, cx, cy, skew, width, height, d, model);
            }),
            py::arg("fx"), py::arg("fy"), py::arg("cx"), py::arg("cy"), py::arg("skew") = 0.0,
            py::kw_only(), py::arg("width"), py::arg("height"), py::arg("distortion") = py::none(),
-           py::arg("model") = LensModel::kPinhole, doc::Camera::ctor)
+           py::arg("model") = LensModel::kPinhole, named_errors, doc::Camera::ctor)
       .def_static(
           "from_opencv",
           [](const Eigen::Matrix3d& K, const py::object& dist, const py::object& image_size,
@@ -193,8 +212,12 @@ ValueError
     Wrong shape, NaN/inf, or a pixel where the model cannot be inverted.
 )doc"))
       .def("distort", &Camera::distort, py::arg("undistorted"), named_errors, doc::Camera::distort)
-      .def_static("from_matrix", &Camera::from_matrix, py::arg("K"), py::arg("width"),
-                  py::arg("height"), named_errors, doc::Camera::from_matrix)
+      .def_static(
+          "from_matrix",
+          [](const Eigen::Matrix3d& K, ImageSide width, ImageSide height) {
+            return Camera::from_matrix(K, width, height);
+          },
+          py::arg("K"), py::arg("width"), py::arg("height"), named_errors, doc::Camera::from_matrix)
       .def_property_readonly("fx", &Camera::fx)
       .def_property_readonly("fy", &Camera::fy)
       .def_property_readonly("cx", &Camera::cx)
@@ -246,16 +269,25 @@ amplitude_u, amplitude_v : float
 seed : int
     Seed of the object's own generator: the same seed gives the same noise, bit for bit.
 )doc"))
-      .def(py::init<NoiseKind, double, double, std::uint64_t>(), py::arg("kind"),
-           py::arg("amplitude_u"), py::arg("amplitude_v"), py::arg("seed") = 0, named_errors,
-           doc::PixelNoise::ctor)
-      .def_static("uniform", &PixelNoise::uniform, py::arg("half_width_u"), py::arg("half_width_v"),
-                  py::arg("seed") = 0, doc::PixelNoise::uniform)
-      .def_static("gaussian", &PixelNoise::gaussian, py::arg("sigma_u"), py::arg("sigma_v"),
-                  py::arg("seed") = 0, doc::PixelNoise::gaussian)
+      .def(py::init([](NoiseKind kind, double amplitude_u, double amplitude_v, Seed seed) {
+             return PixelNoise(kind, amplitude_u, amplitude_v, seed);
+           }),
+           py::arg("kind"), py::arg("amplitude_u"), py::arg("amplitude_v"), py::arg("seed") = 0,
+           named_errors, doc::PixelNoise::ctor)
+      .def_static(
+          "uniform", [](double u, double v, Seed seed) { return PixelNoise::uniform(u, v, seed); },
+          py::arg("half_width_u"), py::arg("half_width_v"), py::arg("seed") = 0, named_errors,
+          doc::PixelNoise::uniform)
+      .def_static(
+          "gaussian",
+          [](double u, double v, Seed seed) { return PixelNoise::gaussian(u, v, seed); },
+          py::arg("sigma_u"), py::arg("sigma_v"), py::arg("seed") = 0, named_errors,
+          doc::PixelNoise::gaussian)
       .def_static("none", &PixelNoise::none, doc::PixelNoise::none)
       .def("apply", &PixelNoise::apply, py::arg("pixels"), named_errors, doc::PixelNoise::apply)
-      .def("reseed", &PixelNoise::reseed, py::arg("seed"), doc::PixelNoise::reseed)
+      .def(
+          "reseed", [](PixelNoise& noise, Seed seed) { noise.reseed(seed); }, py::arg("seed"),
+          named_errors, doc::PixelNoise::reseed)
       .def_property_readonly("kind", &PixelNoise::kind)
       .def_property_readonly("amplitude_u", &PixelNoise::amplitude_u)
       .def_property_readonly("amplitude_v", &PixelNoise::amplitude_v)

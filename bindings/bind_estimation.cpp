@@ -7,6 +7,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "integer_caster.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/estimation/point_depths.hpp"
 #include "visualservo/estimation/pose_estimate.hpp"
@@ -148,8 +149,8 @@ ValueError
       .def(
           "estimate",
           [](const Posit& solver, const Eigen::Ref<const Points2>& image_points,
-             const py::object& camera, int max_iterations, double tolerance, bool refine,
-             int refine_max_iterations, double refine_tolerance) {
+             const py::object& camera, Integer<int> max_iterations, double tolerance, bool refine,
+             Integer<int> refine_max_iterations, double refine_tolerance) {
             return solver.estimate(image_points, as_camera(camera),
                                    make_options(max_iterations, tolerance, refine,
                                                 refine_max_iterations, refine_tolerance));
@@ -183,8 +184,8 @@ ValueError
       "posit",
       [](const Eigen::Ref<const Points3>& object_points,
          const Eigen::Ref<const Points2>& image_points, const py::object& camera,
-         int max_iterations, double tolerance, bool refine, PositMethod method,
-         int refine_max_iterations, double refine_tolerance) {
+         Integer<int> max_iterations, double tolerance, bool refine, PositMethod method,
+         Integer<int> refine_max_iterations, double refine_tolerance) {
         return posit(object_points, image_points, as_camera(camera),
                      make_options(max_iterations, tolerance, refine, refine_max_iterations,
                                   refine_tolerance),
@@ -220,7 +221,7 @@ ValueError
       "refine_pose",
       [](const Eigen::Ref<const Points3>& object_points,
          const Eigen::Ref<const Points2>& image_points, const py::object& camera,
-         const Pose& cTo_initial, int max_iterations, double tolerance) {
+         const Pose& cTo_initial, Integer<int> max_iterations, double tolerance) {
         RefineOptions o;
         o.max_iterations = max_iterations;
         o.tolerance = tolerance;
@@ -318,7 +319,7 @@ refinement_iterations : int
       "stereo_pose",
       [](const Eigen::Ref<const Points3>& model_points_o, const Eigen::Ref<const Points2>& left,
          const Eigen::Ref<const Points2>& right, const StereoRig& rig, bool refine,
-         int max_iterations, double tolerance) {
+         Integer<int> max_iterations, double tolerance) {
         RefineOptions o;
         o.max_iterations = max_iterations;
         o.tolerance = tolerance;

@@ -6,6 +6,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "integer_caster.hpp"
 #include "line_ellipse_casters.hpp"
 #include "visualservo/camera/textured_plane.hpp"
 #include "visualservo/core/checks.hpp"
@@ -327,11 +328,11 @@ border : int, default 2
 )doc") + vs_entry(doc::PhotometricOptions::border) +
                  R"doc(interaction : {'desired', 'current', 'mean'}, default 'desired'
 )doc"))
-      .def(py::init([](const Camera& camera, int border, const std::string& interaction) {
+      .def(py::init([](const Camera& camera, Integer<int> border, const std::string& interaction) {
              return PhotometricFeatures(camera, border, interaction_choice_from_name(interaction));
            }),
            py::arg("camera"), py::arg("border") = 2, py::arg("interaction") = "desired",
-           doc::PhotometricFeatures::ctor)
+           named_errors, doc::PhotometricFeatures::ctor)
       .def("set_desired", &PhotometricFeatures::set_desired, py::arg("image"), py::arg("plane"),
            named_errors, vs_doc(doc::PhotometricFeatures::set_desired, kImageDoc))
       .def("update", &PhotometricFeatures::update, py::arg("image"), py::arg("plane"), named_errors,

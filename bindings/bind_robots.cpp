@@ -6,6 +6,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "integer_caster.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/robots/cartesian_gantry.hpp"
 #include "visualservo/robots/eye_in_hand.hpp"
@@ -264,7 +265,7 @@ StepResult
       .def(
           "solve_inverse_kinematics",
           [](const Robot& r, const Pose& bTe, const OptionalJoints& q_start, double tolerance,
-             int max_iterations) {
+             Integer<int> max_iterations) {
             return r.solve_inverse_kinematics(bTe, q_start.value_or(r.q()), tolerance,
                                               max_iterations);
           },

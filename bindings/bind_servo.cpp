@@ -14,6 +14,7 @@
 #include "bind_areas.hpp"
 #include "casters.hpp"
 #include "fast_function.hpp"
+#include "integer_caster.hpp"
 #include "pickling.hpp"
 #include "scheme_docs.hpp"
 #include "task_features.hpp"
@@ -684,7 +685,7 @@ matched_points : int
                        const std::string& projector, double norm_switch,
                        const py::object& joint_limit_avoidance, const py::object& plane,
                        const py::object& dof, RobustKind robust, double robust_tuning,
-                       double robust_min_scale, int min_points) {
+                       double robust_min_scale, Integer<int> min_points) {
              ServoModel model;
              ServoOptions o;
              const bool named = py::isinstance<py::str>(scheme);
@@ -776,7 +777,7 @@ matched_points : int
            py::arg("joint_limit_avoidance") = py::none(), py::arg("plane") = py::none(),
            py::arg("dof") = py::none(), py::arg("robust") = RobustKind::kNone,
            py::arg("robust_tuning") = 0.0, py::arg("robust_min_scale") = 1e-6,
-           py::arg("min_points") = 0, doc::Servo::ctor)
+           py::arg("min_points") = 0, named_errors, doc::Servo::ctor)
       .def(
           "add_feature",
           [](BoundServo& s, const py::object& feature, const py::object& select,

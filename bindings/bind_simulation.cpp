@@ -12,6 +12,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "integer_caster.hpp"
 #include "scheme_docs.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/simulation/photometric_simulation.hpp"
@@ -122,6 +123,24 @@ std::uint64_t count_from(const py::handle& obj, const std::string& key) {
   } catch (const py::cast_error&) {
     fail_argument(key, "must be < 2**64");
   }
+}
+
+/// True if `obj` reads as one pose rather than a sequence of poses: a 2-D array, an object with
+/// `.A` that is not an array (spatialmath's SE3), or a sequence whose first row is a sequence of
+/// numbers ([[1, 0, 0, 0], ...]).
+bool single_pose(const py::handle& obj) {
+  if (py::isinstance<py::array>(obj)) return py::reinterpret_borrow<py::array>(obj).ndim() == 2;
+  if (py::hasattr(obj, "A")) return !py::hasattr(obj, "__len__") || py::len(obj) == 1;
+  if (py::isinstance<py::str>(obj) || !py::isinstance<py::sequence>(obj) || py::len(obj) == 0) {
+    return false;
+  }
+  const py::object row = py::reinterpret_borrow<py::sequence>(obj)[0];
+  if (py::isinstance<py::str>(row) || !py::isinstance<py::sequence>(row) || py::len(row) == 0) {
+    return false;
+  }
+  const py::object first = py::reinterpret_borrow<py::sequence>(row)[0];
+  return PyNumber_Check(first.ptr()) && !py::isinstance<py::sequence>(first) &&
+         !py::isinstance<py::array>(first);
 }
 
 std::string text_from(const py::handle& obj, const std::string& key) {
@@ -444,8 +463,8 @@ void bind_photometric_simulation(py::module_& m) {
   m.def(
       "simulate_photometric",
       [](const Camera& camera, const TexturedPlane& plane, const Pose& cTo, const Pose& cdTo,
-         double gain, double dt, double mu, const std::string& interaction, int border,
-         int max_iterations, double tolerance_translation, double tolerance_rotation,
+         double gain, double dt, double mu, const std::string& interaction, Integer<int> border,
+         Integer<int> max_iterations, double tolerance_translation, double tolerance_rotation,
          double min_coverage, double divergence_factor, bool record_history) {
         PhotometricOptions o;
         o.gain = gain;
@@ -642,11 +661,18 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
           return py::reinterpret_borrow<py::sequence>(obj);
         };
         const py::sequence cTo_list = sequence(cTo, "cTo");
-        const py::sequence cdTo_list = sequence(cdTo, "cdTo");
+        // A single pose (a (4, 4) array or nested list, or an object with `.A`) is the goal of
+        // every task, as a list of one pose is.
+        const bool cdTo_single = single_pose(cdTo);
+        const py::sequence cdTo_list =
+            cdTo_single ? py::sequence(py::make_tuple(cdTo)) : sequence(cdTo, "cdTo");
+        const std::string cdTo0_name = cdTo_single ? "cdTo" : "cdTo[0]";
         const std::size_t count = py::len(cTo_list);
         if (py::len(cdTo_list) != count && py::len(cdTo_list) != 1) {
-          fail_argument("cdTo",
-                        "must hold one pose or as many as cTo (" + std::to_string(count) + ")");
+          fail_argument("cdTo", "must hold one pose or as many as cTo (" + std::to_string(count) +
+                                    "): a (4, 4) pose or a sequence of 1 or " +
+                                    std::to_string(count) + " poses, got " +
+                                    std::to_string(py::len(cdTo_list)) + " poses");
         }
         std::vector<std::uint64_t> seed_values;
         if (!seeds.is_none()) {
@@ -699,7 +725,7 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
           if (!kwargs.contains("record_history")) local["record_history"] = false;
           const bool one_goal = py::len(cdTo_list) == 1;
           const Task base =
-              make_task(scheme, target, cTo_list[0], cdTo_list[0], local, "cTo[0]", "cdTo[0]",
+              make_task(scheme, target, cTo_list[0], cdTo_list[0], local, "cTo[0]", cdTo0_name,
                         /*validate=*/false);
           SimulationOptions task_options = base.options;
           for (std::size_t i = 0; i < count; ++i) {
@@ -724,7 +750,8 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
           if (!kwargs.contains("record_history")) local["record_history"] = false;
           const std::size_t j = py::len(cdTo_list) == 1 ? 0 : i;
           Task task = make_task(scheme, target, cTo_list[i], cdTo_list[j], local,
-                                "cTo[" + std::to_string(i) + "]", "cdTo[" + std::to_string(j) + "]",
+                                "cTo[" + std::to_string(i) + "]",
+                                cdTo_single ? "cdTo" : "cdTo[" + std::to_string(j) + "]",
                                 /*validate=*/false);
           batch.add(std::move(task.setup), task.options);
         }
@@ -785,8 +812,9 @@ Parameters
 scheme, target : as in `simulate`
 cTo : sequence of array_like (4, 4)
     Initial poses, one per task.
-cdTo : sequence of array_like (4, 4)
-    Desired poses: one per task, or a single one for all.
+cdTo : array_like (4, 4), or sequence of array_like (4, 4)
+    Desired poses: one per task, or a single one for all (a (4, 4) pose, or a sequence of
+    one).
 seeds : sequence of int, optional
     Noise seed per task (default: the `seed` keyword for all).
 threads : int, default 0

@@ -10,6 +10,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "integer_caster.hpp"
 #include "task_features.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/features/centroid_depth_feature.hpp"
@@ -294,7 +295,9 @@ TaskFeature
 )doc"));
   m.def(
       "target_line_task_feature",
-      [](Eigen::Index i, Eigen::Index j, const std::string& interaction) {
+      [](Integer<Eigen::Index> i_index, Integer<Eigen::Index> j_index,
+         const std::string& interaction) {
+        const Eigen::Index i = i_index, j = j_index;
         const InteractionChoice c = interaction_choice_from_name(interaction);
         if (i < 0 || j < 0 || i == j) {
           fail_argument("i, j", "a line needs two different target point indices >= 0");

@@ -168,15 +168,14 @@ class Camera:
         OpenCV's coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2, s3, s4[, tau_x, tau_y]]]])
         (4, 5, 8, 12 or 14; tau_x = tau_y = 0); default none. For ``model="fisheye"`` the 4
         coefficients (k1, k2, k3, k4) of ``cv2.fisheye`` (default zeros: the equidistant model).
+        Each of magnitude at most 1e6 (ValueError naming the coefficient beyond).
     model : {'pinhole', 'fisheye'}, default 'pinhole', keyword-only
         The lens model: OpenCV's standard one, or its fisheye (Kannala-Brandt) model, whose
         ``cv2.fisheye`` alpha is skew / fx.
     """
     @staticmethod
     def from_matrix(
-        K: numpy.typing.ArrayLike,
-        width: typing.SupportsInt | typing.SupportsIndex,
-        height: typing.SupportsInt | typing.SupportsIndex,
+        K: numpy.typing.ArrayLike, width: typing.SupportsIndex, height: typing.SupportsIndex
     ) -> Camera:
         """
         From an OpenCV-style camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]; errors in K
@@ -216,8 +215,8 @@ class Camera:
         cy: typing.SupportsFloat | typing.SupportsIndex,
         skew: typing.SupportsFloat | typing.SupportsIndex = 0.0,
         *,
-        width: typing.SupportsInt | typing.SupportsIndex,
-        height: typing.SupportsInt | typing.SupportsIndex,
+        width: typing.SupportsIndex,
+        height: typing.SupportsIndex,
         distortion: typing.Any = None,
         model: str = "pinhole",
     ) -> None:
@@ -461,7 +460,7 @@ class PixelNoise:
     def gaussian(
         sigma_u: typing.SupportsFloat | typing.SupportsIndex,
         sigma_v: typing.SupportsFloat | typing.SupportsIndex,
-        seed: typing.SupportsInt | typing.SupportsIndex = 0,
+        seed: typing.SupportsIndex = 0,
     ) -> PixelNoise:
         """
         Gaussian noise with standard deviations (pixels, at most 1e6).
@@ -475,7 +474,7 @@ class PixelNoise:
     def uniform(
         half_width_u: typing.SupportsFloat | typing.SupportsIndex,
         half_width_v: typing.SupportsFloat | typing.SupportsIndex,
-        seed: typing.SupportsInt | typing.SupportsIndex = 0,
+        seed: typing.SupportsIndex = 0,
     ) -> PixelNoise:
         """
         Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).
@@ -488,7 +487,7 @@ class PixelNoise:
         kind: str,
         amplitude_u: typing.SupportsFloat | typing.SupportsIndex,
         amplitude_v: typing.SupportsFloat | typing.SupportsIndex,
-        seed: typing.SupportsInt | typing.SupportsIndex = 0,
+        seed: typing.SupportsIndex = 0,
     ) -> None:
         """
         amplitude_u, amplitude_v in pixels (0 <= amplitude <= 1e6): half-width
@@ -500,7 +499,7 @@ class PixelNoise:
         """
         Noisy copy of `pixels` (n, 2).
         """
-    def reseed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def reseed(self, seed: typing.SupportsIndex) -> None:
         """
         Restarts the generator from `seed`.
         """
@@ -2044,10 +2043,7 @@ class PhotometricFeatures(FeatureBase):
     interaction : {'desired', 'current', 'mean'}, default 'desired'
     """
     def __init__(
-        self,
-        camera: Camera,
-        border: typing.SupportsInt | typing.SupportsIndex = 2,
-        interaction: str = "desired",
+        self, camera: Camera, border: typing.SupportsIndex = 2, interaction: str = "desired"
     ) -> None:
         """
         `border` >= 1 pixels are left out on each side (the gradient needs a neighbour).
@@ -2623,10 +2619,10 @@ class Posit:
         image_points: numpy.typing.ArrayLike,
         camera: typing.Any,
         *,
-        max_iterations: typing.SupportsInt | typing.SupportsIndex = 100,
+        max_iterations: typing.SupportsIndex = 100,
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
         refine: bool = False,
-        refine_max_iterations: typing.SupportsInt | typing.SupportsIndex = 20,
+        refine_max_iterations: typing.SupportsIndex = 20,
         refine_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08,
     ) -> PoseEstimate:
         """
@@ -3020,7 +3016,7 @@ class Robot:
         q_start: numpy.typing.ArrayLike | None = None,
         *,
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10,
-        max_iterations: typing.SupportsInt | typing.SupportsIndex = 100,
+        max_iterations: typing.SupportsIndex = 100,
     ) -> InverseKinematicsResult:
         """
         Numerical inverse kinematics: joint positions q with bTe(q) = `bTe_target`, by damped
@@ -3827,7 +3823,7 @@ class Servo:
         robust: str = "none",
         robust_tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
         robust_min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        min_points: typing.SupportsInt | typing.SupportsIndex = 0,
+        min_points: typing.SupportsIndex = 0,
     ) -> None:
         """
         Validates the model and options (ValueError naming the field).
@@ -4538,11 +4534,11 @@ def posit(
     image_points: numpy.typing.ArrayLike,
     camera: typing.Any,
     *,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 100,
+    max_iterations: typing.SupportsIndex = 100,
     tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
     refine: bool = False,
     method: str = "auto",
-    refine_max_iterations: typing.SupportsInt | typing.SupportsIndex = 20,
+    refine_max_iterations: typing.SupportsIndex = 20,
     refine_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08,
 ) -> PoseEstimate:
     """
@@ -4752,7 +4748,7 @@ def refine_pose(
     camera: typing.Any,
     cTo_initial: numpy.typing.ArrayLike,
     *,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 20,
+    max_iterations: typing.SupportsIndex = 20,
     tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08,
 ) -> PoseEstimate:
     """
@@ -4995,8 +4991,9 @@ def simulate_many(
     scheme, target : as in `simulate`
     cTo : sequence of array_like (4, 4)
         Initial poses, one per task.
-    cdTo : sequence of array_like (4, 4)
-        Desired poses: one per task, or a single one for all.
+    cdTo : array_like (4, 4), or sequence of array_like (4, 4)
+        Desired poses: one per task, or a single one for all (a (4, 4) pose, or a sequence of
+        one).
     seeds : sequence of int, optional
         Noise seed per task (default: the `seed` keyword for all).
     threads : int, default 0
@@ -5028,8 +5025,8 @@ def simulate_photometric(
     dt: typing.SupportsFloat | typing.SupportsIndex = 0.04,
     mu: typing.SupportsFloat | typing.SupportsIndex = 0.0,
     interaction: str = "desired",
-    border: typing.SupportsInt | typing.SupportsIndex = 2,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 300,
+    border: typing.SupportsIndex = 2,
+    max_iterations: typing.SupportsIndex = 300,
     tolerance_translation: typing.SupportsFloat | typing.SupportsIndex = 0.0001,
     tolerance_rotation: typing.SupportsFloat | typing.SupportsIndex = 0.00017453292519943296,
     min_coverage: typing.SupportsFloat | typing.SupportsIndex = 0.5,
@@ -5125,7 +5122,7 @@ def stereo_pose(
     rig: StereoRig,
     *,
     refine: bool = False,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 20,
+    max_iterations: typing.SupportsIndex = 20,
     tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08,
 ) -> StereoPoseEstimate:
     """
@@ -5153,9 +5150,7 @@ def stereo_pose(
     """
 
 def target_line_task_feature(
-    i: typing.SupportsInt | typing.SupportsIndex,
-    j: typing.SupportsInt | typing.SupportsIndex,
-    interaction: str = "current",
+    i: typing.SupportsIndex, j: typing.SupportsIndex, interaction: str = "current"
 ) -> TaskFeature:
     """
     The image line (rho, theta) through target points i and j (LineFeatures), from the measured

@@ -111,6 +111,9 @@ def test_simulate_many_integer_bounds():
         vs.simulate_many("ibvs", SQUARE, poses, [goal], seeds=[2**64], camera=CAMERA)
 
 
+PLANE = vs.TexturedPlane(np.full((8, 8), 0.5), 0.8, 0.6, background=0.5)
+
+
 def _pixels():
     return CAMERA.project(SQUARE + np.array([0.0, 0.0, 0.5]))
 
@@ -131,6 +134,17 @@ BOUNDED_INTS = [
         lambda n: vs.FreeFlyingCamera().solve_inverse_kinematics(np.eye(4), max_iterations=n),
     ),
     ("border", lambda n: vs.PhotometricFeatures(CAMERA, border=n)),
+    (
+        "max_iterations",
+        lambda n: vs.stereo_pose(
+            SQUARE, _pixels(), _pixels(), vs.StereoRig(CAMERA, 0.12), max_iterations=n
+        ),
+    ),
+    ("border", lambda n: vs.simulate_photometric(CAMERA, PLANE, np.eye(4), np.eye(4), border=n)),
+    (
+        "max_iterations",
+        lambda n: vs.simulate_photometric(CAMERA, PLANE, np.eye(4), np.eye(4), max_iterations=n),
+    ),
     ("i", lambda n: vs.target_line_task_feature(n, 1)),
     ("j", lambda n: vs.target_line_task_feature(0, n)),
     ("min_points", lambda n: vs.Servo("ibvs", camera=CAMERA, target=SQUARE, min_points=n)),

@@ -7,6 +7,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "integer_caster.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/estimation/point_depths.hpp"
 #include "visualservo/estimation/pose_estimate.hpp"
@@ -150,8 +151,8 @@ ValueError
       .def(
           "estimate",
           [](const Posit& solver, const Eigen::Ref<const Points2>& image_points,
-             const py::object& camera, int max_iterations, double tolerance, bool refine,
-             int refine_max_iterations, double refine_tolerance) {
+             const py::object& camera, Integer<int> max_iterations, double tolerance, bool refine,
+             Integer<int> refine_max_iterations, double refine_tolerance) {
             return solver.estimate(image_points, as_camera(camera),
                                    make_options(max_iterations, tolerance, refine,
                                                 refine_max_iterations, refine_tolerance));
@@ -220,8 +221,8 @@ void bind_estimation(py::module_& m) {
       "posit",
       [](const Eigen::Ref<const Points3>& object_points,
          const Eigen::Ref<const Points2>& image_points, const py::object& camera,
-         int max_iterations, double tolerance, bool refine, PositMethod method,
-         int refine_max_iterations, double refine_tolerance) {
+         Integer<int> max_iterations, double tolerance, bool refine, PositMethod method,
+         Integer<int> refine_max_iterations, double refine_tolerance) {
         return posit(object_points, image_points, as_camera(camera),
                      make_options(max_iterations, tolerance, refine, refine_max_iterations,
                                   refine_tolerance),
@@ -257,7 +258,7 @@ ValueError
       "refine_pose",
       [](const Eigen::Ref<const Points3>& object_points,
          const Eigen::Ref<const Points2>& image_points, const py::object& camera,
-         const Pose& cTo_initial, int max_iterations, double tolerance) {
+         const Pose& cTo_initial, Integer<int> max_iterations, double tolerance) {
         RefineOptions o;
         o.max_iterations = max_iterations;
         o.tolerance = tolerance;
@@ -332,7 +333,7 @@ numpy.ndarray, shape (4, 4)
       "stereo_pose",
       [](const Eigen::Ref<const Points3>& model_points_o, const Eigen::Ref<const Points2>& left,
          const Eigen::Ref<const Points2>& right, const StereoRig& rig, bool refine,
-         int max_iterations, double tolerance) {
+         Integer<int> max_iterations, double tolerance) {
         RefineOptions o;
         o.max_iterations = max_iterations;
         o.tolerance = tolerance;

@@ -123,6 +123,13 @@ inline constexpr char vertical_fov[] = R"doc(Full vertical field of view, radian
 }  // namespace
 inline constexpr char lens_model_name[] = R"doc("pinhole", "fisheye".)doc";
 
+// cpp/include/visualservo/camera/distortion_bound.hpp
+inline constexpr char kMaxDistortionCoefficient[] = R"doc(Largest magnitude of a distortion coefficient: 1e6, for each of OpenCV's k1, k2, p1, p2, k3,
+k4, k5, k6, s1, s2, s3, s4 and the fisheye k1..k4. Calibrated lenses stay within a few
+thousand, even with the rational model; far beyond it the polynomials overflow over the image
+(k1 = 1e300 gives infinite pixels). Camera's constructors throw ValueError naming
+"distortion" and the coefficient ("k1 (coefficient 0) must be in [-1e+06, 1e+06]") otherwise.)doc";
+
 // cpp/include/visualservo/camera/pixel_noise.hpp
 namespace NoiseKind {
 inline constexpr char doc[] = R"doc(Kind of noise: none, uniform in [-amplitude, amplitude), or Gaussian with standard deviation

@@ -327,7 +327,13 @@ reweighted least squares on e ~ L x: from the plain fit of the active rows, 5 ti
 x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
 keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
 error_norm is ||W e||, the norm the gain and a convergence test see. With robust='none',
-w is the active mask: the plain law on the active rows. No heap allocation once sized.
+w is the active mask: the plain law on the active rows. Each fit (and the final law) solves
+the 6 x 6 normal equations of the active rows, (L^t W^2 L) x = L^t W^2 e, where their
+Cholesky factor U vouches for the solution as the pseudo-inverse's fast path does (kappa_F
+= ||U||_F ||U^-1||_F below its limit: rank 6, condition_number kappa_F), else takes the
+pseudo-inverse of W L (its SVD: the rank, the exact condition number, the truncated
+solution), so that the twist, status, rank and condition number are those of
+compute(W L, W e) to rounding. No heap allocation once sized.
 Throws ValueError as compute does, and naming "active" if its size is not that
 of e.)doc";
 inline constexpr char compute_with_inverse[] = R"doc(Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
@@ -338,7 +344,8 @@ inline constexpr char set_robust[] = R"doc(The M-estimator of compute_weighted (
 inline constexpr char weights[] = R"doc(The row weights w (m,) of the last compute_weighted.)doc";
 inline constexpr char eTc[] = R"doc(Pose (4, 4) of the camera in the end-effector frame (default identity).)doc";
 inline constexpr char last[] = R"doc(The output of the last compute.)doc";
-inline constexpr char pseudo_inverse[] = R"doc(The pseudo-inverse of the last compute (singular values, rank).)doc";
+inline constexpr char pseudo_inverse[] = R"doc(The pseudo-inverse of the last compute (singular values, rank); after compute_weighted with
+an M-estimator, of its last fit that the normal equations could not vouch for.)doc";
 }  // namespace
 
 // cpp/include/visualservo/control/predicted_trajectory.hpp
@@ -444,6 +451,11 @@ inline constexpr char compute[] = R"doc(Weights (m,) of the residuals r (m,), al
 "residuals" for NaN or inf.)doc";
 inline constexpr char compute_2[] = R"doc(The same over the rows i with active(i) != 0 (the others weigh 0). Throws
 ValueError naming "active" if its size is not m.)doc";
+inline constexpr char compute_into[] = R"doc(The weights (n,) of n residuals, all active, written to `weights` (n,) with `scratch` (at
+least n values) as work space: compute(residuals) for a caller that holds the vectors (a
+workspace sized once for the largest n), weights() untouched; scale() and median() are
+those of these residuals. Throws ValueError naming "residuals" for NaN or inf
+and "weights" or "scratch" for sizes that do not fit.)doc";
 inline constexpr char weights[] = R"doc(The weights of the last compute (m,).)doc";
 inline constexpr char scale[] = R"doc(sigma and med of the last compute.)doc";
 }  // namespace
@@ -1778,6 +1790,10 @@ inline constexpr char active_rows[] = R"doc(1 on the rows of matched points, 0 e
 inline constexpr char all_rows[] = R"doc(Every row active (m,): the mask of a measurement of all points.)doc";
 inline constexpr char law[] = R"doc(The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
 matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.)doc";
+inline constexpr char in_use[] = R"doc(Whether the last update measured matched points (expand ran and no full measurement
+came since): the joint-space law then takes masked_matrix and masked_error.)doc";
+inline constexpr char masked_matrix[] = R"doc(diag(active_rows()) L and diag(active_rows()) e of `f` (after expand): the unmatched rows
+zero, so that J = L cVe eJe and its SVD are those of the matched rows alone.)doc";
 inline constexpr char min_points[] = R"doc(The fewest points for an update: `option` if > 0, else enough rows for rank 6.)doc";
 }  // namespace
 }  // namespace

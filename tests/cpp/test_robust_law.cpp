@@ -211,3 +211,35 @@ TEST(MatchedPoints, RobustUpdateOfAVaryingSubsetAllocatesNothing) {
       [&](int i) { EXPECT_EQ(servo.update(ms[i % 20], 0.04 * i).status, vs::ServoStatus::kOk); });
   EXPECT_EQ(n, 0);
 }
+
+TEST(RobustLaw, ReweightingOfVaryingMasksAllocatesNothing) {
+  if (!vs::testing::malloc_counting_supported()) GTEST_SKIP() << "no malloc counting here";
+  // 500 rows, a different 60 to 98 % of them active per call, 20 % gross outliers: the fits by
+  // the normal equations; then the same with a rank-deficient L (every fit by the SVD).
+  const int m = 500;
+  vs::InteractionMatrix L = vs::InteractionMatrix::Random(m, 6);
+  const vs::Vector6d x = vs::Vector6d::Random();
+  Eigen::VectorXd e = L * x + 0.01 * Eigen::VectorXd::Random(m);
+  for (int i = 0; i < m; i += 5) e(i) += 30.0;
+  vs::InteractionMatrix L_deficient = L;
+  L_deficient.col(4) = 2.0 * L.col(1);
+  std::vector<Eigen::VectorXd> masks(20, Eigen::VectorXd::Ones(m));
+  for (int k = 0; k < 20; ++k) {
+    for (int i = 0; i < m; ++i) {
+      if ((7 * i + 13 * k) % 50 < 1 + 2 * k) masks[k](i) = 0.0;
+    }
+  }
+  for (vs::RobustKind kind : {vs::RobustKind::kHuber, vs::RobustKind::kTukey}) {
+    for (const vs::InteractionMatrix* matrix : {&L, &L_deficient}) {
+      vs::ControlLaw law;
+      law.set_robust(vs::RobustWeights(kind));
+      const vs::ControlStatus expected =
+          matrix == &L ? vs::ControlStatus::kOk : vs::ControlStatus::kSingular;
+      EXPECT_EQ(law.compute_weighted(*matrix, e, masks[0]).status, expected);  // sizes the law
+      const long n = vs::testing::allocations_of([&](int i) {
+        EXPECT_EQ(law.compute_weighted(*matrix, e, masks[i % 20]).status, expected);
+      });
+      EXPECT_EQ(n, 0) << vs::robust_kind_name(kind) << (matrix == &L ? " full rank" : " rank 5");
+    }
+  }
+}

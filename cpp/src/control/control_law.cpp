@@ -10,6 +10,10 @@
 #include "visualservo/core/stable_norm.hpp"
 #include "visualservo/geometry/twist_transform.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace visualservo {
 namespace {
 
@@ -114,30 +118,223 @@ const ControlOutput& ControlLaw::compute_weighted(const Eigen::Ref<const Interac
   }
   if (!all_finite(e)) fail_argument("e", "contains NaN or inf");
   if (active.size() != e.size()) fail_argument("active", "must have one entry per row of e");
-  if (WL_.rows() != L.rows()) WL_.resize(L.rows(), 6);
-  if (We_.size() != e.size()) We_.resize(e.size());
-  // The weights start as the mask (RobustKind::kNone weighs every active row 1).
-  const Eigen::VectorXd* w = &robust_.compute(e, active);
-  if (robust_.kind() != RobustKind::kNone) {
-    // IRLS: the residuals are those of the weighted fit e ~ L x, r = e - L x, so that the rows
-    // a camera motion explains (the inliers, however large their error) keep their weight and
-    // the rows it cannot explain lose it. From the plain fit of the active rows.
-    for (Eigen::Index i = 0; i < e.size(); ++i) We_(i) = active(i) != 0.0 ? 1.0 : 0.0;
-    w = &We_;
-    Vector6d x;
+  if (!all_finite(L)) fail_argument("L", "contains NaN or inf");
+  const Eigen::Index m = e.size();
+  if (WL_.rows() != m) WL_.resize(m, 6);
+  if (We_.size() != m) We_.resize(m);
+  Eigen::Index k = 0;  // the active rows (gathered for an M-estimator)
+  if (robust_.kind() == RobustKind::kNone) {
+    robust_.compute(e, active);  // the mask: every active row weighs 1
+  } else {
+    // IRLS on the active rows, gathered once: each fit is a pass over them into the 6 x 6 normal
+    // equations (the pseudo-inverse of the weighted rows only where these cannot vouch for the
+    // solution), each reweighting a median and a MAD of their residuals. The residuals are those
+    // of the weighted fit e ~ L x, r = e - L x, so that the rows a camera motion explains (the
+    // inliers, however large their error) keep their weight and the rows it cannot explain lose
+    // it. From the plain fit of the active rows.
+    if (rows_L_.rows() != m) {
+      rows_L_.resize(m, 6);
+      rows_e_.resize(m);
+      rows_r_.resize(m);
+      rows_w_.resize(m);
+      rows_scratch_.resize(m);
+      rows_index_.resize(m);
+    }
+    double largest = 0.0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      if (active(i) == 0.0) continue;
+      rows_L_.row(k) = L.row(i);
+      rows_e_(k) = e(i);
+      rows_index_(k) = static_cast<int>(i);
+      largest = std::max(largest, L.row(i).cwiseAbs().maxCoeff());
+      ++k;
+    }
+    // Entries whose squares overflow or underflow: the pseudo-inverse scales them exactly.
+    rows_scaled_ = largest > 0x1p400 || (largest > 0.0 && largest < 0x1p-400);
+    Vector6d x = Vector6d::Zero();
+    if (k > 0) reweighted_fit(L, e, k, false, x);
     for (int iteration = 0; iteration < kRobustIterations; ++iteration) {
-      WL_.noalias() = w->asDiagonal() * L;
-      We_ = w->cwiseProduct(e);
-      pinv_.compute(WL_);
-      pinv_.solve(We_, x);
-      We_ = e;
-      We_.noalias() -= L * x;  // r = e - L x
-      w = &robust_.compute(We_, active);
+      // A fit beyond the largest double (e near 1e300): the weights of e itself, and the final
+      // law reports the overflow.
+      if (!x.allFinite()) x.setZero();
+      if (iteration + 1 == kRobustIterations || k == 0) {
+        We_ = e;
+        We_.noalias() -= L * x;  // r = e - L x
+        robust_.compute(We_, active);
+        break;
+      }
+      gathered_residuals(k, x);
+      robust_.compute_into(rows_r_.head(k), rows_w_.head(k), rows_scratch_);
+      reweighted_fit(L, e, k, true, x);
     }
   }
-  WL_.noalias() = w->asDiagonal() * L;
-  We_.noalias() = w->asDiagonal() * e;
+  const Eigen::VectorXd& w = robust_.weights();
+  if (robust_.kind() != RobustKind::kNone && !rows_scaled_ && k >= 6) {
+    // The law on the final weights, by the normal equations of the gathered rows where they
+    // vouch for the solution (full rank, kappa_F below the fast limit: what the pseudo-inverse's
+    // fast path finds and reports), else by the pseudo-inverse below.
+    for (Eigen::Index j = 0; j < k; ++j) {
+      rows_w_(j) = w(rows_index_(j));
+      rows_r_(j) = rows_w_(j) * rows_e_(j);
+    }
+    const double error_norm = checked_error_norm(rows_r_.head(k));  // ||W e||
+    Vector6d x;
+    double kappa = 0.0;
+    if (normal_equations_fit(k, true, x, &kappa)) {
+      out_.error_norm = error_norm;
+      out_.rank = 6;
+      out_.condition_number = kappa;
+      out_.used_svd = false;
+      out_.status = kappa > condition_limit_ ? ControlStatus::kIllConditioned : ControlStatus::kOk;
+      finish(x, gain_.value(error_norm));
+      return out_;
+    }
+  }
+  WL_.noalias() = w.asDiagonal() * L;
+  We_.noalias() = w.asDiagonal() * e;
   return compute_least_squares(WL_, We_, false);
+}
+
+void ControlLaw::reweighted_fit(const Eigen::Ref<const InteractionMatrix>& L,
+                                const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Index k,
+                                bool weighted, Vector6d& x) {
+  if (!rows_scaled_ && k >= 6 && normal_equations_fit(k, weighted, x, nullptr)) return;
+  // The pseudo-inverse of all m rows, those not gathered weighing 0 (its workspace sized once).
+  WL_.setZero();
+  We_.setZero();
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const Eigen::Index i = rows_index_(j);
+    const double w = weighted ? rows_w_(j) : 1.0;
+    WL_.row(i) = w * L.row(i);
+    We_(i) = w * e(i);
+  }
+  pinv_.compute(WL_);
+  pinv_.solve(We_, x);
+}
+
+void ControlLaw::gathered_residuals(Eigen::Index k, const Vector6d& x) {
+  // r_j = e_j - l_j x, a row at a time (Eigen's product of a dynamic row-major matrix took as
+  // long as a fit).
+  const double* rows = rows_L_.data();
+  const double* b = rows_e_.data();
+  double* r = rows_r_.data();
+#if defined(__SSE2__)
+  const __m128d x0 = _mm_loadu_pd(x.data()), x1 = _mm_loadu_pd(x.data() + 2);
+  const __m128d x2 = _mm_loadu_pd(x.data() + 4);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const double* l = rows + 6 * j;
+    const __m128d d =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(l), x0), _mm_mul_pd(_mm_loadu_pd(l + 2), x1)),
+                   _mm_mul_pd(_mm_loadu_pd(l + 4), x2));
+    r[j] = b[j] - _mm_cvtsd_f64(_mm_add_sd(d, _mm_unpackhi_pd(d, d)));
+  }
+#else
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const double* l = rows + 6 * j;
+    double d = 0.0;
+    for (int c = 0; c < 6; ++c) d += l[c] * x(c);
+    r[j] = b[j] - d;
+  }
+#endif
+}
+
+bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x,
+                                      double* condition) const {
+  // N = L^t W^2 L and g = L^t W^2 e over the gathered rows (rows of weight 0 add nothing), a
+  // row at a time into the upper triangle's pairs of entries (SSE2; Eigen's 6 x 6 outer product
+  // per row took a quarter of a 200-point robust update, perf).
+  Matrix6d N;
+  Vector6d g;
+  const double* rows = rows_L_.data();
+  const double* w = rows_w_.data();
+  const double* b = rows_e_.data();
+#if defined(__SSE2__)
+  // Two passes, so that each one's accumulators and operands fit in the 16 SSE registers (one
+  // pass over all 15 spilled them): rows 0 and 1 of N with g, then rows 2 to 5. The rows are
+  // still in the L1 cache for the second.
+  double u[6][6];
+  {
+    __m128d a00 = _mm_setzero_pd(), a01 = a00, a02 = a00, a10 = a00, a11 = a00, a12 = a00;
+    __m128d g0 = a00, g1 = a00, g2 = a00;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double wj = weighted ? w[j] * w[j] : 1.0;
+      if (wj == 0.0) continue;
+      const double* r = rows + 6 * j;
+      const __m128d p0 = _mm_loadu_pd(r), p1 = _mm_loadu_pd(r + 2), p2 = _mm_loadu_pd(r + 4);
+      const __m128d q0 = _mm_mul_pd(_mm_set1_pd(wj), p0);
+      const __m128d b0 = _mm_unpacklo_pd(q0, q0), b1 = _mm_unpackhi_pd(q0, q0);
+      a00 = _mm_add_pd(a00, _mm_mul_pd(b0, p0));
+      a01 = _mm_add_pd(a01, _mm_mul_pd(b0, p1));
+      a02 = _mm_add_pd(a02, _mm_mul_pd(b0, p2));
+      a10 = _mm_add_pd(a10, _mm_mul_pd(b1, p0));
+      a11 = _mm_add_pd(a11, _mm_mul_pd(b1, p1));
+      a12 = _mm_add_pd(a12, _mm_mul_pd(b1, p2));
+      const __m128d eb = _mm_set1_pd(wj * b[j]);
+      g0 = _mm_add_pd(g0, _mm_mul_pd(eb, p0));
+      g1 = _mm_add_pd(g1, _mm_mul_pd(eb, p1));
+      g2 = _mm_add_pd(g2, _mm_mul_pd(eb, p2));
+    }
+    _mm_storeu_pd(&u[0][0], a00), _mm_storeu_pd(&u[0][2], a01), _mm_storeu_pd(&u[0][4], a02);
+    _mm_storeu_pd(&u[1][0], a10), _mm_storeu_pd(&u[1][2], a11), _mm_storeu_pd(&u[1][4], a12);
+    _mm_storeu_pd(g.data(), g0);
+    _mm_storeu_pd(g.data() + 2, g1);
+    _mm_storeu_pd(g.data() + 4, g2);
+  }
+  {
+    __m128d a21 = _mm_setzero_pd(), a22 = a21, a31 = a21, a32 = a21, a42 = a21, a52 = a21;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double wj = weighted ? w[j] * w[j] : 1.0;
+      if (wj == 0.0) continue;
+      const double* r = rows + 6 * j;
+      const __m128d p1 = _mm_loadu_pd(r + 2), p2 = _mm_loadu_pd(r + 4);
+      const __m128d s = _mm_set1_pd(wj);
+      const __m128d q1 = _mm_mul_pd(s, p1), q2 = _mm_mul_pd(s, p2);
+      const __m128d b2 = _mm_unpacklo_pd(q1, q1), b3 = _mm_unpackhi_pd(q1, q1);
+      const __m128d b4 = _mm_unpacklo_pd(q2, q2), b5 = _mm_unpackhi_pd(q2, q2);
+      a21 = _mm_add_pd(a21, _mm_mul_pd(b2, p1));
+      a22 = _mm_add_pd(a22, _mm_mul_pd(b2, p2));
+      a31 = _mm_add_pd(a31, _mm_mul_pd(b3, p1));
+      a32 = _mm_add_pd(a32, _mm_mul_pd(b3, p2));
+      a42 = _mm_add_pd(a42, _mm_mul_pd(b4, p2));
+      a52 = _mm_add_pd(a52, _mm_mul_pd(b5, p2));
+    }
+    _mm_storeu_pd(&u[2][2], a21), _mm_storeu_pd(&u[2][4], a22);
+    _mm_storeu_pd(&u[3][2], a31), _mm_storeu_pd(&u[3][4], a32);
+    _mm_storeu_pd(&u[4][4], a42);
+    _mm_storeu_pd(&u[5][4], a52);
+  }
+  for (int i = 0; i < 6; ++i) {
+    for (int c = i; c < 6; ++c) N(i, c) = N(c, i) = u[i][c];
+  }
+#else
+  N.setZero();
+  g.setZero();
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const double wj = weighted ? w[j] * w[j] : 1.0;
+    if (wj == 0.0) continue;
+    const double* r = rows + 6 * j;
+    for (int i = 0; i < 6; ++i) {
+      const double q = wj * r[i];
+      for (int c = i; c < 6; ++c) N(i, c) += q * r[c];
+      g(i) += b[j] * q;
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    for (int c = i + 1; c < 6; ++c) N(c, i) = N(i, c);
+  }
+#endif
+  // The pseudo-inverse's fast path: N = U^t U, and the solution only if the Frobenius-norm
+  // condition number ||U||_F ||U^-1||_F (||U||_F^2 = trace N) is below its fast limit; else the
+  // pseudo-inverse decides (its SVD, the rank).
+  const Eigen::LLT<Matrix6d> llt(N);
+  if (llt.info() != Eigen::Success) return false;
+  Matrix6d U_inverse = Matrix6d::Identity();
+  llt.matrixU().solveInPlace(U_inverse);
+  const double kappa = std::sqrt(N.trace()) * U_inverse.norm();
+  if (!(std::isfinite(kappa) && kappa <= pinv_.fast_condition_limit())) return false;
+  x = llt.solve(g);
+  if (condition != nullptr) *condition = kappa;
+  return x.allFinite();
 }
 
 const ControlOutput& ControlLaw::compute_with_inverse(const Matrix6d& L_inverse,

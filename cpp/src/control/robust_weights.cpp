@@ -35,11 +35,40 @@ double median_in_place(Eigen::Ref<Eigen::VectorXd> values, Eigen::Index n) {
 
 const Eigen::VectorXd& RobustWeights::compute(const Eigen::Ref<const Eigen::VectorXd>& residuals) {
   const Eigen::Index m = residuals.size();
+  if (weights_.size() != m) weights_.resize(m);
   if (work_.size() != m) work_.resize(m);
-  work_.setOnes();
-  const Eigen::VectorXd& active = work_;
-  // compute() reads `active` before it reuses work_ as its scratch space.
-  return compute(residuals, Eigen::Ref<const Eigen::VectorXd>(active));
+  compute_into(residuals, weights_, work_);
+  return weights_;
+}
+
+void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residuals,
+                                 Eigen::Ref<Eigen::VectorXd> weights,
+                                 Eigen::Ref<Eigen::VectorXd> scratch) {
+  const Eigen::Index n = residuals.size();
+  if (weights.size() != n) fail_argument("weights", "must have one entry per residual");
+  if (scratch.size() < n) fail_argument("scratch", "must hold at least one value per residual");
+  require_finite(residuals, "residuals");
+  median_ = 0.0;
+  scale_ = min_scale_;
+  if (n == 0 || kind_ == RobustKind::kNone) {
+    weights.setOnes();
+    return;
+  }
+  scratch.head(n) = residuals;
+  median_ = median_in_place(scratch, n);
+  scratch.head(n) = (residuals.array() - median_).abs();
+  scale_ = std::max(1.4826 * median_in_place(scratch, n), min_scale_);
+  if (kind_ == RobustKind::kHuber) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double u = std::abs(residuals(i) - median_) / scale_;
+      weights(i) = u <= tuning_ ? 1.0 : tuning_ / u;
+    }
+  } else {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double q = std::abs(residuals(i) - median_) / scale_ / tuning_;
+      weights(i) = q < 1.0 ? (1.0 - q * q) * (1.0 - q * q) : 0.0;
+    }
+  }
 }
 
 const Eigen::VectorXd& RobustWeights::compute(const Eigen::Ref<const Eigen::VectorXd>& residuals,

@@ -108,7 +108,13 @@ class ControlLaw {
   /// x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
   /// keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
   /// error_norm is ||W e||, the norm the gain and a convergence test see. With RobustKind::kNone,
-  /// w is the active mask: the plain law on the active rows. No heap allocation once sized.
+  /// w is the active mask: the plain law on the active rows. Each fit (and the final law) solves
+  /// the 6 x 6 normal equations of the active rows, (L^t W^2 L) x = L^t W^2 e, where their
+  /// Cholesky factor U vouches for the solution as the pseudo-inverse's fast path does (kappa_F
+  /// = ||U||_F ||U^-1||_F below its limit: rank 6, condition_number kappa_F), else takes the
+  /// pseudo-inverse of W L (its SVD: the rank, the exact condition number, the truncated
+  /// solution), so that the twist, status, rank and condition number are those of
+  /// compute(W L, W e) to rounding. No heap allocation once sized.
   /// Throws std::invalid_argument as compute does, and naming "active" if its size is not that
   /// of e.
   const ControlOutput& compute_weighted(const Eigen::Ref<const InteractionMatrix>& L,
@@ -139,7 +145,8 @@ class ControlLaw {
   const Pose& eTc() const { return eTc_; }
   /// The output of the last compute.
   const ControlOutput& last() const { return out_; }
-  /// The pseudo-inverse of the last compute (singular values, rank).
+  /// The pseudo-inverse of the last compute (singular values, rank); after compute_weighted with
+  /// an M-estimator, of its last fit that the normal equations could not vouch for.
   const PseudoInverse& pseudo_inverse() const { return pinv_; }
   std::string repr() const;
 
@@ -147,6 +154,15 @@ class ControlLaw {
   const ControlOutput& compute_least_squares(const Eigen::Ref<const InteractionMatrix>& L,
                                              const Eigen::Ref<const Eigen::VectorXd>& e,
                                              bool partitioned);
+  // compute_weighted's fit x of e ~ L x on the first k gathered rows, weighted by rows_w_ or
+  // not: the 6 x 6 normal equations where their Cholesky factor vouches for them as the
+  // pseudo-inverse's fast path does, else the pseudo-inverse of the weighted rows of L.
+  void reweighted_fit(const Eigen::Ref<const InteractionMatrix>& L,
+                      const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Index k, bool weighted,
+                      Vector6d& x);
+  bool normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x, double* condition) const;
+  // rows_r_ = rows_e_ - rows_L_ x on the first k gathered rows.
+  void gathered_residuals(Eigen::Index k, const Vector6d& x);
   void finish(const Vector6d& raw_twist, double lambda);
   void overflow();
 
@@ -162,6 +178,12 @@ class ControlLaw {
   RobustWeights robust_;
   InteractionMatrix WL_;
   Eigen::VectorXd We_;
+  // compute_weighted's active rows: of L (row by row), of e, their residuals, weights and
+  // indices in L; sized for all rows, the first k used.
+  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> rows_L_;
+  Eigen::VectorXd rows_e_, rows_r_, rows_w_, rows_scratch_;
+  Eigen::VectorXi rows_index_;
+  bool rows_scaled_ = false;  // entries beyond 2^+-400: the pseudo-inverse's fits only
 };
 
 }  // namespace visualservo

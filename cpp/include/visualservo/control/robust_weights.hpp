@@ -53,6 +53,13 @@ class RobustWeights {
   /// std::invalid_argument naming "active" if its size is not m.
   const Eigen::VectorXd& compute(const Eigen::Ref<const Eigen::VectorXd>& residuals,
                                  const Eigen::Ref<const Eigen::VectorXd>& active);
+  /// The weights (n,) of n residuals, all active, written to `weights` (n,) with `scratch` (at
+  /// least n values) as work space: compute(residuals) for a caller that holds the vectors (a
+  /// workspace sized once for the largest n), weights() untouched; scale() and median() are
+  /// those of these residuals. Throws std::invalid_argument naming "residuals" for NaN or inf
+  /// and "weights" or "scratch" for sizes that do not fit.
+  void compute_into(const Eigen::Ref<const Eigen::VectorXd>& residuals,
+                    Eigen::Ref<Eigen::VectorXd> weights, Eigen::Ref<Eigen::VectorXd> scratch);
 
   RobustKind kind() const { return kind_; }
   double tuning() const { return tuning_; }

@@ -336,3 +336,26 @@ def test_the_defaults_work_on_the_photometric_plane_and_sift_on_the_photographs(
     )
     assert s.status == "converged", s
     assert s.final_translation_error < 5e-3
+
+
+def test_a_step_of_the_loop_is_a_servo_update_on_the_same_matches():
+    # The loop's first twist against a Servo built here on the same reference points and fed
+    # the same frame's inliers (pixels, ids, depths from the homography of their pixels).
+    import cv2
+
+    cTo = _view([0.1, -0.05, 0.05], [0.05, -0.05, 0.1])
+    r = P.simulate_keypoints(cTo, CDTO, camera=CAMERA, plane=PLANE, gain=0.7, robust="tukey")
+    matcher = P.KeypointMatcher("orb", 500)
+    desired = PLANE.render(CAMERA, CDTO)
+    matcher.set_reference(desired)
+    live = P.KeypointTracker(matcher, P.KltTracker(), 40, reference_image=desired)
+    live = live.update(PLANE.render(CAMERA, cTo)).inlier_matches()
+    assert live.count == r.inliers[0]
+    points_o, depths_d = reference_points_on_plane(CAMERA, CDTO, matcher.reference_pixels)
+    servo = vs.Servo("ibvs", camera=CAMERA, target=points_o, gain=0.7, robust="tukey")
+    servo.set_desired_pose(CDTO)
+    H, _ = cv2.findHomography(live.pixels, live.desired_pixels, 0)
+    z = P.depths_from_homography(CAMERA, live.pixels, H, depths_d[live.ids])
+    out = servo.update(pixels=live.pixels, depths=z, ids=live.ids)
+    assert out.status == "ok" and out.matched_points == live.count
+    np.testing.assert_allclose(r.velocity[0], out.twist, rtol=1e-12, atol=1e-15)

@@ -3,10 +3,12 @@
 The desired image is rendered at cdTo and its keypoints detected (the reference, ids 0..n-1);
 their desired depths come from the plane (``TexturedPlane.inverse_depth_plane`` of cdTo). Each
 step renders the current image, follows the matched points (``KeypointTracker``: KLT, RANSAC,
-re-detection), computes the IBVS twist on the inliers (`matched_ibvs_step`) and moves the camera
-by the exact SE(3) exponential, wTc <- wTc exp(dt v). A frame with fewer than ``min_points``
-inliers ends the run 'tracking_lost'; the run is 'converged' when the RMS pixel error of the
-inliers falls below ``tolerance_px``.
+re-detection), gives the inliers' pixels and ids to the C++ ``Servo`` of IBVS on the reference
+points (`keypoint_servo`: the measurement of matched points, the law on their rows alone, the
+robust law by IRLS) and moves the camera by the exact SE(3) exponential, wTc <- wTc exp(dt v).
+A frame with fewer than ``min_points`` inliers ends the run 'tracking_lost' (the servo's
+'too_few_points'); the run is 'converged' when the RMS pixel error of the inliers falls below
+``tolerance_px``.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ import numpy as np
 
 from .. import _checks, _core
 from ._keypoints import KeypointMatcher
-from ._law import DEPTH_SOURCES, matched_ibvs_step
+from ._law import DEPTH_SOURCES, depths_from_homography
 from ._textures import keypoint_camera, keypoint_plane
 from ._tracking import KeypointTracker, KltTracker
 
@@ -31,7 +33,7 @@ class KeypointSimulationResult:
     ----------
     status : str
         'converged', 'tracking_lost' (fewer than ``min_points`` inliers), 'estimation_failed'
-        (no depth from the homography, or fewer than 3 points of non-zero robust weight),
+        (no depth from the homography),
         'max_time', 'singular' or 'diverged'.
     t : numpy.ndarray, shape (N,)
         Seconds.
@@ -90,6 +92,83 @@ def reference_points_on_plane(camera, cdTo, pixels):
     points_d = np.column_stack([m, np.ones(len(m))]) / inv_z[:, None]
     oTd = _core.inverse(cdTo)
     return points_d @ oTd[:3, :3].T + oTd[:3, 3], 1.0 / inv_z
+
+
+# A Servo's status that ends a keypoint run, as the run's status.
+_SERVO_STATUSES = {
+    "too_few_points": "tracking_lost",
+    "singular": "singular",
+    "estimation_failed": "estimation_failed",
+    "non_finite": "diverged",
+}
+
+
+def keypoint_servo(camera, points_o, cdTo, gain, robust, interaction, min_points):
+    """The C++ ``Servo`` of a keypoint run: IBVS on the matched reference points.
+
+    Parameters
+    ----------
+    camera : Camera
+    points_o : array_like, shape (n, 3)
+        The reference keypoints on the plane, object frame, metres (their ids are the rows).
+    cdTo : array_like, shape (4, 4)
+        Desired pose of the plane in the camera frame.
+    gain : float
+        lambda (1/s).
+    robust : {None, 'huber', 'tukey'}
+        The law's M-estimator (IRLS on the matched rows); None: the plain law.
+    interaction : {'current', 'desired', 'mean'}
+    min_points : int
+        Fewer matched points: the status 'too_few_points'.
+
+    Returns
+    -------
+    Servo
+    """
+    servo = _core.Servo(
+        "ibvs",
+        camera=camera,
+        target=np.asarray(points_o, dtype=float),
+        gain=gain,
+        interaction=interaction,
+        robust="none" if robust is None else robust,
+        min_points=min_points,
+    )
+    servo.set_desired_pose(cdTo)
+    return servo
+
+
+def keypoint_servo_step(servo, camera, match, desired_depths, depth):
+    """One ``Servo.update`` on the inliers of a frame's matches (their ids).
+
+    Parameters
+    ----------
+    servo : Servo
+        From `keypoint_servo`.
+    camera : Camera
+    match : KeypointMatch
+    desired_depths : numpy.ndarray, shape (n,)
+        Z* of every reference keypoint, metres.
+    depth : {'homography', 'desired'}
+        The current depths in L: from the homography's plane, or the desired depths (none
+        given to the servo).
+
+    Returns
+    -------
+    ServoOutput
+        Raises ValueError when the homography gives no depth.
+    """
+    live = match.inlier_matches()
+    ids = np.asarray(live.ids, dtype=np.int32)
+    if depth == "desired" or live.count < 4:
+        return servo.update(pixels=live.pixels, ids=ids)
+    import cv2
+
+    H, _ = cv2.findHomography(live.pixels, live.desired_pixels, 0)
+    if H is None:
+        raise ValueError("match: degenerate points, no homography")
+    z = depths_from_homography(camera, live.pixels, H, desired_depths[live.ids])
+    return servo.update(pixels=live.pixels, depths=z, ids=ids)
 
 
 def simulate_keypoints(
@@ -172,7 +251,7 @@ def simulate_keypoints(
     matcher.set_reference(desired_image)
     ref_points_o, desired_depths = reference_points_on_plane(camera, cdTo, matcher.reference_pixels)
     tracker = KeypointTracker(matcher, KltTracker(), redetect_below, reference_image=desired_image)
-    law = _core.ControlLaw(gain)
+    servo = keypoint_servo(camera, ref_points_o, cdTo, gain, robust, interaction, min_points)
     steps = int(math.floor(max_time / dt + 1e-9))
     h = {k: [] for k in ("t", "cTo", "matches", "inliers", "rms", "v", "redetected")}
     status = "max_time"
@@ -210,25 +289,16 @@ def simulate_keypoints(
             h["v"].append(twist)
             break
         try:
-            step = matched_ibvs_step(
-                match,
-                camera,
-                desired_depths,
-                law,
-                depth=depth,
-                robust=robust,
-                interaction=interaction,
-                min_points=min_points,
-            )
-        except ValueError:  # enough inliers, but no depth or too few of non-zero weight
+            out = keypoint_servo_step(servo, camera, match, desired_depths, depth)
+        except ValueError:  # enough inliers, but no depth from the homography
             h["v"].append(twist)
             status = "estimation_failed"
             break
-        if step.output.status not in ("ok", "ill_conditioned"):
+        if out.status != "ok":
             h["v"].append(twist)
-            status = "singular" if step.output.status == "singular" else "diverged"
+            status = _SERVO_STATUSES.get(out.status, "diverged")
             break
-        twist = step.twist
+        twist = np.array(out.twist)
         h["v"].append(twist)
         nxt = _core.inverse(_core.exp_twist(twist, dt)) @ cTo
         if not np.all(np.isfinite(nxt)):

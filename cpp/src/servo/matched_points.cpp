@@ -31,6 +31,20 @@ const ControlOutput& Servo::MatchedPoints::law(ControlLaw& law, const FeatureBas
   return law.compute_weighted(f.interaction_matrix(), f.error(), matched ? active_ : all_);
 }
 
+const InteractionMatrix& Servo::MatchedPoints::masked_matrix(const FeatureBase& f) {
+  const InteractionMatrix& L = f.interaction_matrix();
+  if (masked_L_.rows() != L.rows()) masked_L_.resize(L.rows(), 6);
+  masked_L_.noalias() = active_.asDiagonal() * L;
+  return masked_L_;
+}
+
+const Eigen::VectorXd& Servo::MatchedPoints::masked_error(const FeatureBase& f) {
+  const Eigen::VectorXd& e = f.error();
+  if (masked_e_.size() != e.size()) masked_e_.resize(e.size());
+  masked_e_.noalias() = active_.asDiagonal() * e;
+  return masked_e_;
+}
+
 Eigen::Index Servo::MatchedPoints::min_points(int option) const {
   if (option > 0) return option;
   return rows_per_point_ > 0 ? (6 + rows_per_point_ - 1) / rows_per_point_ : 0;

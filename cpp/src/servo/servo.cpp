@@ -329,8 +329,66 @@ const ServoOutput& Servo::update(const Measurement& m, double t) {
   if (options_.three_d == ThreeDSource::kTrue) return update_with_3d(m, t);
   if (!has_desired()) fail_argument("update", "set the desired state (set_desired_*) first");
   if (m.ids.size() != 0) {
-    fail_argument("ids", "matched points take their depths as given or desired: three_d='true'");
+    // The pose from the matched points alone (POSIT on the model points of their ids), then the
+    // law on their rows with the depths of that pose. A new estimator per update: the subset
+    // changes from frame to frame (this path allocates, unlike three_d='true').
+    if (uses_rig_) {
+      fail_argument("ids", "matched points with three_d='estimated' need a monocular camera");
+    }
+    if (stacked_ || !scheme_takes_matched_points(options_.scheme, uses_rig_)) {
+      fail_argument("ids",
+                    "matched points need a monocular point scheme (ibvs, ibvs_depth, "
+                    "polar, points3d)");
+    }
+    if (!all_dof_) fail_argument("ids", "matched points do not combine with a DoF mask");
+    matched_->expand(m);  // checks the ids, pixels and depths first: bad input throws
+    const Eigen::Index k = m.ids.size();
+    if (k < std::max<Eigen::Index>(4, matched_->min_points(options_.min_points))) {
+      output_.matched_points = static_cast<int>(k);
+      fail(ServoStatus::kTooFewPoints, t);  // POSIT needs 4 points
+      return output_;
+    }
+    Points3 subset(k, 3);
+    for (Eigen::Index j = 0; j < k; ++j) subset.row(j) = model_.target.row(m.ids(j));
+    work_.pixels = m.pixels;
+    work_.ids = m.ids;
+    try {
+      Estimator estimator(subset, options_.refine_pose);
+      const Points2* pixels = &m.pixels;
+      Points2 undistorted_pixels;
+      if (camera_.has_distortion()) {
+        if (!camera_.try_undistort(m.pixels, undistorted_pixels)) {
+          fail(ServoStatus::kEstimationFailed, t);
+          return output_;
+        }
+        pixels = &undistorted_pixels;
+      }
+      const PoseEstimate estimate = estimator.posit.estimate(*pixels, camera_, estimator.options);
+      if (estimate.status != PoseStatus::kConverged &&
+          estimate.status != PoseStatus::kMaxIterations) {
+        fail(ServoStatus::kEstimationFailed, t);
+        return output_;
+      }
+      work_.cTo = estimate.cTo;
+      transform_points_into(work_.cTo, subset, work_.points);
+    } catch (const std::invalid_argument&) {
+      fail(ServoStatus::kEstimationFailed, t);  // e.g. a degenerate subset
+      return output_;
+    }
+    work_.depths = work_.points.col(2);
+    if (!(work_.depths.minCoeff() > 0.0)) {
+      fail(ServoStatus::kEstimationFailed, t);
+      return output_;
+    }
+    try {
+      return update_with_3d(work_, t);
+    } catch (const std::invalid_argument&) {
+      // The pixels and ids passed: what the features refuse is the estimator's output.
+      fail(ServoStatus::kEstimationFailed, t);
+      return output_;
+    }
   }
+  work_.ids.resize(0);
   work_.pixels = m.pixels;
   if (uses_rig_) work_.right = m.right;
   if (!estimate_3d(work_)) {
@@ -427,11 +485,15 @@ double hand_over(double x) {
 void Servo::joint_law(const FeatureBase& f) {
   // The law's matrix and vector: the task's A and b where it has them (the partitioned law; the
   // photometric law's 6-row form of L^t L), as the Cartesian law takes them, else L and e.
+  // Matched points: the rows of the unmatched ones zero (J's SVD is that of the matched rows).
   const InteractionMatrix* A = task_->control_matrix();
-  const Eigen::VectorXd& e = A ? *task_->control_error() : f.error();
+  const bool matched = !A && matched_->in_use();
+  const Eigen::VectorXd& e = A         ? *task_->control_error()
+                             : matched ? matched_->masked_error(f)
+                                       : f.error();
   const Eigen::Index n = eJe_.cols();
   cJ_.noalias() = V_ce_ * eJe_;
-  J_.noalias() = (A ? *A : f.interaction_matrix()) * cJ_;
+  J_.noalias() = (A ? *A : matched ? matched_->masked_matrix(f) : f.interaction_matrix()) * cJ_;
   const double error_norm = e.norm();
   output_.error_norm = error_norm;
   if (!J_.allFinite()) {
@@ -565,19 +627,21 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
   // Matched points: the full measurement, the unmatched rows masked out of the law.
   const bool matched = measured.ids.size() != 0;
   if (matched) {
-    if (stacked_ || !scheme_takes_matched_points(options_.scheme, uses_rig_) || joint_space_) {
+    if (stacked_ || !scheme_takes_matched_points(options_.scheme, uses_rig_)) {
       fail_argument("ids",
                     "matched points need a monocular point scheme (ibvs, ibvs_depth, "
-                    "polar, points3d) and the Cartesian law");
+                    "polar, points3d)");
     }
     matched_->expand(*undistorted_measurement);  // checks the ids first: bad input throws
     output_.matched_points = static_cast<int>(measured.ids.size());
+    matched_->set_in_use(true);
     if (measured.ids.size() < matched_->min_points(options_.min_points)) {
       fail(ServoStatus::kTooFewPoints, t);
       return output_;
     }
   } else {
     output_.matched_points = static_cast<int>(matched_->points());
+    matched_->set_in_use(false);
   }
   const Measurement& m = matched ? matched_->expanded() : *undistorted_measurement;
   try {
@@ -604,9 +668,11 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
   if (first_error_norm_ < 0.0) first_error_norm_ = f.error().norm();
   if (!all_dof_) {
     if (joint_space_) fail_argument("dof", "a DoF mask applies to the Cartesian law only");
+    if (matched) fail_argument("ids", "matched points do not combine with a DoF mask");
     masked_law(f, t);
   } else if (joint_space_) {
     joint_law(f);
+    if (matched) copy_same_size(matched_->active_rows(), output_.weights);
   } else {
     const Matrix6d* L_inverse = task_->interaction_matrix_inverse();
     const InteractionMatrix* A = task_->control_matrix();  // the partitioned law

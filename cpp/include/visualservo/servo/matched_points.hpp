@@ -43,6 +43,14 @@ class Servo::MatchedPoints {
   /// matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.
   const ControlOutput& law(ControlLaw& law, const FeatureBase& f, bool matched,
                            RobustKind robust) const;
+  /// Whether the last update measured matched points (expand ran and no full measurement
+  /// came since): the joint-space law then takes masked_matrix and masked_error.
+  bool in_use() const { return in_use_; }
+  void set_in_use(bool in_use) { in_use_ = in_use; }
+  /// diag(active_rows()) L and diag(active_rows()) e of `f` (after expand): the unmatched rows
+  /// zero, so that J = L cVe eJe and its SVD are those of the matched rows alone.
+  const InteractionMatrix& masked_matrix(const FeatureBase& f);
+  const Eigen::VectorXd& masked_error(const FeatureBase& f);
   /// The fewest points for an update: `option` if > 0, else enough rows for rank 6.
   Eigen::Index min_points(int option) const;
   Eigen::Index points() const { return desired_.pixels.rows(); }
@@ -51,6 +59,9 @@ class Servo::MatchedPoints {
   Measurement desired_, full_;
   Eigen::VectorXd active_, all_;
   std::vector<char> seen_;
+  InteractionMatrix masked_L_;
+  Eigen::VectorXd masked_e_;
+  bool in_use_ = false;
   Eigen::Index rows_per_point_ = 0;
 };
 

@@ -2399,7 +2399,13 @@ class ControlLaw:
         x = (W L)^+ W e, r = e - L x, w = RobustWeights(r): a row that the camera motion explains
         keeps its weight however large its error, a row it cannot explain (a wrong match) loses it.
         error_norm is ||W e||, the norm the gain and a convergence test see. With robust='none',
-        w is the active mask: the plain law on the active rows. No heap allocation once sized.
+        w is the active mask: the plain law on the active rows. Each fit (and the final law) solves
+        the 6 x 6 normal equations of the active rows, (L^t W^2 L) x = L^t W^2 e, where their
+        Cholesky factor U vouches for the solution as the pseudo-inverse's fast path does (kappa_F
+        = ||U||_F ||U^-1||_F below its limit: rank 6, condition_number kappa_F), else takes the
+        pseudo-inverse of W L (its SVD: the rank, the exact condition number, the truncated
+        solution), so that the twist, status, rank and condition number are those of
+        compute(W L, W e) to rounding. No heap allocation once sized.
         Throws ValueError as compute does, and naming "active" if its size is not that
         of e.
 

@@ -24,10 +24,63 @@ RobustWeights::RobustWeights(RobustKind kind, double tuning, double min_scale)
   if (tuning_ == 0.0) tuning_ = kind == RobustKind::kTukey ? 4.6851 : 1.345;
 }
 
+namespace {
+
+// Places the k-th smallest of v[0, n) at v[k], the smaller ones before it and the larger after
+// (what std::nth_element does): quickselect with a median-of-three pivot and a branchless
+// partition. The residuals of a servo change every call, so the branches of std::nth_element's
+// partition mispredict: 6-7 us per 400 values against 2.7 us here (varying inputs; on one input
+// repeated the predictor learns it and std::nth_element wins). Ranges below 24 values, and any
+// range still large after 40 rounds (many equal values), finish with std::nth_element.
+void select_in_place(double* v, Eigen::Index n, Eigen::Index k) {
+  Eigen::Index lo = 0, hi = n;  // the range [lo, hi) holds the k-th
+  for (int round = 0; round < 40 && hi - lo > 24; ++round) {
+    const Eigen::Index mid = lo + (hi - lo) / 2;
+    double a = v[lo], b = v[mid], c = v[hi - 1];
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    v[lo] = a;
+    v[mid] = c;
+    v[hi - 1] = b;  // the pivot, the median of the three, last
+    const double pivot = b;
+    Eigen::Index store = lo;  // [lo, store) < pivot <= [store, i)
+    for (Eigen::Index i = lo; i < hi - 1; ++i) {
+      const double x = v[i];
+      const bool less = x < pivot;
+      v[i] = v[store];
+      v[store] = x;
+      store += less;
+    }
+    v[hi - 1] = v[store];
+    v[store] = pivot;
+    if (store == k) return;
+    if (store < k) {
+      lo = store + 1;
+    } else {
+      hi = store;
+    }
+  }
+  std::nth_element(v + lo, v + k, v + hi);
+}
+
+// The weights of u = |r - med| / sigma without a branch on u (whether a residual is an
+// outlier changes from call to call, and the branches mispredicted): Huber 1 for u <= c, c / u
+// beyond, as c / max(u, c) (c / c is exactly 1); Tukey (1 - q^2)^2 for q = u / c < 1, 0 beyond,
+// with q^2 capped at 1 (a NaN q, 0 / 0 with a zero scale floor, weighs 0 as before).
+inline double huber_weight(double u, double c) { return c / std::max(u, c); }
+inline double tukey_weight(double u, double c) {
+  const double q = u / c;
+  const double q2 = std::min(1.0, q * q);
+  return (1.0 - q2) * (1.0 - q2);
+}
+
+}  // namespace
+
 double median_in_place(Eigen::Ref<Eigen::VectorXd> values, Eigen::Index n) {
   double* begin = values.data();
   double* middle = begin + n / 2;
-  std::nth_element(begin, middle, begin + n);
+  select_in_place(begin, n, n / 2);
   if (n % 2 == 1) return *middle;
   const double lower = *std::max_element(begin, middle);  // the largest of the lower half
   return 0.5 * (lower + *middle);
@@ -60,13 +113,11 @@ void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residu
   scale_ = std::max(1.4826 * median_in_place(scratch, n), min_scale_);
   if (kind_ == RobustKind::kHuber) {
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double u = std::abs(residuals(i) - median_) / scale_;
-      weights(i) = u <= tuning_ ? 1.0 : tuning_ / u;
+      weights(i) = huber_weight(std::abs(residuals(i) - median_) / scale_, tuning_);
     }
   } else {
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double q = std::abs(residuals(i) - median_) / scale_ / tuning_;
-      weights(i) = q < 1.0 ? (1.0 - q * q) * (1.0 - q * q) : 0.0;
+      weights(i) = tukey_weight(std::abs(residuals(i) - median_) / scale_, tuning_);
     }
   }
 }
@@ -96,12 +147,7 @@ const Eigen::VectorXd& RobustWeights::compute(const Eigen::Ref<const Eigen::Vect
   for (Eigen::Index i = 0; i < m; ++i) {
     if (weights_(i) == 0.0) continue;
     const double u = std::abs(residuals(i) - median_) / scale_;
-    if (kind_ == RobustKind::kHuber) {
-      weights_(i) = u <= tuning_ ? 1.0 : tuning_ / u;
-    } else {
-      const double q = u / tuning_;
-      weights_(i) = q < 1.0 ? (1.0 - q * q) * (1.0 - q * q) : 0.0;
-    }
+    weights_(i) = kind_ == RobustKind::kHuber ? huber_weight(u, tuning_) : tukey_weight(u, tuning_);
   }
   return weights_;
 }

@@ -240,9 +240,10 @@ void ControlLaw::gathered_residuals(Eigen::Index k, const Vector6d& x) {
 
 bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x,
                                       double* condition) const {
-  // N = L^t W^2 L and g = L^t W^2 e over the gathered rows (rows of weight 0 add nothing), a
-  // row at a time into the upper triangle's pairs of entries (SSE2; Eigen's 6 x 6 outer product
-  // per row took a quarter of a 200-point robust update, perf).
+  // N = L^t W^2 L and g = L^t W^2 e over the gathered rows, a row at a time into the upper
+  // triangle's pairs of entries (SSE2; Eigen's 6 x 6 outer product per row took a quarter of a
+  // 200-point robust update, perf). Rows of weight 0 are added too (as zeros): skipping them was
+  // a branch that Tukey's scattered zero weights mispredicted.
   Matrix6d N;
   Vector6d g;
   const double* rows = rows_L_.data();
@@ -258,7 +259,6 @@ bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x
     __m128d g0 = a00, g1 = a00, g2 = a00;
     for (Eigen::Index j = 0; j < k; ++j) {
       const double wj = weighted ? w[j] * w[j] : 1.0;
-      if (wj == 0.0) continue;
       const double* r = rows + 6 * j;
       const __m128d p0 = _mm_loadu_pd(r), p1 = _mm_loadu_pd(r + 2), p2 = _mm_loadu_pd(r + 4);
       const __m128d q0 = _mm_mul_pd(_mm_set1_pd(wj), p0);
@@ -284,7 +284,6 @@ bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x
     __m128d a21 = _mm_setzero_pd(), a22 = a21, a31 = a21, a32 = a21, a42 = a21, a52 = a21;
     for (Eigen::Index j = 0; j < k; ++j) {
       const double wj = weighted ? w[j] * w[j] : 1.0;
-      if (wj == 0.0) continue;
       const double* r = rows + 6 * j;
       const __m128d p1 = _mm_loadu_pd(r + 2), p2 = _mm_loadu_pd(r + 4);
       const __m128d s = _mm_set1_pd(wj);

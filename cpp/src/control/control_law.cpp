@@ -242,8 +242,8 @@ bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x
                                       double* condition) const {
   // N = L^t W^2 L and g = L^t W^2 e over the gathered rows, a row at a time into the upper
   // triangle's pairs of entries (SSE2; Eigen's 6 x 6 outer product per row took a quarter of a
-  // 200-point robust update, perf). Rows of weight 0 are added too (as zeros): skipping them was
-  // a branch that Tukey's scattered zero weights mispredicted.
+  // 200-point robust update, perf). There rows of weight 0 are added too (as zeros): skipping
+  // them was a branch that Tukey's scattered zero weights mispredicted.
   Matrix6d N;
   Vector6d g;
   const double* rows = rows_L_.data();

@@ -21,8 +21,8 @@ void bench_task(int iterations, SimulationSetup& s, SimulationOptions& o) {
   s.camera = Camera(500.0, 500.0, 320.0, 240.0, 0.0, 640, 480);
   s.cTo = pose(Eigen::Vector3d(0.01, -0.01, 0.62), Eigen::Vector3d(0.05, -0.05, 0.1));
   s.cdTo = pose(Eigen::Vector3d(-0.01, 0.01, 0.55), Eigen::Vector3d(-0.03, 0.04, -0.05));
-  o.scheme = Scheme::kIbvs;
-  o.gain = AdaptiveGain(0.5);
+  o.servo.scheme = Scheme::kIbvs;
+  o.servo.gain = AdaptiveGain(0.5);
   o.dt = 0.04;
   o.max_time = iterations * o.dt;
   o.tolerance_translation = 1e-300;

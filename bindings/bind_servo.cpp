@@ -14,6 +14,7 @@
 #include "bind_areas.hpp"
 #include "casters.hpp"
 #include "fast_function.hpp"
+#include "option_fields.hpp"
 #include "pickling.hpp"
 #include "scheme_docs.hpp"
 #include "task_features.hpp"
@@ -32,24 +33,6 @@ Points3 as_points3(const py::handle& obj, const std::string& name) {
 }
 Eigen::VectorXd as_depths(const py::handle& obj, const std::string& name) {
   return EigenArray<Eigen::VectorXd>::from_python(obj, name);
-}
-
-AdaptiveGain servo_gain(const py::handle& obj) {
-  if (py::isinstance<AdaptiveGain>(obj)) return obj.cast<AdaptiveGain>();
-  if (py::isinstance<py::tuple>(obj) || py::isinstance<py::list>(obj)) {
-    const auto values = obj.cast<std::vector<double>>();
-    if (values.size() != 3) {
-      fail_argument("gain", "an adaptive gain is (gain_at_zero, gain_at_infinity, slope_at_zero)");
-    }
-    return AdaptiveGain(values[0], values[1], values[2]);
-  }
-  if (!py::isinstance<py::float_>(obj) && !py::isinstance<py::int_>(obj)) {
-    throw py::type_error("gain: must be a number, a 3-tuple or an AdaptiveGain");
-  }
-  const double lambda = obj.cast<double>();
-  if (!(lambda > 0.0) || !std::isfinite(lambda))
-    fail_argument("gain", "must be a finite value > 0");
-  return AdaptiveGain(lambda);
 }
 
 /// The measurement of update / set_desired_measurement: a positional `measurement` read
@@ -360,6 +343,10 @@ std::string output_repr(const ServoOutput& o) {
   return os.str();
 }
 
+/// The keywords of Servo that are its model (ServoModel), not its options.
+const char* const kServoModelKeywords[] = {
+    "camera", "rig", "target", "eTc", "configuration", "bTc", "plane", "dof", "joint_limits"};
+
 const std::string kServoSections =
     std::string(R"doc(
 Parameters
@@ -388,57 +375,23 @@ target : array_like (n, 3), optional
     ``three_d='estimated'`` (n >= 4).
 eTc : array_like (4, 4), default identity
 )doc" +
-    vs_entry(doc::ServoModel::eTc) + R"doc(gain : float, tuple or AdaptiveGain, default 0.5
-    lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero).
-interaction : {'current', 'desired', 'mean'}, default 'current'
-    Where image-point interaction matrices are evaluated.
-three_d : {'true', 'estimated'}, default 'true'
-    'true': each measurement carries its 3D part (depths, points or pose); 'estimated': only
-    pixels, the 3D part estimated inside by POSIT (camera) or triangulation (rig), as in
-    `simulate`.
-refine_pose : bool, default False
-    Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
-    unrefined POSIT stops at spurious fixed points on noisy pixels).
-singular_threshold, condition_limit : float, default 1e-6, 1e4
-    Pseudo-inverse threshold (a singular value dropped below it: status 'singular'); condition
-    number of a full-rank L above which the twist is still commanded but
-    ``output.control_status`` is 'ill_conditioned' (the twist is large because L is nearly
-    singular). The same rule and defaults as ControlLaw and simulate.
-max_linear_speed, max_angular_speed : float, default inf
-    Twist saturation (m/s, rad/s) of the Cartesian law.
-configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
+    vs_entry(doc::ServoModel::eTc) +
+    R"doc(configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
+    Eye-in-hand: the camera rides on the end effector at `eTc`; eye-to-hand: the camera is
+    fixed at `bTc` and observes a target carried by the end effector.
 bTc : array_like (4, 4), optional
 )doc" +
     vs_entry(doc::ServoModel::bTc) +
     R"doc(joint_limits : tuple (lower, upper) of (n,) arrays, optional
     Joint limits for joint-limit avoidance (m or rad).
-smooth_start : float, default 0
-    mu (1/s) of the smooth start; 0: off.
-projector : {'classical', 'norm'}, default 'classical'
-    Projector of the secondary tasks (see JointLimitAvoidance).
-norm_switch : float, default 0.1
-    'norm': fraction of the first ||e|| where the hand-over to the classical law starts (it
-    ends at half of it).
-joint_limit_avoidance : bool or JointLimitAvoidance, optional
-    Joint-limit avoidance as a secondary task (needs ``joint_limits`` and ``q``).
 plane : TexturedPlane, optional
     Scheme 'photometric': the textured plane (its frame is the object frame), from which
     `set_desired_pose` renders the desired image.
 dof : sequence of 6 bool, optional
     The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
     the law is on L's controlled columns (Cartesian law only). Default all six.
-robust : {'none', 'huber', 'tukey'}, default 'none'
-    The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
-    absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
-    iterated (IRLS), for the laws on a stacked L and e.
-robust_tuning : float, default 0
-    Tuning constant c (0: 1.345 for Huber, 4.6851 for Tukey).
-robust_min_scale : float, default 1e-6
-    Floor of the robust scale, in the units of e (pixels for 'ibvs').
-min_points : int, default 0
-    Matched points (``ids=``): the fewest for an update, else the status 'too_few_points'
-    (0: enough for 6 rows of L).
-
+)doc" +
+    field_doc_entries<ServoOptions>() + R"doc(
 Notes
 -----
 A measurement is given positionally, read according to the scheme: ``(pixels, depths)``
@@ -561,6 +514,26 @@ ValueError
 )doc");
 }
 
+void def_servo_options(py::module_& m) {
+  py::class_<ServoOptions> options(m, "ServoOptions",
+                                   vs_doc(doc::ServoOptions::doc, R"doc(
+The options `Servo` takes as keywords, as one value (``Servo(...).options``); its field list,
+``ServoOptions.fields()``, gives every keyword's name, default and doc.
+
+Parameters
+----------
+scheme : str, default 'ibvs'
+    A scheme name (see `schemes`).
+)doc",
+                                          field_doc_entries<ServoOptions>(), R"doc(
+Raises
+------
+ValueError
+    An unknown keyword or scheme, a value out of its range (the message names the field).
+)doc"));
+  def_options_class(options, "ServoOptions", &validate_servo_options);
+}
+
 void bind_servo(py::module_& m) {
   bind_schemes(m);
   bind_task_features(m);
@@ -673,110 +646,109 @@ matched_points : int
   fast_readonly(output_class, "error_norm", &ServoOutput::error_norm);
   fast_readonly(output_class, "interaction_matrix", &ServoOutput::interaction_matrix);
 
+  def_servo_options(m);
   py::class_<BoundServo> servo(m, "Servo", vs_doc(doc::Servo::doc, kServoSections));
+  {
+    // The signature is written from the field list (pybind11's own would show **kwargs).
+    py::options signatures;
+    signatures.disable_function_signatures();
+    servo.def(
+        py::init([](const py::object& scheme, const py::kwargs& kwargs) {
+          static const std::set<std::string> known = [] {
+            std::set<std::string> names = field_keywords<ServoOptions>();
+            for (const char* k : kServoModelKeywords) names.insert(k);
+            return names;
+          }();
+          for (const auto& item : kwargs) {
+            const std::string key = py::str(item.first);
+            if (!known.count(key)) {
+              std::string valid;
+              for (const char* k : kServoModelKeywords) valid += std::string(k) + ", ";
+              for (const auto& name : field_keywords<ServoOptions>()) valid += name + ", ";
+              fail_argument(
+                  key, "unknown keyword argument; valid: " + valid.substr(0, valid.size() - 2));
+            }
+          }
+          auto get = [&](const char* key) -> py::object {
+            if (kwargs.contains(key) && !kwargs[key].is_none()) return kwargs[key];
+            return py::none();
+          };
+          ServoModel model;
+          ServoOptions o;
+          const bool named = py::isinstance<py::str>(scheme);
+          if (named) {
+            o.scheme = scheme_from_name(scheme.cast<std::string>());
+          } else if (!py::isinstance<py::list>(scheme) && !py::isinstance<py::tuple>(scheme)) {
+            throw py::type_error("scheme: must be a scheme name or a list of features");
+          }
+          if (auto camera = get("camera"); !camera.is_none()) {
+            if (!py::isinstance<Camera>(camera)) throw py::type_error("camera: must be a Camera");
+            model.camera = camera.cast<Camera>();
+          }
+          if (auto rig = get("rig"); !rig.is_none()) {
+            if (!py::isinstance<StereoRig>(rig)) throw py::type_error("rig: must be a StereoRig");
+            model.rig = rig.cast<StereoRig>();
+          }
+          if (auto target = get("target"); !target.is_none()) {
+            model.target = as_points3(target, "target");
+          }
+          if (auto plane = get("plane"); !plane.is_none()) {
+            if (!py::isinstance<TexturedPlane>(plane)) {
+              throw py::type_error("plane: must be a TexturedPlane");
+            }
+            model.plane = plane.cast<TexturedPlane>();
+          }
+          if (auto eTc = get("eTc"); !eTc.is_none()) model.eTc = pose_from_python(eTc, "eTc");
+          if (auto configuration = get("configuration"); !configuration.is_none()) {
+            field_from_python(configuration, "configuration", model.configuration);
+          }
+          if (auto bTc = get("bTc"); !bTc.is_none()) model.bTc = pose_from_python(bTc, "bTc");
+          if (auto joint_limits = get("joint_limits"); !joint_limits.is_none()) {
+            if (!py::isinstance<py::tuple>(joint_limits) || py::len(joint_limits) != 2) {
+              throw py::type_error("joint_limits: must be a tuple (lower, upper)");
+            }
+            model.joint_lower = as_depths(joint_limits[py::int_(0)], "joint_limits[0]");
+            model.joint_upper = as_depths(joint_limits[py::int_(1)], "joint_limits[1]");
+          }
+          fields_from_kwargs(kwargs, o);
+          std::unique_ptr<BoundServo> made;
+          if (named) {
+            made = std::make_unique<BoundServo>(model, o);
+          } else {
+            if (py::len(scheme) == 0) {
+              fail_argument("features", "a task needs at least one feature");
+            }
+            if (!model.camera && !model.rig) {
+              fail_argument("camera", "a camera or a stereo rig is required");
+            }
+            const Camera& camera = model.camera ? *model.camera : model.rig->camera();
+            made = std::make_unique<BoundServo>(model, o,
+                                                feature_stack_from(scheme, camera, !model.camera));
+          }
+          if (auto dof = get("dof"); !dof.is_none()) {
+            const auto mask = dof.cast<std::vector<bool>>();
+            if (mask.size() != 6) {
+              fail_argument("dof", "must hold 6 booleans (vx, vy, vz, wx, wy, wz)");
+            }
+            std::array<bool, 6> a{};
+            std::copy(mask.begin(), mask.end(), a.begin());
+            made->set_controlled_dof(a);
+          }
+          return made;
+        }),
+        ComposedDoc{std::string("__init__(self: visualservo._core.Servo, scheme: str | list, *, "
+                                "camera: visualservo._core.Camera | None = None, "
+                                "rig: visualservo._core.StereoRig | None = None, "
+                                "target: numpy.ndarray | None = None, "
+                                "eTc: numpy.ndarray | None = None, "
+                                "configuration: str = 'eye_in_hand', "
+                                "bTc: numpy.ndarray | None = None, "
+                                "joint_limits: tuple | None = None, "
+                                "plane: visualservo._core.TexturedPlane | None = None, "
+                                "dof: list[bool] | None = None, ") +
+                    field_signature<ServoOptions>() + ") -> None\n\n" + doc::Servo::ctor});
+  }
   servo
-      .def(py::init([](const py::object& scheme, const py::object& camera, const py::object& rig,
-                       const py::object& target, const py::object& eTc, const py::object& gain,
-                       const std::string& interaction, const std::string& three_d, bool refine_pose,
-                       double singular_threshold, double condition_limit, double max_linear_speed,
-                       double max_angular_speed, const std::string& configuration,
-                       const py::object& bTc, const py::object& joint_limits, double smooth_start,
-                       const std::string& projector, double norm_switch,
-                       const py::object& joint_limit_avoidance, const py::object& plane,
-                       const py::object& dof, RobustKind robust, double robust_tuning,
-                       double robust_min_scale, int min_points) {
-             ServoModel model;
-             ServoOptions o;
-             const bool named = py::isinstance<py::str>(scheme);
-             if (named) {
-               o.scheme = scheme_from_name(scheme.cast<std::string>());
-             } else if (!py::isinstance<py::list>(scheme) && !py::isinstance<py::tuple>(scheme)) {
-               throw py::type_error("scheme: must be a scheme name or a list of features");
-             }
-             if (!camera.is_none()) {
-               if (!py::isinstance<Camera>(camera))
-                 throw py::type_error("camera: must be a Camera");
-               model.camera = camera.cast<Camera>();
-             }
-             if (!rig.is_none()) {
-               if (!py::isinstance<StereoRig>(rig))
-                 throw py::type_error("rig: must be a StereoRig");
-               model.rig = rig.cast<StereoRig>();
-             }
-             if (!target.is_none()) model.target = as_points3(target, "target");
-             if (!plane.is_none()) {
-               if (!py::isinstance<TexturedPlane>(plane))
-                 throw py::type_error("plane: must be a TexturedPlane");
-               model.plane = plane.cast<TexturedPlane>();
-             }
-             if (!eTc.is_none()) model.eTc = pose_from_python(eTc, "eTc");
-             o.gain = servo_gain(gain);
-             o.interaction = interaction_choice_from_name(interaction);
-             o.three_d = three_d_source_from_name(three_d);
-             o.refine_pose = refine_pose;
-             o.singular_threshold = singular_threshold;
-             o.condition_limit = condition_limit;
-             o.max_linear_speed = max_linear_speed;
-             o.max_angular_speed = max_angular_speed;
-             model.configuration = configuration_from_name(configuration);
-             if (!bTc.is_none()) model.bTc = pose_from_python(bTc, "bTc");
-             if (!joint_limits.is_none()) {
-               if (!py::isinstance<py::tuple>(joint_limits) || py::len(joint_limits) != 2) {
-                 throw py::type_error("joint_limits: must be a tuple (lower, upper)");
-               }
-               model.joint_lower = as_depths(joint_limits[py::int_(0)], "joint_limits[0]");
-               model.joint_upper = as_depths(joint_limits[py::int_(1)], "joint_limits[1]");
-             }
-             o.smooth_start = smooth_start;
-             o.projector = projector_from_name(projector);
-             o.norm_switch = norm_switch;
-             if (!joint_limit_avoidance.is_none()) {
-               o.joint_limit_avoidance = joint_limit_avoidance_from(joint_limit_avoidance);
-             }
-             o.robust = robust;
-             o.robust_tuning = robust_tuning;
-             o.robust_min_scale = robust_min_scale;
-             o.min_points = min_points;
-             std::unique_ptr<BoundServo> servo;
-             if (named) {
-               servo = std::make_unique<BoundServo>(model, o);
-             } else {
-               if (py::len(scheme) == 0) {
-                 fail_argument("features", "a task needs at least one feature");
-               }
-               if (!model.camera && !model.rig) {
-                 fail_argument("camera", "a camera or a stereo rig is required");
-               }
-               const Camera& camera = model.camera ? *model.camera : model.rig->camera();
-               servo = std::make_unique<BoundServo>(
-                   model, o, feature_stack_from(scheme, camera, !model.camera));
-             }
-             if (!dof.is_none()) {
-               const auto mask = dof.cast<std::vector<bool>>();
-               if (mask.size() != 6) {
-                 fail_argument("dof", "must hold 6 booleans (vx, vy, vz, wx, wy, wz)");
-               }
-               std::array<bool, 6> a{};
-               std::copy(mask.begin(), mask.end(), a.begin());
-               servo->set_controlled_dof(a);
-             }
-             return servo;
-           }),
-           py::arg("scheme"), py::kw_only(), py::arg("camera") = py::none(),
-           py::arg("rig") = py::none(), py::arg("target") = py::none(), py::arg("eTc") = py::none(),
-           py::arg("gain") = py::float_(0.5), py::arg("interaction") = "current",
-           py::arg("three_d") = "true", py::arg("refine_pose") = false,
-           py::arg("singular_threshold") = kDefaultSingularThreshold,
-           py::arg("condition_limit") = kDefaultConditionLimit,
-           py::arg("max_linear_speed") = std::numeric_limits<double>::infinity(),
-           py::arg("max_angular_speed") = std::numeric_limits<double>::infinity(),
-           py::arg("configuration") = "eye_in_hand", py::arg("bTc") = py::none(),
-           py::arg("joint_limits") = py::none(), py::arg("smooth_start") = 0.0,
-           py::arg("projector") = "classical", py::arg("norm_switch") = 0.1,
-           py::arg("joint_limit_avoidance") = py::none(), py::arg("plane") = py::none(),
-           py::arg("dof") = py::none(), py::arg("robust") = RobustKind::kNone,
-           py::arg("robust_tuning") = 0.0, py::arg("robust_min_scale") = 1e-6,
-           py::arg("min_points") = 0, doc::Servo::ctor)
       .def(
           "add_feature",
           [](BoundServo& s, const py::object& feature, const py::object& select,
@@ -805,6 +777,7 @@ ValueError
     A servo built from a scheme name, a selection that leaves no component, a desired value of
     the wrong size (at the next ``set_desired_*``), a feature of another camera.
 )doc"))
+      .def_property_readonly("options", &Servo::options, doc::Servo::options)
       .def_property_readonly("stacked", &Servo::stacked, doc::Servo::stacked)
       .def_property_readonly("controlled_dof",
                              [](const BoundServo& s) {

@@ -12,6 +12,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "option_fields.hpp"
 #include "scheme_docs.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/simulation/photometric_simulation.hpp"
@@ -20,114 +21,85 @@
 
 namespace visualservo::bindings {
 
-/// joint_limit_avoidance= of simulate and Servo: a bool or a JointLimitAvoidance (bind_servo.cpp).
-JointLimitAvoidance joint_limit_avoidance_from(const py::handle& obj);
-
 namespace {
 
-const char* kKeywords[] = {"camera",
-                           "rig",
-                           "gain",
-                           "dt",
-                           "max_time",
-                           "interaction",
-                           "robot",
-                           "eTc",
-                           "noise",
-                           "quantization",
-                           "rate_2d",
-                           "rate_3d",
-                           "delay",
-                           "three_d",
-                           "refine_pose",
-                           "controller_camera",
-                           "controller_rig",
-                           "controller_eTc",
-                           "controller_target",
-                           "depth_scale",
-                           "tolerance_translation",
-                           "tolerance_rotation",
-                           "max_linear_speed",
-                           "max_angular_speed",
-                           "divergence_factor",
-                           "singular_threshold",
-                           "condition_limit",
-                           "robot_singular_threshold",
-                           "seed",
-                           "record_history",
-                           "joint_space",
-                           "projector",
-                           "norm_switch",
-                           "joint_limit_avoidance",
-                           "smooth_start",
-                           "configuration",
-                           "eTo"};
+/// The keywords of simulate that are no option: the world of the run (SimulationSetup) and
+/// the sensor's pixel noise. Their Python annotation and numpydoc entry.
+struct SetupKeyword {
+  const char* name;
+  const char* annotation;
+  std::string entry;
+};
+
+const std::vector<SetupKeyword>& setup_keywords() {
+  static const std::vector<SetupKeyword> keywords = {
+      {"camera", "visualservo._core.Camera | None", R"doc(camera : Camera, optional
+    The true monocular camera (required by the monocular image schemes).
+)doc"},
+      {"rig", "visualservo._core.StereoRig | None", R"doc(rig : StereoRig, optional
+    The true stereo rig (required by the stereo schemes; 'points3d' and the pose schemes use it
+    when no camera is given).
+)doc"},
+      {"robot", "visualservo._core.Robot | None",
+       R"doc(robot : FreeFlyingCamera, CartesianGantry or Pa10Arm, optional
+    Robot carrying the camera, in its initial configuration (copied). Default: a free-flying
+    camera moved exactly by the twist, the world frame being the object frame.
+)doc"},
+      {"eTc", "numpy.ndarray | None",
+       std::string("eTc : array_like (4, 4), optional\n") + vs_entry(doc::ServoModel::eTc) +
+           "    Default: identity.\n"},
+      {"eTo", "numpy.ndarray | None",
+       std::string("eTo : array_like (4, 4), optional\n") + vs_entry(doc::SimulationSetup::eTo) +
+           "    Default: identity.\n"},
+      {"noise", "visualservo._core.PixelNoise | None", R"doc(noise : PixelNoise, optional
+    Pixel noise of the sensor (its kind, amplitudes and seed; `seed` overrides its seed).
+)doc"},
+      {"controller_camera", "visualservo._core.Camera | None",
+       R"doc(controller_camera : Camera, optional
+    The camera model the controller uses (calibration error); default: the true one.
+)doc"},
+      {"controller_rig", "visualservo._core.StereoRig | None",
+       R"doc(controller_rig : StereoRig, optional
+    The rig model the controller uses (calibration error); default: the true one.
+)doc"},
+      {"controller_eTc", "numpy.ndarray | None", R"doc(controller_eTc : array_like (4, 4), optional
+    The hand-eye pose the controller uses (calibration error); default: the true one.
+)doc"},
+      {"controller_target", "numpy.ndarray | None",
+       R"doc(controller_target : array_like (n, 3), optional
+    The target model the controller uses (model error; same n as `target`), where a model is
+    used: the 3D estimates of three_d='estimated' (POSIT, the rig's rigid fit).
+)doc"},
+  };
+  return keywords;
+}
 
 std::string keyword_list() {
   std::string out;
-  for (const char* k : kKeywords) out += (out.empty() ? "" : ", ") + std::string(k);
+  for (const auto& k : setup_keywords()) out += (out.empty() ? "" : ", ") + std::string(k.name);
+  const SimulationOptions defaults;
+  visit_fields(defaults, [&](const FieldInfo& f, const auto&) {
+    if (f.keyword) out += ", " + std::string(f.name);
+  });
   return out;
+}
+
+/// "camera: ... = None, ..., gain: ... = 0.5, ...": the keywords of simulate in a signature.
+/// `record_history` false: simulate_many's default.
+std::string simulate_keyword_signature(bool record_history = true) {
+  std::string out;
+  for (const auto& k : setup_keywords()) {
+    out += std::string(k.name) + ": " + k.annotation + " = None, ";
+  }
+  SimulationOptions defaults;
+  defaults.record_history = record_history;
+  return out + field_signature(defaults);
 }
 
 struct Task {
   SimulationSetup setup;
   SimulationOptions options;
 };
-
-std::string type_name(const py::handle& obj) {
-  return py::str(py::type::handle_of(obj).attr("__name__"));
-}
-
-/// TypeError naming the keyword `key`: `obj` is not `expected`.
-[[noreturn]] void fail_type(const std::string& key, const std::string& expected,
-                            const py::handle& obj) {
-  throw py::type_error(key + ": must be " + expected + ", got " + type_name(obj));
-}
-
-/// The number of the keyword `key` (an int, a float or anything with __float__ but str, bytes
-/// and bool's look-alikes); TypeError naming `key` otherwise.
-double number_from(const py::handle& obj, const std::string& key) {
-  if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) ||
-      !(py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj) ||
-        py::hasattr(obj, "__float__"))) {
-    fail_type(key, "a number", obj);
-  }
-  try {
-    return obj.cast<double>();
-  } catch (const py::cast_error&) {
-    fail_type(key, "a number", obj);
-  }
-}
-
-/// A flag: True/False (or a numpy bool); TypeError naming `key` otherwise.
-bool flag_from(const py::handle& obj, const std::string& key) {
-  if (!py::isinstance<py::bool_>(obj) &&
-      !py::isinstance(obj, py::module_::import("numpy").attr("bool_"))) {
-    fail_type(key, "True or False", obj);
-  }
-  return obj.cast<bool>();
-}
-
-/// A non-negative integer (a Python or numpy int, not a bool); TypeError or ValueError naming
-/// `key` otherwise.
-std::uint64_t count_from(const py::handle& obj, const std::string& key) {
-  if (py::isinstance<py::bool_>(obj) || !py::hasattr(obj, "__index__")) {
-    fail_type(key, "an integer >= 0", obj);
-  }
-  const py::int_ value = py::reinterpret_steal<py::int_>(PyNumber_Index(obj.ptr()));
-  if (!value) throw py::error_already_set();
-  if (value < py::int_(0)) fail_argument(key, "must be an integer >= 0");
-  try {
-    return value.cast<std::uint64_t>();
-  } catch (const py::cast_error&) {
-    fail_argument(key, "must be < 2**64");
-  }
-}
-
-std::string text_from(const py::handle& obj, const std::string& key) {
-  if (!py::isinstance<py::str>(obj)) fail_type(key, "a str", obj);
-  return obj.cast<std::string>();
-}
 
 /// The bound C++ object of type T of the keyword `key`; TypeError naming it otherwise.
 template <typename T>
@@ -136,35 +108,17 @@ const T& object_from(const py::handle& obj, const std::string& key, const char* 
   return obj.cast<const T&>();
 }
 
-AdaptiveGain gain_from(const py::handle& obj) {
-  if (py::isinstance<AdaptiveGain>(obj)) return obj.cast<AdaptiveGain>();
-  if (py::isinstance<py::tuple>(obj) || py::isinstance<py::list>(obj)) {
-    const auto values = py::reinterpret_borrow<py::sequence>(obj);
-    if (values.size() != 3) {
-      fail_argument("gain", "an adaptive gain is (gain_at_zero, gain_at_infinity, slope_at_zero)");
-    }
-    return AdaptiveGain(number_from(values[0], "gain[0]"), number_from(values[1], "gain[1]"),
-                        number_from(values[2], "gain[2]"));
-  }
-  if (py::isinstance<py::str>(obj) || !py::hasattr(obj, "__float__")) {
-    fail_type("gain",
-              "a float, a tuple (gain_at_zero, gain_at_infinity, slope_at_zero) or an "
-              "AdaptiveGain",
-              obj);
-  }
-  const double lambda = number_from(obj, "gain");
-  if (!(lambda > 0.0) || !std::isfinite(lambda))
-    fail_argument("gain", "must be a finite value > 0");
-  return AdaptiveGain(lambda);
-}
-
 /// Builds a task from the positional arguments and the keywords of simulate().
 /// `validate` false leaves the validation of the setup and options to the caller (simulate_many
 /// validates each task on its worker thread).
 Task make_task(const py::handle& scheme, const py::handle& target, const py::handle& cTo,
                const py::handle& cdTo, const py::dict& kwargs, const std::string& cTo_name,
                const std::string& cdTo_name, bool validate = true) {
-  static const std::set<std::string> known(std::begin(kKeywords), std::end(kKeywords));
+  static const std::set<std::string> known = [] {
+    std::set<std::string> names = field_keywords<SimulationOptions>();
+    for (const auto& k : setup_keywords()) names.insert(k.name);
+    return names;
+  }();
   for (const auto& item : kwargs) {
     const std::string key = py::str(item.first);
     if (!known.count(key)) {
@@ -178,7 +132,7 @@ Task make_task(const py::handle& scheme, const py::handle& target, const py::han
   Task task;
   SimulationOptions& o = task.options;
   SimulationSetup& s = task.setup;
-  o.scheme = scheme_from_name(text_from(scheme, "scheme"));
+  o.servo.scheme = scheme_from_name(text_from(scheme, "scheme"));
   s.target = EigenArray<Points3>::from_python(target, "target");
   s.cTo = pose_from_python(cTo, cTo_name);
   s.cdTo = pose_from_python(cdTo, cdTo_name);
@@ -202,27 +156,7 @@ Task make_task(const py::handle& scheme, const py::handle& target, const py::han
         object_from<Robot>(v, "robot", "a FreeFlyingCamera, CartesianGantry or Pa10Arm");
     s.robot = std::shared_ptr<const Robot>(robot.clone());
   }
-  if (auto v = get("gain"); !v.is_none()) o.gain = gain_from(v);
-  auto number = [&](const char* key, double& field) {
-    if (auto v = get(key); !v.is_none()) field = number_from(v, key);
-  };
-  number("dt", o.dt);
-  number("max_time", o.max_time);
-  number("tolerance_translation", o.tolerance_translation);
-  number("tolerance_rotation", o.tolerance_rotation);
-  number("max_linear_speed", o.max_linear_speed);
-  number("max_angular_speed", o.max_angular_speed);
-  number("divergence_factor", o.divergence_factor);
-  number("singular_threshold", o.singular_threshold);
-  number("condition_limit", o.condition_limit);
-  number("robot_singular_threshold", o.robot_singular_threshold);
-  number("quantization", o.sensor.quantization);
-  number("rate_2d", o.sensor.rate_2d);
-  number("rate_3d", o.sensor.rate_3d);
-  number("depth_scale", o.sensor.depth_scale);
-  if (auto v = get("interaction"); !v.is_none()) {
-    o.interaction = interaction_choice_from_name(text_from(v, "interaction"));
-  }
+  if (auto v = get("eTo"); !v.is_none()) s.eTo = pose_from_python(v, "eTo");
   if (auto v = get("noise"); !v.is_none()) {
     const auto& noise = object_from<PixelNoise>(v, "noise", "a PixelNoise");
     o.sensor.noise = noise.kind();
@@ -230,28 +164,7 @@ Task make_task(const py::handle& scheme, const py::handle& target, const py::han
     o.sensor.noise_v = noise.amplitude_v();
     o.seed = noise.seed();
   }
-  if (auto v = get("delay"); !v.is_none()) o.sensor.delay = flag_from(v, "delay");
-  if (auto v = get("refine_pose"); !v.is_none()) o.sensor.refine_pose = flag_from(v, "refine_pose");
-  if (auto v = get("three_d"); !v.is_none()) {
-    o.sensor.three_d = three_d_source_from_name(text_from(v, "three_d"));
-  }
-  if (auto v = get("seed"); !v.is_none()) o.seed = count_from(v, "seed");
-  if (auto v = get("record_history"); !v.is_none()) {
-    o.record_history = flag_from(v, "record_history");
-  }
-  if (auto v = get("joint_space"); !v.is_none()) o.joint_space = flag_from(v, "joint_space");
-  if (auto v = get("projector"); !v.is_none()) {
-    o.projector = projector_from_name(text_from(v, "projector"));
-  }
-  number("norm_switch", o.norm_switch);
-  number("smooth_start", o.smooth_start);
-  if (auto v = get("joint_limit_avoidance"); !v.is_none()) {
-    o.joint_limit_avoidance = joint_limit_avoidance_from(v);
-  }
-  if (auto v = get("configuration"); !v.is_none()) {
-    o.configuration = configuration_from_name(text_from(v, "configuration"));
-  }
-  if (auto v = get("eTo"); !v.is_none()) s.eTo = pose_from_python(v, "eTo");
+  fields_from_kwargs(kwargs, o);
   if (validate) {
     validate_options(o);
     validate_setup(s, o);
@@ -295,6 +208,15 @@ py::dict metrics_dict(const SimulationMetrics& m) {
   return d;
 }
 
+/// The numpydoc entries of the keywords of simulate: the setup's, then the field list's.
+std::string simulate_keyword_entries(bool record_history = true) {
+  std::string out;
+  for (const auto& k : setup_keywords()) out += k.entry;
+  SimulationOptions defaults;
+  defaults.record_history = record_history;
+  return out + field_doc_entries(defaults);
+}
+
 const std::string kSimulateSections = std::string(R"doc(
 Parameters
 ----------
@@ -305,81 +227,7 @@ scheme : str
                                       R"doc(cTo, cdTo : array_like, shape (4, 4)
     Initial and desired poses of the object in the controlled frame (camera, or the rig's
     cyclopean frame for stereo).
-
-Other Parameters
-----------------
-camera : Camera
-    The true monocular camera (required by 'ibvs', 'ibvs_depth').
-rig : StereoRig
-    The true stereo rig (required by the stereo schemes; 'points3d' and the pose schemes use it
-    when no camera is given).
-gain : float, tuple or AdaptiveGain, default 0.5
-    lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain.
-dt : float, default 0.04
-    Control period (s); the twist is held over dt with the exact SE(3) exponential.
-max_time : float, default 60
-    Time limit (s).
-interaction : {'current', 'desired', 'mean'}, default 'current'
-    Where image-point interaction matrices are evaluated.
-robot : FreeFlyingCamera, CartesianGantry or Pa10Arm, optional
-    Robot carrying the camera, in its initial configuration (copied). Default: a free-flying
-    camera moved exactly by the twist, the world frame being the object frame.
-eTc : array_like (4, 4), default identity
-)doc" + vs_entry(doc::ServoModel::eTc) +
-                                      R"doc(noise : PixelNoise, optional
-    Pixel noise of the sensor (its kind, amplitudes and seed).
-quantization : float, default 0
-    Pixel quantization step (pixels); 0: none.
-rate_2d, rate_3d : float, default 0
-    Rates (Hz) of the image measurements and of the 3D data; 0: every control step / the 2D
-    rate. The 3D period must be a multiple of the 2D one (e.g. 25 and 12.5 Hz with dt = 0.04).
-delay : bool, default False
-    One sample of measurement delay.
-three_d : {'true', 'estimated'}, default 'true'
-    3D data (depths, 3D points, pose) from ground truth, or estimated from the noisy pixels
-    (POSIT for a camera, triangulation and a rigid fit for a rig).
-refine_pose : bool, default False
-    Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
-    unrefined POSIT stops at spurious fixed points on noisy pixels).
-controller_camera, controller_rig, controller_eTc : optional
-    The models the controller uses (calibration error); default: the true ones.
-controller_target : array_like (n, 3), optional
-    The target model the controller uses (model error; same n as `target`), where a model is
-    used: the 3D estimates of three_d='estimated' (POSIT, the rig's rigid fit).
-depth_scale : float, default 1
-    Depth error: the 3D data given to the controller (depths, 3D points, pose translation;
-    true or estimated) is scaled by this factor (> 0), at the desired pose too.
-tolerance_translation, tolerance_rotation : float, default 1e-4 m, 0.01 deg
-    Convergence tolerances on the true camera pose error.
-max_linear_speed, max_angular_speed : float, default inf
-    Twist saturation (m/s, rad/s).
-divergence_factor : float, default 10
-    The run diverges when the target is farther than this times its initial/desired distance.
-singular_threshold, condition_limit : float, default 1e-6, 1e4
-    Pseudo-inverse threshold (a singular value dropped below it ends the run 'singular');
-    condition number above which L is ill-conditioned (the run goes on, its samples'
-    ``condition`` say so). The same rule and defaults as ControlLaw and Servo.
-robot_singular_threshold : float, default 1e-3
-    Smallest robot-Jacobian singular value that ends the run (robot_singular); 0 disables.
-seed : int, default 0
-    Seed of the pixel noise.
-joint_space : bool, default False
-    Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian.
-joint_limit_avoidance : bool or JointLimitAvoidance, optional
-    Joint-limit avoidance as a secondary task (joint space; needs a robot).
-projector : {'classical', 'norm'}, default 'classical'
-    Projector of the secondary task (see JointLimitAvoidance); norm_switch (default 0.1) is
-    the fraction of the first ||e|| where the norm law hands over to the classical one.
-smooth_start : float, default 0
-    mu (1/s) of the smooth start (Mansard and Chaumette 2007); 0: off.
-configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
-    Eye-to-hand: the robot (or a free-flying end effector) carries the target at `eTo` and the
-    camera is fixed where it sees the target at cTo.
-eTo : array_like (4, 4), default identity
-)doc" + vs_entry(doc::SimulationSetup::eTo) +
-                                      R"doc(record_history : bool, default True
-    Keep the per-sample history.
-
+)doc" + simulate_keyword_entries() + R"doc(
 Returns
 -------
 SimulationResult
@@ -390,6 +238,16 @@ ValueError
     Unknown scheme or keyword, a stereo scheme without a rig, wrong pose shapes, dt <= 0, a
     non-positive gain, a target not visible at the desired pose...
 )doc";
+
+/// The first line of a docstring whose signature is written from the field lists (pybind11's
+/// own would show **kwargs): "name(args) -> returns".
+std::string signature_line(const std::string& name, const std::string& args,
+                           const std::string& returns) {
+  return name + "(" + args + ") -> " + returns + "\n\n";
+}
+
+const char* kPositional =
+    "scheme: str, target: numpy.ndarray, cTo: numpy.ndarray, cdTo: numpy.ndarray";
 
 }  // namespace
 
@@ -503,7 +361,7 @@ ValueError
 
 }  // namespace
 
-void bind_simulation(py::module_& m) {
+void def_simulation_result(py::module_& m) {
   m.def(
       "simulation_statuses",
       [] {
@@ -613,7 +471,13 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
                status_name(r.status) + "', iterations=" + std::to_string(r.iterations) +
                ", samples=" + std::to_string(r.samples) + ")";
       });
+}
 
+// simulate, simulate_many and ServoSimulation write their signatures from the field lists
+// (pybind11's own would show **kwargs).
+void def_simulate(py::module_& m) {
+  py::options signatures;
+  signatures.disable_function_signatures();
   m.def(
       "simulate",
       [](const py::object& scheme, const py::object& target, const py::object& cTo,
@@ -626,8 +490,10 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
         }
         return result;
       },
-      py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
-      vs_doc(doc::simulate, kSimulateSections));
+      ComposedDoc{signature_line("simulate",
+                                 std::string(kPositional) + ", *, " + simulate_keyword_signature(),
+                                 "visualservo._core.SimulationResult") +
+                  vs_doc(doc::simulate, kSimulateSections).text});
 
   m.def(
       "simulate_many",
@@ -696,7 +562,9 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
           // GIL held, was a serial part of ~7 us per task). The tasks are
           // validated by the batch on its threads.
           auto local = py::reinterpret_steal<py::dict>(PyDict_Copy(kwargs.ptr()));
-          if (!kwargs.contains("record_history")) local["record_history"] = false;
+          if (!kwargs.contains("record_history") || kwargs["record_history"].is_none()) {
+            local["record_history"] = false;
+          }
           const bool one_goal = py::len(cdTo_list) == 1;
           const Task base =
               make_task(scheme, target, cTo_list[0], cdTo_list[0], local, "cTo[0]", "cdTo[0]",
@@ -721,7 +589,9 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
           if (!override_dicts.empty()) {
             for (const auto& item : override_dicts[i]) local[item.first] = item.second;
           }
-          if (!kwargs.contains("record_history")) local["record_history"] = false;
+          if (!kwargs.contains("record_history") || kwargs["record_history"].is_none()) {
+            local["record_history"] = false;
+          }
           const std::size_t j = py::len(cdTo_list) == 1 ? 0 : i;
           Task task = make_task(scheme, target, cTo_list[i], cdTo_list[j], local,
                                 "cTo[" + std::to_string(i) + "]", "cdTo[" + std::to_string(j) + "]",
@@ -777,9 +647,13 @@ twist of its step is applied: ``t`` (N,), ``cTo``/``wTc``/``wTe`` (N, 4, 4), ``p
         }
         return out;
       },
-      py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
-      py::arg("seeds") = py::none(), py::arg("threads") = 0, py::arg("overrides") = py::none(),
-      vs_doc(doc::simulate_many, R"doc(
+      ComposedDoc{signature_line("simulate_many",
+                                 std::string(kPositional) +
+                                     ", seeds: list[int] | None = None, threads: int = 0, "
+                                     "overrides: list[dict] | None = None, *, " +
+                                     simulate_keyword_signature(/*record_history=*/false),
+                                 "dict") +
+                  vs_doc(doc::simulate_many, R"doc(
 Parameters
 ----------
 scheme, target : as in `simulate`
@@ -793,10 +667,11 @@ threads : int, default 0
     Worker threads (0: one per core; at most 4096, and never more than the tasks). Results do
     not depend on it.
 overrides : sequence of dict, optional
-    One dict per task of `simulate` keywords that replace those of ``**kwargs`` (and `seeds`)
+    One dict per task of `simulate` keywords that replace the call's keywords (and `seeds`)
     for that task only, e.g. a controller_camera or controller_eTc per task.
-**kwargs
-    The keywords of `simulate` (record_history defaults to False here).
+)doc" + simulate_keyword_entries(/*record_history=*/false) +
+                                                 R"doc(
+The keywords are those of `simulate`, but record_history defaults to False here.
 
 Returns
 -------
@@ -806,27 +681,43 @@ dict
     (path_ratio, min_border_distance, min_joint_limit_distance, time_to_converge) is 0.0 where
     it does not apply and comes with ``has_<metric>`` (bool (N,)), True where it does: never
     NaN or inf (docs/conventions.md, "Missing measurements and metrics that do not apply").
-)doc"));
+)doc")
+                      .text});
+}
 
-  py::class_<ServoSimulation>(m, "ServoSimulation", vs_doc(doc::ServoSimulation::doc, R"doc(
+void def_servo_simulation(py::module_& m) {
+  py::class_<ServoSimulation> simulation(m, "ServoSimulation",
+                                         vs_doc(doc::ServoSimulation::doc, R"doc(
 Parameters
 ----------
-scheme, target, cTo, cdTo, **kwargs
-    The arguments of `simulate`.
+scheme, target, cTo, cdTo
+    The arguments of `simulate`; its keywords too (see ``__init__``).
 
 Notes
 -----
 ``step()`` runs one control step and returns the status ('running' while it goes on);
 ``run()`` runs to the end. ``result`` is the SimulationResult so far.
-)doc"))
-      .def(py::init([](const py::object& scheme, const py::object& target, const py::object& cTo,
-                       const py::object& cdTo, const py::kwargs& kwargs) {
-             Task task = make_task(scheme, target, cTo, cdTo, kwargs, "cTo", "cdTo");
-             return std::make_unique<ServoSimulation>(task.setup, task.options);
-           }),
-           py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
-           doc::ServoSimulation::ctor)
-      .def("step", &ServoSimulation::step, doc::ServoSimulation::step)
+)doc"));
+  {
+    py::options signatures;
+    signatures.disable_function_signatures();
+    simulation.def(
+        py::init([](const py::object& scheme, const py::object& target, const py::object& cTo,
+                    const py::object& cdTo, const py::kwargs& kwargs) {
+          Task task = make_task(scheme, target, cTo, cdTo, kwargs, "cTo", "cdTo");
+          return std::make_unique<ServoSimulation>(task.setup, task.options);
+        }),
+        ComposedDoc{signature_line("__init__",
+                                   "self: visualservo._core.ServoSimulation, " +
+                                       std::string(kPositional) + ", *, " +
+                                       simulate_keyword_signature(),
+                                   "None") +
+                    vs_doc(doc::ServoSimulation::ctor, kSimulateSections).text});
+  }
+  simulation.def("step", &ServoSimulation::step, doc::ServoSimulation::step)
+      .def_property_readonly(
+          "options", [](const ServoSimulation& s) { return idle(s).options(); },
+          doc::ServoSimulation::options)
       .def(
           "run",
           [](ServoSimulation& s) {
@@ -860,10 +751,38 @@ Notes
           doc::ServoSimulation::result)
       .def("__repr__", [](const ServoSimulation& s) {
         if (s.claimed_elsewhere()) return std::string("ServoSimulation(running on another thread)");
-        return "ServoSimulation(scheme='" + std::string(scheme_name(s.options().scheme)) +
+        return "ServoSimulation(scheme='" + std::string(scheme_name(s.options().servo.scheme)) +
                "', status='" + status_name(s.status()) + "', time=" + std::to_string(s.time()) +
                ")";
       });
+}
+
+void def_simulation_options(py::module_& m) {
+  py::class_<SimulationOptions> options(m, "SimulationOptions",
+                                        vs_doc(doc::SimulationOptions::doc, R"doc(
+The options `simulate` takes as keywords, as one value (``ServoSimulation(...).options``): the
+fields of `ServoOptions`, then the simulation's own; its field list,
+``SimulationOptions.fields()``, gives every keyword's name, default and doc.
+
+Parameters
+----------
+scheme : str, default 'ibvs'
+    A scheme name (see `schemes`).
+)doc",
+                                               field_doc_entries<SimulationOptions>(), R"doc(
+Raises
+------
+ValueError
+    An unknown keyword or scheme, a value out of its range (the message names the field).
+)doc"));
+  def_options_class(options, "SimulationOptions", &validate_options);
+}
+
+void bind_simulation(py::module_& m) {
+  def_simulation_options(m);
+  def_simulation_result(m);
+  def_simulate(m);
+  def_servo_simulation(m);
   bind_photometric_simulation(m);
 }
 

@@ -481,6 +481,28 @@ inline constexpr char enum_name_list[] = R"doc(Every name, quoted and comma sepa
 inline constexpr char enum_from_name[] = R"doc(The value named `name`; throws ValueError("<argument>: unknown <noun> '<name>';
 valid: ...") otherwise.)doc";
 
+// cpp/include/visualservo/core/option_fields.hpp
+namespace FieldCheck {
+inline constexpr char doc[] = R"doc(The rule a numeric field's value obeys.)doc";
+inline constexpr char kPositive[] = R"doc(finite, > 0)doc";
+inline constexpr char kNonNegative[] = R"doc(finite, >= 0)doc";
+inline constexpr char kPositiveOrInfinite[] = R"doc(> 0; +inf means none)doc";
+inline constexpr char kAboveOne[] = R"doc(> 1 (+inf allowed))doc";
+inline constexpr char kFiniteAboveOne[] = R"doc(finite, > 1)doc";
+inline constexpr char kFraction[] = R"doc(in [0, 1))doc";
+inline constexpr char kUnitInterval[] = R"doc(in (0, 1])doc";
+}  // namespace
+namespace FieldInfo {
+inline constexpr char doc[] = R"doc(One entry of a field list.)doc";
+inline constexpr char name[] = R"doc(The field's name: its Python keyword and the name its errors give.)doc";
+inline constexpr char doc_2[] = R"doc(One line saying what the field is, with its unit.)doc";
+inline constexpr char keyword[] = R"doc(False for a field that is not a Python keyword of its own (the scheme, a positional
+argument; the pixel noise's kind and amplitudes, given together as a PixelNoise).)doc";
+}  // namespace
+inline constexpr char check_field[] = R"doc(Throws ValueError naming the field when `value` breaks its check.)doc";
+inline constexpr char check_field_2[] = R"doc(Fields of other types (flags, enumerations, gains...) are valid by construction.)doc";
+inline constexpr char validate_fields[] = R"doc(Checks every field of `options` against its FieldInfo (visit_fields of its type).)doc";
+
 // cpp/include/visualservo/core/random.hpp
 namespace Random {
 inline constexpr char next[] = R"doc(Next raw 64-bit output.)doc";
@@ -1942,6 +1964,7 @@ inline constexpr char interaction_matrix[] = R"doc(L of the last update (m, 6).)
 inline constexpr char feature_dimension[] = R"doc(Number of feature coordinates m (0 before a desired state).)doc";
 inline constexpr char output[] = R"doc(The output of the last update.)doc";
 inline constexpr char law[] = R"doc(The control law (gain, saturation, eTc, the last raw output).)doc";
+inline constexpr char options[] = R"doc(The options the servo was built with.)doc";
 inline constexpr char uses_rig[] = R"doc(True if the controlled frame is the rig's cyclopean frame.)doc";
 inline constexpr char camera[] = R"doc(The camera of the controlled frame (the model camera, or the rig's camera).)doc";
 inline constexpr char undistorted[] = R"doc(`m` itself without lens distortion; otherwise a copy (workspace ``undistorted_``) whose pixels
@@ -2037,6 +2060,8 @@ e vanishes at convergence.)doc";
 inline constexpr char min_points[] = R"doc(Matched points (Measurement::ids): the fewest matched points an update needs, below which
 its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).)doc";
 }  // namespace
+inline constexpr char visit_fields[] = R"doc(The field list of ServoOptions (core/option_fields.hpp), in the order of the Python
+keywords; `Options` is ServoOptions or const ServoOptions.)doc";
 inline constexpr char validate_servo_options[] = R"doc(Throws ValueError, naming the field, for out-of-range options.)doc";
 inline constexpr char servo_uses_rig[] = R"doc(True if the servo of `options` measures with the model's rig: stereo schemes, or no camera.)doc";
 inline constexpr char validate_servo_model[] = R"doc(Throws ValueError, naming the field, if the model cannot serve the scheme: no
@@ -2199,6 +2224,7 @@ inline constexpr char servo[] = R"doc(The servo task that computes the twists.)d
 inline constexpr char result[] = R"doc(The result so far (metrics are filled when the run ends).)doc";
 inline constexpr char take_result[] = R"doc(The result moved out, without copying its history (what simulate() returns); the
 simulation is left with an empty one: call it once, after the run.)doc";
+inline constexpr char options[] = R"doc(The options of the run (the servo's among them).)doc";
 inline constexpr char claimed_elsewhere[] = R"doc(True while a thread other than the caller holds a Claim (runs step() or run()).)doc";
 }  // namespace
 inline constexpr char simulate[] = R"doc(Runs one task to its end (ServoSimulation(setup, options).run()).)doc";
@@ -2236,41 +2262,33 @@ inline constexpr char quantization[] = R"doc(Pixel quantization step (pixels); 0
 inline constexpr char rate_2d[] = R"doc(Rate of the image measurements (Hz); 0 means every control step (1 / dt).)doc";
 inline constexpr char rate_3d[] = R"doc(Rate of the 3D data (Hz), e.g. 12.5 Hz for POSIT in the paper; 0 means the 2D rate.)doc";
 inline constexpr char delay[] = R"doc(Use the measurement of the previous sample (one sample of delay).)doc";
-inline constexpr char three_d[] = R"doc(Source of the 3D data (servo/servo_options.hpp): kTrue is the simulator's ground truth,
-kEstimated the Servo's estimate from the noisy pixels.)doc";
-inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-model is refined whatever this says (its unrefined POSIT fails on noisy pixels).)doc";
 inline constexpr char depth_scale[] = R"doc(Depth error: the 3D data the controller gets (depths, 3D points, the translation of the
 pose; true or estimated) is scaled by this factor (> 0), at the desired pose as at the
 current one (a biased depth sensor); 1: none.)doc";
 }  // namespace
+inline constexpr char visit_fields_2[] = R"doc(The field list of SensorOptions (core/option_fields.hpp).)doc";
 namespace SimulationOptions {
-inline constexpr char doc[] = R"doc(Options of one run. Every field has a documented default.)doc";
-inline constexpr char interaction[] = R"doc(Where image-point interaction matrices are evaluated (kIbvs and kStereoIbvs).)doc";
-inline constexpr char gain[] = R"doc(lambda (1/s), constant or adaptive.)doc";
+inline constexpr char doc[] = R"doc(Options of one run: the servo's options (they live once, in `servo`) beside the
+simulation's own. Every field has a documented default.)doc";
+inline constexpr char servo[] = R"doc(The controller's options, handed to its Servo as they are.)doc";
 inline constexpr char dt[] = R"doc(Control period (s), > 0: the twist is held over dt (docs/conventions.md).)doc";
 inline constexpr char max_time[] = R"doc(Time limit (s), > 0.)doc";
 inline constexpr char tolerance_translation[] = R"doc(Convergence: true translation error (m) and rotation error (rad) of cTo against cdTo.)doc";
-inline constexpr char max_linear_speed[] = R"doc(Twist saturation (m/s, rad/s); +inf: none.)doc";
 inline constexpr char divergence_factor[] = R"doc(The run has diverged when the camera-target distance exceeds this factor times the larger
 of its initial and desired values (> 1).)doc";
-inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse (a dropped singular value ends the
-run kSingular) and the condition number above which an interaction matrix is
-ill-conditioned (the run goes on; the recorded condition says so), as in Servo
-(control/conditioning.hpp).)doc";
 inline constexpr char robot_singular_threshold[] = R"doc(End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
 below this (units of the Jacobian's singular values); 0 disables the check.)doc";
 inline constexpr char joint_space[] = R"doc(Joint-space control (Servo::set_joint_state): qdot = -lambda (L cVe eJe)^+ e, with eJe of
 the robot (of a free-flying camera: the camera twist itself); implied by
-joint_limit_avoidance.)doc";
-inline constexpr char projector[] = R"doc(Projector of the secondary tasks and its hand-over (ServoOptions).)doc";
-inline constexpr char joint_limit_avoidance[] = R"doc(Joint-limit avoidance with the robot's limits (ServoOptions; needs a robot).)doc";
-inline constexpr char smooth_start[] = R"doc(Smooth start mu (1/s; 0: off), ServoOptions::smooth_start.)doc";
+servo.joint_limit_avoidance.)doc";
 inline constexpr char configuration[] = R"doc(Eye-in-hand (the robot carries the camera) or eye-to-hand (it carries the target at
 SimulationSetup::eTo, the camera is fixed).)doc";
 inline constexpr char seed[] = R"doc(Seed of the pixel noise.)doc";
 inline constexpr char record_history[] = R"doc(Keep the per-sample history (off for batch runs that need only the metrics).)doc";
 }  // namespace
+inline constexpr char visit_own_fields[] = R"doc(The simulation's own fields of SimulationOptions (all but `servo`), sensor included.)doc";
+inline constexpr char visit_fields_3[] = R"doc(The field list of SimulationOptions (core/option_fields.hpp): the servo's fields, then the
+simulation's own (visit_own_fields).)doc";
 inline constexpr char validate_options[] = R"doc(Throws ValueError, naming the field, for non-finite or out-of-range options.)doc";
 
 // cpp/include/visualservo/simulation/simulation_result.hpp

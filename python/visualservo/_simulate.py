@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import inspect
+
 from . import _core
+from ._signatures import signature_from_doc
 from .imaging.servo_loop import simulate_images
 
-__all__ = ["simulate"]
+__all__ = ["simulate", "simulate_many"]
 
 
 def simulate(scheme, target, cTo, cdTo, *, sensing: str = "points", **kwargs):
@@ -26,6 +29,22 @@ def simulate(scheme, target, cTo, cdTo, *, sensing: str = "points", **kwargs):
     raise ValueError(f"sensing: unknown '{sensing}'; valid: 'points', 'image', 'keypoints'")
 
 
+def simulate_many(scheme, target, cTo, cdTo, seeds=None, threads=0, overrides=None, **kwargs):
+    return _core.simulate_many(scheme, target, cTo, cdTo, seeds, threads, overrides, **kwargs)
+
+
+simulate_many.__doc__ = _core.simulate_many.__doc__.split("\n", 2)[-1].rstrip() + "\n"
+simulate_many.__signature__ = signature_from_doc(_core.simulate_many.__doc__)
+
+_points = signature_from_doc(_core.simulate.__doc__)
+simulate.__signature__ = _points.replace(
+    parameters=[
+        *_points.parameters.values(),
+        inspect.Parameter(
+            "sensing", inspect.Parameter.KEYWORD_ONLY, default="points", annotation="str"
+        ),
+    ]
+)
 simulate.__doc__ = (
     (_core.simulate.__doc__ or "").split("\n", 2)[-1].rstrip()
     + """

@@ -165,8 +165,8 @@ TEST_P(SchemeStep, AllocatesNothing) {
     setup.cdTo = desired_cTo();
     setup.camera = vs::Camera(500, 500, 320, 240, 0, 640, 480, distortion);
     vs::SimulationOptions options;
-    options.scheme = scheme;
-    options.sensor.three_d = source;
+    options.servo.scheme = scheme;
+    options.servo.three_d = source;
     options.sensor.noise = vs::NoiseKind::kGaussian;
     options.sensor.noise_u = options.sensor.noise_v = 0.2;
     if (paper) options.sensor.quantization = 0.5;

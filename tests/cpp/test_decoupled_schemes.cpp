@@ -28,7 +28,7 @@ vs::SimulationSetup half_turn() {
 TEST(DecoupledSchemes, HalfTurnConvergesWithoutRetreatWhereIbvsDiverges) {
   for (vs::Scheme scheme : {vs::Scheme::kPolar, vs::Scheme::kPartitioned, vs::Scheme::kIbvs}) {
     vs::SimulationOptions options;
-    options.scheme = scheme;
+    options.servo.scheme = scheme;
     options.max_time = 40.0;
     const vs::SimulationResult r = vs::simulate(half_turn(), options);
     double retreat = 0.0;
@@ -52,7 +52,7 @@ TEST(DecoupledSchemes, MomentsConvergeOnAPlanarTarget) {
   setup.cdTo = vs::pose(Eigen::Vector3d(0.0, 0.0, 0.6), Eigen::Vector3d::Zero());
   setup.camera = vs::Camera(800.0, 780.0, 320.0, 240.0, 2.0, 640, 480);
   vs::SimulationOptions options;
-  options.scheme = vs::Scheme::kMoments;
+  options.servo.scheme = vs::Scheme::kMoments;
   const vs::SimulationResult r = vs::simulate(setup, options);
   EXPECT_EQ(r.status, vs::SimulationStatus::kConverged);
   EXPECT_EQ(r.feature_dimension, 6);
@@ -67,7 +67,7 @@ TEST(DecoupledSchemes, DegenerateFeaturesAreTheStatusSingularInARun) {
   setup.cdTo = vs::pose(Eigen::Vector3d(0.02, 0.01, 0.5), Eigen::Vector3d::Zero());
   setup.camera = vs::Camera(800.0, 800.0, 320.0, 240.0, 0.0, 640, 480);
   vs::SimulationOptions options;
-  options.scheme = vs::Scheme::kPolar;
+  options.servo.scheme = vs::Scheme::kPolar;
   const vs::SimulationResult r = vs::simulate(setup, options);
   EXPECT_EQ(r.status, vs::SimulationStatus::kSingular);
   EXPECT_EQ(r.iterations, 0);

@@ -85,7 +85,7 @@ TEST(Servo, AHandWrittenLoopReproducesSimulateBitForBit) {
       setup.camera = kCamera;
     }
     vs::SimulationOptions sim;
-    sim.scheme = scheme;
+    sim.servo.scheme = scheme;
     sim.dt = dt;
     sim.max_time = steps * dt;
     sim.tolerance_translation = sim.tolerance_rotation = 1e-300;
@@ -305,7 +305,7 @@ TEST(Servo, EyeToHandFreeFlyingMakesTheEyeInHandRelativeMotion) {
     }
     setup.eTo = vs::pose(Eigen::Vector3d(0.05, 0.0, 0.1), Eigen::Vector3d(0.3, 0.0, -0.2));
     vs::SimulationOptions options;
-    options.scheme = scheme;
+    options.servo.scheme = scheme;
     options.dt = stereo ? 1.0 / 30.0 : 0.04;
     const vs::SimulationResult in_hand = vs::simulate(setup, options);
     options.configuration = vs::Configuration::kEyeToHand;
@@ -336,7 +336,7 @@ TEST(Servo, EyeToHandGantryConvergesToTheEndEffectorPoseOfTheGoal) {
     setup.eTo = vs::pose(Eigen::Vector3d(0.0, 0.0, 0.15), Eigen::Vector3d(M_PI, 0.0, 0.0));
     setup.robot = std::make_shared<vs::CartesianGantry>();
     vs::SimulationOptions options;
-    options.scheme = vs::Scheme::kIbvs;
+    options.servo.scheme = vs::Scheme::kIbvs;
     options.configuration = vs::Configuration::kEyeToHand;
     options.joint_space = joint_space;
     const vs::SimulationResult r = vs::simulate(setup, options);

@@ -257,10 +257,10 @@ TEST(ServoJointSpace, SimulateWithJointLimitAvoidanceConvergesWhereThePlainLawSt
   EXPECT_EQ(vs::simulate(setup, options).status, vs::SimulationStatus::kJointLimit);
   options.joint_space = true;
   EXPECT_EQ(vs::simulate(setup, options).status, vs::SimulationStatus::kJointLimit);
-  options.projector = vs::Projector::kNorm;
+  options.servo.projector = vs::Projector::kNorm;
   EXPECT_EQ(vs::simulate(setup, options).status, vs::SimulationStatus::kJointLimit);
-  options.joint_limit_avoidance.enabled = true;
-  options.joint_limit_avoidance.gain = 4.0;
+  options.servo.joint_limit_avoidance.enabled = true;
+  options.servo.joint_limit_avoidance.gain = 4.0;
   const vs::SimulationResult r = vs::simulate(setup, options);
   EXPECT_EQ(r.status, vs::SimulationStatus::kConverged);
   EXPECT_GT(r.metrics.min_joint_limit_distance.value(), 0.03);

@@ -39,7 +39,7 @@ TEST(ServoSimulation, EverySchemeConvergesFromAModerateDisplacement) {
         vs::Scheme::kPbvs, vs::Scheme::kPbvsObject, vs::Scheme::kTwoAndHalfD,
         vs::Scheme::kStereoIbvs, vs::Scheme::kStereoDisparity}) {
     vs::SimulationOptions o;
-    o.scheme = scheme;
+    o.servo.scheme = scheme;
     const vs::SimulationSetup s = vs::is_stereo(scheme) ? stereo_setup() : monocular_setup();
     o.dt = vs::is_stereo(scheme) ? 1.0 / 30.0 : 0.04;
     const vs::SimulationResult r = vs::simulate(s, o);
@@ -61,7 +61,7 @@ TEST(ServoSimulation, EverySchemeConvergesFromAModerateDisplacement) {
 
 TEST(ServoSimulation, SteppingEqualsRunning) {
   vs::SimulationOptions o;
-  o.scheme = vs::Scheme::kIbvs;
+  o.servo.scheme = vs::Scheme::kIbvs;
   o.sensor.noise = vs::NoiseKind::kUniform;
   o.sensor.noise_u = o.sensor.noise_v = 0.5;
   o.max_time = 4.0;
@@ -176,7 +176,7 @@ TEST(ServoSimulation, ShortGantryTravelEndsAtAJointLimit) {
   }
   s.robot = std::make_shared<vs::CartesianGantry>(limits, vs::JointVector::Zero());
   vs::SimulationOptions o;
-  o.scheme = vs::Scheme::kIbvs;
+  o.servo.scheme = vs::Scheme::kIbvs;
   const vs::SimulationResult r = vs::simulate(s, o);
   EXPECT_EQ(r.status, vs::SimulationStatus::kJointLimit);
   EXPECT_TRUE(r.has_robot);
@@ -188,7 +188,7 @@ TEST(ServoSimulation, ShortGantryTravelEndsAtAJointLimit) {
 // docs/conventions.md, "Missing measurements and metrics that do not apply": empty, never inf.
 TEST(ServoSimulation, MetricsThatDoNotApplyAreEmpty) {
   vs::SimulationOptions o;
-  o.scheme = vs::Scheme::kIbvs;
+  o.servo.scheme = vs::Scheme::kIbvs;
   vs::SimulationSetup s = monocular_setup();
   // A rotation about the optical axis: the camera centre stays, IBVS moves it on the way.
   s.cTo = vs::pose(Eigen::Vector3d(0.0, 0.0, 0.5), Eigen::Vector3d::Zero());
@@ -214,9 +214,9 @@ TEST(ServoSimulation, MetricsThatDoNotApplyAreEmpty) {
 
 TEST(ServoSimulation, RejectsBadSetups) {
   vs::SimulationOptions o;
-  o.scheme = vs::Scheme::kStereoIbvs;
+  o.servo.scheme = vs::Scheme::kStereoIbvs;
   EXPECT_THROW(vs::ServoSimulation(monocular_setup(), o), std::invalid_argument);
-  o.scheme = vs::Scheme::kIbvs;
+  o.servo.scheme = vs::Scheme::kIbvs;
   o.dt = -1.0;
   EXPECT_THROW(vs::ServoSimulation(monocular_setup(), o), std::invalid_argument);
   o.dt = 0.04;

@@ -32,8 +32,8 @@ vs::Camera barrel_camera() {
 TEST(ServoSimulationDistortion, RightModelGivesThePinholeRun) {
   for (vs::Scheme scheme : {vs::Scheme::kIbvs, vs::Scheme::kPoints3d, vs::Scheme::kPbvs}) {
     vs::SimulationOptions o;
-    o.scheme = scheme;
-    o.sensor.three_d = vs::ThreeDSource::kEstimated;
+    o.servo.scheme = scheme;
+    o.servo.three_d = vs::ThreeDSource::kEstimated;
     const vs::SimulationResult pinhole = vs::simulate(setup_with(barrel_camera().pinhole()), o);
     const vs::SimulationResult distorted = vs::simulate(setup_with(barrel_camera()), o);
     ASSERT_EQ(pinhole.status, vs::SimulationStatus::kConverged) << vs::scheme_name(scheme);
@@ -61,8 +61,8 @@ TEST(ServoSimulationDistortion, IgnoredDistortionIsACalibrationError) {
   vs::SimulationSetup s = setup_with(barrel_camera());
   s.controller_camera = barrel_camera().pinhole();  // the controller ignores the lens
   vs::SimulationOptions o;
-  o.scheme = vs::Scheme::kPbvs;
-  o.sensor.three_d = vs::ThreeDSource::kEstimated;
+  o.servo.scheme = vs::Scheme::kPbvs;
+  o.servo.three_d = vs::ThreeDSource::kEstimated;
   const vs::SimulationResult wrong = vs::simulate(s, o);
   const vs::SimulationResult right = vs::simulate(setup_with(barrel_camera()), o);
   // Teaching by showing: the desired pose is measured through the same wrong model, so the run

@@ -77,7 +77,7 @@ TEST(TwoAndHalfDFeatures, ClosedLoopDecaysExponentiallyOnAStraightLineAboutAFixe
   setup.cdTo = vs::inverse(vs::pose(Eigen::Vector3d(-0.225, 0.249, -0.408),
                                     Eigen::Vector3d(7.0, 37.0, -70.0) * M_PI / 180.0));
   vs::SimulationOptions options;
-  options.scheme = vs::Scheme::kTwoAndHalfD;
+  options.servo.scheme = vs::Scheme::kTwoAndHalfD;
   options.dt = 0.001;
   options.max_time = 6.0;
   const vs::SimulationResult r = vs::simulate(setup, options);

@@ -23,28 +23,12 @@ ThreeDSource three_d_source_from_name(const std::string& name) {
 }
 
 void validate_servo_options(const ServoOptions& o) {
-  if (!(o.singular_threshold >= 0.0 && o.singular_threshold < 1.0)) {
-    fail_argument("singular_threshold", "must be in [0, 1)");
-  }
-  if (!(o.condition_limit > 1.0)) fail_argument("condition_limit", "must be > 1");
-  if (!(o.max_linear_speed > 0.0)) fail_argument("max_linear_speed", "must be > 0 (inf: none)");
-  if (!(o.max_angular_speed > 0.0)) fail_argument("max_angular_speed", "must be > 0 (inf: none)");
-  require_non_negative(o.smooth_start, "smooth_start");
-  if (!(o.norm_switch > 0.0 && o.norm_switch <= 1.0)) {
-    fail_argument("norm_switch", "must be in (0, 1]");
-  }
+  validate_fields(o);
   const JointLimitAvoidance& a = o.joint_limit_avoidance;
   if (!(a.activation > 0.0 && a.activation < 0.5)) {
     fail_argument("joint_limit_avoidance.activation", "must be in (0, 0.5)");
   }
   require_positive(a.gain, "joint_limit_avoidance.gain");
-  if (!(o.robust_tuning >= 0.0) || !std::isfinite(o.robust_tuning)) {
-    fail_argument("robust_tuning", "must be finite and > 0 (0: the estimator's default)");
-  }
-  if (!(o.robust_min_scale >= 0.0) || !std::isfinite(o.robust_min_scale)) {
-    fail_argument("robust_min_scale", "must be finite and >= 0");
-  }
-  if (o.min_points < 0) fail_argument("min_points", "must be >= 0 (0: the law's minimum)");
 }
 
 bool servo_uses_rig(const ServoModel& model, const ServoOptions& options) {

@@ -87,7 +87,7 @@ void require_in_front(const Points3& points, const char* name) {
 
 namespace {
 bool uses_rig(const SimulationSetup& s, const SimulationOptions& o) {
-  return is_stereo(o.scheme) || !s.camera;
+  return is_stereo(o.servo.scheme) || !s.camera;
 }
 
 // The controller's models: its camera (when a camera is simulated) and rig, the target, eTc.
@@ -110,24 +110,6 @@ ServoModel controller_model(const SimulationSetup& s, const SimulationOptions& o
   return m;
 }
 
-ServoOptions controller_options(const SimulationOptions& o) {
-  ServoOptions c;
-  c.scheme = o.scheme;
-  c.interaction = o.interaction;
-  c.gain = o.gain;
-  c.singular_threshold = o.singular_threshold;
-  c.condition_limit = o.condition_limit;
-  c.max_linear_speed = o.max_linear_speed;
-  c.max_angular_speed = o.max_angular_speed;
-  c.three_d = o.sensor.three_d;
-  c.refine_pose = o.sensor.refine_pose;
-  c.smooth_start = o.smooth_start;
-  c.projector = o.projector;
-  c.norm_switch = o.norm_switch;
-  c.joint_limit_avoidance = o.joint_limit_avoidance;
-  return c;
-}
-
 // Validates before the members that need a valid setup are built.
 const SimulationSetup& validated(const SimulationSetup& s, const SimulationOptions& o) {
   validate_options(o);
@@ -137,7 +119,7 @@ const SimulationSetup& validated(const SimulationSetup& s, const SimulationOptio
 }  // namespace
 
 void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
-  if (o.scheme == Scheme::kPhotometric) {
+  if (o.servo.scheme == Scheme::kPhotometric) {
     fail_argument("scheme",
                   "'photometric' measures images of a textured plane: run it with "
                   "simulate_photometric, or drive Servo('photometric') with rendered "
@@ -145,18 +127,18 @@ void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
   }
   require_finite(s.target, "target");
   const Eigen::Index minimum =
-      (is_pose_scheme(o.scheme) || o.sensor.three_d == ThreeDSource::kEstimated) ? 4 : 3;
+      (is_pose_scheme(o.servo.scheme) || o.servo.three_d == ThreeDSource::kEstimated) ? 4 : 3;
   if (s.target.rows() < minimum) {
-    fail_argument("target", "scheme '" + std::string(scheme_name(o.scheme)) + "' needs at least " +
-                                std::to_string(minimum) + " points, got " +
+    fail_argument("target", "scheme '" + std::string(scheme_name(o.servo.scheme)) +
+                                "' needs at least " + std::to_string(minimum) + " points, got " +
                                 std::to_string(s.target.rows()));
   }
-  if (is_stereo(o.scheme) && !s.rig) {
-    fail_argument("rig", "scheme '" + std::string(scheme_name(o.scheme)) +
+  if (is_stereo(o.servo.scheme) && !s.rig) {
+    fail_argument("rig", "scheme '" + std::string(scheme_name(o.servo.scheme)) +
                              "' needs a stereo rig (rig=StereoRig(...))");
   }
-  if (is_monocular_image_scheme(o.scheme) && !s.camera) {
-    fail_argument("camera", "scheme '" + std::string(scheme_name(o.scheme)) +
+  if (is_monocular_image_scheme(o.servo.scheme) && !s.camera) {
+    fail_argument("camera", "scheme '" + std::string(scheme_name(o.servo.scheme)) +
                                 "' is monocular: it needs camera=Camera(...)");
   }
   if (!s.camera && !s.rig) fail_argument("camera", "a camera or a stereo rig is required");
@@ -169,7 +151,7 @@ void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
   require_rotation(s.eTc.linear(), "eTc");
   require_finite(s.eTo.matrix(), "eTo");
   require_rotation(s.eTo.linear(), "eTo");
-  if (o.joint_limit_avoidance.enabled && !s.robot) {
+  if (o.servo.joint_limit_avoidance.enabled && !s.robot) {
     fail_argument("joint_limit_avoidance", "needs a robot (its joint limits)");
   }
   if (s.controller_eTc) require_rotation(s.controller_eTc->linear(), "controller_eTc");
@@ -203,10 +185,10 @@ void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
   if (o.record_history) {
     // The history of a run that never converges: every sample, up to max_time / dt + 2.
     const double n = static_cast<double>(s.target.rows());
-    const double m = is_pose_scheme(o.scheme)          ? 6.0
-                     : o.scheme == Scheme::kIbvs       ? 2.0 * n
-                     : o.scheme == Scheme::kStereoIbvs ? 4.0 * n
-                                                       : 3.0 * n;
+    const double m = is_pose_scheme(o.servo.scheme)          ? 6.0
+                     : o.servo.scheme == Scheme::kIbvs       ? 2.0 * n
+                     : o.servo.scheme == Scheme::kStereoIbvs ? 4.0 * n
+                                                             : 3.0 * n;
     const double per_sample = 8.0 * (1.0 + 16.0 + 16.0 + 2.0 * n * (rig ? 2.0 : 1.0) + 2.0 * m +
                                      6.0 + 1.0 + (s.robot ? 22.0 : 0.0));
     const double samples = std::ceil(o.max_time / o.dt) + 2.0;
@@ -224,7 +206,7 @@ void validate_setup(const SimulationSetup& s, const SimulationOptions& o) {
 ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationOptions& options)
     : setup_(validated(setup, options)),
       options_(options),
-      servo_(controller_model(setup, options), controller_options(options)),
+      servo_(controller_model(setup, options), options.servo),
       noise_(options.sensor.noise, options.sensor.noise_u, options.sensor.noise_v, options.seed) {
   const bool rig = uses_rig(setup_, options_);
   period_2d_ = period_in_steps(options_.sensor.rate_2d, options_.dt, "rate_2d");
@@ -238,7 +220,7 @@ ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationO
   max_steps_ = static_cast<long>(std::ceil(options_.max_time / options_.dt - 1e-9));
 
   eye_to_hand_ = options_.configuration == Configuration::kEyeToHand;
-  joint_space_ = options_.joint_space || options_.joint_limit_avoidance.enabled;
+  joint_space_ = options_.joint_space || options_.servo.joint_limit_avoidance.enabled;
   eVc_ = twist_transform(servo_.model().eTc);
   if (setup_.robot) robot_ = setup_.robot->clone();
   cTo_ = setup_.cTo;
@@ -282,7 +264,7 @@ ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationO
 
   // History storage, reserved once.
   const int n = static_cast<int>(setup_.target.rows());
-  result_.scheme = options_.scheme;
+  result_.scheme = options_.servo.scheme;
   result_.points = n;
   result_.stereo = rig;
   result_.has_robot = robot_ != nullptr;
@@ -324,7 +306,7 @@ ServoSimulation::ServoSimulation(const SimulationSetup& setup, const SimulationO
 ServoSimulation::~ServoSimulation() = default;
 
 bool ServoSimulation::measure_3d(Measurement& m) {
-  if (options_.sensor.three_d == ThreeDSource::kTrue) {
+  if (options_.servo.three_d == ThreeDSource::kTrue) {
     m.points = points_c_;
     m.depths = points_c_.col(2);
     m.cTo = cTo_;
@@ -537,7 +519,7 @@ SimulationStatus ServoSimulation::advance() {
   const Twist zero = Twist::Zero();
   if (!sense()) {
     record(zero);
-    const bool estimated = options_.sensor.three_d == ThreeDSource::kEstimated;
+    const bool estimated = options_.servo.three_d == ThreeDSource::kEstimated;
     finish(in_view_ && estimated ? SimulationStatus::kEstimationFailed
                                  : SimulationStatus::kLeftFieldOfView);
     return result_.status;
@@ -581,8 +563,8 @@ SimulationStatus ServoSimulation::advance() {
   }
   if (out == nullptr) {
     record(zero);
-    finish(options_.sensor.three_d == ThreeDSource::kEstimated ? SimulationStatus::kEstimationFailed
-                                                               : SimulationStatus::kDiverged);
+    finish(options_.servo.three_d == ThreeDSource::kEstimated ? SimulationStatus::kEstimationFailed
+                                                              : SimulationStatus::kDiverged);
     return result_.status;
   }
   if (out->status == ServoStatus::kSingular) {

@@ -177,6 +177,7 @@ class Servo {
   /// The control law (gain, saturation, eTc, the last raw output).
   const ControlLaw& law() const { return law_; }
   const ServoModel& model() const { return model_; }
+  /// The options the servo was built with.
   const ServoOptions& options() const { return options_; }
   /// True if the controlled frame is the rig's cyclopean frame.
   bool uses_rig() const { return uses_rig_; }

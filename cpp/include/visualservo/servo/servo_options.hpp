@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "visualservo/camera/camera.hpp"
 #include "visualservo/camera/stereo_rig.hpp"
@@ -13,6 +14,7 @@
 #include "visualservo/control/conditioning.hpp"
 #include "visualservo/control/robust_weights.hpp"
 #include "visualservo/core/enum_names.hpp"
+#include "visualservo/core/option_fields.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"
 #include "visualservo/servo/scheme.hpp"
@@ -175,6 +177,79 @@ struct ServoOptions {
   /// its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).
   int min_points = 0;
 };
+
+/// The field list of ServoOptions (core/option_fields.hpp), in the order of the Python
+/// keywords; `Options` is ServoOptions or const ServoOptions.
+template <typename Options, typename Visitor>
+std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, ServoOptions>> visit_fields(
+    Options& o, Visitor&& visit) {
+  using C = FieldCheck;
+  visit(FieldInfo{"scheme", "The scheme (a name of the registry).", C::kNone, false}, o.scheme);
+  visit(FieldInfo{"gain",
+                  "lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an "
+                  "adaptive gain in ||e||."},
+        o.gain);
+  visit(FieldInfo{"interaction",
+                  "Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs')."},
+        o.interaction);
+  visit(FieldInfo{"three_d",
+                  "Source of the 3D data (depths, 3D points, pose): given with each measurement, "
+                  "or estimated from the pixels (POSIT, or the rig's triangulation)."},
+        o.three_d);
+  visit(FieldInfo{"refine_pose",
+                  "Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always "
+                  "refined)."},
+        o.refine_pose);
+  visit(FieldInfo{"singular_threshold",
+                  "Relative singular-value threshold of the pseudo-inverse, in [0, 1).",
+                  C::kFraction},
+        o.singular_threshold);
+  visit(FieldInfo{"condition_limit",
+                  "Condition number of L above which an update is ill-conditioned (> 1; the "
+                  "twist is still commanded).",
+                  C::kAboveOne},
+        o.condition_limit);
+  visit(FieldInfo{"max_linear_speed", "Twist saturation (m/s, > 0; inf: none), direction kept.",
+                  C::kPositiveOrInfinite},
+        o.max_linear_speed);
+  visit(FieldInfo{"max_angular_speed", "Twist saturation (rad/s, > 0; inf: none), direction kept.",
+                  C::kPositiveOrInfinite},
+        o.max_angular_speed);
+  visit(FieldInfo{"smooth_start",
+                  "mu (1/s, >= 0) of the smooth start (Mansard and Chaumette 2007); 0: off.",
+                  C::kNonNegative},
+        o.smooth_start);
+  visit(FieldInfo{"projector",
+                  "Projector of the secondary tasks in joint-space control (see "
+                  "JointLimitAvoidance)."},
+        o.projector);
+  visit(FieldInfo{"norm_switch",
+                  "Projector 'norm': fraction of the first ||e|| where the hand-over to the "
+                  "classical law starts, (0, 1].",
+                  C::kUnitInterval},
+        o.norm_switch);
+  visit(FieldInfo{"joint_limit_avoidance",
+                  "Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; "
+                  "joint-space control with joint limits)."},
+        o.joint_limit_avoidance);
+  visit(FieldInfo{"robust",
+                  "M-estimator of the robust law v = -lambda (W L)^+ W e: 'none', 'huber' or "
+                  "'tukey' (point schemes)."},
+        o.robust);
+  visit(FieldInfo{"robust_tuning",
+                  "Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, "
+                  "4.6851 Tukey).",
+                  C::kNonNegative},
+        o.robust_tuning);
+  visit(FieldInfo{"robust_min_scale", "Floor of the robust scale, in the units of e (>= 0).",
+                  C::kNonNegative},
+        o.robust_min_scale);
+  visit(FieldInfo{"min_points",
+                  "With matched points (ids): the fewest an update needs (0: the fewest that "
+                  "give a full-rank L).",
+                  C::kNonNegative},
+        o.min_points);
+}
 
 /// Throws std::invalid_argument, naming the field, for out-of-range options.
 void validate_servo_options(const ServoOptions& options);

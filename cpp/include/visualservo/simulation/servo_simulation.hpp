@@ -94,6 +94,7 @@ class ServoSimulation {
   /// The result moved out, without copying its history (what simulate() returns); the
   /// simulation is left with an empty one: call it once, after the run.
   SimulationResult take_result() { return std::move(result_); }
+  /// The options of the run (the servo's among them).
   const SimulationOptions& options() const { return options_; }
   /// True while a thread other than the caller holds a Claim (runs step() or run()).
   bool claimed_elsewhere() const {

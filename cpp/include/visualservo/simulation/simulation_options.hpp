@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "visualservo/camera/pixel_noise.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
 #include "visualservo/control/conditioning.hpp"
+#include "visualservo/core/option_fields.hpp"
 #include "visualservo/features/feature_base.hpp"
 #include "visualservo/servo/scheme.hpp"
 #include "visualservo/servo/servo_options.hpp"
@@ -28,25 +30,43 @@ struct SensorOptions {
   double rate_3d = 0.0;
   /// Use the measurement of the previous sample (one sample of delay).
   bool delay = false;
-  /// Source of the 3D data (servo/servo_options.hpp): kTrue is the simulator's ground truth,
-  /// kEstimated the Servo's estimate from the noisy pixels.
-  ThreeDSource three_d = ThreeDSource::kTrue;
-  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-  /// model is refined whatever this says (its unrefined POSIT fails on noisy pixels).
-  bool refine_pose = false;
   /// Depth error: the 3D data the controller gets (depths, 3D points, the translation of the
   /// pose; true or estimated) is scaled by this factor (> 0), at the desired pose as at the
   /// current one (a biased depth sensor); 1: none.
   double depth_scale = 1.0;
 };
 
-/// Options of one run. Every field has a documented default.
+/// The field list of SensorOptions (core/option_fields.hpp).
+template <typename Options, typename Visitor>
+std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SensorOptions>> visit_fields(
+    Options& o, Visitor&& visit) {
+  using C = FieldCheck;
+  visit(FieldInfo{"noise_kind", "Kind of the pixel noise.", C::kNone, false}, o.noise);
+  visit(FieldInfo{"noise_u", "Pixel noise on u (pixels).", C::kNonNegative, false}, o.noise_u);
+  visit(FieldInfo{"noise_v", "Pixel noise on v (pixels).", C::kNonNegative, false}, o.noise_v);
+  visit(FieldInfo{"quantization", "Pixel quantization step (pixels, >= 0); 0: none.",
+                  C::kNonNegative},
+        o.quantization);
+  visit(FieldInfo{"rate_2d", "Rate of the image measurements (Hz, >= 0); 0: every control step.",
+                  C::kNonNegative},
+        o.rate_2d);
+  visit(FieldInfo{"rate_3d",
+                  "Rate of the 3D data (Hz, >= 0; a divisor of the 2D rate); 0: the 2D rate.",
+                  C::kNonNegative},
+        o.rate_3d);
+  visit(FieldInfo{"delay", "One sample of measurement delay."}, o.delay);
+  visit(FieldInfo{"depth_scale",
+                  "Depth error: the 3D data given to the controller (true or estimated) is "
+                  "scaled by this factor (> 0), at the desired pose too; 1: none.",
+                  C::kPositive},
+        o.depth_scale);
+}
+
+/// Options of one run: the servo's options (they live once, in `servo`) beside the
+/// simulation's own. Every field has a documented default.
 struct SimulationOptions {
-  Scheme scheme = Scheme::kIbvs;
-  /// Where image-point interaction matrices are evaluated (kIbvs and kStereoIbvs).
-  InteractionChoice interaction = InteractionChoice::kCurrent;
-  /// lambda (1/s), constant or adaptive.
-  AdaptiveGain gain = AdaptiveGain(0.5);
+  /// The controller's options, handed to its Servo as they are.
+  ServoOptions servo;
   /// Control period (s), > 0: the twist is held over dt (docs/conventions.md).
   double dt = 0.04;
   /// Time limit (s), > 0.
@@ -54,33 +74,17 @@ struct SimulationOptions {
   /// Convergence: true translation error (m) and rotation error (rad) of cTo against cdTo.
   double tolerance_translation = 1e-4;
   double tolerance_rotation = 0.01 * M_PI / 180.0;
-  /// Twist saturation (m/s, rad/s); +inf: none.
-  double max_linear_speed = std::numeric_limits<double>::infinity();
-  double max_angular_speed = std::numeric_limits<double>::infinity();
   /// The run has diverged when the camera-target distance exceeds this factor times the larger
   /// of its initial and desired values (> 1).
   double divergence_factor = 10.0;
-  /// Relative singular-value threshold of the pseudo-inverse (a dropped singular value ends the
-  /// run kSingular) and the condition number above which an interaction matrix is
-  /// ill-conditioned (the run goes on; the recorded condition says so), as in Servo
-  /// (control/conditioning.hpp).
-  double singular_threshold = kDefaultSingularThreshold;
-  double condition_limit = kDefaultConditionLimit;
   /// End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
   /// below this (units of the Jacobian's singular values); 0 disables the check.
   double robot_singular_threshold = 1e-3;
   SensorOptions sensor;
   /// Joint-space control (Servo::set_joint_state): qdot = -lambda (L cVe eJe)^+ e, with eJe of
   /// the robot (of a free-flying camera: the camera twist itself); implied by
-  /// joint_limit_avoidance.
+  /// servo.joint_limit_avoidance.
   bool joint_space = false;
-  /// Projector of the secondary tasks and its hand-over (ServoOptions).
-  Projector projector = Projector::kClassical;
-  double norm_switch = 0.1;
-  /// Joint-limit avoidance with the robot's limits (ServoOptions; needs a robot).
-  JointLimitAvoidance joint_limit_avoidance;
-  /// Smooth start mu (1/s; 0: off), ServoOptions::smooth_start.
-  double smooth_start = 0.0;
   /// Eye-in-hand (the robot carries the camera) or eye-to-hand (it carries the target at
   /// SimulationSetup::eTo, the camera is fixed).
   Configuration configuration = Configuration::kEyeInHand;
@@ -89,6 +93,55 @@ struct SimulationOptions {
   /// Keep the per-sample history (off for batch runs that need only the metrics).
   bool record_history = true;
 };
+
+/// The simulation's own fields of SimulationOptions (all but `servo`), sensor included.
+template <typename Options, typename Visitor>
+std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SimulationOptions>> visit_own_fields(
+    Options& o, Visitor&& visit) {
+  using C = FieldCheck;
+  visit(FieldInfo{"dt", "Control period (s, > 0); the twist is held over dt.", C::kPositive}, o.dt);
+  visit(FieldInfo{"max_time", "Time limit (s, > 0).", C::kPositive}, o.max_time);
+  visit(FieldInfo{"tolerance_translation",
+                  "Convergence tolerance on the true translation error of cTo against cdTo "
+                  "(m, > 0).",
+                  C::kPositive},
+        o.tolerance_translation);
+  visit(FieldInfo{"tolerance_rotation",
+                  "Convergence tolerance on the true rotation error of cTo against cdTo "
+                  "(rad, > 0).",
+                  C::kPositive},
+        o.tolerance_rotation);
+  visit(FieldInfo{"divergence_factor",
+                  "The run diverges when the target is farther than this (> 1) times the larger "
+                  "of its initial and desired distances.",
+                  C::kFiniteAboveOne},
+        o.divergence_factor);
+  visit(FieldInfo{"robot_singular_threshold",
+                  "Smallest robot-Jacobian singular value below which the run ends "
+                  "'robot_singular' (>= 0); 0 disables the check.",
+                  C::kNonNegative},
+        o.robot_singular_threshold);
+  visit_fields(o.sensor, visit);
+  visit(FieldInfo{"joint_space",
+                  "Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's "
+                  "Jacobian (implied by joint_limit_avoidance)."},
+        o.joint_space);
+  visit(FieldInfo{"configuration",
+                  "'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries "
+                  "the target at eTo, the camera is fixed)."},
+        o.configuration);
+  visit(FieldInfo{"seed", "Seed of the pixel noise."}, o.seed);
+  visit(FieldInfo{"record_history", "Keep the per-sample history."}, o.record_history);
+}
+
+/// The field list of SimulationOptions (core/option_fields.hpp): the servo's fields, then the
+/// simulation's own (visit_own_fields).
+template <typename Options, typename Visitor>
+std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SimulationOptions>> visit_fields(
+    Options& o, Visitor&& visit) {
+  visit_fields(o.servo, visit);
+  visit_own_fields(o, visit);
+}
 
 /// Throws std::invalid_argument, naming the field, for non-finite or out-of-range options.
 void validate_options(const SimulationOptions& options);

@@ -10,8 +10,8 @@ namespace visualservo::doc {
 
 // cpp/include/visualservo/camera/camera.hpp
 namespace LensModel {
-inline constexpr char doc[] = R"doc(The lens model. kPinhole: OpenCV's standard model (cv::projectPoints), the pinhole with
-optional radial, tangential, rational and thin-prism distortion. kFisheye: OpenCV's fisheye
+inline constexpr char doc[] = R"doc(The lens model. 'pinhole': OpenCV's standard model (cv::projectPoints), the pinhole with
+optional radial, tangential, rational and thin-prism distortion. 'fisheye': OpenCV's fisheye
 model (cv::fisheye::projectPoints; ROS camera_info "equidistant"): with theta the angle of the
 ray off the optical axis, the image radius is
 theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8).)doc";
@@ -57,7 +57,7 @@ Throws ValueError for non-positive focal lengths, an image side outside
 inline constexpr char ctor_2[] = R"doc(The same with distortion coefficients in OpenCV's order and count: 0 (none), 4 (k1, k2, p1,
 p2), 5 (+ k3), 8 (+ k4, k5, k6), 12 (+ s1..s4) or 14 (+ tau_x, tau_y, which must be 0: the
 tilted sensor is not modelled). Throws ValueError naming "distortion" otherwise.)doc";
-inline constexpr char ctor_3[] = R"doc(The same with a lens model: for kPinhole as above; for kFisheye exactly 4 coefficients
+inline constexpr char ctor_3[] = R"doc(The same with a lens model: for 'pinhole' as above; for 'fisheye' exactly 4 coefficients
 (k1, k2, k3, k4) of cv::fisheye. Throws ValueError naming "distortion" for
 another count, non-finite coefficients, or fisheye coefficients with which theta_d is not
 increasing over the angles that the image covers (the model would fold inside the image).)doc";
@@ -124,7 +124,7 @@ inline constexpr char vertical_fov[] = R"doc(Full vertical field of view, radian
 inline constexpr char lens_model_name[] = R"doc("pinhole", "fisheye".)doc";
 inline constexpr char require_camera_matrix[] = R"doc(Throws ValueError naming `name` unless K is a valid intrinsic matrix
 [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
-Camera::from_matrix accepts.)doc";
+Camera.from_matrix accepts.)doc";
 
 // cpp/include/visualservo/camera/pixel_noise.hpp
 namespace NoiseKind {
@@ -269,13 +269,13 @@ number (about 60 times its normal size at 3.3e5, just before the rank drops).)do
 // cpp/include/visualservo/control/control_law.hpp
 namespace ControlStatus {
 inline constexpr char doc[] = R"doc(Numerical state of the inversion of L in the last compute.
-kOk: full rank, condition number below the limit. kIllConditioned: full rank but
-condition number above the limit (the twist is computed, but take care). kSingular: some
+'ok': full rank, condition number below the limit. 'ill_conditioned': full rank but
+condition number above the limit (the twist is computed, but take care). 'singular': some
 singular values fell below the relative threshold and were dropped (truncated SVD): the
 twist is the minimum-norm solution of the remaining part, finite but not the full law.
-kOverflow: the twist lambda L^+ e (or its end-effector form) would exceed the largest double
+'overflow': the twist lambda L^+ e (or its end-effector form) would exceed the largest double
 (L nearly zero against e, or e or the gain near 1e300): no twist is commanded, `twist` and
-`twist_e` are zero. A loop must stop on it (as on kSingular).)doc";
+`twist_e` are zero. A loop must stop on it (as on 'singular').)doc";
 }  // namespace
 inline constexpr char control_status_name[] = R"doc("ok", "ill_conditioned", "singular", "overflow".)doc";
 namespace ControlOutput {
@@ -300,22 +300,22 @@ scaled as a whole, if needed, so that ||v|| <= max_linear_speed and ||omega|| <=
 max_angular_speed (direction kept), and moved to the end effector through eTc.
 
 Pseudo-inverse by QR + SVD with a relative singular-value threshold: singular directions are
-dropped and reported (status kSingular), never inverted into huge or NaN velocities.
+dropped and reported (status 'singular'), never inverted into huge or NaN velocities.
 
 Per iteration: law.compute(f.interaction_matrix(), f.error()),
 law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()) or, for partitioned
 IBVS, law.compute_partitioned(f.control_matrix(), f.control_error()); no heap allocation
 once the law has seen the size of L. Throws ValueError for mismatched sizes,
 non-finite input or an error e whose norm overflows; never returns NaN or inf (status
-kOverflow instead, with a zero twist).)doc";
+'overflow' instead, with a zero twist).)doc";
 inline constexpr char ctor[] = R"doc(`singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
-`condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
+`condition_limit`: condition number above which the status is 'ill_conditioned' (> 1, +inf
 for none). Throws ValueError naming the argument otherwise. The defaults are
 those of Servo and simulate (control/conditioning.hpp).)doc";
 inline constexpr char compute[] = R"doc(Twist from L (m x 6) and e (m,).)doc";
 inline constexpr char compute_partitioned[] = R"doc(compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
-(PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
-faster: the pseudo-inverse by PseudoInverse::compute_partitioned, whose fast path solves
+(PartitionedIbvsFeatures.control_matrix and control_error, Corke and Hutchinson 2001),
+faster: the pseudo-inverse by PseudoInverse.compute_partitioned, whose fast path solves
 the least squares of the 4 columns of J_xy alone (4 x 4 normal equations instead of
 6 x 6). The same twist, status, rank and condition number as compute(L, e), to rounding,
 for any L and e (a matrix not of the partitioned form takes compute's path), and the same
@@ -350,7 +350,7 @@ inline constexpr char predict_object_points[] = R"doc(Eq. (67), exact: c_p_i(t) 
 (n, 3) array per time.)doc";
 inline constexpr char predict_image_points[] = R"doc(Eq. (28), for small rotations: c_p_i(t) ~ d_p_i + (c_p_i(0) - d_p_i) exp(-lambda t), the
 straight 3D lines whose projections are straight image lines; one (n, 3) array per time
-(camera frame; project with Camera::project for pixels).)doc";
+(camera frame; project with Camera.project for pixels).)doc";
 inline constexpr char predict_camera_pose[] = R"doc(Eq. (35): the camera pose wTc(t) for the object at wTo: wRc(t) = wRo R(u theta e^-lambda t)
 dRo^t with u theta of cRo(0)^t dRo, and w_p_c(t) = -wRc(t) c_p_o(t) + w_p_o.)doc";
 
@@ -417,8 +417,8 @@ inline constexpr char pseudo_inverse[] = R"doc(The pseudo-inverse (6 x m) of L (
 
 // cpp/include/visualservo/control/robust_weights.hpp
 namespace RobustKind {
-inline constexpr char doc[] = R"doc(The M-estimator. kNone: every weight 1 (the plain law). kHuber: w = 1 for ``|u|`` <= c, c / ``|u|``
-beyond (c = 1.345 by default: 95 % efficiency on Gaussian residuals). kTukey (biweight):
+inline constexpr char doc[] = R"doc(The M-estimator. 'none': every weight 1 (the plain law). 'huber': w = 1 for ``|u|`` <= c, c / ``|u|``
+beyond (c = 1.345 by default: 95 % efficiency on Gaussian residuals). 'tukey' (biweight):
 w = (1 - (u / c)^2)^2 for ``|u|`` <= c, 0 beyond (c = 4.6851, the same efficiency): gross
 outliers get no weight at all. u is the residual's deviation from the median in units of the
 scale (RobustWeights).)doc";
@@ -469,7 +469,7 @@ string unless it throws.)doc";
 inline constexpr char kCoordinateBound[] = R"doc(Largest coordinate magnitude the pose estimators accept (metres or pixels): their sums of
 squares overflow near 1e154, so larger inputs are refused rather than giving an infinite
 reprojection error.)doc";
-inline constexpr char require_bounded_coordinates[] = R"doc(Requires every coefficient of `m` to be finite and at most kCoordinateBound in magnitude.)doc";
+inline constexpr char require_bounded_coordinates[] = R"doc(Requires every coefficient of `m` to be finite and at most 1e100 in magnitude.)doc";
 inline constexpr char require_finite_3[] = R"doc(Requires a finite scalar.)doc";
 inline constexpr char require_positive[] = R"doc(Requires a finite value > 0.)doc";
 inline constexpr char require_non_negative[] = R"doc(Requires a finite value >= 0.)doc";
@@ -548,7 +548,7 @@ estimates. The status says why.)doc";
 namespace PoseCandidate {
 inline constexpr char doc[] = R"doc(One candidate pose with its reprojection error.)doc";
 inline constexpr char cTo[] = R"doc(Pose of the object in the camera frame (x_c = cRo x_o + c_t_o), metres.)doc";
-inline constexpr char reprojection_rms[] = R"doc(sqrt(mean over points of ``|projected - measured|^2``), pixels; kNoReprojection if a point
+inline constexpr char reprojection_rms[] = R"doc(sqrt(mean over points of ``|projected - measured|^2``), pixels; 1e300 if a point
 has Z <= 0.)doc";
 }  // namespace
 namespace PoseEstimate {
@@ -557,7 +557,7 @@ inline constexpr char cTo[] = R"doc(The best pose found, object frame to camera 
 inline constexpr char iterations[] = R"doc(POSIT iterations (for coplanar POSIT, those of the branch that gave cTo); for refine_pose,
 the Levenberg-Marquardt iterations.)doc";
 inline constexpr char refinement_iterations[] = R"doc(Levenberg-Marquardt iterations of the optional refinement (0 without refinement).)doc";
-inline constexpr char reprojection_rms[] = R"doc(Reprojection RMS of cTo, pixels: sqrt(mean_i ``|pi(K, cTo P_i) - m_i|^2``); kNoReprojection
+inline constexpr char reprojection_rms[] = R"doc(Reprojection RMS of cTo, pixels: sqrt(mean_i ``|pi(K, cTo P_i) - m_i|^2``); 1e300
 when cTo puts a point at or behind the camera (status behind_camera) or there is no pose
 (status degenerate, cTo the identity). Always finite.)doc";
 inline constexpr char coplanar[] = R"doc(True if the coplanar variant (Oberkampf, DeMenthon and Davis 1996) produced the pose.)doc";
@@ -566,7 +566,7 @@ POSIT gives up to two (the two branches, after removing those with points behind
 camera and duplicates); the other estimators give one.)doc";
 }  // namespace
 inline constexpr char finish_reprojection[] = R"doc(The last step of every public estimator: a reprojection RMS that is not finite (inside, +inf
-marks a pose with a point at or behind the camera) becomes kNoReprojection, in the estimate
+marks a pose with a point at or behind the camera) becomes 1e300, in the estimate
 and its candidates.)doc";
 
 // cpp/include/visualservo/estimation/posit.hpp
@@ -580,7 +580,7 @@ namespace ModelKind {
 inline constexpr char doc[] = R"doc(Shape of a model as a Posit object sees it.)doc";
 inline constexpr char kNonCoplanar[] = R"doc(well off a plane: POSIT)doc";
 inline constexpr char kCoplanar[] = R"doc(on a plane within the planarity tolerance: coplanar POSIT)doc";
-inline constexpr char kNearlyCoplanar[] = R"doc(thinner than kNearlyCoplanarRatio (automatic dispatch): both, the better
+inline constexpr char kNearlyCoplanar[] = R"doc(thinner than 0.2 (automatic dispatch): both, the better
 kept)doc";
 }  // namespace
 inline constexpr char kNearlyCoplanarRatio[] = R"doc(A model whose thinnest principal extent is below this fraction of its middle one is nearly
@@ -601,7 +601,7 @@ inline constexpr char tolerance[] = R"doc(Stop when no corrected image point x_i
 between two iterations, in pixels (> 0). POSIT converges linearly to the exact perspective
 pose of noise-free data, so the pose error at the end is of the order of this tolerance.)doc";
 inline constexpr char refine[] = R"doc(Refine the POSIT pose by Levenberg-Marquardt on the reprojection error (refine_pose). The
-POSIT iterations then stop at max(tolerance, kRefineHandoffTolerance): refinement takes
+POSIT iterations then stop at max(tolerance, 1e-2): refinement takes
 over from there.)doc";
 }  // namespace
 namespace Posit {
@@ -620,20 +620,20 @@ few 3 x 3 products, and a pass over the points only for its stopping test. The i
 first seen through a virtual camera rotated to look at the mean image direction (an exact
 homography of the normalized coordinates), which centres the scaled orthographic start.
 
-Nearly coplanar models (kAuto only, see kNearlyCoplanarRatio): POSIT on the model and
+Nearly coplanar models ('auto' only, see 0.2): POSIT on the model and
 coplanar POSIT on the model flattened onto its principal plane both run; their poses are
 scored by the reprojection error of the true model (after refinement when `refine`), best
 first in `candidates`.
 
 A coplanar fixed point is checked before it is reported as converged (without `refine`):
-each candidate is refined by up to kFixedPointCheckIterations Levenberg-Marquardt steps of
+each candidate is refined by up to 3 Levenberg-Marquardt steps of
 the reprojection error, and if one of them then reprojects with less than half the RMS of
-the reported pose and by more than kFixedPointCheckMinimumGainPx, the iteration stopped at a
+the reported pose and by more than 0.1, the iteration stopped at a
 pose that does not explain the image (a spurious fixed point near fronto-parallel views, where a
-branch can run far from the pose): the status is then kSpuriousFixedPoint, the pose is
+branch can run far from the pose): the status is then 'spurious_fixed_point', the pose is
 still POSIT's, and `refine` returns the better one. A refinement that cannot reach that
 level (the test of refine_pose_against) stops early, on a pose that explains the image
-after one linearisation, and a pose whose RMS is at most kFixedPointCheckMinimumGainPx is
+after one linearisation, and a pose whose RMS is at most 0.1 is
 not checked. Non-coplanar POSIT has one fixed point and is not checked.
 
 Coplanar models (Oberkampf, DeMenthon and Davis 1996): I and J are known up to multiples
@@ -649,10 +649,10 @@ recovers the exact pose.
 estimate() does not allocate, is const and may be called from several threads at once.)doc";
 inline constexpr char ctor[] = R"doc(`object_points` (n >= 4, object frame, metres). The model is coplanar if its smallest
 principal extent is below `planarity_tolerance` times its largest (sqrt of the scatter
-matrix eigenvalues); with kAuto, nearly coplanar if it is not coplanar and its smallest
-extent is below kNearlyCoplanarRatio times the middle one. Throws ValueError for
+matrix eigenvalues); with 'auto', nearly coplanar if it is not coplanar and its smallest
+extent is below 0.2 times the middle one. Throws ValueError for
 fewer than 4 or non-finite points, a collinear or coincident model, a coplanar model with
-kNonCoplanar, a non-coplanar one with kCoplanar, or a planarity_tolerance outside [0, 1).)doc";
+'non_coplanar', a non-coplanar one with 'coplanar', or a planarity_tolerance outside [0, 1).)doc";
 inline constexpr char estimate[] = R"doc(The pose cTo from the pixels (n, 2) of the model points, in order, seen by `camera`.
 Throws ValueError for a wrong number of image points, non-finite ones or bad
 options; every other failure is a status (see PoseStatus) with a finite pose.)doc";
@@ -660,7 +660,7 @@ inline constexpr char kind[] = R"doc('coplanar' or 'non_coplanar': the algorithm
 inline constexpr char size[] = R"doc(Number of model points.)doc";
 inline constexpr char object_points[] = R"doc(The model as given (n, 3), object frame.)doc";
 inline constexpr char extents[] = R"doc(Principal extents of the centred model, largest first (metres, RMS over the points).)doc";
-inline constexpr char check_fixed_point[] = R"doc(kSpuriousFixedPoint instead of kConverged when a locally refined candidate halves the
+inline constexpr char check_fixed_point[] = R"doc('spurious_fixed_point' instead of 'converged' when a locally refined candidate halves the
 reprojection RMS (see the class comment); no-op with refinement.)doc";
 }  // namespace
 inline constexpr char posit[] = R"doc(One-shot POSIT: builds a Posit for `object_points` (n >= 4, object frame) with `method` and
@@ -681,15 +681,15 @@ The pose is updated as cTo <- exp([delta]^) cTo, delta = (v, omega) a twist in t
 frame, with the damped Gauss-Newton step (H + mu diag H) delta = -g, H = J^t J and g = J^t r
 accumulated point by point (no n x 6 Jacobian); mu = 0 (Gauss-Newton) until a step fails,
 then 1e-4, times 10 per failure and a tenth per success. Object
-points (n >= 3, object frame, metres), image points (n, 2) pixels. Status kConverged when a
-step falls below the tolerance or no step reduces the error any more, kMaxIterations at the
-cap, kBehindCamera (pose returned unchanged) if cTo_initial puts a point at Z <= 0. A trial
+points (n >= 3, object frame, metres), image points (n, 2) pixels. Status 'converged' when a
+step falls below the tolerance or no step reduces the error any more, 'max_iterations' at the
+cap, 'behind_camera' (pose returned unchanged) if cTo_initial puts a point at Z <= 0. A trial
 step that would put a point behind the camera is rejected. Throws ValueError for
 bad input. Does not allocate.)doc";
 inline constexpr char refine_pose_unchecked[] = R"doc(The same without validating the points (the caller guarantees n >= 3 finite
 correspondences); validates the options.)doc";
 inline constexpr char refine_pose_against[] = R"doc(refine_pose_unchecked against a rival pose of reprojection RMS `rival_rms` (pixels): gives
-up, with status kMaxIterations and the last iterate, once its own RMS cannot fall below the
+up, with status 'max_iterations' and the last iterate, once its own RMS cannot fall below the
 rival's (its cost, less ten times the Gauss-Newton model's decrease summed over the steps
 to come at the observed convergence ratio, still above the rival's). Posit refines the
 better coplanar candidate first and the mirror one against it: the mirror branch, at a few
@@ -701,12 +701,12 @@ refine_pose.)doc";
 
 // cpp/include/visualservo/estimation/reprojection_error.hpp
 inline constexpr char reprojection_rms[] = R"doc(sqrt((1/n) sum_i ``|pi(K, cTo P_i) - m_i|^2``), pixels, for model points P_i (n, 3) in the
-object frame (metres) and measured pixels m_i (n, 2). kNoReprojection (1e300, finite) if a
+object frame (metres) and measured pixels m_i (n, 2). 1e300 (1e300, finite) if a
 point has Z <= 0 in the camera. Throws ValueError for mismatched counts, no points or
 non-finite input. Does not allocate.)doc";
 inline constexpr char reprojection_rms_unchecked[] = R"doc(The same without validation (the caller guarantees matching, finite, non-empty input), and
 +inf if a point has Z <= 0 (the estimators' internal mark; finish_reprojection turns it into
-kNoReprojection before an estimate is returned).)doc";
+1e300 before an estimate is returned).)doc";
 inline constexpr char require_correspondences[] = R"doc(Throws ValueError unless image_points has as many rows as object_points, there
 are at least `min_points` of them and all coordinates are finite. Names the arguments.)doc";
 
@@ -730,13 +730,13 @@ inline constexpr char doc[] = R"doc(Result of stereo_pose.)doc";
 inline constexpr char cTo[] = R"doc(Pose of the object in the cyclopean frame c.)doc";
 inline constexpr char points_c[] = R"doc(The triangulated points (n, 3), cyclopean frame, metres.)doc";
 inline constexpr char residual_rms[] = R"doc(RMS distance between cTo P_i and the triangulated points, metres.)doc";
-inline constexpr char reprojection_rms[] = R"doc(RMS reprojection error of cTo over both images (2n points), pixels; kNoReprojection
+inline constexpr char reprojection_rms[] = R"doc(RMS reprojection error of cTo over both images (2n points), pixels; 1e300
 (finite) when cTo puts a point at or behind a camera (status then behind_camera).)doc";
-inline constexpr char status[] = R"doc(kConverged without refinement; the refinement's status with it; kBehindCamera whenever cTo
+inline constexpr char status[] = R"doc('converged' without refinement; the refinement's status with it; 'behind_camera' whenever cTo
 puts a point at or behind a camera.)doc";
 inline constexpr char refinement_iterations[] = R"doc(Levenberg-Marquardt iterations of the refinement (0 without).)doc";
 }  // namespace
-inline constexpr char stereo_pose[] = R"doc(Triangulates the left/right pixels (n, 2 each, n >= 3) with StereoRig::triangulate and fits
+inline constexpr char stereo_pose[] = R"doc(Triangulates the left/right pixels (n, 2 each, n >= 3) with StereoRig.triangulate and fits
 the model points (n, 3, object frame, metres) to them with fit_rigid_pose. With `refine`,
 the fit is then refined by refine_stereo_pose (reprojection error in both images), which
 weighs the poorly measured depth correctly. Throws ValueError for bad input
@@ -908,13 +908,13 @@ the current pixels and depth estimates, at the desired ones (L*, constant), or a
 
 Per iteration: update(pixels, depths) then error() and interaction_matrix(); no heap
 allocation once the number of points is fixed by set_desired.
-Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
-features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.)doc";
+Pixels here are undistorted pixels (Camera.undistort of what the image shows): the
+features keep only the camera's pinhole part (Camera.pinhole), docs/conventions.md.)doc";
 inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* (n,) (metres, > 0) of the points in the desired view.)doc";
 inline constexpr char set_desired_from_points[] = R"doc(Desired features of points (n, 3) given in the desired camera frame.)doc";
 inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0, used by L only).)doc";
 inline constexpr char update_from_points[] = R"doc(Ground truth: the features of points (n, 3) in the current camera frame.)doc";
-inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera.pinhole): the
 features are of undistorted pixels, as a Servo measures them.)doc";
 inline constexpr char point_count[] = R"doc(Number of points of the desired features.)doc";
 }  // namespace
@@ -991,10 +991,10 @@ omega_z = -lambda e_theta / L*_theta,wz (L* at the desired pose: about 1 / Z* an
 v_z = lambda Z* ln(sigma* / sigma) and omega_z = lambda (theta_z - theta_z*), the gamma's of
 Corke and Hutchinson chosen for a first-order decay at rate lambda), the other four
 components are r_xy = -lambda J_xy^+ (e_points - J_z r_z / (-lambda)). control_matrix() A and
-control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw::compute)
+control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw.compute)
 gives exactly this twist: A = [[J_xy, 0], [0, c I_2]] and b = [e_points - J_z x_z; c x_z]
 (x_z the raw z components, c = ||J_xy||_F / 2 a scale that keeps A's conditioning that of
-J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
+J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw.compute_partitioned
 (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
 Limit, measured (visualservo.perturbations.partitioned_lateral_offset): on a rotation about
@@ -1021,7 +1021,7 @@ inline constexpr char control_error[] = R"doc(b, shape (2n + 2,).)doc";
 inline constexpr char segment_first[] = R"doc(Indices (i, j) of the directed segment of theta_z.)doc";
 inline constexpr char area[] = R"doc(Current polygon area sigma^2 (normalized units) and its desired value.)doc";
 inline constexpr char hull_size[] = R"doc(Number of vertices of the current convex hull.)doc";
-inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera.pinhole): the
 features are of undistorted pixels, as a Servo measures them.)doc";
 }  // namespace
 
@@ -1091,13 +1091,13 @@ inline constexpr char doc[] = R"doc(Base of the linear point features measured a
 PointsWithDepthFeatures (A = K, eq. 4) and Points3DFeatures (A = I, eq. 16).
 
 set_desired and update check the measurement, write s* or s with the family's
-`Derived::fill(pixels, depths, s)` (s_i = A p_i of p_i = Z_i K^-1 (u_i, v_i, 1)) and finish
+`Derived.fill(pixels, depths, s)` (s_i = A p_i of p_i = Z_i K^-1 (u_i, v_i, 1)) and finish
 as LinearPointFeatures does (L_i = [-A, A [A^-1 s_i]x]). No heap allocation per update.)doc";
 inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* (n,) (metres, > 0).)doc";
 inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0) of the points
 p_i = Z_i K^-1 (u_i, v_i, 1): s_i = A p_i (PointsWithDepthFeatures: (u_i Z_i, v_i Z_i, Z_i),
 eq. 4; Points3DFeatures: p_i, eq. 16).)doc";
-inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole).)doc";
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera.pinhole).)doc";
 }  // namespace
 
 // cpp/include/visualservo/features/point_interaction.hpp
@@ -1118,16 +1118,16 @@ eq. (16) with A = I.)doc";
 namespace MomentOrientation {
 inline constexpr char doc[] = R"doc(Which complex moment gives the orientation alpha (the last feature).
 
-kSecondOrder: c_20 = (mu_20 - mu_02) + 2i mu_11, alpha = arg(c_20) / 2, the principal axis of
-Tahri and Chaumette 2005 (defined modulo pi); kThirdOrder: c_30 = sum z^3 (z = X + iY the
+'second': c_20 = (mu_20 - mu_02) + 2i mu_11, alpha = arg(c_20) / 2, the principal axis of
+Tahri and Chaumette 2005 (defined modulo pi); 'third': c_30 = sum z^3 (z = X + iY the
 centred point), alpha = arg(c_30) / 3 (modulo 2 pi / 3: sets with a 3-fold symmetry);
-kFourthOrder: c_40 = sum z^4, alpha = arg(c_40) / 4 (modulo pi / 2: the square). kAuto
+'fourth': c_40 = sum z^4, alpha = arg(c_40) / 4 (modulo pi / 2: the square). 'auto'
 chooses from the desired points (PointMomentFeatures).)doc";
 }  // namespace
 namespace MomentInvariants {
-inline constexpr char doc[] = R"doc(Which two invariants control omega_x, omega_y: kAsymmetric, the P_x, P_y of Tahri and
-Chaumette 2005 (for sets without symmetry); kSymmetric, S_x, S_y from the third-order moment
-c_30 (for symmetric sets, whose odd moments vanish); kAuto chooses from the desired points.)doc";
+inline constexpr char doc[] = R"doc(Which two invariants control omega_x, omega_y: 'asymmetric', the P_x, P_y of Tahri and
+Chaumette 2005 (for sets without symmetry); 'symmetric', S_x, S_y from the third-order moment
+c_30 (for symmetric sets, whose odd moments vanish); 'auto' chooses from the desired points.)doc";
 }  // namespace
 namespace PointMomentFeatures {
 inline constexpr char doc[] = R"doc(Discrete image moments of a point set (Tahri and Chaumette 2005, IEEE T-RO 21(6)), with the
@@ -1203,11 +1203,11 @@ inline constexpr char update_from_points[] = R"doc(Ground truth: the features of
 inline constexpr char second_order_moments[] = R"doc(Centred moments (mu_20, mu_11, mu_02) and centroid (x_g, y_g) of the last update.)doc";
 inline constexpr char centroid[] = R"doc((x_g, y_g) of the last update (normalized).)doc";
 inline constexpr char desired_depth[] = R"doc(Z* of a_n (mean desired depth, metres).)doc";
-inline constexpr char orientation[] = R"doc(The orientation in use (chosen at set_desired for kAuto; kAuto until then).)doc";
-inline constexpr char invariants[] = R"doc(The invariants in use (chosen at set_desired for kAuto; kAuto until then).)doc";
+inline constexpr char orientation[] = R"doc(The orientation in use (chosen at set_desired for 'auto'; 'auto' until then).)doc";
+inline constexpr char invariants[] = R"doc(The invariants in use (chosen at set_desired for 'auto'; 'auto' until then).)doc";
 inline constexpr char full_turn[] = R"doc(True if alpha is a full-turn angle (the desired set has no central symmetry).)doc";
 inline constexpr char alpha_period[] = R"doc(The period of alpha (2 pi / h, or 2 pi for a full-turn alpha; radians).)doc";
-inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera.pinhole): the
 features are of undistorted pixels, as a Servo measures them.)doc";
 }  // namespace
 inline constexpr char plane_inverse_depth[] = R"doc(The plane (A, B, C) with 1/Z = A x + B y + C (x, y normalized) of the plane through the
@@ -1222,8 +1222,8 @@ inline constexpr char doc[] = R"doc(3D points in the camera frame, s_i = p_i; L_
 s = (p_1, ..., p_n) in metres, camera frame; L_i = [-I, [p_i]x], eq. (16). At least 3
 points. The points come from a reconstruction (stereo triangulation, pose estimation:
 update_from_points) or from pixels and depth estimates (update).
-Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
-features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.)doc";
+Pixels here are undistorted pixels (Camera.undistort of what the image shows): the
+features keep only the camera's pinhole part (Camera.pinhole), docs/conventions.md.)doc";
 inline constexpr char ctor[] = R"doc(`camera` is used only to back-project pixels in update / set_desired.)doc";
 }  // namespace
 
@@ -1233,8 +1233,8 @@ inline constexpr char doc[] = R"doc(Pixels and depth, s_i = (u Z, v Z, Z) = K p_
 
 s = (u_1 Z_1, v_1 Z_1, Z_1, ...) (pixel-metres and metres); L_i = [-K, K [K^-1 s_i]x],
 eq. (6). At least 3 points.
-Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
-features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.)doc";
+Pixels here are undistorted pixels (Camera.undistort of what the image shows): the
+features keep only the camera's pinhole part (Camera.pinhole), docs/conventions.md.)doc";
 }  // namespace
 
 // cpp/include/visualservo/features/polar_point_features.hpp
@@ -1265,7 +1265,7 @@ inline constexpr char set_desired[] = R"doc(Desired pixels (n, 2) and depths Z* 
 inline constexpr char set_desired_from_points[] = R"doc(Desired features of points (n, 3) given in the desired camera frame.)doc";
 inline constexpr char update[] = R"doc(Measured pixels (n, 2) and depth estimates Z (n,) (metres, > 0, used by L only).)doc";
 inline constexpr char update_from_points[] = R"doc(Ground truth: the features of points (n, 3) in the current camera frame.)doc";
-inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera::pinhole): the
+inline constexpr char camera[] = R"doc(The pinhole part of the camera the features were made with (Camera.pinhole): the
 features are of undistorted pixels, as a Servo measures them.)doc";
 inline constexpr char minimum_radius[] = R"doc(Radius (normalized units) below which a point counts as at the principal point.)doc";
 }  // namespace
@@ -1277,7 +1277,7 @@ inline constexpr char doc[] = R"doc(6-D pose features with a closed-form inverse
 A 6-dimensional feature computed from an (estimated) pose cTo of the object in the current
 camera frame and the desired pose dTo. After update(cTo): value(), error(),
 interaction_matrix() (6x6, camera-frame twist) and interaction_matrix_inverse(), its exact
-inverse in closed form, for ControlLaw::compute_with_inverse. No heap allocation per update.)doc";
+inverse in closed form, for ControlLaw.compute_with_inverse. No heap allocation per update.)doc";
 inline constexpr char dTo[] = R"doc(The desired pose dTo of the object in the desired camera frame.)doc";
 inline constexpr char interaction_matrix_inverse[] = R"doc(The closed-form inverse of interaction_matrix() (6x6).)doc";
 inline constexpr char ctor[] = R"doc(`dTo`: desired pose; validated (finite, rotation).)doc";
@@ -1309,7 +1309,7 @@ namespace StereoDisparityFeatures {
 inline constexpr char doc[] = R"doc(Stereo disparity features, eq. (12): s_i = A p_i (A of eq. 14), L of eq. (15).
 
 s_i = ((u_l + u_r) / d, (v_l + v_r) / d, 1 / d), d = u_l - u_r (pixels), eq. (12), which
-equals A p_i for the point p_i in the cyclopean frame, A = StereoRig::disparity_matrix(),
+equals A p_i for the point p_i in the cyclopean frame, A = StereoRig.disparity_matrix(),
 eqs. (13)-(14); L_i = [-A, A [A^-1 s_i]x], eq. (15), for the cyclopean twist. No depth
 estimate is needed. At least 3 points.)doc";
 inline constexpr char set_desired[] = R"doc(Desired left and right pixels (n, 2) each; u_l - u_r > 0.)doc";
@@ -1400,7 +1400,7 @@ ValueError for non-finite input or if dt * twist or the translation overflows.)d
 inline constexpr char l_omega[] = R"doc(L_omega = I - (theta/2) [u]x + (1 - sinc(theta) / sinc^2(theta/2)) [u]x^2, eq. (76), for the
 rotation vector `theta_u` (radians). Written with w = u theta so that it is smooth at 0.
 det L_omega = 1 / sinc^2(theta / 2). Throws ValueError naming "thetau" for NaN/inf,
-or if the result overflows (theta beyond kLargeAngle of rotation.hpp, near a multiple of 2 pi).)doc";
+or if the result overflows (theta beyond 1e100 of rotation.hpp, near a multiple of 2 pi).)doc";
 inline constexpr char l_omega_inverse[] = R"doc(The closed-form inverse, eq. (79):
 L_omega^-1 = I + (theta/2) sinc^2(theta/2) [u]x + (1 - sinc(theta)) [u]x^2.
 It satisfies L_omega^-1 u theta = u theta, eq. (81). Any finite `theta_u` (large angles as in
@@ -1440,7 +1440,7 @@ formulas in u theta (whose squares overflow near 1e154) to the same formulas on 
 axis u with a scaled norm. Far above any angle of a real task, so that the results of every
 real input are those of the formulas in u theta, bit for bit.)doc";
 inline constexpr char rotation[] = R"doc(R(u theta) = exp([u theta]x) by Rodrigues' formula, eq. (68). `theta_u` in radians (any
-norm up to the largest double: see kLargeAngle); stable near theta = 0. Throws
+norm up to the largest double: see 1e100); stable near theta = 0. Throws
 ValueError naming "thetau" for NaN/inf or a norm beyond the largest double.)doc";
 inline constexpr char thetau[] = R"doc(The rotation vector u theta of a rotation matrix, theta in [0, pi]. Accurate near theta = 0
 (series) and near theta = pi (axis from the symmetric part of R, sign from its
@@ -1536,7 +1536,7 @@ m/s and rad/s). Throws ValueError for a non-finite twist.)doc";
 inline constexpr char camera_twist[] = R"doc(The camera twist c_v = cVe e_v of an end-effector twist.)doc";
 inline constexpr char camera_jacobian[] = R"doc(The camera Jacobian cJ(q) = cVe eJ(q): c_v = cJ qdot, at the robot's current q.)doc";
 inline constexpr char joint_velocities[] = R"doc(Joint velocities realising the camera twist `c_twist` on `robot` at its current q: the
-twist is moved to the end-effector (eVc) and inverted by Robot::joint_velocities (damped
+twist is moved to the end-effector (eVc) and inverted by Robot.joint_velocities (damped
 near singularities, scaled to the velocity limits). achieved_twist of the result is the
 end-effector twist; the camera twist actually produced is camera_twist(achieved_twist).)doc";
 }  // namespace
@@ -1676,20 +1676,20 @@ inline constexpr char manipulability[] = R"doc(Manipulability ``|det J|`` = prod
 inline constexpr char min_singular_value[] = R"doc(Smallest singular value of J.)doc";
 inline constexpr char condition_number[] = R"doc(Condition number s_max / s_min of J (+inf if s_min = 0).)doc";
 inline constexpr char damping[] = R"doc(Damping factor lambda used (0 away from singularities).)doc";
-inline constexpr char singular[] = R"doc(True if min_singular_value < DampingOptions::singular_threshold (damping active).)doc";
+inline constexpr char singular[] = R"doc(True if min_singular_value < DampingOptions.singular_threshold (damping active).)doc";
 inline constexpr char velocity_scale[] = R"doc(Uniform factor in (0, 1] applied to the whole joint velocity vector so that every
 ``|qdot_i|`` <= velocity limit i; the direction of qdot is kept.)doc";
 inline constexpr char velocity_limited[] = R"doc(True if velocity_scale < 1.)doc";
 }  // namespace
 namespace StepResult {
-inline constexpr char doc[] = R"doc(The outcome of Robot::step.)doc";
+inline constexpr char doc[] = R"doc(The outcome of Robot.step.)doc";
 inline constexpr char limit_reached[] = R"doc(True if a joint would have passed one of its position limits and was clamped to it.)doc";
 inline constexpr char joint[] = R"doc(Index (0-based) of the first clamped joint, -1 if none.)doc";
 inline constexpr char clamped[] = R"doc(Per joint: clamped to a limit during this step.)doc";
 inline constexpr char velocity_scale[] = R"doc(Uniform velocity-limit scaling applied to qdot before integrating (see JointVelocities).)doc";
 }  // namespace
 namespace InverseKinematicsResult {
-inline constexpr char doc[] = R"doc(The outcome of Robot::solve_inverse_kinematics.)doc";
+inline constexpr char doc[] = R"doc(The outcome of Robot.solve_inverse_kinematics.)doc";
 inline constexpr char q[] = R"doc(The joint positions found (within the joint limits).)doc";
 inline constexpr char converged[] = R"doc(True if both errors fell below the tolerance.)doc";
 inline constexpr char iterations[] = R"doc(Newton iterations used.)doc";
@@ -1780,15 +1780,15 @@ stack is then that member exactly), else nullptr.)doc";
 
 // cpp/include/visualservo/servo/matched_points.hpp
 inline constexpr char scheme_takes_matched_points[] = R"doc(The point schemes measured per point (rows of L and e grouped by point, in the points'
-order): kIbvs, kIbvsDepth, kPolar, and kPoints3d with a monocular camera.)doc";
+order): 'ibvs', 'ibvs_depth', 'polar', and 'points3d' with a monocular camera.)doc";
 namespace Servo {
 namespace MatchedPoints {
-inline constexpr char doc[] = R"doc(Servo's workspace for matched points (Measurement::ids).
+inline constexpr char doc[] = R"doc(Servo's workspace for matched points (Measurement.ids).
 
 expand(m) returns the measurement of all n desired points: the matched ones with their
 measured pixels (and depths, if given), the others at their desired pixels and depths; the
 mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
-as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
+as the row weights of ControlLaw.compute_weighted the twist is that of the matched rows
 alone. No heap allocation once sized.)doc";
 inline constexpr char set_desired[] = R"doc(The desired measurement (pixels and depths of the n points, as the task got them) and the
 task's dimension m (a multiple of n).)doc";
@@ -1798,8 +1798,8 @@ ValueError naming "ids" (out of range, repeated, more than n) or "pixels" /
 inline constexpr char expanded[] = R"doc(The full measurement of the last expand.)doc";
 inline constexpr char active_rows[] = R"doc(1 on the rows of matched points, 0 elsewhere (m,), after expand.)doc";
 inline constexpr char all_rows[] = R"doc(Every row active (m,): the mask of a measurement of all points.)doc";
-inline constexpr char law[] = R"doc(The law on the stacked L and e of `f`: the plain law (ControlLaw::compute), or with
-matched points (the mask active_rows()) or an M-estimator, ControlLaw::compute_weighted.)doc";
+inline constexpr char law[] = R"doc(The law on the stacked L and e of `f`: the plain law (ControlLaw.compute), or with
+matched points (the mask active_rows()) or an M-estimator, ControlLaw.compute_weighted.)doc";
 inline constexpr char min_points[] = R"doc(The fewest points for an update: `option` if > 0, else enough rows for rank 6.)doc";
 }  // namespace
 }  // namespace
@@ -1824,7 +1824,7 @@ With three_d='estimated' only the pixels (and right pixels) are needed: Servo fi
 Matched points (monocular point schemes with three_d='true'): with `ids` (k,) the
 pixels (k, 2) are those of the desired points ids(j) (distinct, in [0, n)), any k; the depths
 (k,) are given, or empty for the desired points' depths. Servo stacks only the matched rows of
-L and e (status='too_few_points' below ServoOptions::min_points).)doc";
+L and e (status='too_few_points' below ServoOptions.min_points).)doc";
 inline constexpr char pixels[] = R"doc(Pixels (n, 2) of the target points (left image for a stereo rig).)doc";
 inline constexpr char right[] = R"doc(Right-image pixels (n, 2) (stereo rig only).)doc";
 inline constexpr char depths[] = R"doc(Depths Z (n,) of the points in the controlled frame, metres.)doc";
@@ -1838,14 +1838,14 @@ n points, in order).)doc";
 // cpp/include/visualservo/servo/scheme.hpp
 namespace Scheme {
 inline constexpr char doc[] = R"doc(The servo schemes; each one's name, summary and traits are its entry of the registry
-below (EnumNames<Scheme>::table, bound as visualservo.schemes()). kPartitioned runs its
-partitioned law (Corke and Hutchinson 2001) in Cartesian and joint space; kPhotometric is
+below (EnumNames<Scheme>::table, bound as visualservo.schemes()). 'partitioned' runs its
+partitioned law (Corke and Hutchinson 2001) in Cartesian and joint space; 'photometric' is
 Servo only (simulate_photometric runs the closed loop on rendered images).)doc";
 }  // namespace
 namespace MeasurementKind {
-inline constexpr char doc[] = R"doc(How a scheme's measurement is given (Measurement's fields): kPixelsAndDepths the pixels
-(n, 2) and depths (n,) of one camera (the 3D points (n, 3) with a rig); kStereoPixels the
-left and right pixels; kPose the pose cTo of the object; kImageAndPose an image and the
+inline constexpr char doc[] = R"doc(How a scheme's measurement is given (Measurement's fields): 'pixels_and_depths' the pixels
+(n, 2) and depths (n,) of one camera (the 3D points (n, 3) with a rig); 'stereo_pixels' the
+left and right pixels; 'pose' the pose cTo of the object; 'image_and_pose' an image and the
 plane's pose cTo.)doc";
 }  // namespace
 namespace SchemeTraits {
@@ -1871,10 +1871,10 @@ inline constexpr char is_monocular_image_scheme[] = R"doc(True for the schemes m
 
 // cpp/include/visualservo/servo/servo.hpp
 namespace ServoOutput {
-inline constexpr char doc[] = R"doc(What one Servo::update returns. Arrays are sized once the desired features are set; no
+inline constexpr char doc[] = R"doc(What one Servo.update returns. Arrays are sized once the desired features are set; no
 heap allocation per update.)doc";
 inline constexpr char twist[] = R"doc(Twist (v, omega) of the controlled frame in that frame (m/s, rad/s), after saturation;
-zero unless status is kOk.)doc";
+zero unless status is 'ok'.)doc";
 inline constexpr char twist_e[] = R"doc(The same motion as the end-effector twist, twist_transform(eTc) * twist.)doc";
 inline constexpr char error[] = R"doc(Error e = s - s* (m,) and interaction matrix L (m, 6) of the update.)doc";
 inline constexpr char error_norm[] = R"doc(||e|| (||b|| for the laws on A and b), the gain lambda(||e||) used (1/s), the condition
@@ -1885,9 +1885,9 @@ qdot = -lambda (L cVe eJe)^+ e + P g (A and b of the partitioned and photometric
 place of L and e), and the secondary part P g alone.)doc";
 inline constexpr char qdot_secondary[] = R"doc(The projected secondary part P g of qdot (n,), else None.)doc";
 inline constexpr char norm_weight[] = R"doc(Weight in [0, 1] of the norm law and projector (projector='norm'; 0 otherwise).)doc";
-inline constexpr char weights[] = R"doc(Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
+inline constexpr char weights[] = R"doc(Row weights w (m,) of the robust or matched-points law (ControlLaw.compute_weighted: 0
 for the rows of unmatched points), else empty; the number of matched points (n without
-Measurement::ids).)doc";
+Measurement.ids).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
 }  // namespace
 namespace Servo {
@@ -1897,7 +1897,7 @@ taught by showing (set_desired_measurement); then per sample update(measurement,
 
 The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
 inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
-partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
+partitioned IBVS, ControlLaw.compute_partitioned, and for photometric servoing, its 6-row
 form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
 (configuration='eye_to_hand', set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
 end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
@@ -1914,7 +1914,7 @@ non-positive depths, update before a desired state) throws ValueError naming the
 argument.
 
 Pixels are given as the image shows them: with a model camera that has lens distortion
-(Camera::has_distortion) Servo undistorts them (Camera::try_undistort) before POSIT and the
+(Camera.has_distortion) Servo undistorts them (Camera.try_undistort) before POSIT and the
 features, which work on undistorted pixels; without distortion they are used as given.
 
 Per update there is no heap allocation once the first update has sized the workspaces
@@ -1936,7 +1936,7 @@ inline constexpr char estimate_3d[] = R"doc(Fills the 3D part (points, depths, c
 or the rig (triangulation and rigid fit). False if the estimate failed or put a point at
 or behind the camera. Requires the target model (n >= 4).)doc";
 inline constexpr char update[] = R"doc(One control sample at time t (s; NaN: none). With three_d='estimated' the 3D part of
-`m` is estimated from its pixels first (a failure is the status kEstimationFailed).)doc";
+`m` is estimated from its pixels first (a failure is the status 'estimation_failed').)doc";
 inline constexpr char update_with_3d[] = R"doc(One control sample whose 3D part is used as given (simulate() uses it to hold the 3D data
 between samples of a slower 3D rate).)doc";
 inline constexpr char set_joint_state[] = R"doc(Joint-space control from now on: the robot Jacobian eJe (6 x n, frame e, translation
@@ -1950,7 +1950,7 @@ inline constexpr char set_controlled_dof[] = R"doc(The camera DoF the task contr
 omega_y, omega_z); the others get a zero twist, and the law is v_k = -lambda (L S)^+ e
 on the columns S of the controlled ones (Cartesian law only). ValueError
 naming "dof" for a mask with no DoF.)doc";
-inline constexpr char add_feature[] = R"doc(Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+inline constexpr char add_feature[] = R"doc(Appends a member to the stack (stacked() only; FeatureStack.add): the desired state is
 cleared, set it again (set_desired_*).)doc";
 inline constexpr char stacked[] = R"doc(True for a task built from a stack of features (no scheme).)doc";
 inline constexpr char feature_stack[] = R"doc(The task's feature stack (stacked() only; ValueError otherwise).)doc";
@@ -1975,24 +1975,24 @@ on undistorted pixels (docs/conventions.md).)doc";
 // cpp/include/visualservo/servo/servo_options.hpp
 namespace ThreeDSource {
 inline constexpr char doc[] = R"doc(Where the 3D data of a scheme (depths, 3D points, the object pose) comes from.
-kTrue: given with each measurement (ground truth in simulation, a depth sensor...).
-kEstimated: from the pixels, as on a real robot: POSIT (with the model's camera) for a
+'true': given with each measurement (ground truth in simulation, a depth sensor...).
+'estimated': from the pixels, as on a real robot: POSIT (with the model's camera) for a
 monocular camera, triangulation and a rigid fit (with the model's rig) for a stereo rig.)doc";
 }  // namespace
 inline constexpr char three_d_source_name[] = R"doc("true", "estimated".)doc";
 inline constexpr char three_d_source_from_name[] = R"doc(The ThreeDSource of a name; throws ValueError naming "three_d" otherwise.)doc";
 namespace Configuration {
-inline constexpr char doc[] = R"doc(Where the camera is. kEyeInHand: on the end effector at eTc (the controlled frame moves
-with the robot). kEyeToHand: fixed at bTc in the robot base (world) frame, observing a
+inline constexpr char doc[] = R"doc(Where the camera is. 'eye_in_hand': on the end effector at eTc (the controlled frame moves
+with the robot). 'eye_to_hand': fixed at bTc in the robot base (world) frame, observing a
 target carried by the end effector; the features then move as s_dot = -L cVe v_e, with
 cVe = twist_transform(cTe) of the current cTe = bTc^-1 bTe.)doc";
 }  // namespace
 inline constexpr char configuration_name[] = R"doc("eye_in_hand", "eye_to_hand".)doc";
 inline constexpr char configuration_from_name[] = R"doc(The Configuration of a name; throws ValueError naming "configuration" otherwise.)doc";
 namespace Projector {
-inline constexpr char doc[] = R"doc(The projector of the secondary tasks in joint-space control. kClassical: P = I - J^+ J of
+inline constexpr char doc[] = R"doc(The projector of the secondary tasks in joint-space control. 'classical': P = I - J^+ J of
 the task Jacobian J = L cVe eJe (Siciliano; Samson, Le Borgne and Espiau 1991): zero when the
-task uses every joint (6 independent features on a 6-joint arm). kNorm: the large projection
+task uses every joint (6 independent features on a 6-joint arm). 'norm': the large projection
 operator of Marey and Chaumette 2010 for the norm of the error, P = I - J^t e e^t J /
 ||J^t e||^2 (rank n - 1: free DOFs even on a 6-joint arm), with the main task
 qdot = -lambda ||e||^2 J^t e / ||J^t e||^2 (||e|| decays as exp(-lambda t)); it hands over
@@ -2033,32 +2033,6 @@ set_desired_pose renders the desired image; without it, show the desired image
 }  // namespace
 namespace ServoOptions {
 inline constexpr char doc[] = R"doc(How the Servo controls. Every field has a documented default.)doc";
-inline constexpr char interaction[] = R"doc(Where image-point interaction matrices are evaluated (ibvs and stereo_ibvs).)doc";
-inline constexpr char gain[] = R"doc(lambda (1/s), constant or adaptive in ||e||.)doc";
-inline constexpr char singular_threshold[] = R"doc(Relative singular-value threshold of the pseudo-inverse, [0, 1).)doc";
-inline constexpr char condition_limit[] = R"doc(Condition number of L above which the update is ill-conditioned (> 1): the twist is
-commanded, control_status is kIllConditioned (control/conditioning.hpp).)doc";
-inline constexpr char max_linear_speed[] = R"doc(Twist saturation (m/s, rad/s; > 0; +inf: none), direction kept.)doc";
-inline constexpr char three_d[] = R"doc(Source of the 3D data.)doc";
-inline constexpr char refine_pose[] = R"doc(Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-model is refined whatever this says (its unrefined POSIT fails on noisy pixels).)doc";
-inline constexpr char smooth_start[] = R"doc(Smooth start (continuous sequencing, Mansard and Chaumette 2007): mu (1/s, >= 0; 0: off).
-v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update: the
-first commanded twist (and joint velocity) is zero and the velocity rises with the time
-constant 1/mu to the plain law. Needs the time of each update.)doc";
-inline constexpr char projector[] = R"doc(Projector of the secondary tasks (joint-space control only).)doc";
-inline constexpr char norm_switch[] = R"doc(kNorm only: fraction of the first ||e|| where the hand-over to the classical law starts,
-(0, 1].)doc";
-inline constexpr char joint_limit_avoidance[] = R"doc(Joint-limit avoidance (joint-space control with joint positions and limits).)doc";
-inline constexpr char robust[] = R"doc(The robust law v = -lambda (W L)^+ W e with M-estimator weights of the residuals of the
-fit e ~ L x (RobustWeights, iterated; ControlLaw::compute_weighted): kNone (the plain
-law), kHuber or kTukey. Cartesian laws on a stacked L and e (the point schemes); not the
-closed-form inverse of the pose schemes.)doc";
-inline constexpr char robust_tuning[] = R"doc(Tuning constant c of the M-estimator (> 0; 0: its default, 1.345 Huber, 4.6851 Tukey).)doc";
-inline constexpr char robust_min_scale[] = R"doc(Floor of the robust scale sigma, in the units of e (>= 0): the weights stay defined as
-e vanishes at convergence.)doc";
-inline constexpr char min_points[] = R"doc(Matched points (Measurement::ids): the fewest matched points an update needs, below which
-its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).)doc";
 }  // namespace
 inline constexpr char visit_fields[] = R"doc(The field list of ServoOptions (core/option_fields.hpp), in the order of the Python
 keywords; `Options` is ServoOptions or const ServoOptions.)doc";
@@ -2070,17 +2044,17 @@ for three_d='estimated', a non-rigid eTc.)doc";
 
 // cpp/include/visualservo/servo/servo_status.hpp
 namespace ServoStatus {
-inline constexpr char doc[] = R"doc(kOk: the twist (and joint velocities) of the control law. kSingular: the interaction (or
-task) matrix is singular or its condition number exceeds ServoOptions::condition_limit, or
+inline constexpr char doc[] = R"doc('ok': the twist (and joint velocities) of the control law. 'singular': the interaction (or
+task) matrix is singular or its condition number exceeds ServoOptions.condition_limit, or
 the features are undefined at the measured configuration (DegenerateFeature: a point at the
 principal point for polar points, collinear points for the partitioned polygon, isotropic
 moments for the moment orientation).
-kEstimationFailed: the 3D part could not be estimated from the pixels (ThreeDSource::
-kEstimated: POSIT failed, a point came out behind the camera, a non-positive disparity).
-kNonFinite: the law produced a non-finite value (overflow, e.g. an enormous gain).
-kTooFewPoints: a measurement of matched points (Measurement::ids) has fewer points than the
-law needs (ServoOptions::min_points).
-On every status but kOk the commanded twist and joint velocities are zero (stop the robot);
+'estimation_failed': the 3D part could not be estimated from the pixels (ThreeDSource::
+'estimated': POSIT failed, a point came out behind the camera, a non-positive disparity).
+'non_finite': the law produced a non-finite value (overflow, e.g. an enormous gain).
+'too_few_points': a measurement of matched points (Measurement.ids) has fewer points than the
+law needs (ServoOptions.min_points).
+On every status but 'ok' the commanded twist and joint velocities are zero (stop the robot);
 the next good update recovers.)doc";
 }  // namespace
 inline constexpr char servo_status_name[] = R"doc("ok", "singular", "estimation_failed", "non_finite", "too_few_points".)doc";
@@ -2098,7 +2072,7 @@ inline constexpr char features[] = R"doc(The feature state (valid once set_desir
 inline constexpr char interaction_matrix_inverse[] = R"doc(The closed-form inverse of L (pose schemes), else nullptr.)doc";
 inline constexpr char control_matrix[] = R"doc(A law v = -lambda A^+ b on a task matrix A and vector b other than L and e (the
 partitioned and photometric laws): A and b, else nullptr (then the law uses L and e).)doc";
-inline constexpr char partitioned_law[] = R"doc(True if A is of the partitioned law's block form (ControlLaw::compute_partitioned).)doc";
+inline constexpr char partitioned_law[] = R"doc(True if A is of the partitioned law's block form (ControlLaw.compute_partitioned).)doc";
 }  // namespace
 namespace PixelDepthMember {
 inline constexpr char doc[] = R"doc(A member of a family measured as one camera's pixels (n, 2) and depths (n,) (image,
@@ -2126,9 +2100,9 @@ exp(dt v), v = -lambda (H + mu diag(H))^-1 L^t e.)doc";
 inline constexpr char mu[] = R"doc(Levenberg-Marquardt damping mu >= 0 (0: Gauss-Newton).)doc";
 inline constexpr char interaction[] = R"doc(Where L is evaluated: at the desired image (default, L* constant), current or mean.)doc";
 inline constexpr char border[] = R"doc(Pixels left out on each side of the image (>= 1).)doc";
-inline constexpr char max_iterations[] = R"doc(Iteration limit (> 0): the run then ends with kMaxTime.)doc";
+inline constexpr char max_iterations[] = R"doc(Iteration limit (> 0): the run then ends with 'max_time'.)doc";
 inline constexpr char tolerance_translation[] = R"doc(Convergence: true translation (m) and rotation (rad) error of cTo against cdTo.)doc";
-inline constexpr char min_coverage[] = R"doc(The run ends with kLeftFieldOfView when fewer than this fraction of the pixels see the
+inline constexpr char min_coverage[] = R"doc(The run ends with 'left_field_of_view' when fewer than this fraction of the pixels see the
 textured plane (in [0, 1]).)doc";
 inline constexpr char divergence_factor[] = R"doc(The run has diverged when the camera-plane distance exceeds this factor times the larger
 of its initial and desired values (> 1), or the twist is not finite.)doc";
@@ -2145,11 +2119,11 @@ image displacement of the texture's corners between the final and desired views;
 mean squared intensity error; ``cTo`` (4, 4): final pose. If recorded, per iteration:
 ``cost_history`` (k,), ``twists`` (k, 6) camera twist (v, omega), ``positions`` (k, 3) camera
 position in the desired camera frame (m).)doc";
-inline constexpr char status[] = R"doc(kConverged, kMaxTime, kLeftFieldOfView (coverage below min_coverage), kSingular (H of
-rank < 6: no gradient), kDiverged.)doc";
+inline constexpr char status[] = R"doc('converged', 'max_time', 'left_field_of_view' (coverage below min_coverage), 'singular' (H of
+rank < 6: no gradient), 'diverged'.)doc";
 inline constexpr char translation_error[] = R"doc(True errors at the end: translation (m), rotation (rad), and the largest image
 displacement (pixels) of the texture's four corners between the final and desired views
-(kNoReprojection, 1e300, when a corner is at or behind a camera: never inf).)doc";
+(1e300, 1e300, when a corner is at or behind a camera: never inf).)doc";
 inline constexpr char cost[] = R"doc(Final mean squared intensity error.)doc";
 inline constexpr char cost_history[] = R"doc(Per iteration (if recorded): mean squared intensity error, camera twist (v, omega) and the
 camera position in the desired camera frame.)doc";
@@ -2170,7 +2144,7 @@ DegenerateFeature) ends the run `singular`, features that overflow `diverged`.)d
 namespace PhotometricServo {
 inline constexpr char doc[] = R"doc(The same loop as a stepping object, for benchmarks and custom loops: step() renders, updates
 the features and moves the camera; no heap allocation per step (history off).)doc";
-inline constexpr char step[] = R"doc(One iteration; returns the status (kRunning while it goes on).)doc";
+inline constexpr char step[] = R"doc(One iteration; returns the status ('running' while it goes on).)doc";
 inline constexpr char result[] = R"doc(The result so far (history if recorded).)doc";
 }  // namespace
 
@@ -2181,20 +2155,20 @@ inline constexpr char doc[] = R"doc(A servo run stepped from Python or C++.
 One servo run, stepped by step() or run to its end by run(). Each control step k:
 
 1. the true points are projected (a point behind the camera or outside the image ends the
-   run with kLeftFieldOfView); at the 2D rate the pixels are measured (noise, then
+   run with 'left_field_of_view'); at the 2D rate the pixels are measured (noise, then
    quantization), at the 3D rate the 3D data is refreshed (true, or estimated by POSIT /
    stereo from the noisy pixels); with delay the previous sample is used;
-2. the true pose error is checked against the tolerances (kConverged);
+2. the true pose error is checked against the tolerances ('converged');
 3. the Servo of the task (servo/servo.hpp: the same object a real loop uses, built from
    the controller's models) turns the measurement into the twist v = -lambda L^+ e (a
-   singular L ends the run with kSingular);
+   singular L ends the run with 'singular');
 4. the sample is recorded, then the twist is held over dt: exactly for a free-flying
    camera (wTc <- wTc exp(dt v)); for a robot, v goes to the end effector through the
    controller's eTc, to joint velocities through the damped inverse Jacobian, and the
-   joints are integrated (a limit ends the run with kJointLimit);
+   joints are integrated (a limit ends the run with 'joint_limit');
 5. divergence (camera too far from the target) and the time limit end the run.
 
-Numerical trouble ends the run with kDiverged and leaves no non-finite value in the result:
+Numerical trouble ends the run with 'diverged' and leaves no non-finite value in the result:
 a measurement that noise or quantization made non-finite (the true pixels are recorded),
 a non-finite L or twist (Servo status non_finite), a step whose pose overflows (the last
 finite state is kept).
@@ -2208,13 +2182,13 @@ runs it, instead of two loops writing the same history; reading its results whil
 thread runs it raises the same error. Distinct simulations run in parallel freely.)doc";
 namespace Claim {
 inline constexpr char doc[] = R"doc(Exclusive use of the simulation by the calling thread until destroyed. Reentrant on the
-thread that holds it (run() inside a Claim, step() inside run()); std::logic_error naming
+thread that holds it (run() inside a Claim, step() inside run()); logic_error naming
 the object when another thread holds it. A caller that gives up a lock before it runs the
 simulation (the Python binding, which releases the GIL) takes the Claim first.)doc";
 }  // namespace
 inline constexpr char ctor[] = R"doc(Validates the setup and options (ValueError naming the field) and prepares the
 desired features from the desired pose.)doc";
-inline constexpr char step[] = R"doc(One control step; returns the status (kRunning while the run goes on).)doc";
+inline constexpr char step[] = R"doc(One control step; returns the status ('running' while the run goes on).)doc";
 inline constexpr char run[] = R"doc(Steps until the run ends; computes the metrics.)doc";
 inline constexpr char time[] = R"doc(Simulated time (s) of the next sample.)doc";
 inline constexpr char cTo[] = R"doc(True current poses.)doc";
@@ -2246,7 +2220,7 @@ while the runs go on, instead of before them. The results and the exception reth
 those of simulate_many on the same tasks (result i belongs to task i whatever the threads).
 With one thread no worker is started: finish() runs the tasks on the calling thread.)doc";
 inline constexpr char ctor[] = R"doc(Room for `count` tasks; ValueError naming "threads" if threads < 0 or
-threads > 4096 (kMaxSimulationThreads).)doc";
+threads > 4096 (4096).)doc";
 inline constexpr char add[] = R"doc(Adds the next task (index: the number added before); ValueError once `count`
 tasks were added.)doc";
 inline constexpr char finish[] = R"doc(Waits for every task and returns the results, or rethrows the exception of the lowest
@@ -2270,21 +2244,6 @@ inline constexpr char visit_fields_2[] = R"doc(The field list of SensorOptions (
 namespace SimulationOptions {
 inline constexpr char doc[] = R"doc(Options of one run: the servo's options (they live once, in `servo`) beside the
 simulation's own. Every field has a documented default.)doc";
-inline constexpr char servo[] = R"doc(The controller's options, handed to its Servo as they are.)doc";
-inline constexpr char dt[] = R"doc(Control period (s), > 0: the twist is held over dt (docs/conventions.md).)doc";
-inline constexpr char max_time[] = R"doc(Time limit (s), > 0.)doc";
-inline constexpr char tolerance_translation[] = R"doc(Convergence: true translation error (m) and rotation error (rad) of cTo against cdTo.)doc";
-inline constexpr char divergence_factor[] = R"doc(The run has diverged when the camera-target distance exceeds this factor times the larger
-of its initial and desired values (> 1).)doc";
-inline constexpr char robot_singular_threshold[] = R"doc(End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
-below this (units of the Jacobian's singular values); 0 disables the check.)doc";
-inline constexpr char joint_space[] = R"doc(Joint-space control (Servo::set_joint_state): qdot = -lambda (L cVe eJe)^+ e, with eJe of
-the robot (of a free-flying camera: the camera twist itself); implied by
-servo.joint_limit_avoidance.)doc";
-inline constexpr char configuration[] = R"doc(Eye-in-hand (the robot carries the camera) or eye-to-hand (it carries the target at
-SimulationSetup::eTo, the camera is fixed).)doc";
-inline constexpr char seed[] = R"doc(Seed of the pixel noise.)doc";
-inline constexpr char record_history[] = R"doc(Keep the per-sample history (off for batch runs that need only the metrics).)doc";
 }  // namespace
 inline constexpr char visit_own_fields[] = R"doc(The simulation's own fields of SimulationOptions (all but `servo`), sensor included.)doc";
 inline constexpr char visit_fields_3[] = R"doc(The field list of SimulationOptions (core/option_fields.hpp): the servo's fields, then the
@@ -2294,7 +2253,7 @@ inline constexpr char validate_options[] = R"doc(Throws ValueError, naming the f
 // cpp/include/visualservo/simulation/simulation_result.hpp
 namespace SimulationMetrics {
 inline constexpr char doc[] = R"doc(Summary numbers of a run (SI units). Never NaN or inf: a metric that does not apply is empty
-(std::nullopt; None in Python), e.g. time_to_converge of a run that did not converge; the
+(nullopt; None in Python), e.g. time_to_converge of a run that did not converge; the
 status says why (docs/conventions.md, "Missing measurements and metrics that do not apply").)doc";
 inline constexpr char path_length[] = R"doc(Length of the camera (controlled-frame) path in the world, metres.)doc";
 inline constexpr char straight_distance[] = R"doc(Distance between the initial and the desired camera positions, metres.)doc";
@@ -2307,7 +2266,7 @@ at which every point is in front of the camera(s) (both images for stereo); nega
 point left the image (a point at or behind a camera ends the run left_field_of_view);
 empty if no sample had every point in front.)doc";
 inline constexpr char min_joint_limit_distance[] = R"doc(Smallest distance to a joint limit over the run, as a fraction of the joint's range
-(Robot::joint_limit_distance); empty without a robot or without a finite joint limit.)doc";
+(Robot.joint_limit_distance); empty without a robot or without a finite joint limit.)doc";
 inline constexpr char time_to_converge[] = R"doc(Time (s) of convergence; empty if the run did not converge.)doc";
 inline constexpr char final_translation_error[] = R"doc(True pose errors of the last sample: translation (m) and rotation (rad) of cTo vs cdTo.)doc";
 }  // namespace
@@ -2327,7 +2286,7 @@ namespace SimulationSetup {
 inline constexpr char doc[] = R"doc(The controlled frame c is the camera frame (monocular) or the rig's cyclopean frame (stereo).
 The world frame w is the object frame for a free-flying camera (wTo = I) and the robot base
 for a robot, the object being placed so that the initial pose is cTo. Eye-to-hand
-(SimulationOptions::configuration), the robot (or, free flying, the end-effector frame
+(SimulationOptions.configuration), the robot (or, free flying, the end-effector frame
 e moved exactly by its twist) carries the target at eTo and the fixed camera is placed so
 that the initial pose is cTo: wTc = wTe(q0) eTo cTo^-1 (w = the initial camera frame when
 free flying).)doc";
@@ -2348,18 +2307,18 @@ inline constexpr char eTo[] = R"doc(Eye-to-hand: pose of the object in the end-e
 inline constexpr char kMaxHistoryBytes[] = R"doc(Throws ValueError, naming the field, if the setup cannot run the scheme of
 `options` (no camera, a stereo scheme without a rig, too few points, non-finite poses, a
 target not in front of the camera at the initial or desired pose...).
-Also refuses (naming max_time) a run whose history could exceed kMaxHistoryBytes.
+Also refuses (naming max_time) a run whose history could exceed 4e9.
 Largest history (bytes) a run may need in the worst case (every step up to max_time).)doc";
 
 // cpp/include/visualservo/simulation/simulation_status.hpp
 namespace SimulationStatus {
-inline constexpr char doc[] = R"doc(kRunning: not ended yet. kConverged: the true pose error fell under the tolerances.
-kLeftFieldOfView: a target point left the image (or went behind the camera). kJointLimit: a
-joint reached a position limit. kSingular: the interaction matrix became singular.
-kRobotSingular: the robot Jacobian became singular. kEstimationFailed: the pose estimate
-failed. kDiverged: the camera ran away (distance to the target beyond the divergence
-factor) or the law produced a non-finite twist. kMaxTime: the time limit was reached.
-kTrackingLost: servoing from images, the detector or tracker lost the target's features
+inline constexpr char doc[] = R"doc('running': not ended yet. 'converged': the true pose error fell under the tolerances.
+'left_field_of_view': a target point left the image (or went behind the camera). 'joint_limit': a
+joint reached a position limit. 'singular': the interaction matrix became singular.
+'robot_singular': the robot Jacobian became singular. 'estimation_failed': the pose estimate
+failed. 'diverged': the camera ran away (distance to the target beyond the divergence
+factor) or the law produced a non-finite twist. 'max_time': the time limit was reached.
+'tracking_lost': servoing from images, the detector or tracker lost the target's features
 (a dot missing, merged or jumping, the marker not found) while the true points were in view.)doc";
 }  // namespace
 inline constexpr char status_name[] = R"doc("running", "converged", "left_field_of_view", "joint_limit", "singular", "robot_singular",

@@ -327,6 +327,39 @@ def _enum_python_names() -> dict[str, str]:
 
 _ENUM_NAMES: dict[str, str] | None = None
 _CPP_ENUMERATOR = re.compile(r"\b[A-Z]\w*::k[A-Z]\w*\b")
+_BARE_ENUMERATOR = re.compile(r"(?<![\w:.'])k[A-Z]\w*\b")
+_CONSTANT = re.compile(
+    r"constexpr\s+(?:double|int|float|std::size_t|long)\s+(k[A-Z]\w*)\s*=\s*"
+    r"([-+]?(?:\d+\.?\d*(?:e[-+]?\d+)?|0x1p[-+]?\d+))\s*;"
+)
+_SCOPED_NAME = re.compile(r"\b(?:std|Eigen)::(\w+)|\b([A-Z]\w*)::(\w+)")
+
+
+def _bare_python_names() -> dict[str, str]:
+    """'kEstimated' -> "'estimated'" for an enumerator written without its enumeration, when
+    every enumeration that has it names it alike; 'kNoReprojection' -> '1e300' for a constant
+    with a literal value."""
+    names: dict[str, set[str]] = {}
+    for path in sorted(HEADERS.rglob("*.hpp")):
+        for block in _ENUM_BLOCK.finditer(path.read_text()):
+            for _enum, value, name in _ENUM_ENTRY.findall(block.group(2)):
+                names.setdefault(value, set()).add(f"'{name}'")
+    out = {value: next(iter(n)) for value, n in names.items() if len(n) == 1}
+    for path in sorted(HEADERS.rglob("*.hpp")):
+        for constant, value in _CONSTANT.findall(path.read_text()):
+            out.setdefault(constant, value)
+    return out
+
+
+_BARE_NAMES: dict[str, str] | None = None
+
+
+def _scoped_python_name(m: re.Match) -> str:
+    """std::vector -> vector, Eigen::Isometry3d -> Isometry3d, Camera::project -> Camera.project
+    (the Python name of a C++ entity is its C++ name)."""
+    if m.group(1):
+        return m.group(1)
+    return f"{m.group(2)}.{m.group(3)}"
 
 
 def _python_wording(text: str) -> str:
@@ -337,6 +370,11 @@ def _python_wording(text: str) -> str:
         text = pattern.sub(replacement, text)
     # C++ enumerators read as the Python names that select them.
     text = _CPP_ENUMERATOR.sub(lambda m: _ENUM_NAMES.get(m.group(0), m.group(0)), text)
+    global _BARE_NAMES
+    if _BARE_NAMES is None:
+        _BARE_NAMES = _bare_python_names()
+    text = _BARE_ENUMERATOR.sub(lambda m: _BARE_NAMES.get(m.group(0), m.group(0)), text)
+    text = _SCOPED_NAME.sub(_scoped_python_name, text)
     text = _BARS.sub(lambda m: f"``|{m.group(1)}|{m.group(2) or ''}``", text)
     return _TRAILING_UNDERSCORE.sub(r"``\1``", text)
 

@@ -132,49 +132,26 @@ struct ServoModel {
 };
 
 /// How the Servo controls. Every field has a documented default.
+///
+/// C++: each field's documentation is its entry in visit_fields below, the one list that gives
+/// the Python keywords, their defaults and docs.
 struct ServoOptions {
   Scheme scheme = Scheme::kIbvs;
-  /// Where image-point interaction matrices are evaluated (ibvs and stereo_ibvs).
   InteractionChoice interaction = InteractionChoice::kCurrent;
-  /// lambda (1/s), constant or adaptive in ||e||.
   AdaptiveGain gain = AdaptiveGain(0.5);
-  /// Relative singular-value threshold of the pseudo-inverse, [0, 1).
   double singular_threshold = kDefaultSingularThreshold;
-  /// Condition number of L above which the update is ill-conditioned (> 1): the twist is
-  /// commanded, control_status is kIllConditioned (control/conditioning.hpp).
   double condition_limit = kDefaultConditionLimit;
-  /// Twist saturation (m/s, rad/s; > 0; +inf: none), direction kept.
   double max_linear_speed = std::numeric_limits<double>::infinity();
   double max_angular_speed = std::numeric_limits<double>::infinity();
-  /// Source of the 3D data.
   ThreeDSource three_d = ThreeDSource::kTrue;
-  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-  /// model is refined whatever this says (its unrefined POSIT fails on noisy pixels).
   bool refine_pose = false;
-  /// Smooth start (continuous sequencing, Mansard and Chaumette 2007): mu (1/s, >= 0; 0: off).
-  /// v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update: the
-  /// first commanded twist (and joint velocity) is zero and the velocity rises with the time
-  /// constant 1/mu to the plain law. Needs the time of each update.
   double smooth_start = 0.0;
-  /// Projector of the secondary tasks (joint-space control only).
   Projector projector = Projector::kClassical;
-  /// kNorm only: fraction of the first ||e|| where the hand-over to the classical law starts,
-  /// (0, 1].
   double norm_switch = 0.1;
-  /// Joint-limit avoidance (joint-space control with joint positions and limits).
   JointLimitAvoidance joint_limit_avoidance;
-  /// The robust law v = -lambda (W L)^+ W e with M-estimator weights of the residuals of the
-  /// fit e ~ L x (RobustWeights, iterated; ControlLaw::compute_weighted): kNone (the plain
-  /// law), kHuber or kTukey. Cartesian laws on a stacked L and e (the point schemes); not the
-  /// closed-form inverse of the pose schemes.
   RobustKind robust = RobustKind::kNone;
-  /// Tuning constant c of the M-estimator (> 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
   double robust_tuning = 0.0;
-  /// Floor of the robust scale sigma, in the units of e (>= 0): the weights stay defined as
-  /// e vanishes at convergence.
   double robust_min_scale = 1e-6;
-  /// Matched points (Measurement::ids): the fewest matched points an update needs, below which
-  /// its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).
   int min_points = 0;
 };
 
@@ -201,12 +178,14 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, ServoOptions>> vis
                   "refined)."},
         o.refine_pose);
   visit(FieldInfo{"singular_threshold",
-                  "Relative singular-value threshold of the pseudo-inverse, in [0, 1).",
+                  "Relative singular-value threshold of the pseudo-inverse, in [0, 1): a "
+                  "singular value dropped below it makes the status 'singular'.",
                   C::kFraction},
         o.singular_threshold);
   visit(FieldInfo{"condition_limit",
-                  "Condition number of L above which an update is ill-conditioned (> 1; the "
-                  "twist is still commanded).",
+                  "Condition number of L above which an update is ill-conditioned (> 1): the "
+                  "twist is still commanded, the output's control_status is 'ill_conditioned' "
+                  "(the twist is large because L is nearly singular).",
                   C::kAboveOne},
         o.condition_limit);
   visit(FieldInfo{"max_linear_speed", "Twist saturation (m/s, > 0; inf: none), direction kept.",
@@ -216,7 +195,10 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, ServoOptions>> vis
                   C::kPositiveOrInfinite},
         o.max_angular_speed);
   visit(FieldInfo{"smooth_start",
-                  "mu (1/s, >= 0) of the smooth start (Mansard and Chaumette 2007); 0: off.",
+                  "mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and "
+                  "Chaumette 2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) "
+                  "e(t0), t0 the first update; the first twist is zero and the velocity rises "
+                  "with the time constant 1/mu to the plain law. Needs the time of each update.",
                   C::kNonNegative},
         o.smooth_start);
   visit(FieldInfo{"projector",
@@ -225,7 +207,7 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, ServoOptions>> vis
         o.projector);
   visit(FieldInfo{"norm_switch",
                   "Projector 'norm': fraction of the first ||e|| where the hand-over to the "
-                  "classical law starts, (0, 1].",
+                  "classical law starts (it ends at half of it), (0, 1].",
                   C::kUnitInterval},
         o.norm_switch);
   visit(FieldInfo{"joint_limit_avoidance",
@@ -233,8 +215,10 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, ServoOptions>> vis
                   "joint-space control with joint limits)."},
         o.joint_limit_avoidance);
   visit(FieldInfo{"robust",
-                  "M-estimator of the robust law v = -lambda (W L)^+ W e: 'none', 'huber' or "
-                  "'tukey' (point schemes)."},
+                  "M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain "
+                  "law), 'huber' or 'tukey', with weights (scale: the median absolute deviation) "
+                  "of the residuals of the fit e ~ L x, iterated; for the laws on a stacked L and "
+                  "e (the point schemes), not the closed-form inverse of the pose schemes."},
         o.robust);
   visit(FieldInfo{"robust_tuning",
                   "Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, "

@@ -64,33 +64,21 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SensorOptions>> vi
 
 /// Options of one run: the servo's options (they live once, in `servo`) beside the
 /// simulation's own. Every field has a documented default.
+///
+/// C++: each field's documentation is its entry in visit_own_fields below, the one list that
+/// gives the Python keywords, their defaults and docs.
 struct SimulationOptions {
-  /// The controller's options, handed to its Servo as they are.
   ServoOptions servo;
-  /// Control period (s), > 0: the twist is held over dt (docs/conventions.md).
   double dt = 0.04;
-  /// Time limit (s), > 0.
   double max_time = 60.0;
-  /// Convergence: true translation error (m) and rotation error (rad) of cTo against cdTo.
   double tolerance_translation = 1e-4;
   double tolerance_rotation = 0.01 * M_PI / 180.0;
-  /// The run has diverged when the camera-target distance exceeds this factor times the larger
-  /// of its initial and desired values (> 1).
   double divergence_factor = 10.0;
-  /// End the run with kRobotSingular when the robot Jacobian's smallest singular value falls
-  /// below this (units of the Jacobian's singular values); 0 disables the check.
   double robot_singular_threshold = 1e-3;
   SensorOptions sensor;
-  /// Joint-space control (Servo::set_joint_state): qdot = -lambda (L cVe eJe)^+ e, with eJe of
-  /// the robot (of a free-flying camera: the camera twist itself); implied by
-  /// servo.joint_limit_avoidance.
   bool joint_space = false;
-  /// Eye-in-hand (the robot carries the camera) or eye-to-hand (it carries the target at
-  /// SimulationSetup::eTo, the camera is fixed).
   Configuration configuration = Configuration::kEyeInHand;
-  /// Seed of the pixel noise.
   std::uint64_t seed = 0;
-  /// Keep the per-sample history (off for batch runs that need only the metrics).
   bool record_history = true;
 };
 
@@ -99,7 +87,10 @@ template <typename Options, typename Visitor>
 std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SimulationOptions>> visit_own_fields(
     Options& o, Visitor&& visit) {
   using C = FieldCheck;
-  visit(FieldInfo{"dt", "Control period (s, > 0); the twist is held over dt.", C::kPositive}, o.dt);
+  visit(FieldInfo{"dt",
+                  "Control period (s, > 0): the twist is held over dt, the pose moved by the "
+                  "exact SE(3) exponential (docs/conventions.md).",
+                  C::kPositive}, o.dt);
   visit(FieldInfo{"max_time", "Time limit (s, > 0).", C::kPositive}, o.max_time);
   visit(FieldInfo{"tolerance_translation",
                   "Convergence tolerance on the true translation error of cTo against cdTo "
@@ -124,14 +115,17 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SimulationOptions>
   visit_fields(o.sensor, visit);
   visit(FieldInfo{"joint_space",
                   "Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's "
-                  "Jacobian (implied by joint_limit_avoidance)."},
+                  "Jacobian (of a free-flying camera: the camera twist itself); implied by "
+                  "joint_limit_avoidance."},
         o.joint_space);
   visit(FieldInfo{"configuration",
                   "'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries "
                   "the target at eTo, the camera is fixed)."},
         o.configuration);
   visit(FieldInfo{"seed", "Seed of the pixel noise."}, o.seed);
-  visit(FieldInfo{"record_history", "Keep the per-sample history."}, o.record_history);
+  visit(FieldInfo{"record_history",
+                  "Keep the per-sample history (off for batch runs that need only the metrics)."},
+        o.record_history);
 }
 
 /// The field list of SimulationOptions (core/option_fields.hpp): the servo's fields, then the

@@ -560,6 +560,18 @@ activation : float, default 0.1
       .def_readonly("activation", &JointLimitAvoidance::activation,
                     doc::JointLimitAvoidance::activation)
       .def_readonly("gain", &JointLimitAvoidance::gain, doc::JointLimitAvoidance::gain)
+      .def("__eq__",
+           [](const JointLimitAvoidance& a, const py::object& other) -> py::object {
+             if (!py::isinstance<JointLimitAvoidance>(other))
+               return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+             const auto& b = other.cast<const JointLimitAvoidance&>();
+             return py::bool_(a.enabled == b.enabled && a.activation == b.activation &&
+                              a.gain == b.gain);
+           })
+      .def("__hash__",
+           [](const JointLimitAvoidance& a) {
+             return py::hash(py::make_tuple(a.enabled, a.activation, a.gain));
+           })
       .def("__repr__", [](const JointLimitAvoidance& a) {
         std::ostringstream os;
         os << "JointLimitAvoidance(activation=" << a.activation << ", gain=" << a.gain
@@ -736,6 +748,7 @@ matched_points : int
           }
           return made;
         }),
+        py::arg("scheme"),
         ComposedDoc{std::string("__init__(self: visualservo._core.Servo, scheme: str | list, *, "
                                 "camera: visualservo._core.Camera | None = None, "
                                 "rig: visualservo._core.StereoRig | None = None, "
@@ -796,19 +809,37 @@ ValueError
                                return names;
                              })
       .def("set_desired_pose", &Servo::set_desired_pose, py::arg("cdTo"), named_errors,
-           doc::Servo::set_desired_pose)
+           vs_doc(doc::Servo::set_desired_pose, R"doc(
+Parameters
+----------
+cdTo : array_like (4, 4)
+    The desired pose of the object in the controlled frame (m).
+)doc"))
       .def(
           "set_desired_measurement",
           [](BoundServo& s, const py::object& measurement, const py::kwargs& kwargs) {
             s.set_desired_measurement(measurement_from(s, measurement, kwargs));
           },
-          py::arg("measurement") = py::none(), doc::Servo::set_desired_measurement)
+          py::arg("measurement") = py::none(), vs_doc(doc::Servo::set_desired_measurement, R"doc(
+Parameters
+----------
+measurement : tuple, array_like or None
+    The desired measurement, read as `update` reads one; None when it is given by keywords.
+**kwargs
+    The measurement by keywords, as for `update`.
+)doc"))
       .def(
           "set_secondary_task",
           [](BoundServo& s, const py::object& g) {
             s.set_secondary_task(g.is_none() ? Eigen::VectorXd() : as_depths(g, "g"));
           },
-          py::arg("g"), doc::Servo::set_secondary_task)
+          py::arg("g"), vs_doc(doc::Servo::set_secondary_task, R"doc(
+Parameters
+----------
+g : array_like (n,) or None
+    The secondary joint velocity (rad/s or m/s per joint), projected in the null space of the
+    main task; None clears it.
+)doc"))
       .def("restart", &Servo::restart, doc::Servo::restart)
       .def("projector", &Servo::projector, doc::Servo::projector)
       .def("clear_joint_state", &Servo::clear_joint_state, doc::Servo::clear_joint_state)
@@ -839,6 +870,25 @@ ValueError
       "eJe: object = None, q: object = None, bTe: object = None, **kwargs) -> "
       "visualservo._core.ServoOutput\n\n" +
       vs_doc(doc::Servo::update, R"doc(
+Parameters
+----------
+measurement : tuple, array_like or None
+    The current measurement, read according to the scheme (see the class's Notes): e.g.
+    ``(pixels, depths)``, ``(left, right)``, a pose cTo (4, 4), ``(image, cTo)``; None when it
+    is given by keywords.
+t : float, optional
+    Time of the measurement (s); needed by the smooth start.
+eJe : array_like (6, n), optional
+    The robot Jacobian in the end-effector frame at this update: with it the output's ``qdot``
+    is the joint-space law's (joint-space control).
+q : array_like (n,), optional
+    Joint positions (joint-limit avoidance).
+bTe : array_like (4, 4), optional
+    Pose of the end effector in the robot base (eye-to-hand: it gives cTe = bTc^-1 bTe).
+**kwargs
+    The measurement by keywords: ``pixels=``, ``depths=``, ``right=``, ``points=``, ``cTo=``,
+    ``image=``, ``ids=``.
+
 Returns
 -------
 ServoOutput

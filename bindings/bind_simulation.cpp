@@ -490,6 +490,7 @@ void def_simulate(py::module_& m) {
         }
         return result;
       },
+      py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
       ComposedDoc{signature_line("simulate",
                                  std::string(kPositional) + ", *, " + simulate_keyword_signature(),
                                  "visualservo._core.SimulationResult") +
@@ -647,6 +648,8 @@ void def_simulate(py::module_& m) {
         }
         return out;
       },
+      py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
+      py::arg("seeds") = py::none(), py::arg("threads") = 0, py::arg("overrides") = py::none(),
       ComposedDoc{signature_line("simulate_many",
                                  std::string(kPositional) +
                                      ", seeds: list[int] | None = None, threads: int = 0, "
@@ -707,6 +710,7 @@ Notes
           Task task = make_task(scheme, target, cTo, cdTo, kwargs, "cTo", "cdTo");
           return std::make_unique<ServoSimulation>(task.setup, task.options);
         }),
+        py::arg("scheme"), py::arg("target"), py::arg("cTo"), py::arg("cdTo"),
         ComposedDoc{signature_line("__init__",
                                    "self: visualservo._core.ServoSimulation, " +
                                        std::string(kPositional) + ", *, " +

@@ -353,6 +353,13 @@ list of tuple (str, object, str)
         },
         f.doc);
   });
+  c.def("__eq__", [](const Options& a, const py::object& other) -> py::object {
+    if (!py::isinstance<Options>(other)) {
+      return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+    }
+    return py::bool_(fields_dict(a).equal(fields_dict(other.cast<const Options&>())));
+  });
+  c.attr("__hash__") = py::none();
   c.def("__repr__", [name](const Options& o) {
     std::string text = fields_repr(name, o);
     std::string scheme;

@@ -45,8 +45,13 @@ simulate.__signature__ = _points.replace(
         ),
     ]
 )
+_SENSING = """sensing : {'points', 'image', 'keypoints'}, default 'points'
+    How the run senses (see Notes): projected points (the C++ loop), rendered images, or
+    keypoints of a textured plane.
+"""
+_points_doc = (_core.simulate.__doc__ or "").split("\n", 2)[-1].rstrip()
 simulate.__doc__ = (
-    (_core.simulate.__doc__ or "").split("\n", 2)[-1].rstrip()
+    _points_doc.replace("\nReturns\n-------", _SENSING + "\nReturns\n-------", 1)
     + """
 
 Notes

@@ -428,6 +428,28 @@ def _servo():
 
 
 ENTRIES += [
+    fn(
+        "ServoOptions",
+        vs.ServoOptions,
+        inf_ok=("max_linear_speed", "condition_limit"),
+        scheme="ibvs",
+        gain=0.4,
+        condition_limit=1e5,
+        max_linear_speed=0.2,
+        norm_switch=0.5,
+        min_points=4,
+    ),
+    fn(
+        "SimulationOptions",
+        vs.SimulationOptions,
+        inf_ok=("max_angular_speed",),
+        scheme="pbvs",
+        dt=0.02,
+        max_angular_speed=1.0,
+        depth_scale=1.1,
+        seed=3,
+        three_d="estimated",
+    ),
     fn("Servo", vs.Servo, scheme="ibvs_depth", camera=CAM, target=TET, gain=0.4),
     method(
         "Servo.set_desired_pose",

@@ -42,6 +42,10 @@ def _values():
         "JointLimitAvoidance": vs.JointLimitAvoidance(0.2, 3.0),
         "ServoOutput": _output(),
         "SchemeTraits": vs.scheme("stereo_disparity"),
+        "ServoOptions": vs.ServoOptions("pbvs", gain=(2.0, 0.4, 30.0), robust="huber"),
+        "SimulationOptions": vs.SimulationOptions(
+            "ibvs", joint_limit_avoidance=vs.JointLimitAvoidance(0.2, 3.0), seed=7
+        ),
     }
 
 

@@ -4,6 +4,7 @@ visualservo C++ core (Eigen): geometry, cameras, stereo rigs, features, control,
 
 from __future__ import annotations
 
+import inspect
 import typing
 
 import numpy
@@ -50,8 +51,10 @@ __all__: list[str] = [
     "RobustWeights",
     "SchemeTraits",
     "Servo",
+    "ServoOptions",
     "ServoOutput",
     "ServoSimulation",
+    "SimulationOptions",
     "SimulationResult",
     "StepResult",
     "StereoDisparityFeatures",
@@ -704,8 +707,8 @@ class ImagePointFeatures(FeatureBase):
 
     Per iteration: update(pixels, depths) then error() and interaction_matrix(); no heap
     allocation once the number of points is fixed by set_desired.
-    Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
-    features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.
+    Pixels here are undistorted pixels (Camera.undistort of what the image shows): the
+    features keep only the camera's pinhole part (Camera.pinhole), docs/conventions.md.
 
     Parameters
     ----------
@@ -780,7 +783,7 @@ class ImagePointFeatures(FeatureBase):
     @property
     def camera(self) -> Camera:
         """
-        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        The pinhole part of the camera the features were made with (Camera.pinhole): the
         features are of undistorted pixels, as a Servo measures them.
         """
     @property
@@ -797,8 +800,8 @@ class PointsWithDepthFeatures(LinearPointFeatures):
 
     s = (u_1 Z_1, v_1 Z_1, Z_1, ...) (pixel-metres and metres); L_i = [-K, K [K^-1 s_i]x],
     eq. (6). At least 3 points.
-    Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
-    features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.
+    Pixels here are undistorted pixels (Camera.undistort of what the image shows): the
+    features keep only the camera's pinhole part (Camera.pinhole), docs/conventions.md.
 
     Parameters
     ----------
@@ -845,7 +848,7 @@ class PointsWithDepthFeatures(LinearPointFeatures):
     @property
     def camera(self) -> Camera:
         """
-        The pinhole part of the camera the features were made with (Camera::pinhole).
+        The pinhole part of the camera the features were made with (Camera.pinhole).
         """
 
 class Points3DFeatures(LinearPointFeatures):
@@ -855,14 +858,14 @@ class Points3DFeatures(LinearPointFeatures):
     s = (p_1, ..., p_n) in metres, camera frame; L_i = [-I, [p_i]x], eq. (16). At least 3
     points. The points come from a reconstruction (stereo triangulation, pose estimation:
     update_from_points) or from pixels and depth estimates (update).
-    Pixels here are undistorted pixels (Camera::undistort of what the image shows): the
-    features keep only the camera's pinhole part (Camera::pinhole), docs/conventions.md.
+    Pixels here are undistorted pixels (Camera.undistort of what the image shows): the
+    features keep only the camera's pinhole part (Camera.pinhole), docs/conventions.md.
 
     Parameters
     ----------
     camera : Camera
-        Used only to back-project pixels and depths (update / set_desired); update_from_points
-        takes points from any reconstruction (triangulation, pose estimation).
+      Used only to back-project pixels and depths (update / set_desired); update_from_points
+      takes points from any reconstruction (triangulation, pose estimation).
     """
     def __init__(self, camera: Camera) -> None:
         """
@@ -908,7 +911,7 @@ class Points3DFeatures(LinearPointFeatures):
     @property
     def camera(self) -> Camera:
         """
-        The pinhole part of the camera the features were made with (Camera::pinhole).
+        The pinhole part of the camera the features were made with (Camera.pinhole).
         """
 
 class StereoImagePointFeatures(FeatureBase):
@@ -996,7 +999,7 @@ class StereoDisparityFeatures(LinearPointFeatures):
     Stereo disparity features, eq. (12): s_i = A p_i (A of eq. 14), L of eq. (15).
 
     s_i = ((u_l + u_r) / d, (v_l + v_r) / d, 1 / d), d = u_l - u_r (pixels), eq. (12), which
-    equals A p_i for the point p_i in the cyclopean frame, A = StereoRig::disparity_matrix(),
+    equals A p_i for the point p_i in the cyclopean frame, A = StereoRig.disparity_matrix(),
     eqs. (13)-(14); L_i = [-A, A [A^-1 s_i]x], eq. (15), for the cyclopean twist. No depth
     estimate is needed. At least 3 points.
 
@@ -1044,7 +1047,7 @@ class PoseFeatureBase(FeatureBase):
     A 6-dimensional feature computed from an (estimated) pose cTo of the object in the current
     camera frame and the desired pose dTo. After update(cTo): value(), error(),
     interaction_matrix() (6x6, camera-frame twist) and interaction_matrix_inverse(), its exact
-    inverse in closed form, for ControlLaw::compute_with_inverse. No heap allocation per update.
+    inverse in closed form, for ControlLaw.compute_with_inverse. No heap allocation per update.
     """
     def __repr__(self) -> str: ...
     @property
@@ -1281,7 +1284,7 @@ class PolarPointFeatures(FeatureBase):
     ----------
     camera : Camera
     interaction : {'current', 'desired', 'mean'}, default 'current'
-        L at the current features and depths, at the desired ones (constant L*), or (L + L*) / 2.
+      L at the current features and depths, at the desired ones (constant L*), or (L + L*) / 2.
 
     Notes
     -----
@@ -1366,7 +1369,7 @@ class PolarPointFeatures(FeatureBase):
     @property
     def camera(self) -> Camera:
         """
-        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        The pinhole part of the camera the features were made with (Camera.pinhole): the
         features are of undistorted pixels, as a Servo measures them.
         """
     @property
@@ -1395,10 +1398,10 @@ class PartitionedIbvsFeatures(FeatureBase):
     v_z = lambda Z* ln(sigma* / sigma) and omega_z = lambda (theta_z - theta_z*), the gamma's of
     Corke and Hutchinson chosen for a first-order decay at rate lambda), the other four
     components are r_xy = -lambda J_xy^+ (e_points - J_z r_z / (-lambda)). control_matrix() A and
-    control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw::compute)
+    control_error() b are built so that the usual law v = -lambda A^+ b (ControlLaw.compute)
     gives exactly this twist: A = [[J_xy, 0], [0, c I_2]] and b = [e_points - J_z x_z; c x_z]
     (x_z the raw z components, c = ||J_xy||_F / 2 a scale that keeps A's conditioning that of
-    J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw::compute_partitioned
+    J_xy). With an adaptive gain, lambda is evaluated at ||b||. ControlLaw.compute_partitioned
     (a Servo's path) gives the same twist faster, from the 4 columns of J_xy alone.
 
     Limit, measured (visualservo.perturbations.partitioned_lateral_offset): on a rotation about
@@ -1507,7 +1510,7 @@ class PartitionedIbvsFeatures(FeatureBase):
     @property
     def camera(self) -> Camera:
         """
-        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        The pinhole part of the camera the features were made with (Camera.pinhole): the
         features are of undistorted pixels, as a Servo measures them.
         """
     @property
@@ -1604,10 +1607,10 @@ class PointMomentFeatures(FeatureBase):
     ----------
     camera : Camera
     orientation : {'auto', 'second', 'third', 'fourth'}, default 'auto'
-        The complex moment c_20, c_30 or c_40 of alpha; 'auto': chosen from the desired points.
+      The complex moment c_20, c_30 or c_40 of alpha; 'auto': chosen from the desired points.
     invariants : {'auto', 'asymmetric', 'symmetric'}, default 'auto'
-        (P_x, P_y) of Tahri and Chaumette or (S_x, S_y) from c_30; 'auto': chosen from the desired
-        points.
+      (P_x, P_y) of Tahri and Chaumette or (S_x, S_y) from c_30; 'auto': chosen from the desired
+      points.
 
     Notes
     -----
@@ -1704,12 +1707,12 @@ class PointMomentFeatures(FeatureBase):
         ----------
         pixels : array_like, shape (n, 2)
         plane : array_like, shape (3,)
-            (A, B, C) with 1/Z = A x + B y + C for normalized (x, y), 1/m (plane_inverse_depth).
+          (A, B, C) with 1/Z = A x + B y + C for normalized (x, y), 1/m (plane_inverse_depth).
 
         Raises
         ------
         ValueError
-            Wrong shapes, NaN/inf, or a plane that puts a point at or behind the camera.
+          Wrong shapes, NaN/inf, or a plane that puts a point at or behind the camera.
         """
     @property
     def alpha_period(self) -> float:
@@ -1719,7 +1722,7 @@ class PointMomentFeatures(FeatureBase):
     @property
     def camera(self) -> Camera:
         """
-        The pinhole part of the camera the features were made with (Camera::pinhole): the
+        The pinhole part of the camera the features were made with (Camera.pinhole): the
         features are of undistorted pixels, as a Servo measures them.
         """
     @property
@@ -1740,12 +1743,12 @@ class PointMomentFeatures(FeatureBase):
     @property
     def invariants(self) -> str:
         """
-        The invariants in use (chosen at set_desired for kAuto; kAuto until then).
+        The invariants in use (chosen at set_desired for 'auto'; 'auto' until then).
         """
     @property
     def orientation(self) -> str:
         """
-        The orientation in use (chosen at set_desired for kAuto; kAuto until then).
+        The orientation in use (chosen at set_desired for 'auto'; 'auto' until then).
         """
     @property
     def point_count(self) -> int: ...
@@ -2293,14 +2296,14 @@ class ControlLaw:
     max_angular_speed (direction kept), and moved to the end effector through eTc.
 
     Pseudo-inverse by QR + SVD with a relative singular-value threshold: singular directions are
-    dropped and reported (status kSingular), never inverted into huge or NaN velocities.
+    dropped and reported (status 'singular'), never inverted into huge or NaN velocities.
 
     Per iteration: law.compute(f.interaction_matrix(), f.error()),
     law.compute_with_inverse(f.interaction_matrix_inverse(), f.error()) or, for partitioned
     IBVS, law.compute_partitioned(f.control_matrix(), f.control_error()); no heap allocation
     once the law has seen the size of L. Throws ValueError for mismatched sizes,
     non-finite input or an error e whose norm overflows; never returns NaN or inf (status
-    kOverflow instead, with a zero twist).
+    'overflow' instead, with a zero twist).
 
     Parameters
     ----------
@@ -2323,7 +2326,7 @@ class ControlLaw:
     ) -> None:
         """
         `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
-        `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
+        `condition_limit`: condition number above which the status is 'ill_conditioned' (> 1, +inf
         for none). Throws ValueError naming the argument otherwise. The defaults are
         those of Servo and simulate (control/conditioning.hpp).
         """
@@ -2336,7 +2339,7 @@ class ControlLaw:
     ) -> None:
         """
         `singular_threshold`: relative singular-value threshold of the pseudo-inverse, [0, 1).
-        `condition_limit`: condition number above which the status is kIllConditioned (> 1, +inf
+        `condition_limit`: condition number above which the status is 'ill_conditioned' (> 1, +inf
         for none). Throws ValueError naming the argument otherwise. The defaults are
         those of Servo and simulate (control/conditioning.hpp).
         """
@@ -2364,8 +2367,8 @@ class ControlLaw:
     ) -> ControlOutput:
         """
         compute(L, e) for the matrix and vector of the partitioned law, L = A and e = b
-        (PartitionedIbvsFeatures::control_matrix and control_error, Corke and Hutchinson 2001),
-        faster: the pseudo-inverse by PseudoInverse::compute_partitioned, whose fast path solves
+        (PartitionedIbvsFeatures.control_matrix and control_error, Corke and Hutchinson 2001),
+        faster: the pseudo-inverse by PseudoInverse.compute_partitioned, whose fast path solves
         the least squares of the 4 columns of J_xy alone (4 x 4 normal equations instead of
         6 x 6). The same twist, status, rank and condition number as compute(L, e), to rounding,
         for any L and e (a matrix not of the partitioned form takes compute's path), and the same
@@ -2475,7 +2478,7 @@ class PoseCandidate:
     @property
     def reprojection_rms(self) -> float:
         """
-        sqrt(mean over points of ``|projected - measured|^2``), pixels; kNoReprojection if a point
+        sqrt(mean over points of ``|projected - measured|^2``), pixels; 1e300 if a point
         has Z <= 0.
         """
 
@@ -2536,7 +2539,7 @@ class PoseEstimate:
     @property
     def reprojection_rms(self) -> float:
         """
-        Reprojection RMS of cTo, pixels: sqrt(mean_i ``|pi(K, cTo P_i) - m_i|^2``); kNoReprojection
+        Reprojection RMS of cTo, pixels: sqrt(mean_i ``|pi(K, cTo P_i) - m_i|^2``); 1e300
         when cTo puts a point at or behind the camera (status behind_camera) or there is no pose
         (status degenerate, cTo the identity). Always finite.
         """
@@ -2560,20 +2563,20 @@ class Posit:
     first seen through a virtual camera rotated to look at the mean image direction (an exact
     homography of the normalized coordinates), which centres the scaled orthographic start.
 
-    Nearly coplanar models (kAuto only, see kNearlyCoplanarRatio): POSIT on the model and
+    Nearly coplanar models ('auto' only, see 0.2): POSIT on the model and
     coplanar POSIT on the model flattened onto its principal plane both run; their poses are
     scored by the reprojection error of the true model (after refinement when `refine`), best
     first in `candidates`.
 
     A coplanar fixed point is checked before it is reported as converged (without `refine`):
-    each candidate is refined by up to kFixedPointCheckIterations Levenberg-Marquardt steps of
+    each candidate is refined by up to 3 Levenberg-Marquardt steps of
     the reprojection error, and if one of them then reprojects with less than half the RMS of
-    the reported pose and by more than kFixedPointCheckMinimumGainPx, the iteration stopped at a
+    the reported pose and by more than 0.1, the iteration stopped at a
     pose that does not explain the image (a spurious fixed point near fronto-parallel views, where a
-    branch can run far from the pose): the status is then kSpuriousFixedPoint, the pose is
+    branch can run far from the pose): the status is then 'spurious_fixed_point', the pose is
     still POSIT's, and `refine` returns the better one. A refinement that cannot reach that
     level (the test of refine_pose_against) stops early, on a pose that explains the image
-    after one linearisation, and a pose whose RMS is at most kFixedPointCheckMinimumGainPx is
+    after one linearisation, and a pose whose RMS is at most 0.1 is
     not checked. Non-coplanar POSIT has one fixed point and is not checked.
 
     Coplanar models (Oberkampf, DeMenthon and Davis 1996): I and J are known up to multiples
@@ -2612,10 +2615,10 @@ class Posit:
         """
         `object_points` (n >= 4, object frame, metres). The model is coplanar if its smallest
         principal extent is below `planarity_tolerance` times its largest (sqrt of the scatter
-        matrix eigenvalues); with kAuto, nearly coplanar if it is not coplanar and its smallest
-        extent is below kNearlyCoplanarRatio times the middle one. Throws ValueError for
+        matrix eigenvalues); with 'auto', nearly coplanar if it is not coplanar and its smallest
+        extent is below 0.2 times the middle one. Throws ValueError for
         fewer than 4 or non-finite points, a collinear or coincident model, a coplanar model with
-        kNonCoplanar, a non-coplanar one with kCoplanar, or a planarity_tolerance outside [0, 1).
+        'non_coplanar', a non-coplanar one with 'coplanar', or a planarity_tolerance outside [0, 1).
         """
     def __repr__(self) -> str: ...
     def estimate(
@@ -2648,7 +2651,7 @@ class Posit:
             Noise-free data then give the exact perspective pose to about this accuracy.
         refine : bool, default False
             Refine the POSIT pose by Levenberg-Marquardt on the reprojection error (refine_pose). The
-            POSIT iterations then stop at max(tolerance, kRefineHandoffTolerance): refinement takes
+            POSIT iterations then stop at max(tolerance, 1e-2): refinement takes
             over from there.
         refine_max_iterations : int, default 20
         refine_tolerance : float, default 1e-8
@@ -2719,7 +2722,7 @@ class StereoPoseEstimate:
     @property
     def reprojection_rms(self) -> float:
         """
-        RMS reprojection error of cTo over both images (2n points), pixels; kNoReprojection
+        RMS reprojection error of cTo over both images (2n points), pixels; 1e300
         (finite) when cTo puts a point at or behind a camera (status then behind_camera).
         """
     @property
@@ -2730,7 +2733,7 @@ class StereoPoseEstimate:
     @property
     def status(self) -> str:
         """
-        kConverged without refinement; the refinement's status with it; kBehindCamera whenever cTo
+        'converged' without refinement; the refinement's status with it; 'behind_camera' whenever cTo
         puts a point at or behind a camera.
         """
 
@@ -2830,7 +2833,7 @@ class JointVelocities:
     @property
     def singular(self) -> bool:
         """
-        True if min_singular_value < DampingOptions::singular_threshold (damping active).
+        True if min_singular_value < DampingOptions.singular_threshold (damping active).
         """
     @property
     def velocity_limited(self) -> bool:
@@ -2846,7 +2849,7 @@ class JointVelocities:
 
 class StepResult:
     """
-    The outcome of Robot::step.
+    The outcome of Robot.step.
 
     Attributes
     ----------
@@ -2880,7 +2883,7 @@ class StepResult:
 
 class InverseKinematicsResult:
     """
-    The outcome of Robot::solve_inverse_kinematics.
+    The outcome of Robot.solve_inverse_kinematics.
 
     Attributes
     ----------
@@ -3345,7 +3348,7 @@ class EyeInHand:
     ) -> JointVelocities:
         """
         Joint velocities realising the camera twist `c_twist` on `robot` at its current q: the
-        twist is moved to the end-effector (eVc) and inverted by Robot::joint_velocities (damped
+        twist is moved to the end-effector (eVc) and inverted by Robot.joint_velocities (damped
         near singularities, scaled to the velocity limits). achieved_twist of the result is the
         end-effector twist; the camera twist actually produced is camera_twist(achieved_twist).
 
@@ -3517,7 +3520,9 @@ class JointLimitAvoidance:
     """
     def __copy__(self) -> JointLimitAvoidance: ...
     def __deepcopy__(self, memo: typing.Any) -> JointLimitAvoidance: ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any: ...
     def __getstate__(self) -> tuple: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         activation: typing.SupportsFloat | typing.SupportsIndex = 0.1,
@@ -3540,7 +3545,7 @@ class JointLimitAvoidance:
 
 class ServoOutput:
     """
-    What one Servo::update returns. Arrays are sized once the desired features are set; no
+    What one Servo.update returns. Arrays are sized once the desired features are set; no
     heap allocation per update.
 
     Attributes
@@ -3637,7 +3642,7 @@ class ServoOutput:
     def twist(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Twist (v, omega) of the controlled frame in that frame (m/s, rad/s), after saturation;
-        zero unless status is kOk.
+        zero unless status is 'ok'.
         """
     @property
     def twist_e(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3647,9 +3652,201 @@ class ServoOutput:
     @property
     def weights(self) -> typing.Any:
         """
-        Row weights w (m,) of the robust or matched-points law (ControlLaw::compute_weighted: 0
+        Row weights w (m,) of the robust or matched-points law (ControlLaw.compute_weighted: 0
         for the rows of unmatched points), else empty; the number of matched points (n without
-        Measurement::ids).
+        Measurement.ids).
+        """
+
+class ServoOptions:
+    """
+    How the Servo controls. Every field has a documented default.
+
+    The options `Servo` takes as keywords, as one value (``Servo(...).options``); its field list,
+    ``ServoOptions.fields()``, gives every keyword's name, default and doc.
+
+    Parameters
+    ----------
+    scheme : str, default 'ibvs'
+        A scheme name (see `schemes`).
+    gain : float, tuple or AdaptiveGain, default 0.5
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
+        ||e||.
+    interaction : {'current', 'desired', 'mean'}, default current
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+    three_d : {'true', 'estimated'}, default true
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
+        from the pixels (POSIT, or the rig's triangulation).
+    refine_pose : bool, default False
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+    singular_threshold : float, default 1e-06
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped
+        below it makes the status 'singular'.
+    condition_limit : float, default 10000.0
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still
+        commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is
+        nearly singular).
+    max_linear_speed : float, default inf
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+    max_angular_speed : float, default inf
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+    smooth_start : float, default 0.0
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette
+        2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
+        the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
+        Needs the time of each update.
+    projector : {'classical', 'norm'}, default classical
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+    norm_switch : float, default 0.1
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
+        starts (it ends at half of it), (0, 1].
+    joint_limit_avoidance : bool or JointLimitAvoidance, default False
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
+        control with joint limits).
+    robust : {'none', 'huber', 'tukey'}, default none
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
+        'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
+        L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
+        inverse of the pose schemes.
+    robust_tuning : float, default 0.0
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+    robust_min_scale : float, default 1e-06
+        Floor of the robust scale, in the units of e (>= 0).
+    min_points : int, default 0
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank
+        L).
+
+    Raises
+    ------
+    ValueError
+        An unknown keyword or scheme, a value out of its range (the message names the field).
+    """
+
+    __hash__: typing.ClassVar[None] = None
+    __signature__: typing.ClassVar[inspect.Signature]
+    @staticmethod
+    def fields() -> list:
+        """
+        The field list: one entry per keyword.
+
+        Returns
+        -------
+        list of tuple (str, object, str)
+            (name, default, doc) of each keyword, in the order of the signatures.
+        """
+    def __copy__(self) -> ServoOptions: ...
+    def __deepcopy__(self, memo: typing.Any) -> ServoOptions: ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any: ...
+    def __getstate__(self) -> tuple: ...
+    def __init__(
+        self,
+        scheme: str = "ibvs",
+        *,
+        gain: float | tuple[float, float, float] | AdaptiveGain = 0.5,
+        interaction: str = "current",
+        three_d: str = "true",
+        refine_pose: bool = False,
+        singular_threshold: float = 1e-06,
+        condition_limit: float = 10000.0,
+        max_linear_speed: float = ...,
+        max_angular_speed: float = ...,
+        smooth_start: float = 0.0,
+        projector: str = "classical",
+        norm_switch: float = 0.1,
+        joint_limit_avoidance: bool | JointLimitAvoidance = False,
+        robust: str = "none",
+        robust_tuning: float = 0.0,
+        robust_min_scale: float = 1e-06,
+        min_points: int = 0,
+    ) -> None:
+        """
+        Validates the options (ValueError naming the field).
+        """
+    def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
+    @property
+    def condition_limit(self) -> typing.Any:
+        """
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is nearly singular).
+        """
+    @property
+    def gain(self) -> typing.Any:
+        """
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in ||e||.
+        """
+    @property
+    def interaction(self) -> typing.Any:
+        """
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+        """
+    @property
+    def joint_limit_avoidance(self) -> typing.Any:
+        """
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space control with joint limits).
+        """
+    @property
+    def max_angular_speed(self) -> typing.Any:
+        """
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+        """
+    @property
+    def max_linear_speed(self) -> typing.Any:
+        """
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+        """
+    @property
+    def min_points(self) -> typing.Any:
+        """
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank L).
+        """
+    @property
+    def norm_switch(self) -> typing.Any:
+        """
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law starts (it ends at half of it), (0, 1].
+        """
+    @property
+    def projector(self) -> typing.Any:
+        """
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+        """
+    @property
+    def refine_pose(self) -> typing.Any:
+        """
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+        """
+    @property
+    def robust(self) -> typing.Any:
+        """
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or 'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~ L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form inverse of the pose schemes.
+        """
+    @property
+    def robust_min_scale(self) -> typing.Any:
+        """
+        Floor of the robust scale, in the units of e (>= 0).
+        """
+    @property
+    def robust_tuning(self) -> typing.Any:
+        """
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+        """
+    @property
+    def scheme(self) -> typing.Any:
+        """
+        The scheme (a name of the registry).
+        """
+    @property
+    def singular_threshold(self) -> typing.Any:
+        """
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped below it makes the status 'singular'.
+        """
+    @property
+    def smooth_start(self) -> typing.Any:
+        """
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette 2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update; the first twist is zero and the velocity rises with the time constant 1/mu to the plain law. Needs the time of each update.
+        """
+    @property
+    def three_d(self) -> typing.Any:
+        """
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated from the pixels (POSIT, or the rig's triangulation).
         """
 
 class Servo:
@@ -3660,7 +3857,7 @@ class Servo:
 
     The control law is v = -lambda L^+ e, eq. (44) (v = -lambda L^-1 e with the closed-form
     inverse of the pose schemes, eq. 72; v = -lambda A^+ b with the law's own A and b for
-    partitioned IBVS, ControlLaw::compute_partitioned, and for photometric servoing, its 6-row
+    partitioned IBVS, ControlLaw.compute_partitioned, and for photometric servoing, its 6-row
     form of L^t L), saturated, and moved to the end effector through eTc (ControlLaw). Eye-to-hand
     (configuration='eye_to_hand', set_end_effector_pose every sample), s_dot = -L cVe v_e, so the
     end-effector twist is twist_e = -eVc v with v the law's twist (the camera's motion relative to
@@ -3677,7 +3874,7 @@ class Servo:
     argument.
 
     Pixels are given as the image shows them: with a model camera that has lens distortion
-    (Camera::has_distortion) Servo undistorts them (Camera::try_undistort) before POSIT and the
+    (Camera.has_distortion) Servo undistorts them (Camera.try_undistort) before POSIT and the
     features, which work on undistorted pixels; without distortion they are used as given.
 
     Per update there is no heap allocation once the first update has sized the workspaces
@@ -3728,55 +3925,65 @@ class Servo:
         ``three_d='estimated'`` (n >= 4).
     eTc : array_like (4, 4), default identity
         Pose of the controlled frame in the end-effector frame (eye-in-hand).
-    gain : float, tuple or AdaptiveGain, default 0.5
-        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero).
-    interaction : {'current', 'desired', 'mean'}, default 'current'
-        Where image-point interaction matrices are evaluated.
-    three_d : {'true', 'estimated'}, default 'true'
-        'true': each measurement carries its 3D part (depths, points or pose); 'estimated': only
-        pixels, the 3D part estimated inside by POSIT (camera) or triangulation (rig), as in
-        `simulate`.
-    refine_pose : bool, default False
-        Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
-        unrefined POSIT stops at spurious fixed points on noisy pixels).
-    singular_threshold, condition_limit : float, default 1e-6, 1e4
-        Pseudo-inverse threshold (a singular value dropped below it: status 'singular'); condition
-        number of a full-rank L above which the twist is still commanded but
-        ``output.control_status`` is 'ill_conditioned' (the twist is large because L is nearly
-        singular). The same rule and defaults as ControlLaw and simulate.
-    max_linear_speed, max_angular_speed : float, default inf
-        Twist saturation (m/s, rad/s) of the Cartesian law.
     configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
+        Eye-in-hand: the camera rides on the end effector at `eTc`; eye-to-hand: the camera is
+        fixed at `bTc` and observes a target carried by the end effector.
     bTc : array_like (4, 4), optional
         Pose of the fixed camera (controlled frame) in the robot base frame (eye-to-hand).
     joint_limits : tuple (lower, upper) of (n,) arrays, optional
         Joint limits for joint-limit avoidance (m or rad).
-    smooth_start : float, default 0
-        mu (1/s) of the smooth start; 0: off.
-    projector : {'classical', 'norm'}, default 'classical'
-        Projector of the secondary tasks (see JointLimitAvoidance).
-    norm_switch : float, default 0.1
-        'norm': fraction of the first ||e|| where the hand-over to the classical law starts (it
-        ends at half of it).
-    joint_limit_avoidance : bool or JointLimitAvoidance, optional
-        Joint-limit avoidance as a secondary task (needs ``joint_limits`` and ``q``).
     plane : TexturedPlane, optional
         Scheme 'photometric': the textured plane (its frame is the object frame), from which
         `set_desired_pose` renders the desired image.
     dof : sequence of 6 bool, optional
         The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
         the law is on L's controlled columns (Cartesian law only). Default all six.
-    robust : {'none', 'huber', 'tukey'}, default 'none'
-        The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
-        absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
-        iterated (IRLS), for the laws on a stacked L and e.
-    robust_tuning : float, default 0
-        Tuning constant c (0: 1.345 for Huber, 4.6851 for Tukey).
-    robust_min_scale : float, default 1e-6
-        Floor of the robust scale, in the units of e (pixels for 'ibvs').
+    gain : float, tuple or AdaptiveGain, default 0.5
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
+        ||e||.
+    interaction : {'current', 'desired', 'mean'}, default current
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+    three_d : {'true', 'estimated'}, default true
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
+        from the pixels (POSIT, or the rig's triangulation).
+    refine_pose : bool, default False
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+    singular_threshold : float, default 1e-06
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped
+        below it makes the status 'singular'.
+    condition_limit : float, default 10000.0
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still
+        commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is
+        nearly singular).
+    max_linear_speed : float, default inf
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+    max_angular_speed : float, default inf
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+    smooth_start : float, default 0.0
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette
+        2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
+        the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
+        Needs the time of each update.
+    projector : {'classical', 'norm'}, default classical
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+    norm_switch : float, default 0.1
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
+        starts (it ends at half of it), (0, 1].
+    joint_limit_avoidance : bool or JointLimitAvoidance, default False
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
+        control with joint limits).
+    robust : {'none', 'huber', 'tukey'}, default none
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
+        'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
+        L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
+        inverse of the pose schemes.
+    robust_tuning : float, default 0.0
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+    robust_min_scale : float, default 1e-06
+        Floor of the robust scale, in the units of e (>= 0).
     min_points : int, default 0
-        Matched points (``ids=``): the fewest for an update, else the status 'too_few_points'
-        (0: enough for 6 rows of L).
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank
+        L).
 
     Notes
     -----
@@ -3799,35 +4006,37 @@ class Servo:
     with a zero twist; the next good update recovers. Bad input raises ValueError naming the
     argument.
     """
+
+    __signature__: typing.ClassVar[inspect.Signature]
     def __init__(
         self,
-        scheme: typing.Any,
+        scheme: str | list,
         *,
-        camera: typing.Any = None,
-        rig: typing.Any = None,
-        target: typing.Any = None,
-        eTc: typing.Any = None,
-        gain: typing.Any = 0.5,
+        camera: Camera | None = None,
+        rig: StereoRig | None = None,
+        target: numpy.ndarray | None = None,
+        eTc: numpy.ndarray | None = None,
+        configuration: str = "eye_in_hand",
+        bTc: numpy.ndarray | None = None,
+        joint_limits: tuple | None = None,
+        plane: TexturedPlane | None = None,
+        dof: list[bool] | None = None,
+        gain: float | tuple[float, float, float] | AdaptiveGain = 0.5,
         interaction: str = "current",
         three_d: str = "true",
         refine_pose: bool = False,
-        singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        condition_limit: typing.SupportsFloat | typing.SupportsIndex = 10000.0,
-        max_linear_speed: typing.SupportsFloat | typing.SupportsIndex = ...,
-        max_angular_speed: typing.SupportsFloat | typing.SupportsIndex = ...,
-        configuration: str = "eye_in_hand",
-        bTc: typing.Any = None,
-        joint_limits: typing.Any = None,
-        smooth_start: typing.SupportsFloat | typing.SupportsIndex = 0.0,
+        singular_threshold: float = 1e-06,
+        condition_limit: float = 10000.0,
+        max_linear_speed: float = ...,
+        max_angular_speed: float = ...,
+        smooth_start: float = 0.0,
         projector: str = "classical",
-        norm_switch: typing.SupportsFloat | typing.SupportsIndex = 0.1,
-        joint_limit_avoidance: typing.Any = None,
-        plane: typing.Any = None,
-        dof: typing.Any = None,
+        norm_switch: float = 0.1,
+        joint_limit_avoidance: bool | JointLimitAvoidance = False,
         robust: str = "none",
-        robust_tuning: typing.SupportsFloat | typing.SupportsIndex = 0.0,
-        robust_min_scale: typing.SupportsFloat | typing.SupportsIndex = 1e-06,
-        min_points: typing.SupportsInt | typing.SupportsIndex = 0,
+        robust_tuning: float = 0.0,
+        robust_min_scale: float = 1e-06,
+        min_points: int = 0,
     ) -> None:
         """
         Validates the model and options (ValueError naming the field).
@@ -3837,7 +4046,7 @@ class Servo:
         self, feature: typing.Any, *, select: typing.Any = None, desired: typing.Any = None
     ) -> None:
         """
-        Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
+        Appends a member to the stack (stacked() only; FeatureStack.add): the desired state is
         cleared, set it again (set_desired_*).
 
         Parameters
@@ -3871,17 +4080,35 @@ class Servo:
         """
         s* taught by showing: the measurement at the goal (its 3D part estimated from the pixels
         with three_d='estimated'; ValueError naming "measurement" if that fails).
+
+        Parameters
+        ----------
+        measurement : tuple, array_like or None
+            The desired measurement, read as `update` reads one; None when it is given by keywords.
+        **kwargs
+            The measurement by keywords, as for `update`.
         """
     def set_desired_pose(self, cdTo: numpy.typing.ArrayLike) -> None:
         """
         s* from the desired pose cdTo of the object in the desired controlled frame, measured
         through the models (the target model is required; every point must be in front of the
         camera).
+
+        Parameters
+        ----------
+        cdTo : array_like (4, 4)
+            The desired pose of the object in the controlled frame (m).
         """
     def set_secondary_task(self, g: typing.Any) -> None:
         """
         A secondary joint velocity g (n,) projected in the null space of the task and added at
         every update (empty: none).
+
+        Parameters
+        ----------
+        g : array_like (n,) or None
+            The secondary joint velocity (rad/s or m/s per joint), projected in the null space of the
+            main task; None clears it.
         """
     def update(
         self,
@@ -3894,7 +4121,26 @@ class Servo:
     ) -> ServoOutput:
         """
         One control sample at time t (s; NaN: none). With three_d='estimated' the 3D part of
-        `m` is estimated from its pixels first (a failure is the status kEstimationFailed).
+        `m` is estimated from its pixels first (a failure is the status 'estimation_failed').
+
+        Parameters
+        ----------
+        measurement : tuple, array_like or None
+            The current measurement, read according to the scheme (see the class's Notes): e.g.
+            ``(pixels, depths)``, ``(left, right)``, a pose cTo (4, 4), ``(image, cTo)``; None when it
+            is given by keywords.
+        t : float, optional
+            Time of the measurement (s); needed by the smooth start.
+        eJe : array_like (6, n), optional
+            The robot Jacobian in the end-effector frame at this update: with it the output's ``qdot``
+            is the joint-space law's (joint-space control).
+        q : array_like (n,), optional
+            Joint positions (joint-limit avoidance).
+        bTe : array_like (4, 4), optional
+            Pose of the end effector in the robot base (eye-to-hand: it gives cTe = bTc^-1 bTe).
+        **kwargs
+            The measurement by keywords: ``pixels=``, ``depths=``, ``right=``, ``points=``, ``cTo=``,
+            ``image=``, ``ids=``.
 
         Returns
         -------
@@ -3935,6 +4181,11 @@ class Servo:
         The control law (gain, saturation, eTc, the last raw output).
         """
     @property
+    def options(self) -> ServoOptions:
+        """
+        The options the servo was built with.
+        """
+    @property
     def output(self) -> ServoOutput:
         """
         The output of the last update.
@@ -3954,6 +4205,326 @@ class Servo:
     def value(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         s, s* and e of the last update (zero before), dimension m.
+        """
+
+class SimulationOptions:
+    """
+    Options of one run: the servo's options (they live once, in `servo`) beside the
+    simulation's own. Every field has a documented default.
+
+    The options `simulate` takes as keywords, as one value (``ServoSimulation(...).options``): the
+    fields of `ServoOptions`, then the simulation's own; its field list,
+    ``SimulationOptions.fields()``, gives every keyword's name, default and doc.
+
+    Parameters
+    ----------
+    scheme : str, default 'ibvs'
+        A scheme name (see `schemes`).
+    gain : float, tuple or AdaptiveGain, default 0.5
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
+        ||e||.
+    interaction : {'current', 'desired', 'mean'}, default current
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+    three_d : {'true', 'estimated'}, default true
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
+        from the pixels (POSIT, or the rig's triangulation).
+    refine_pose : bool, default False
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+    singular_threshold : float, default 1e-06
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped
+        below it makes the status 'singular'.
+    condition_limit : float, default 10000.0
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still
+        commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is
+        nearly singular).
+    max_linear_speed : float, default inf
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+    max_angular_speed : float, default inf
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+    smooth_start : float, default 0.0
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette
+        2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
+        the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
+        Needs the time of each update.
+    projector : {'classical', 'norm'}, default classical
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+    norm_switch : float, default 0.1
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
+        starts (it ends at half of it), (0, 1].
+    joint_limit_avoidance : bool or JointLimitAvoidance, default False
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
+        control with joint limits).
+    robust : {'none', 'huber', 'tukey'}, default none
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
+        'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
+        L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
+        inverse of the pose schemes.
+    robust_tuning : float, default 0.0
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+    robust_min_scale : float, default 1e-06
+        Floor of the robust scale, in the units of e (>= 0).
+    min_points : int, default 0
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank
+        L).
+    dt : float, default 0.04
+        Control period (s, > 0): the twist is held over dt, the pose moved by the exact SE(3)
+        exponential (docs/conventions.md).
+    max_time : float, default 60.0
+        Time limit (s, > 0).
+    tolerance_translation : float, default 0.0001
+        Convergence tolerance on the true translation error of cTo against cdTo (m, > 0).
+    tolerance_rotation : float, default 0.00017453292519943296
+        Convergence tolerance on the true rotation error of cTo against cdTo (rad, > 0).
+    divergence_factor : float, default 10.0
+        The run diverges when the target is farther than this (> 1) times the larger of its initial
+        and desired distances.
+    robot_singular_threshold : float, default 0.001
+        Smallest robot-Jacobian singular value below which the run ends 'robot_singular' (>= 0); 0
+        disables the check.
+    quantization : float, default 0.0
+        Pixel quantization step (pixels, >= 0); 0: none.
+    rate_2d : float, default 0.0
+        Rate of the image measurements (Hz, >= 0); 0: every control step.
+    rate_3d : float, default 0.0
+        Rate of the 3D data (Hz, >= 0; a divisor of the 2D rate); 0: the 2D rate.
+    delay : bool, default False
+        One sample of measurement delay.
+    depth_scale : float, default 1.0
+        Depth error: the 3D data given to the controller (true or estimated) is scaled by this
+        factor (> 0), at the desired pose too; 1: none.
+    joint_space : bool, default False
+        Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
+        free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
+    configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+        'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
+        the camera is fixed).
+    seed : int, default 0
+        Seed of the pixel noise.
+    record_history : bool, default True
+        Keep the per-sample history (off for batch runs that need only the metrics).
+
+    Raises
+    ------
+    ValueError
+        An unknown keyword or scheme, a value out of its range (the message names the field).
+    """
+
+    __hash__: typing.ClassVar[None] = None
+    __signature__: typing.ClassVar[inspect.Signature]
+    @staticmethod
+    def fields() -> list:
+        """
+        The field list: one entry per keyword.
+
+        Returns
+        -------
+        list of tuple (str, object, str)
+            (name, default, doc) of each keyword, in the order of the signatures.
+        """
+    def __copy__(self) -> SimulationOptions: ...
+    def __deepcopy__(self, memo: typing.Any) -> SimulationOptions: ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any: ...
+    def __getstate__(self) -> tuple: ...
+    def __init__(
+        self,
+        scheme: str = "ibvs",
+        *,
+        gain: float | tuple[float, float, float] | AdaptiveGain = 0.5,
+        interaction: str = "current",
+        three_d: str = "true",
+        refine_pose: bool = False,
+        singular_threshold: float = 1e-06,
+        condition_limit: float = 10000.0,
+        max_linear_speed: float = ...,
+        max_angular_speed: float = ...,
+        smooth_start: float = 0.0,
+        projector: str = "classical",
+        norm_switch: float = 0.1,
+        joint_limit_avoidance: bool | JointLimitAvoidance = False,
+        robust: str = "none",
+        robust_tuning: float = 0.0,
+        robust_min_scale: float = 1e-06,
+        min_points: int = 0,
+        dt: float = 0.04,
+        max_time: float = 60.0,
+        tolerance_translation: float = 0.0001,
+        tolerance_rotation: float = 0.00017453292519943296,
+        divergence_factor: float = 10.0,
+        robot_singular_threshold: float = 0.001,
+        quantization: float = 0.0,
+        rate_2d: float = 0.0,
+        rate_3d: float = 0.0,
+        delay: bool = False,
+        depth_scale: float = 1.0,
+        joint_space: bool = False,
+        configuration: str = "eye_in_hand",
+        seed: int = 0,
+        record_history: bool = True,
+    ) -> None:
+        """
+        Validates the options (ValueError naming the field).
+        """
+    def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
+    @property
+    def condition_limit(self) -> typing.Any:
+        """
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is nearly singular).
+        """
+    @property
+    def configuration(self) -> typing.Any:
+        """
+        'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo, the camera is fixed).
+        """
+    @property
+    def delay(self) -> typing.Any:
+        """
+        One sample of measurement delay.
+        """
+    @property
+    def depth_scale(self) -> typing.Any:
+        """
+        Depth error: the 3D data given to the controller (true or estimated) is scaled by this factor (> 0), at the desired pose too; 1: none.
+        """
+    @property
+    def divergence_factor(self) -> typing.Any:
+        """
+        The run diverges when the target is farther than this (> 1) times the larger of its initial and desired distances.
+        """
+    @property
+    def dt(self) -> typing.Any:
+        """
+        Control period (s, > 0): the twist is held over dt, the pose moved by the exact SE(3) exponential (docs/conventions.md).
+        """
+    @property
+    def gain(self) -> typing.Any:
+        """
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in ||e||.
+        """
+    @property
+    def interaction(self) -> typing.Any:
+        """
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+        """
+    @property
+    def joint_limit_avoidance(self) -> typing.Any:
+        """
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space control with joint limits).
+        """
+    @property
+    def joint_space(self) -> typing.Any:
+        """
+        Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
+        """
+    @property
+    def max_angular_speed(self) -> typing.Any:
+        """
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+        """
+    @property
+    def max_linear_speed(self) -> typing.Any:
+        """
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+        """
+    @property
+    def max_time(self) -> typing.Any:
+        """
+        Time limit (s, > 0).
+        """
+    @property
+    def min_points(self) -> typing.Any:
+        """
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank L).
+        """
+    @property
+    def norm_switch(self) -> typing.Any:
+        """
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law starts (it ends at half of it), (0, 1].
+        """
+    @property
+    def projector(self) -> typing.Any:
+        """
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+        """
+    @property
+    def quantization(self) -> typing.Any:
+        """
+        Pixel quantization step (pixels, >= 0); 0: none.
+        """
+    @property
+    def rate_2d(self) -> typing.Any:
+        """
+        Rate of the image measurements (Hz, >= 0); 0: every control step.
+        """
+    @property
+    def rate_3d(self) -> typing.Any:
+        """
+        Rate of the 3D data (Hz, >= 0; a divisor of the 2D rate); 0: the 2D rate.
+        """
+    @property
+    def record_history(self) -> typing.Any:
+        """
+        Keep the per-sample history (off for batch runs that need only the metrics).
+        """
+    @property
+    def refine_pose(self) -> typing.Any:
+        """
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+        """
+    @property
+    def robot_singular_threshold(self) -> typing.Any:
+        """
+        Smallest robot-Jacobian singular value below which the run ends 'robot_singular' (>= 0); 0 disables the check.
+        """
+    @property
+    def robust(self) -> typing.Any:
+        """
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or 'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~ L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form inverse of the pose schemes.
+        """
+    @property
+    def robust_min_scale(self) -> typing.Any:
+        """
+        Floor of the robust scale, in the units of e (>= 0).
+        """
+    @property
+    def robust_tuning(self) -> typing.Any:
+        """
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+        """
+    @property
+    def scheme(self) -> typing.Any:
+        """
+        The scheme (a name of the registry).
+        """
+    @property
+    def seed(self) -> typing.Any:
+        """
+        Seed of the pixel noise.
+        """
+    @property
+    def singular_threshold(self) -> typing.Any:
+        """
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped below it makes the status 'singular'.
+        """
+    @property
+    def smooth_start(self) -> typing.Any:
+        """
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette 2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update; the first twist is zero and the velocity rises with the time constant 1/mu to the plain law. Needs the time of each update.
+        """
+    @property
+    def three_d(self) -> typing.Any:
+        """
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated from the pixels (POSIT, or the rig's triangulation).
+        """
+    @property
+    def tolerance_rotation(self) -> typing.Any:
+        """
+        Convergence tolerance on the true rotation error of cTo against cdTo (rad, > 0).
+        """
+    @property
+    def tolerance_translation(self) -> typing.Any:
+        """
+        Convergence tolerance on the true translation error of cTo against cdTo (m, > 0).
         """
 
 class SimulationResult:
@@ -4034,20 +4605,20 @@ class ServoSimulation:
     One servo run, stepped by step() or run to its end by run(). Each control step k:
 
     1. the true points are projected (a point behind the camera or outside the image ends the
-       run with kLeftFieldOfView); at the 2D rate the pixels are measured (noise, then
+       run with 'left_field_of_view'); at the 2D rate the pixels are measured (noise, then
        quantization), at the 3D rate the 3D data is refreshed (true, or estimated by POSIT /
        stereo from the noisy pixels); with delay the previous sample is used;
-    2. the true pose error is checked against the tolerances (kConverged);
+    2. the true pose error is checked against the tolerances ('converged');
     3. the Servo of the task (servo/servo.hpp: the same object a real loop uses, built from
        the controller's models) turns the measurement into the twist v = -lambda L^+ e (a
-       singular L ends the run with kSingular);
+       singular L ends the run with 'singular');
     4. the sample is recorded, then the twist is held over dt: exactly for a free-flying
        camera (wTc <- wTc exp(dt v)); for a robot, v goes to the end effector through the
        controller's eTc, to joint velocities through the damped inverse Jacobian, and the
-       joints are integrated (a limit ends the run with kJointLimit);
+       joints are integrated (a limit ends the run with 'joint_limit');
     5. divergence (camera too far from the target) and the time limit end the run.
 
-    Numerical trouble ends the run with kDiverged and leaves no non-finite value in the result:
+    Numerical trouble ends the run with 'diverged' and leaves no non-finite value in the result:
     a measurement that noise or quantization made non-finite (the true pixels are recorded),
     a non-finite L or twist (Servo status non_finite), a step whose pose overflows (the last
     finite state is kept).
@@ -4062,20 +4633,213 @@ class ServoSimulation:
 
     Parameters
     ----------
-    scheme, target, cTo, cdTo, **kwargs
-        The arguments of `simulate`.
+    scheme, target, cTo, cdTo
+        The arguments of `simulate`; its keywords too (see ``__init__``).
 
     Notes
     -----
     ``step()`` runs one control step and returns the status ('running' while it goes on);
     ``run()`` runs to the end. ``result`` is the SimulationResult so far.
     """
+
+    __signature__: typing.ClassVar[inspect.Signature]
     def __init__(
-        self, scheme: typing.Any, target: typing.Any, cTo: typing.Any, cdTo: typing.Any, **kwargs
+        self,
+        scheme: str,
+        target: numpy.ndarray,
+        cTo: numpy.ndarray,
+        cdTo: numpy.ndarray,
+        *,
+        camera: Camera | None = None,
+        rig: StereoRig | None = None,
+        robot: Robot | None = None,
+        eTc: numpy.ndarray | None = None,
+        eTo: numpy.ndarray | None = None,
+        noise: PixelNoise | None = None,
+        controller_camera: Camera | None = None,
+        controller_rig: StereoRig | None = None,
+        controller_eTc: numpy.ndarray | None = None,
+        controller_target: numpy.ndarray | None = None,
+        gain: float | tuple[float, float, float] | AdaptiveGain = 0.5,
+        interaction: str = "current",
+        three_d: str = "true",
+        refine_pose: bool = False,
+        singular_threshold: float = 1e-06,
+        condition_limit: float = 10000.0,
+        max_linear_speed: float = ...,
+        max_angular_speed: float = ...,
+        smooth_start: float = 0.0,
+        projector: str = "classical",
+        norm_switch: float = 0.1,
+        joint_limit_avoidance: bool | JointLimitAvoidance = False,
+        robust: str = "none",
+        robust_tuning: float = 0.0,
+        robust_min_scale: float = 1e-06,
+        min_points: int = 0,
+        dt: float = 0.04,
+        max_time: float = 60.0,
+        tolerance_translation: float = 0.0001,
+        tolerance_rotation: float = 0.00017453292519943296,
+        divergence_factor: float = 10.0,
+        robot_singular_threshold: float = 0.001,
+        quantization: float = 0.0,
+        rate_2d: float = 0.0,
+        rate_3d: float = 0.0,
+        delay: bool = False,
+        depth_scale: float = 1.0,
+        joint_space: bool = False,
+        configuration: str = "eye_in_hand",
+        seed: int = 0,
+        record_history: bool = True,
     ) -> None:
         """
         Validates the setup and options (ValueError naming the field) and prepares the
         desired features from the desired pose.
+
+        Parameters
+        ----------
+        scheme : str
+            A scheme of the registry (`schemes`) with ``simulated``:
+
+            - 'ibvs': image points, eq. (2) (takes `interaction`).
+            - 'ibvs_depth': image points with their depths, eq. (4).
+            - 'points3d': 3D points, eq. (16) (triangulated by a rig, or back-projected pixels and
+              depths).
+            - 'stereo_ibvs': left and right image points (stereo rig) (takes `interaction`).
+            - 'stereo_disparity': stereo points (u, v, disparity), eq. (12) (stereo rig).
+            - 'pose_fp': object pose in the frame F_p, eqs. (21)-(32).
+            - 'pbvs': classic camera-pose PBVS (straight camera path).
+            - 'pbvs_object': object pose in the camera frame, eq. (29).
+            - '2.5d': 2 1/2 D (Malis, Chaumette and Boudet 1999): image point and log-depth of the
+              target centroid, u theta of c*Rc.
+            - 'polar': polar image points (rho, theta) (takes `interaction`).
+            - 'partitioned': partitioned IBVS (Corke and Hutchinson 2001), its partitioned law.
+            - 'moments': discrete image moments of the points (Tahri and Chaumette 2005).
+            - 'lines': image lines (rho, theta) of the target polygon's edges (takes `interaction`).
+            - 'ellipses': image ellipses of the circles through consecutive point triples (takes
+              `interaction`).
+        target : array_like, shape (n, 3)
+            Target points (n, 3) in the object frame o, metres.
+        cTo, cdTo : array_like, shape (4, 4)
+            Initial and desired poses of the object in the controlled frame (camera, or the rig's
+            cyclopean frame for stereo).
+        camera : Camera, optional
+            The true monocular camera (required by the monocular image schemes).
+        rig : StereoRig, optional
+            The true stereo rig (required by the stereo schemes; 'points3d' and the pose schemes use it
+            when no camera is given).
+        robot : FreeFlyingCamera, CartesianGantry or Pa10Arm, optional
+            Robot carrying the camera, in its initial configuration (copied). Default: a free-flying
+            camera moved exactly by the twist, the world frame being the object frame.
+        eTc : array_like (4, 4), optional
+            Pose of the controlled frame in the end-effector frame (eye-in-hand).
+            Default: identity.
+        eTo : array_like (4, 4), optional
+            Eye-to-hand: pose of the object in the end-effector frame.
+            Default: identity.
+        noise : PixelNoise, optional
+            Pixel noise of the sensor (its kind, amplitudes and seed; `seed` overrides its seed).
+        controller_camera : Camera, optional
+            The camera model the controller uses (calibration error); default: the true one.
+        controller_rig : StereoRig, optional
+            The rig model the controller uses (calibration error); default: the true one.
+        controller_eTc : array_like (4, 4), optional
+            The hand-eye pose the controller uses (calibration error); default: the true one.
+        controller_target : array_like (n, 3), optional
+            The target model the controller uses (model error; same n as `target`), where a model is
+            used: the 3D estimates of three_d='estimated' (POSIT, the rig's rigid fit).
+        gain : float, tuple or AdaptiveGain, default 0.5
+            lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
+            ||e||.
+        interaction : {'current', 'desired', 'mean'}, default current
+            Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+        three_d : {'true', 'estimated'}, default true
+            Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
+            from the pixels (POSIT, or the rig's triangulation).
+        refine_pose : bool, default False
+            Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+        singular_threshold : float, default 1e-06
+            Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped
+            below it makes the status 'singular'.
+        condition_limit : float, default 10000.0
+            Condition number of L above which an update is ill-conditioned (> 1): the twist is still
+            commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is
+            nearly singular).
+        max_linear_speed : float, default inf
+            Twist saturation (m/s, > 0; inf: none), direction kept.
+        max_angular_speed : float, default inf
+            Twist saturation (rad/s, > 0; inf: none), direction kept.
+        smooth_start : float, default 0.0
+            mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette
+            2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
+            the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
+            Needs the time of each update.
+        projector : {'classical', 'norm'}, default classical
+            Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+        norm_switch : float, default 0.1
+            Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
+            starts (it ends at half of it), (0, 1].
+        joint_limit_avoidance : bool or JointLimitAvoidance, default False
+            Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
+            control with joint limits).
+        robust : {'none', 'huber', 'tukey'}, default none
+            M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
+            'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
+            L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
+            inverse of the pose schemes.
+        robust_tuning : float, default 0.0
+            Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+        robust_min_scale : float, default 1e-06
+            Floor of the robust scale, in the units of e (>= 0).
+        min_points : int, default 0
+            With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank
+            L).
+        dt : float, default 0.04
+            Control period (s, > 0): the twist is held over dt, the pose moved by the exact SE(3)
+            exponential (docs/conventions.md).
+        max_time : float, default 60.0
+            Time limit (s, > 0).
+        tolerance_translation : float, default 0.0001
+            Convergence tolerance on the true translation error of cTo against cdTo (m, > 0).
+        tolerance_rotation : float, default 0.00017453292519943296
+            Convergence tolerance on the true rotation error of cTo against cdTo (rad, > 0).
+        divergence_factor : float, default 10.0
+            The run diverges when the target is farther than this (> 1) times the larger of its initial
+            and desired distances.
+        robot_singular_threshold : float, default 0.001
+            Smallest robot-Jacobian singular value below which the run ends 'robot_singular' (>= 0); 0
+            disables the check.
+        quantization : float, default 0.0
+            Pixel quantization step (pixels, >= 0); 0: none.
+        rate_2d : float, default 0.0
+            Rate of the image measurements (Hz, >= 0); 0: every control step.
+        rate_3d : float, default 0.0
+            Rate of the 3D data (Hz, >= 0; a divisor of the 2D rate); 0: the 2D rate.
+        delay : bool, default False
+            One sample of measurement delay.
+        depth_scale : float, default 1.0
+            Depth error: the 3D data given to the controller (true or estimated) is scaled by this
+            factor (> 0), at the desired pose too; 1: none.
+        joint_space : bool, default False
+            Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
+            free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
+        configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+            'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
+            the camera is fixed).
+        seed : int, default 0
+            Seed of the pixel noise.
+        record_history : bool, default True
+            Keep the per-sample history (off for batch runs that need only the metrics).
+
+        Returns
+        -------
+        SimulationResult
+
+        Raises
+        ------
+        ValueError
+            Unknown scheme or keyword, a stereo scheme without a rig, wrong pose shapes, dt <= 0, a
+            non-positive gain, a target not visible at the desired pose...
         """
     def __repr__(self) -> str: ...
     def run(self) -> SimulationResult:
@@ -4084,12 +4848,17 @@ class ServoSimulation:
         """
     def step(self) -> str:
         """
-        One control step; returns the status (kRunning while the run goes on).
+        One control step; returns the status ('running' while the run goes on).
         """
     @property
     def cTo(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         True current poses.
+        """
+    @property
+    def options(self) -> SimulationOptions:
+        """
+        The options of the run (the servo's among them).
         """
     @property
     def pixels(self) -> numpy.typing.NDArray[numpy.float64]: ...
@@ -4152,15 +4921,15 @@ class PhotometricResult:
     @property
     def status(self) -> str:
         """
-        kConverged, kMaxTime, kLeftFieldOfView (coverage below min_coverage), kSingular (H of
-        rank < 6: no gradient), kDiverged.
+        'converged', 'max_time', 'left_field_of_view' (coverage below min_coverage), 'singular' (H of
+        rank < 6: no gradient), 'diverged'.
         """
     @property
     def translation_error(self) -> float:
         """
         True errors at the end: translation (m), rotation (rad), and the largest image
         displacement (pixels) of the texture's four corners between the final and desired views
-        (kNoReprojection, 1e300, when a corner is at or behind a camera: never inf).
+        (1e300, 1e300, when a corner is at or behind a camera: never inf).
         """
     @property
     def twists(self) -> numpy.typing.NDArray[numpy.float64]: ...
@@ -4312,7 +5081,7 @@ def l_omega(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float6
     L_omega = I - (theta/2) [u]x + (1 - sinc(theta) / sinc^2(theta/2)) [u]x^2, eq. (76), for the
     rotation vector `theta_u` (radians). Written with w = u theta so that it is smooth at 0.
     det L_omega = 1 / sinc^2(theta / 2). Throws ValueError naming "thetau" for NaN/inf,
-    or if the result overflows (theta beyond kLargeAngle of rotation.hpp, near a multiple of 2 pi).
+    or if the result overflows (theta beyond 1e100 of rotation.hpp, near a multiple of 2 pi).
 
     Parameters
     ----------
@@ -4566,7 +5335,7 @@ def posit(
         Noise-free data then give the exact perspective pose to about this accuracy.
     refine : bool, default False
         Refine the POSIT pose by Levenberg-Marquardt on the reprojection error (refine_pose). The
-        POSIT iterations then stop at max(tolerance, kRefineHandoffTolerance): refinement takes
+        POSIT iterations then stop at max(tolerance, 1e-2): refinement takes
         over from there.
     refine_max_iterations : int, default 20
     refine_tolerance : float, default 1e-8
@@ -4607,7 +5376,7 @@ def predict_image_points(
     """
     Eq. (28), for small rotations: c_p_i(t) ~ d_p_i + (c_p_i(0) - d_p_i) exp(-lambda t), the
     straight 3D lines whose projections are straight image lines; one (n, 3) array per time
-    (camera frame; project with Camera::project for pixels).
+    (camera frame; project with Camera.project for pixels).
     """
 
 def predict_object_orientation(
@@ -4761,9 +5530,9 @@ def refine_pose(
     frame, with the damped Gauss-Newton step (H + mu diag H) delta = -g, H = J^t J and g = J^t r
     accumulated point by point (no n x 6 Jacobian); mu = 0 (Gauss-Newton) until a step fails,
     then 1e-4, times 10 per failure and a tenth per success. Object
-    points (n >= 3, object frame, metres), image points (n, 2) pixels. Status kConverged when a
-    step falls below the tolerance or no step reduces the error any more, kMaxIterations at the
-    cap, kBehindCamera (pose returned unchanged) if cTo_initial puts a point at Z <= 0. A trial
+    points (n >= 3, object frame, metres), image points (n, 2) pixels. Status 'converged' when a
+    step falls below the tolerance or no step reduces the error any more, 'max_iterations' at the
+    cap, 'behind_camera' (pose returned unchanged) if cTo_initial puts a point at Z <= 0. A trial
     step that would put a point behind the camera is rejected. Throws ValueError for
     bad input. Does not allocate.
 
@@ -4794,7 +5563,7 @@ def reprojection_rms(
 ) -> float:
     """
     sqrt((1/n) sum_i ``|pi(K, cTo P_i) - m_i|^2``), pixels, for model points P_i (n, 3) in the
-    object frame (metres) and measured pixels m_i (n, 2). kNoReprojection (1e300, finite) if a
+    object frame (metres) and measured pixels m_i (n, 2). 1e300 (1e300, finite) if a
     point has Z <= 0 in the camera. Throws ValueError for mismatched counts, no points or
     non-finite input. Does not allocate.
     """
@@ -4802,7 +5571,7 @@ def reprojection_rms(
 def rotation(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     """
     R(u theta) = exp([u theta]x) by Rodrigues' formula, eq. (68). `theta_u` in radians (any
-    norm up to the largest double: see kLargeAngle); stable near theta = 0. Throws
+    norm up to the largest double: see 1e100); stable near theta = 0. Throws
     ValueError naming "thetau" for NaN/inf or a norm beyond the largest double.
 
     Parameters
@@ -4854,7 +5623,52 @@ def schemes() -> list:
     """
 
 def simulate(
-    scheme: typing.Any, target: typing.Any, cTo: typing.Any, cdTo: typing.Any, **kwargs
+    scheme: str,
+    target: numpy.ndarray,
+    cTo: numpy.ndarray,
+    cdTo: numpy.ndarray,
+    *,
+    camera: Camera | None = None,
+    rig: StereoRig | None = None,
+    robot: Robot | None = None,
+    eTc: numpy.ndarray | None = None,
+    eTo: numpy.ndarray | None = None,
+    noise: PixelNoise | None = None,
+    controller_camera: Camera | None = None,
+    controller_rig: StereoRig | None = None,
+    controller_eTc: numpy.ndarray | None = None,
+    controller_target: numpy.ndarray | None = None,
+    gain: float | tuple[float, float, float] | AdaptiveGain = 0.5,
+    interaction: str = "current",
+    three_d: str = "true",
+    refine_pose: bool = False,
+    singular_threshold: float = 1e-06,
+    condition_limit: float = 10000.0,
+    max_linear_speed: float = ...,
+    max_angular_speed: float = ...,
+    smooth_start: float = 0.0,
+    projector: str = "classical",
+    norm_switch: float = 0.1,
+    joint_limit_avoidance: bool | JointLimitAvoidance = False,
+    robust: str = "none",
+    robust_tuning: float = 0.0,
+    robust_min_scale: float = 1e-06,
+    min_points: int = 0,
+    dt: float = 0.04,
+    max_time: float = 60.0,
+    tolerance_translation: float = 0.0001,
+    tolerance_rotation: float = 0.00017453292519943296,
+    divergence_factor: float = 10.0,
+    robot_singular_threshold: float = 0.001,
+    quantization: float = 0.0,
+    rate_2d: float = 0.0,
+    rate_3d: float = 0.0,
+    delay: bool = False,
+    depth_scale: float = 1.0,
+    joint_space: bool = False,
+    configuration: str = "eye_in_hand",
+    seed: int = 0,
+    record_history: bool = True,
 ) -> SimulationResult:
     """
     Runs one task to its end (ServoSimulation(setup, options).run()).
@@ -4886,80 +5700,113 @@ def simulate(
     cTo, cdTo : array_like, shape (4, 4)
         Initial and desired poses of the object in the controlled frame (camera, or the rig's
         cyclopean frame for stereo).
-
-    Other Parameters
-    ----------------
-    camera : Camera
-        The true monocular camera (required by 'ibvs', 'ibvs_depth').
-    rig : StereoRig
+    camera : Camera, optional
+        The true monocular camera (required by the monocular image schemes).
+    rig : StereoRig, optional
         The true stereo rig (required by the stereo schemes; 'points3d' and the pose schemes use it
         when no camera is given).
-    gain : float, tuple or AdaptiveGain, default 0.5
-        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain.
-    dt : float, default 0.04
-        Control period (s); the twist is held over dt with the exact SE(3) exponential.
-    max_time : float, default 60
-        Time limit (s).
-    interaction : {'current', 'desired', 'mean'}, default 'current'
-        Where image-point interaction matrices are evaluated.
     robot : FreeFlyingCamera, CartesianGantry or Pa10Arm, optional
         Robot carrying the camera, in its initial configuration (copied). Default: a free-flying
         camera moved exactly by the twist, the world frame being the object frame.
-    eTc : array_like (4, 4), default identity
+    eTc : array_like (4, 4), optional
         Pose of the controlled frame in the end-effector frame (eye-in-hand).
+        Default: identity.
+    eTo : array_like (4, 4), optional
+        Eye-to-hand: pose of the object in the end-effector frame.
+        Default: identity.
     noise : PixelNoise, optional
-        Pixel noise of the sensor (its kind, amplitudes and seed).
-    quantization : float, default 0
-        Pixel quantization step (pixels); 0: none.
-    rate_2d, rate_3d : float, default 0
-        Rates (Hz) of the image measurements and of the 3D data; 0: every control step / the 2D
-        rate. The 3D period must be a multiple of the 2D one (e.g. 25 and 12.5 Hz with dt = 0.04).
-    delay : bool, default False
-        One sample of measurement delay.
-    three_d : {'true', 'estimated'}, default 'true'
-        3D data (depths, 3D points, pose) from ground truth, or estimated from the noisy pixels
-        (POSIT for a camera, triangulation and a rigid fit for a rig).
-    refine_pose : bool, default False
-        Refine POSIT poses by Levenberg-Marquardt; a coplanar target is always refined (its
-        unrefined POSIT stops at spurious fixed points on noisy pixels).
-    controller_camera, controller_rig, controller_eTc : optional
-        The models the controller uses (calibration error); default: the true ones.
+        Pixel noise of the sensor (its kind, amplitudes and seed; `seed` overrides its seed).
+    controller_camera : Camera, optional
+        The camera model the controller uses (calibration error); default: the true one.
+    controller_rig : StereoRig, optional
+        The rig model the controller uses (calibration error); default: the true one.
+    controller_eTc : array_like (4, 4), optional
+        The hand-eye pose the controller uses (calibration error); default: the true one.
     controller_target : array_like (n, 3), optional
         The target model the controller uses (model error; same n as `target`), where a model is
         used: the 3D estimates of three_d='estimated' (POSIT, the rig's rigid fit).
-    depth_scale : float, default 1
-        Depth error: the 3D data given to the controller (depths, 3D points, pose translation;
-        true or estimated) is scaled by this factor (> 0), at the desired pose too.
-    tolerance_translation, tolerance_rotation : float, default 1e-4 m, 0.01 deg
-        Convergence tolerances on the true camera pose error.
-    max_linear_speed, max_angular_speed : float, default inf
-        Twist saturation (m/s, rad/s).
-    divergence_factor : float, default 10
-        The run diverges when the target is farther than this times its initial/desired distance.
-    singular_threshold, condition_limit : float, default 1e-6, 1e4
-        Pseudo-inverse threshold (a singular value dropped below it ends the run 'singular');
-        condition number above which L is ill-conditioned (the run goes on, its samples'
-        ``condition`` say so). The same rule and defaults as ControlLaw and Servo.
-    robot_singular_threshold : float, default 1e-3
-        Smallest robot-Jacobian singular value that ends the run (robot_singular); 0 disables.
+    gain : float, tuple or AdaptiveGain, default 0.5
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
+        ||e||.
+    interaction : {'current', 'desired', 'mean'}, default current
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+    three_d : {'true', 'estimated'}, default true
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
+        from the pixels (POSIT, or the rig's triangulation).
+    refine_pose : bool, default False
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+    singular_threshold : float, default 1e-06
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped
+        below it makes the status 'singular'.
+    condition_limit : float, default 10000.0
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still
+        commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is
+        nearly singular).
+    max_linear_speed : float, default inf
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+    max_angular_speed : float, default inf
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+    smooth_start : float, default 0.0
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette
+        2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
+        the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
+        Needs the time of each update.
+    projector : {'classical', 'norm'}, default classical
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+    norm_switch : float, default 0.1
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
+        starts (it ends at half of it), (0, 1].
+    joint_limit_avoidance : bool or JointLimitAvoidance, default False
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
+        control with joint limits).
+    robust : {'none', 'huber', 'tukey'}, default none
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
+        'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
+        L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
+        inverse of the pose schemes.
+    robust_tuning : float, default 0.0
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+    robust_min_scale : float, default 1e-06
+        Floor of the robust scale, in the units of e (>= 0).
+    min_points : int, default 0
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank
+        L).
+    dt : float, default 0.04
+        Control period (s, > 0): the twist is held over dt, the pose moved by the exact SE(3)
+        exponential (docs/conventions.md).
+    max_time : float, default 60.0
+        Time limit (s, > 0).
+    tolerance_translation : float, default 0.0001
+        Convergence tolerance on the true translation error of cTo against cdTo (m, > 0).
+    tolerance_rotation : float, default 0.00017453292519943296
+        Convergence tolerance on the true rotation error of cTo against cdTo (rad, > 0).
+    divergence_factor : float, default 10.0
+        The run diverges when the target is farther than this (> 1) times the larger of its initial
+        and desired distances.
+    robot_singular_threshold : float, default 0.001
+        Smallest robot-Jacobian singular value below which the run ends 'robot_singular' (>= 0); 0
+        disables the check.
+    quantization : float, default 0.0
+        Pixel quantization step (pixels, >= 0); 0: none.
+    rate_2d : float, default 0.0
+        Rate of the image measurements (Hz, >= 0); 0: every control step.
+    rate_3d : float, default 0.0
+        Rate of the 3D data (Hz, >= 0; a divisor of the 2D rate); 0: the 2D rate.
+    delay : bool, default False
+        One sample of measurement delay.
+    depth_scale : float, default 1.0
+        Depth error: the 3D data given to the controller (true or estimated) is scaled by this
+        factor (> 0), at the desired pose too; 1: none.
+    joint_space : bool, default False
+        Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
+        free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
+    configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+        'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
+        the camera is fixed).
     seed : int, default 0
         Seed of the pixel noise.
-    joint_space : bool, default False
-        Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian.
-    joint_limit_avoidance : bool or JointLimitAvoidance, optional
-        Joint-limit avoidance as a secondary task (joint space; needs a robot).
-    projector : {'classical', 'norm'}, default 'classical'
-        Projector of the secondary task (see JointLimitAvoidance); norm_switch (default 0.1) is
-        the fraction of the first ||e|| where the norm law hands over to the classical one.
-    smooth_start : float, default 0
-        mu (1/s) of the smooth start (Mansard and Chaumette 2007); 0: off.
-    configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
-        Eye-to-hand: the robot (or a free-flying end effector) carries the target at `eTo` and the
-        camera is fixed where it sees the target at cTo.
-    eTo : array_like (4, 4), default identity
-        Eye-to-hand: pose of the object in the end-effector frame.
     record_history : bool, default True
-        Keep the per-sample history.
+        Keep the per-sample history (off for batch runs that need only the metrics).
 
     Returns
     -------
@@ -4973,14 +5820,55 @@ def simulate(
     """
 
 def simulate_many(
-    scheme: typing.Any,
-    target: typing.Any,
-    cTo: typing.Any,
-    cdTo: typing.Any,
-    seeds: typing.Any = None,
-    threads: typing.Any = 0,
-    overrides: typing.Any = None,
-    **kwargs,
+    scheme: str,
+    target: numpy.ndarray,
+    cTo: numpy.ndarray,
+    cdTo: numpy.ndarray,
+    seeds: list[int] | None = None,
+    threads: int = 0,
+    overrides: list[dict] | None = None,
+    *,
+    camera: Camera | None = None,
+    rig: StereoRig | None = None,
+    robot: Robot | None = None,
+    eTc: numpy.ndarray | None = None,
+    eTo: numpy.ndarray | None = None,
+    noise: PixelNoise | None = None,
+    controller_camera: Camera | None = None,
+    controller_rig: StereoRig | None = None,
+    controller_eTc: numpy.ndarray | None = None,
+    controller_target: numpy.ndarray | None = None,
+    gain: float | tuple[float, float, float] | AdaptiveGain = 0.5,
+    interaction: str = "current",
+    three_d: str = "true",
+    refine_pose: bool = False,
+    singular_threshold: float = 1e-06,
+    condition_limit: float = 10000.0,
+    max_linear_speed: float = ...,
+    max_angular_speed: float = ...,
+    smooth_start: float = 0.0,
+    projector: str = "classical",
+    norm_switch: float = 0.1,
+    joint_limit_avoidance: bool | JointLimitAvoidance = False,
+    robust: str = "none",
+    robust_tuning: float = 0.0,
+    robust_min_scale: float = 1e-06,
+    min_points: int = 0,
+    dt: float = 0.04,
+    max_time: float = 60.0,
+    tolerance_translation: float = 0.0001,
+    tolerance_rotation: float = 0.00017453292519943296,
+    divergence_factor: float = 10.0,
+    robot_singular_threshold: float = 0.001,
+    quantization: float = 0.0,
+    rate_2d: float = 0.0,
+    rate_3d: float = 0.0,
+    delay: bool = False,
+    depth_scale: float = 1.0,
+    joint_space: bool = False,
+    configuration: str = "eye_in_hand",
+    seed: int = 0,
+    record_history: bool = False,
 ) -> dict:
     """
     Runs many tasks on `threads` threads (0: hardware concurrency, at most 4096, and never more
@@ -5003,10 +5891,117 @@ def simulate_many(
         Worker threads (0: one per core; at most 4096, and never more than the tasks). Results do
         not depend on it.
     overrides : sequence of dict, optional
-        One dict per task of `simulate` keywords that replace those of ``**kwargs`` (and `seeds`)
+        One dict per task of `simulate` keywords that replace the call's keywords (and `seeds`)
         for that task only, e.g. a controller_camera or controller_eTc per task.
-    **kwargs
-        The keywords of `simulate` (record_history defaults to False here).
+    camera : Camera, optional
+        The true monocular camera (required by the monocular image schemes).
+    rig : StereoRig, optional
+        The true stereo rig (required by the stereo schemes; 'points3d' and the pose schemes use it
+        when no camera is given).
+    robot : FreeFlyingCamera, CartesianGantry or Pa10Arm, optional
+        Robot carrying the camera, in its initial configuration (copied). Default: a free-flying
+        camera moved exactly by the twist, the world frame being the object frame.
+    eTc : array_like (4, 4), optional
+        Pose of the controlled frame in the end-effector frame (eye-in-hand).
+        Default: identity.
+    eTo : array_like (4, 4), optional
+        Eye-to-hand: pose of the object in the end-effector frame.
+        Default: identity.
+    noise : PixelNoise, optional
+        Pixel noise of the sensor (its kind, amplitudes and seed; `seed` overrides its seed).
+    controller_camera : Camera, optional
+        The camera model the controller uses (calibration error); default: the true one.
+    controller_rig : StereoRig, optional
+        The rig model the controller uses (calibration error); default: the true one.
+    controller_eTc : array_like (4, 4), optional
+        The hand-eye pose the controller uses (calibration error); default: the true one.
+    controller_target : array_like (n, 3), optional
+        The target model the controller uses (model error; same n as `target`), where a model is
+        used: the 3D estimates of three_d='estimated' (POSIT, the rig's rigid fit).
+    gain : float, tuple or AdaptiveGain, default 0.5
+        lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
+        ||e||.
+    interaction : {'current', 'desired', 'mean'}, default current
+        Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
+    three_d : {'true', 'estimated'}, default true
+        Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
+        from the pixels (POSIT, or the rig's triangulation).
+    refine_pose : bool, default False
+        Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always refined).
+    singular_threshold : float, default 1e-06
+        Relative singular-value threshold of the pseudo-inverse, in [0, 1): a singular value dropped
+        below it makes the status 'singular'.
+    condition_limit : float, default 10000.0
+        Condition number of L above which an update is ill-conditioned (> 1): the twist is still
+        commanded, the output's control_status is 'ill_conditioned' (the twist is large because L is
+        nearly singular).
+    max_linear_speed : float, default inf
+        Twist saturation (m/s, > 0; inf: none), direction kept.
+    max_angular_speed : float, default inf
+        Twist saturation (rad/s, > 0; inf: none), direction kept.
+    smooth_start : float, default 0.0
+        mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and Chaumette
+        2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
+        the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
+        Needs the time of each update.
+    projector : {'classical', 'norm'}, default classical
+        Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
+    norm_switch : float, default 0.1
+        Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
+        starts (it ends at half of it), (0, 1].
+    joint_limit_avoidance : bool or JointLimitAvoidance, default False
+        Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
+        control with joint limits).
+    robust : {'none', 'huber', 'tukey'}, default none
+        M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
+        'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
+        L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
+        inverse of the pose schemes.
+    robust_tuning : float, default 0.0
+        Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
+    robust_min_scale : float, default 1e-06
+        Floor of the robust scale, in the units of e (>= 0).
+    min_points : int, default 0
+        With matched points (ids): the fewest an update needs (0: the fewest that give a full-rank
+        L).
+    dt : float, default 0.04
+        Control period (s, > 0): the twist is held over dt, the pose moved by the exact SE(3)
+        exponential (docs/conventions.md).
+    max_time : float, default 60.0
+        Time limit (s, > 0).
+    tolerance_translation : float, default 0.0001
+        Convergence tolerance on the true translation error of cTo against cdTo (m, > 0).
+    tolerance_rotation : float, default 0.00017453292519943296
+        Convergence tolerance on the true rotation error of cTo against cdTo (rad, > 0).
+    divergence_factor : float, default 10.0
+        The run diverges when the target is farther than this (> 1) times the larger of its initial
+        and desired distances.
+    robot_singular_threshold : float, default 0.001
+        Smallest robot-Jacobian singular value below which the run ends 'robot_singular' (>= 0); 0
+        disables the check.
+    quantization : float, default 0.0
+        Pixel quantization step (pixels, >= 0); 0: none.
+    rate_2d : float, default 0.0
+        Rate of the image measurements (Hz, >= 0); 0: every control step.
+    rate_3d : float, default 0.0
+        Rate of the 3D data (Hz, >= 0; a divisor of the 2D rate); 0: the 2D rate.
+    delay : bool, default False
+        One sample of measurement delay.
+    depth_scale : float, default 1.0
+        Depth error: the 3D data given to the controller (true or estimated) is scaled by this
+        factor (> 0), at the desired pose too; 1: none.
+    joint_space : bool, default False
+        Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
+        free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
+    configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+        'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
+        the camera is fixed).
+    seed : int, default 0
+        Seed of the pixel noise.
+    record_history : bool, default False
+        Keep the per-sample history (off for batch runs that need only the metrics).
+
+    The keywords are those of `simulate`, but record_history defaults to False here.
 
     Returns
     -------
@@ -5129,7 +6124,7 @@ def stereo_pose(
     tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08,
 ) -> StereoPoseEstimate:
     """
-    Triangulates the left/right pixels (n, 2 each, n >= 3) with StereoRig::triangulate and fits
+    Triangulates the left/right pixels (n, 2 each, n >= 3) with StereoRig.triangulate and fits
     the model points (n, 3, object frame, metres) to them with fit_rigid_pose. With `refine`,
     the fit is then refined by refine_stereo_pose (reprojection error in both images), which
     weighs the poorly measured depth correctly. Throws ValueError for bad input

@@ -33,28 +33,14 @@ PERTURBATIONS = {
     "depth": ("relative", "the controller's 3D data (depths, points, pose) times (1 + level)"),
     "distortion": ("k1", "true lens with radial distortion k1 = level, not in the controller"),
 }
-#: The simulate keywords a spec may set in [options] (the models come from the tasks).
-_OPTION_KEYS = (
-    "gain",
-    "dt",
-    "max_time",
-    "interaction",
-    "quantization",
-    "rate_2d",
-    "rate_3d",
-    "delay",
-    "three_d",
-    "refine_pose",
-    "tolerance_translation",
-    "tolerance_rotation",
-    "max_linear_speed",
-    "max_angular_speed",
-    "divergence_factor",
-    "singular_threshold",
-    "condition_limit",
-    "robot_singular_threshold",
-    "noise_px",
-)
+#: Keywords of simulate that the campaign sets itself: the seeds come from [campaign], the
+#: history is never kept, the configuration is the task's.
+_CAMPAIGN_OWNED = ("seed", "record_history", "configuration")
+#: The simulate keywords a spec may set in [options] (the models come from the tasks): the
+#: options' field list, and noise_px.
+_OPTION_KEYS = tuple(
+    name for name, _, _ in core.SimulationOptions.fields() if name not in _CAMPAIGN_OWNED
+) + ("noise_px",)
 _CAMPAIGN_KEYS = ("name", "seed", "seeds", "chunk_size", "schemes")
 _TASK_KEYS = {
     "benchmark": ("kind", "benchmark", "parameters", "robot"),

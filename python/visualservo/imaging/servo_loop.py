@@ -218,6 +218,18 @@ class _Setup:
         return f"_Setup(scheme='{self.scheme}', stereo={self.stereo})"
 
 
+#: The keywords simulate_images shares with simulate take the field list's defaults, but for
+#: the 3D data: image sensing estimates it from the detections (three_d='estimated', refined).
+_IMAGE_DEFAULTS = {"three_d": "estimated", "refine_pose": True}
+simulate_images.__kwdefaults__.update(
+    {
+        name: _IMAGE_DEFAULTS.get(name, default)
+        for name, default, _ in core.SimulationOptions.fields()
+        if name in simulate_images.__kwdefaults__
+    }
+)
+
+
 def _setup(
     scheme,
     target,

@@ -162,3 +162,26 @@ def test_unknown_keywords_are_refused_with_the_list_of_valid_ones():
         vs.simulate("ibvs", TETRA, CTO, CDTO, camera=CAMERA, bogus=1)
     with pytest.raises(ValueError, match="bogus.*valid: .*camera.*gain"):
         vs.Servo("ibvs", camera=CAMERA, bogus=1)
+
+
+def test_defaults_agree_across_simulate_servo_the_image_loop_and_the_campaign():
+    from visualservo.campaign import _spec
+    from visualservo.imaging import simulate_images
+
+    fields = {name: default for name, default, _ in SIMULATION_FIELDS}
+    simulate = inspect.signature(vs.simulate).parameters
+    servo = inspect.signature(vs.Servo).parameters
+    for name, default in fields.items():
+        assert _same(simulate[name].default, default), name
+    for name, _, _ in SERVO_FIELDS:
+        assert _same(servo[name].default, fields[name]), name
+    # The image loop: the field list's defaults, but image sensing estimates the 3D data.
+    image = inspect.signature(simulate_images).parameters
+    shared = [n for n in image if n in fields]
+    assert {"gain", "dt", "max_time", "interaction", "seed", "max_linear_speed"} <= set(shared)
+    for name in shared:
+        expected = {"three_d": "estimated", "refine_pose": True}.get(name, fields[name])
+        assert _same(image[name].default, expected), name
+    # The campaign's [options] keys: every field but those the campaign sets, and noise_px.
+    owned = {"seed", "record_history", "configuration"}
+    assert set(_spec._OPTION_KEYS) == (set(fields) - owned) | {"noise_px"}

@@ -250,8 +250,10 @@ std::string field_doc_entries(const Options& defaults = Options{}) {
   std::string out;
   visit_fields(defaults, [&](const FieldInfo& f, const auto& value) {
     if (!f.keyword) return;
+    const py::object shown = field_to_python(value);  // a str quoted, as a caller writes it
     out += std::string(f.name) + " : " + field_doc_type(value) + ", default " +
-           std::string(py::str(field_to_python(value))) + "\n" + indented(f.doc);
+           std::string(py::isinstance<py::str>(shown) ? py::repr(shown) : py::str(shown)) + "\n" +
+           indented(f.doc);
   });
   return out;
 }

@@ -90,11 +90,15 @@ def test_the_stubs_show_the_same_keywords_and_defaults():
                 assert match.group(1) == repr(default).replace("'", '"'), (header, name)
 
 
+def _shown(default):
+    return repr(default) if isinstance(default, str) else str(default)
+
+
 def test_the_docstrings_document_every_field_with_its_default():
     for call, fields in [(vs.simulate, SIMULATION_FIELDS), (vs.Servo, SERVO_FIELDS)]:
         for name, default, _ in fields:
             assert re.search(
-                rf"^{name} : .*default {re.escape(str(default))}$", call.__doc__, re.M
+                rf"^{name} : .*default {re.escape(_shown(default))}$", call.__doc__, re.M
             ), (
                 call.__name__,
                 name,

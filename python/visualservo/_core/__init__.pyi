@@ -3671,9 +3671,9 @@ class ServoOptions:
     gain : float, tuple or AdaptiveGain, default 0.5
         lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
         ||e||.
-    interaction : {'current', 'desired', 'mean'}, default current
+    interaction : {'current', 'desired', 'mean'}, default 'current'
         Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
-    three_d : {'true', 'estimated'}, default true
+    three_d : {'true', 'estimated'}, default 'true'
         Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
         from the pixels (POSIT, or the rig's triangulation).
     refine_pose : bool, default False
@@ -3694,7 +3694,7 @@ class ServoOptions:
         2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
         the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
         Needs the time of each update.
-    projector : {'classical', 'norm'}, default classical
+    projector : {'classical', 'norm'}, default 'classical'
         Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
     norm_switch : float, default 0.1
         Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
@@ -3702,7 +3702,7 @@ class ServoOptions:
     joint_limit_avoidance : bool or JointLimitAvoidance, default False
         Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
         control with joint limits).
-    robust : {'none', 'huber', 'tukey'}, default none
+    robust : {'none', 'huber', 'tukey'}, default 'none'
         M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
         'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
         L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
@@ -3941,9 +3941,9 @@ class Servo:
     gain : float, tuple or AdaptiveGain, default 0.5
         lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
         ||e||.
-    interaction : {'current', 'desired', 'mean'}, default current
+    interaction : {'current', 'desired', 'mean'}, default 'current'
         Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
-    three_d : {'true', 'estimated'}, default true
+    three_d : {'true', 'estimated'}, default 'true'
         Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
         from the pixels (POSIT, or the rig's triangulation).
     refine_pose : bool, default False
@@ -3964,7 +3964,7 @@ class Servo:
         2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
         the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
         Needs the time of each update.
-    projector : {'classical', 'norm'}, default classical
+    projector : {'classical', 'norm'}, default 'classical'
         Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
     norm_switch : float, default 0.1
         Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
@@ -3972,7 +3972,7 @@ class Servo:
     joint_limit_avoidance : bool or JointLimitAvoidance, default False
         Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
         control with joint limits).
-    robust : {'none', 'huber', 'tukey'}, default none
+    robust : {'none', 'huber', 'tukey'}, default 'none'
         M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
         'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
         L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
@@ -4223,9 +4223,9 @@ class SimulationOptions:
     gain : float, tuple or AdaptiveGain, default 0.5
         lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
         ||e||.
-    interaction : {'current', 'desired', 'mean'}, default current
+    interaction : {'current', 'desired', 'mean'}, default 'current'
         Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
-    three_d : {'true', 'estimated'}, default true
+    three_d : {'true', 'estimated'}, default 'true'
         Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
         from the pixels (POSIT, or the rig's triangulation).
     refine_pose : bool, default False
@@ -4246,7 +4246,7 @@ class SimulationOptions:
         2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
         the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
         Needs the time of each update.
-    projector : {'classical', 'norm'}, default classical
+    projector : {'classical', 'norm'}, default 'classical'
         Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
     norm_switch : float, default 0.1
         Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
@@ -4254,7 +4254,7 @@ class SimulationOptions:
     joint_limit_avoidance : bool or JointLimitAvoidance, default False
         Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
         control with joint limits).
-    robust : {'none', 'huber', 'tukey'}, default none
+    robust : {'none', 'huber', 'tukey'}, default 'none'
         M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
         'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
         L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
@@ -4295,7 +4295,7 @@ class SimulationOptions:
     joint_space : bool, default False
         Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
         free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
-    configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+    configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
         'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
         the camera is fixed).
     seed : int, default 0
@@ -4751,9 +4751,9 @@ class ServoSimulation:
         gain : float, tuple or AdaptiveGain, default 0.5
             lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
             ||e||.
-        interaction : {'current', 'desired', 'mean'}, default current
+        interaction : {'current', 'desired', 'mean'}, default 'current'
             Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
-        three_d : {'true', 'estimated'}, default true
+        three_d : {'true', 'estimated'}, default 'true'
             Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
             from the pixels (POSIT, or the rig's triangulation).
         refine_pose : bool, default False
@@ -4774,7 +4774,7 @@ class ServoSimulation:
             2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
             the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
             Needs the time of each update.
-        projector : {'classical', 'norm'}, default classical
+        projector : {'classical', 'norm'}, default 'classical'
             Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
         norm_switch : float, default 0.1
             Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
@@ -4782,7 +4782,7 @@ class ServoSimulation:
         joint_limit_avoidance : bool or JointLimitAvoidance, default False
             Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
             control with joint limits).
-        robust : {'none', 'huber', 'tukey'}, default none
+        robust : {'none', 'huber', 'tukey'}, default 'none'
             M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
             'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
             L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
@@ -4823,7 +4823,7 @@ class ServoSimulation:
         joint_space : bool, default False
             Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
             free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
-        configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+        configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
             'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
             the camera is fixed).
         seed : int, default 0
@@ -5728,9 +5728,9 @@ def simulate(
     gain : float, tuple or AdaptiveGain, default 0.5
         lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
         ||e||.
-    interaction : {'current', 'desired', 'mean'}, default current
+    interaction : {'current', 'desired', 'mean'}, default 'current'
         Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
-    three_d : {'true', 'estimated'}, default true
+    three_d : {'true', 'estimated'}, default 'true'
         Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
         from the pixels (POSIT, or the rig's triangulation).
     refine_pose : bool, default False
@@ -5751,7 +5751,7 @@ def simulate(
         2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
         the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
         Needs the time of each update.
-    projector : {'classical', 'norm'}, default classical
+    projector : {'classical', 'norm'}, default 'classical'
         Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
     norm_switch : float, default 0.1
         Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
@@ -5759,7 +5759,7 @@ def simulate(
     joint_limit_avoidance : bool or JointLimitAvoidance, default False
         Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
         control with joint limits).
-    robust : {'none', 'huber', 'tukey'}, default none
+    robust : {'none', 'huber', 'tukey'}, default 'none'
         M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
         'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
         L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
@@ -5800,7 +5800,7 @@ def simulate(
     joint_space : bool, default False
         Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
         free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
-    configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+    configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
         'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
         the camera is fixed).
     seed : int, default 0
@@ -5921,9 +5921,9 @@ def simulate_many(
     gain : float, tuple or AdaptiveGain, default 0.5
         lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an adaptive gain in
         ||e||.
-    interaction : {'current', 'desired', 'mean'}, default current
+    interaction : {'current', 'desired', 'mean'}, default 'current'
         Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs').
-    three_d : {'true', 'estimated'}, default true
+    three_d : {'true', 'estimated'}, default 'true'
         Source of the 3D data (depths, 3D points, pose): given with each measurement, or estimated
         from the pixels (POSIT, or the rig's triangulation).
     refine_pose : bool, default False
@@ -5944,7 +5944,7 @@ def simulate_many(
         2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update;
         the first twist is zero and the velocity rises with the time constant 1/mu to the plain law.
         Needs the time of each update.
-    projector : {'classical', 'norm'}, default classical
+    projector : {'classical', 'norm'}, default 'classical'
         Projector of the secondary tasks in joint-space control (see JointLimitAvoidance).
     norm_switch : float, default 0.1
         Projector 'norm': fraction of the first ||e|| where the hand-over to the classical law
@@ -5952,7 +5952,7 @@ def simulate_many(
     joint_limit_avoidance : bool or JointLimitAvoidance, default False
         Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; joint-space
         control with joint limits).
-    robust : {'none', 'huber', 'tukey'}, default none
+    robust : {'none', 'huber', 'tukey'}, default 'none'
         M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain law), 'huber' or
         'tukey', with weights (scale: the median absolute deviation) of the residuals of the fit e ~
         L x, iterated; for the laws on a stacked L and e (the point schemes), not the closed-form
@@ -5993,7 +5993,7 @@ def simulate_many(
     joint_space : bool, default False
         Joint-space control qdot = -lambda (L cVe eJe)^+ e with the robot's Jacobian (of a
         free-flying camera: the camera twist itself); implied by joint_limit_avoidance.
-    configuration : {'eye_in_hand', 'eye_to_hand'}, default eye_in_hand
+    configuration : {'eye_in_hand', 'eye_to_hand'}, default 'eye_in_hand'
         'eye_in_hand' (the robot carries the camera) or 'eye_to_hand' (it carries the target at eTo,
         the camera is fixed).
     seed : int, default 0

@@ -200,7 +200,6 @@ KNOWN_UNDOCUMENTED = {
     "visualservo.imaging.parse_target": ("camera", "spec"),
     "visualservo.imaging.render": ("cTo", "camera", "target"),
     "visualservo.imaging.render_stereo": ("cTo", "rig", "target"),
-    "visualservo.imaging.simulate_images": ("dot_radius",),
     "visualservo.is_isotropic_target": ("points_o", "tolerance"),
     "visualservo.is_rotation": ("R", "tolerance"),
     "visualservo.linear_point_interaction": ("A", "p"),

@@ -145,6 +145,8 @@ def simulate_images(
         What the images show. Default: dots (discs facing -z of the object frame) at the target
         points, radius `dot_radius` (default 6% of the target's extent). A MarkerTarget needs
         ``target`` = its ``model_points``.
+    dot_radius : float, optional
+        Radius (m) of the default dots; default 6% of the target's extent.
     render_options : dict, optional
         Passed to ``Renderer.render`` (blur, noise, gradient, clutter; the seed advances per
         image from `seed`).

@@ -90,7 +90,8 @@ std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, SimulationOptions>
   visit(FieldInfo{"dt",
                   "Control period (s, > 0): the twist is held over dt, the pose moved by the "
                   "exact SE(3) exponential (docs/conventions.md).",
-                  C::kPositive}, o.dt);
+                  C::kPositive},
+        o.dt);
   visit(FieldInfo{"max_time", "Time limit (s, > 0).", C::kPositive}, o.max_time);
   visit(FieldInfo{"tolerance_translation",
                   "Convergence tolerance on the true translation error of cTo against cdTo "

@@ -164,6 +164,8 @@ def simulate_images(
         What the images show. Default: dots (discs facing -z of the object frame) at the target
         points, radius `dot_radius` (default 6% of the target's extent). A MarkerTarget needs
         ``target`` = its ``model_points``.
+    dot_radius : float, optional
+        Radius (m) of the default dots; default 6% of the target's extent.
     render_options : dict, optional
         Passed to ``Renderer.render`` (blur, noise, gradient, clutter; the seed advances per
         image from `seed`).
@@ -235,6 +237,18 @@ class _Setup:
 
     def __repr__(self) -> str:
         return f"_Setup(scheme='{self.scheme}', stereo={self.stereo})"
+
+
+#: The keywords simulate_images shares with simulate take the field list's defaults, but for
+#: the 3D data: image sensing estimates it from the detections (three_d='estimated', refined).
+_IMAGE_DEFAULTS = {"three_d": "estimated", "refine_pose": True}
+simulate_images.__kwdefaults__.update(
+    {
+        name: _IMAGE_DEFAULTS.get(name, default)
+        for name, default, _ in core.SimulationOptions.fields()
+        if name in simulate_images.__kwdefaults__
+    }
+)
 
 
 def _setup(

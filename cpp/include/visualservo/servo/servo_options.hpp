@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "visualservo/camera/camera.hpp"
 #include "visualservo/camera/stereo_rig.hpp"
@@ -13,6 +14,7 @@
 #include "visualservo/control/conditioning.hpp"
 #include "visualservo/control/robust_weights.hpp"
 #include "visualservo/core/enum_names.hpp"
+#include "visualservo/core/option_fields.hpp"
 #include "visualservo/core/types.hpp"
 #include "visualservo/features/feature_base.hpp"
 #include "visualservo/servo/scheme.hpp"
@@ -130,51 +132,108 @@ struct ServoModel {
 };
 
 /// How the Servo controls. Every field has a documented default.
+///
+/// C++: each field's documentation is its entry in visit_fields below, the one list that gives
+/// the Python keywords, their defaults and docs.
 struct ServoOptions {
   Scheme scheme = Scheme::kIbvs;
-  /// Where image-point interaction matrices are evaluated (ibvs and stereo_ibvs).
   InteractionChoice interaction = InteractionChoice::kCurrent;
-  /// lambda (1/s), constant or adaptive in ||e||.
   AdaptiveGain gain = AdaptiveGain(0.5);
-  /// Relative singular-value threshold of the pseudo-inverse, [0, 1).
   double singular_threshold = kDefaultSingularThreshold;
-  /// Condition number of L above which the update is ill-conditioned (> 1): the twist is
-  /// commanded, control_status is kIllConditioned (control/conditioning.hpp).
   double condition_limit = kDefaultConditionLimit;
-  /// Twist saturation (m/s, rad/s; > 0; +inf: none), direction kept.
   double max_linear_speed = std::numeric_limits<double>::infinity();
   double max_angular_speed = std::numeric_limits<double>::infinity();
-  /// Source of the 3D data.
   ThreeDSource three_d = ThreeDSource::kTrue;
-  /// Refine POSIT poses by Levenberg-Marquardt (monocular kEstimated only). A coplanar target
-  /// model is refined whatever this says (its unrefined POSIT fails on noisy pixels).
   bool refine_pose = false;
-  /// Smooth start (continuous sequencing, Mansard and Chaumette 2007): mu (1/s, >= 0; 0: off).
-  /// v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) e(t0), t0 the first update: the
-  /// first commanded twist (and joint velocity) is zero and the velocity rises with the time
-  /// constant 1/mu to the plain law. Needs the time of each update.
   double smooth_start = 0.0;
-  /// Projector of the secondary tasks (joint-space control only).
   Projector projector = Projector::kClassical;
-  /// kNorm only: fraction of the first ||e|| where the hand-over to the classical law starts,
-  /// (0, 1].
   double norm_switch = 0.1;
-  /// Joint-limit avoidance (joint-space control with joint positions and limits).
   JointLimitAvoidance joint_limit_avoidance;
-  /// The robust law v = -lambda (W L)^+ W e with M-estimator weights of the residuals of the
-  /// fit e ~ L x (RobustWeights, iterated; ControlLaw::compute_weighted): kNone (the plain
-  /// law), kHuber or kTukey. Cartesian laws on a stacked L and e (the point schemes); not the
-  /// closed-form inverse of the pose schemes.
   RobustKind robust = RobustKind::kNone;
-  /// Tuning constant c of the M-estimator (> 0; 0: its default, 1.345 Huber, 4.6851 Tukey).
   double robust_tuning = 0.0;
-  /// Floor of the robust scale sigma, in the units of e (>= 0): the weights stay defined as
-  /// e vanishes at convergence.
   double robust_min_scale = 1e-6;
-  /// Matched points (Measurement::ids): the fewest matched points an update needs, below which
-  /// its status is kTooFewPoints (0: the fewest that give the 6 rows of a full-rank L).
   int min_points = 0;
 };
+
+/// The field list of ServoOptions (core/option_fields.hpp), in the order of the Python
+/// keywords; `Options` is ServoOptions or const ServoOptions.
+template <typename Options, typename Visitor>
+std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, ServoOptions>> visit_fields(
+    Options& o, Visitor&& visit) {
+  using C = FieldCheck;
+  visit(FieldInfo{"scheme", "The scheme (a name of the registry).", C::kNone, false}, o.scheme);
+  visit(FieldInfo{"gain",
+                  "lambda (1/s), or (gain_at_zero, gain_at_infinity, slope_at_zero) for an "
+                  "adaptive gain in ||e||."},
+        o.gain);
+  visit(FieldInfo{"interaction",
+                  "Where image-point interaction matrices are evaluated ('ibvs', 'stereo_ibvs')."},
+        o.interaction);
+  visit(FieldInfo{"three_d",
+                  "Source of the 3D data (depths, 3D points, pose): given with each measurement, "
+                  "or estimated from the pixels (POSIT, or the rig's triangulation)."},
+        o.three_d);
+  visit(FieldInfo{"refine_pose",
+                  "Refine POSIT poses by Levenberg-Marquardt (a coplanar target is always "
+                  "refined)."},
+        o.refine_pose);
+  visit(FieldInfo{"singular_threshold",
+                  "Relative singular-value threshold of the pseudo-inverse, in [0, 1): a "
+                  "singular value dropped below it makes the status 'singular'.",
+                  C::kFraction},
+        o.singular_threshold);
+  visit(FieldInfo{"condition_limit",
+                  "Condition number of L above which an update is ill-conditioned (> 1): the "
+                  "twist is still commanded, the output's control_status is 'ill_conditioned' "
+                  "(the twist is large because L is nearly singular).",
+                  C::kAboveOne},
+        o.condition_limit);
+  visit(FieldInfo{"max_linear_speed", "Twist saturation (m/s, > 0; inf: none), direction kept.",
+                  C::kPositiveOrInfinite},
+        o.max_linear_speed);
+  visit(FieldInfo{"max_angular_speed", "Twist saturation (rad/s, > 0; inf: none), direction kept.",
+                  C::kPositiveOrInfinite},
+        o.max_angular_speed);
+  visit(FieldInfo{"smooth_start",
+                  "mu (1/s, >= 0; 0: off) of the smooth start (continuous sequencing, Mansard and "
+                  "Chaumette 2007): v(t) = -lambda L^+ e + exp(-mu (t - t0)) lambda L^+(t0) "
+                  "e(t0), t0 the first update; the first twist is zero and the velocity rises "
+                  "with the time constant 1/mu to the plain law. Needs the time of each update.",
+                  C::kNonNegative},
+        o.smooth_start);
+  visit(FieldInfo{"projector",
+                  "Projector of the secondary tasks in joint-space control (see "
+                  "JointLimitAvoidance)."},
+        o.projector);
+  visit(FieldInfo{"norm_switch",
+                  "Projector 'norm': fraction of the first ||e|| where the hand-over to the "
+                  "classical law starts (it ends at half of it), (0, 1].",
+                  C::kUnitInterval},
+        o.norm_switch);
+  visit(FieldInfo{"joint_limit_avoidance",
+                  "Joint-limit avoidance as a secondary task (True, or a JointLimitAvoidance; "
+                  "joint-space control with joint limits)."},
+        o.joint_limit_avoidance);
+  visit(FieldInfo{"robust",
+                  "M-estimator of the robust law v = -lambda (W L)^+ W e: 'none' (the plain "
+                  "law), 'huber' or 'tukey', with weights (scale: the median absolute deviation) "
+                  "of the residuals of the fit e ~ L x, iterated; for the laws on a stacked L and "
+                  "e (the point schemes), not the closed-form inverse of the pose schemes."},
+        o.robust);
+  visit(FieldInfo{"robust_tuning",
+                  "Tuning constant of the M-estimator (>= 0; 0: its default, 1.345 Huber, "
+                  "4.6851 Tukey).",
+                  C::kNonNegative},
+        o.robust_tuning);
+  visit(FieldInfo{"robust_min_scale", "Floor of the robust scale, in the units of e (>= 0).",
+                  C::kNonNegative},
+        o.robust_min_scale);
+  visit(FieldInfo{"min_points",
+                  "With matched points (ids): the fewest an update needs (0: the fewest that "
+                  "give a full-rank L).",
+                  C::kNonNegative},
+        o.min_points);
+}
 
 /// Throws std::invalid_argument, naming the field, for out-of-range options.
 void validate_servo_options(const ServoOptions& options);

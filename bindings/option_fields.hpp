@@ -72,15 +72,18 @@ inline std::uint64_t count_from(const py::handle& obj, const std::string& key,
   }
   const py::int_ value = py::reinterpret_steal<py::int_>(PyNumber_Index(obj.ptr()));
   if (!value) throw py::error_already_set();
-  if (value < py::int_(0)) fail_argument(key, "must be an integer >= 0");
-  std::uint64_t out = 0;
-  try {
-    out = value.cast<std::uint64_t>();
-  } catch (const py::cast_error&) {
-    fail_argument(key, "must be < 2**64");
+  if (value < py::int_(0)) {
+    fail_argument(key, "must be an integer >= 0, got " + std::string(py::str(value)));
   }
-  if (out > limit) fail_argument(key, "must be <= " + std::to_string(limit));
-  return out;
+  if (limit == std::numeric_limits<std::uint64_t>::max() && value > py::int_(limit)) {
+    fail_argument(key, "must be < 2**64, got " + std::string(py::str(value)));
+  }
+  // Compared as Python integers, so that any size is refused with the bound and the value.
+  if (value > py::int_(limit)) {
+    fail_argument(key,
+                  "must be <= " + std::to_string(limit) + ", got " + std::string(py::str(value)));
+  }
+  return value.cast<std::uint64_t>();
 }
 
 inline std::string text_from(const py::handle& obj, const std::string& key) {

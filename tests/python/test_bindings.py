@@ -622,6 +622,10 @@ KEYWORDS = {
     "smooth_start": (1.0, "abc", -1.0),
     "configuration": ("eye_to_hand", 5, "eye_on_hand"),
     "eTo": (np.eye(4), "abc", np.ones((4, 4))),
+    "robust": ("huber", 5, "cauchy"),
+    "robust_tuning": (1.0, "abc", -1.0),
+    "robust_min_scale": (1e-6, "abc", -1.0),
+    "min_points": (4, 2.5, -1),
 }
 
 

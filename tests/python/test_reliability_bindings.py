@@ -157,9 +157,11 @@ BOUNDED_INTS = [
 def test_bound_integer_arguments_name_their_bound(name, call):
     with pytest.raises(ValueError, match=rf"^{name}: must be <= \d+, got {2**63}$"):
         call(2**63)
-    with pytest.raises(ValueError, match=rf"^{name}: must be >= -\d+, got {-(2**63) - 1}$"):
+    # A count (min_points) is bounded below by 0, the others by their C++ type.
+    lower = rf"(>= -\d+|an integer >= 0), got {-(2**63) - 1}$"
+    with pytest.raises(ValueError, match=rf"^{name}: must be {lower}"):
         call(-(2**63) - 1)
-    with pytest.raises(TypeError, match=rf"^{name}: must be an integer, got float$"):
+    with pytest.raises(TypeError, match=rf"^{name}: must be an integer( >= 0)?, got float$"):
         call(2.0)
 
 

@@ -243,6 +243,9 @@ class BoundServo : public Servo {
     return false;
   }
   const Measurement& input() const { return input_; }
+  /// The members of a stack as given, (item, select, desired) tuples (None: a named scheme):
+  /// what a pickled servo rebuilds its task from.
+  py::object& members() { return members_; }
 
   /// The last output as a Python object (see the class comment).
   py::object output_object() {
@@ -276,6 +279,7 @@ class BoundServo : public Servo {
   enum class Reads { kOther, kPixelsDepths, kPixels };
   Reads reads_ = Reads::kOther;
   Measurement input_;
+  py::object members_ = py::none();
   struct Pooled {
     py::object object;
     ServoOutput* value = nullptr;
@@ -351,6 +355,161 @@ PyObject* servo_update(PyObject* self, PyTypeObject* defining_class, PyObject* c
     servo->update(meas, time);
     return servo->output_object().release().ptr();
   });
+}
+
+// pickle of a Servo: its model, its options, the members of its stack as given and its
+// ServoState, so that the copy gives the next output bit for bit.
+
+py::object optional_object(bool has, const py::object& value) { return has ? value : py::none(); }
+
+py::tuple measurement_payload(const Measurement& m) {
+  return py::make_tuple(Eigen::MatrixXd(m.pixels), Eigen::MatrixXd(m.right),
+                        Eigen::VectorXd(m.depths), Eigen::MatrixXd(m.points),
+                        Eigen::Matrix4d(m.cTo.matrix()), Eigen::MatrixXd(m.image),
+                        Eigen::VectorXi(m.ids));
+}
+
+Pose pose_payload(const py::handle& obj) {
+  Pose p;
+  p.matrix() = obj.cast<Eigen::Matrix4d>();
+  return p;
+}
+
+Measurement measurement_of(const py::handle& obj) {
+  const auto t = obj.cast<py::tuple>();
+  if (py::len(t) != 7) throw py::value_error("not a measurement");
+  Measurement m;
+  m.pixels = t[0].cast<Eigen::MatrixXd>();
+  m.right = t[1].cast<Eigen::MatrixXd>();
+  m.depths = t[2].cast<Eigen::VectorXd>();
+  m.points = t[3].cast<Eigen::MatrixXd>();
+  m.cTo = pose_payload(t[4]);
+  m.image = t[5].cast<Eigen::MatrixXd>();
+  m.ids = t[6].cast<Eigen::VectorXi>();
+  return m;
+}
+
+py::tuple model_payload(const ServoModel& m) {
+  return py::make_tuple(
+      optional_object(m.camera.has_value(), m.camera ? py::cast(*m.camera) : py::none()),
+      optional_object(m.rig.has_value(), m.rig ? py::cast(*m.rig) : py::none()),
+      Eigen::MatrixXd(m.target), Eigen::Matrix4d(m.eTc.matrix()), static_cast<int>(m.configuration),
+      Eigen::Matrix4d(m.bTc.matrix()), m.joint_lower, m.joint_upper,
+      optional_object(m.plane.has_value(), m.plane ? py::cast(*m.plane) : py::none()));
+}
+
+ServoModel model_of(const py::handle& obj) {
+  const auto t = obj.cast<py::tuple>();
+  if (py::len(t) != 9) throw py::value_error("not a servo model");
+  ServoModel m;
+  if (!t[0].is_none()) m.camera = t[0].cast<Camera>();
+  if (!t[1].is_none()) m.rig = t[1].cast<StereoRig>();
+  m.target = t[2].cast<Eigen::MatrixXd>();
+  m.eTc = pose_payload(t[3]);
+  const int configuration = t[4].cast<int>();
+  if (configuration != 0 && configuration != 1) throw py::value_error("not a configuration");
+  m.configuration = static_cast<Configuration>(configuration);
+  m.bTc = pose_payload(t[5]);
+  m.joint_lower = t[6].cast<Eigen::VectorXd>();
+  m.joint_upper = t[7].cast<Eigen::VectorXd>();
+  if (!t[8].is_none()) m.plane = t[8].cast<TexturedPlane>();
+  return m;
+}
+
+py::tuple servo_state_payload(const ServoState& s) {
+  py::tuple dof(6);
+  for (int i = 0; i < 6; ++i) dof[i] = py::bool_(s.dof[i]);
+  return py::make_tuple(
+      s.has_desired, s.has_desired ? py::object(measurement_payload(s.desired)) : py::none(),
+      py::cast(s.output), s.value, s.first_error_norm, s.started, s.t0, Eigen::VectorXd(s.twist0),
+      Eigen::VectorXd(s.twist_e0), s.qdot0, s.joint_space, s.eJe, s.q, s.g, s.J, s.Jte,
+      s.joint_rank, s.has_bTe, Eigen::MatrixXd(s.V_ce), Eigen::MatrixXd(s.V_ec_eth), dof);
+}
+
+Twist twist_of(const py::handle& obj) {
+  const Eigen::VectorXd v = obj.cast<Eigen::VectorXd>();
+  if (v.size() != 6) throw py::value_error("not a twist");
+  return v;
+}
+
+Matrix6d matrix6_of(const py::handle& obj) {
+  const Eigen::MatrixXd v = obj.cast<Eigen::MatrixXd>();
+  if (v.rows() != 6 || v.cols() != 6) throw py::value_error("not a 6 x 6 matrix");
+  return v;
+}
+
+ServoState servo_state_of(const py::handle& obj) {
+  const auto t = obj.cast<py::tuple>();
+  if (py::len(t) != 21) throw py::value_error("not a servo state");
+  ServoState s;
+  s.has_desired = t[0].cast<bool>();
+  if (s.has_desired) s.desired = measurement_of(t[1]);
+  s.output = t[2].cast<ServoOutput>();
+  s.value = t[3].cast<Eigen::VectorXd>();
+  s.first_error_norm = t[4].cast<double>();
+  s.started = t[5].cast<bool>();
+  s.t0 = t[6].cast<double>();
+  s.twist0 = twist_of(t[7]);
+  s.twist_e0 = twist_of(t[8]);
+  s.qdot0 = t[9].cast<Eigen::VectorXd>();
+  s.joint_space = t[10].cast<bool>();
+  s.eJe = t[11].cast<Eigen::MatrixXd>();
+  s.q = t[12].cast<Eigen::VectorXd>();
+  s.g = t[13].cast<Eigen::VectorXd>();
+  s.J = t[14].cast<Eigen::MatrixXd>();
+  s.Jte = t[15].cast<Eigen::VectorXd>();
+  s.joint_rank = t[16].cast<int>();
+  s.has_bTe = t[17].cast<bool>();
+  s.V_ce = matrix6_of(t[18]);
+  s.V_ec_eth = matrix6_of(t[19]);
+  const auto dof = t[20].cast<std::vector<bool>>();
+  if (dof.size() != 6) throw py::value_error("not a DoF mask");
+  std::copy(dof.begin(), dof.end(), s.dof.begin());
+  return s;
+}
+
+py::tuple servo_pickle_state(BoundServo& s) {
+  return versioned_state(py::make_tuple(model_payload(s.model()), raw_bytes(s.options()),
+                                        s.members(), servo_state_payload(s.state())));
+}
+
+std::unique_ptr<BoundServo> servo_from_pickle_state(const py::object& state) {
+  const py::object p = state_payload(state, "Servo");
+  try {
+    if (!py::isinstance<py::tuple>(p) || py::len(p) != 4) throw py::value_error("not a servo");
+    const ServoModel model = model_of(p[py::int_(0)]);
+    const ServoOptions options = from_raw_bytes<ServoOptions>(p[py::int_(1)], "Servo");
+    const py::object members = p[py::int_(2)];
+    std::unique_ptr<BoundServo> servo;
+    if (members.is_none()) {
+      servo = std::make_unique<BoundServo>(model, options);
+    } else {
+      if (!model.camera && !model.rig) throw py::value_error("a stack without a camera");
+      const Camera& camera = model.camera ? *model.camera : model.rig->camera();
+      FeatureStack stack;
+      std::size_t k = 0;
+      for (const auto item : members.cast<py::list>()) {
+        const auto member = item.cast<py::tuple>();
+        if (py::len(member) != 3) throw py::value_error("not a stack member");
+        const std::string where = "features[" + std::to_string(k++) + "]";
+        Eigen::VectorXd desired;
+        if (!member[2].is_none()) desired = member[2].cast<Eigen::VectorXd>();
+        stack.add(task_feature_from(member[0], camera, !model.camera, where),
+                  selection_from(member[1], where), desired);
+      }
+      servo = std::make_unique<BoundServo>(model, options, std::move(stack));
+    }
+    servo->members() = members;
+    servo->restore(servo_state_of(p[py::int_(3)]));
+    return servo;
+  } catch (const py::cast_error& e) {
+    throw py::value_error(std::string("Servo: cannot unpickle this state: damaged (") + e.what() +
+                          ")");
+  } catch (const py::value_error& e) {
+    throw py::value_error(std::string("Servo: cannot unpickle this state: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("Servo: cannot unpickle this state: ") + e.what());
+  }
 }
 
 std::string output_repr(const ServoOutput& o) {
@@ -750,6 +909,10 @@ matched_points : int
                const Camera& camera = model.camera ? *model.camera : model.rig->camera();
                servo = std::make_unique<BoundServo>(
                    model, o, feature_stack_from(scheme, camera, !model.camera));
+               py::list members;
+               for (const auto item : scheme)
+                 members.append(py::make_tuple(item, py::none(), py::none()));
+               servo->members() = members;
              }
              if (!dof.is_none()) {
                const auto mask = dof.cast<std::vector<bool>>();
@@ -787,6 +950,7 @@ matched_points : int
             Eigen::VectorXd d;
             if (!desired.is_none()) d = as_depths(desired, "desired");
             s.add_feature(std::move(member), selection_from(select, "select of '" + name + "'"), d);
+            s.members().cast<py::list>().append(py::make_tuple(feature, select, desired));
           },
           py::arg("feature"), py::kw_only(), py::arg("select") = py::none(),
           py::arg("desired") = py::none(), vs_doc(doc::Servo::add_feature, R"doc(
@@ -858,7 +1022,8 @@ ValueError
           "three_d", [](const BoundServo& s) { return three_d_source_name(s.options().three_d); })
       .def_property_readonly("law", &Servo::law, py::return_value_policy::reference_internal,
                              doc::Servo::law)
-      .def("__repr__", &Servo::repr);
+      .def("__repr__", &Servo::repr)
+      .def(py::pickle(&servo_pickle_state, &servo_from_pickle_state));
 
   // update: a METH_FASTCALL method (servo_update), with the docstring pybind11 would write.
   static const std::string update_doc =

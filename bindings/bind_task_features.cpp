@@ -10,6 +10,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "pickling.hpp"
 #include "task_features.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/features/centroid_depth_feature.hpp"
@@ -25,11 +26,26 @@ namespace visualservo::bindings {
 namespace {
 
 /// A built-in member as Python holds it: a recipe that builds the C++ member with the servo's
-/// camera (each Servo gets its own member: the same recipe serves many servos).
+/// camera (each Servo gets its own member: the same recipe serves many servos), and the
+/// factory call that made it (its pickled state). A Python subclass has no `make`: the
+/// subclass's update(measurement) -> (s, L) is the member.
 struct TaskFeatureRecipe {
   std::string name;
   std::function<std::unique_ptr<TaskFeature>(const Camera&, bool)> make;
+  std::string factory;
+  py::tuple args;
 };
+
+/// The factories whose recipes pickle (their module function of that name).
+bool is_recipe_factory(const std::string& name) {
+  return name == "image_point_task_feature" || name == "points_with_depth_task_feature" ||
+         name == "points_3d_task_feature" || name == "centroid_depth_task_feature" ||
+         name == "target_line_task_feature";
+}
+
+bool is_python_subclass(const py::handle& item) {
+  return !py::type::handle_of(item).is(py::type::of<TaskFeatureRecipe>());
+}
 
 bool same_camera(const Camera& a, const Camera& b) {
   return a.fx() == b.fx() && a.fy() == b.fy() && a.cx() == b.cx() && a.cy() == b.cy() &&
@@ -147,7 +163,18 @@ std::vector<Eigen::Index> selection_from(const py::handle& select, const std::st
 std::unique_ptr<TaskFeature> task_feature_from(const py::handle& item, const Camera& camera,
                                                bool uses_rig, const std::string& where) {
   if (py::isinstance<TaskFeatureRecipe>(item)) {
-    return item.cast<const TaskFeatureRecipe&>().make(camera, uses_rig);
+    const auto& recipe = item.cast<const TaskFeatureRecipe&>();
+    if (recipe.make) return recipe.make(camera, uses_rig);
+    if (!is_python_subclass(item) || !py::hasattr(item, "update") ||
+        !PyCallable_Check(item.attr("update").ptr())) {
+      throw py::type_error(where +
+                           ": a TaskFeature made directly has no update: subclass it "
+                           "and define update(measurement) -> (s, L)");
+    }
+    std::string text = recipe.name.empty()
+                           ? std::string(py::str(py::type::handle_of(item).attr("__name__")))
+                           : recipe.name;
+    return std::make_unique<PythonTaskFeature>(py::reinterpret_borrow<py::object>(item), text);
   }
   if (py::isinstance<ImagePointFeatures>(item)) {
     return family_member<ImagePointFeatures>(item, camera, "image_points", where);
@@ -235,17 +262,89 @@ Attributes
 ----------
 name : str
 )doc" + vs_entry(doc::TaskFeature::name)))
-      .def_readonly("name", &TaskFeatureRecipe::name, doc::TaskFeature::name)
+      .def(py::init([](const py::object& name) {
+             if (!name.is_none() && !py::isinstance<py::str>(name)) {
+               throw py::type_error("name: must be a str or None");
+             }
+             return TaskFeatureRecipe{
+                 name.is_none() ? std::string() : name.cast<std::string>(), {}, "", py::tuple()};
+           }),
+           py::arg("name") = py::none(), R"doc(
+The base of a user's feature written in Python: subclass it and define
+``update(measurement) -> (s, L)`` (measurement: a dict of the sample's fields 'pixels',
+'depths', 'right', 'points', 'cTo', 'image'; s (m,), L (m, 6) in the controlled frame) and
+optionally ``desired`` (an array (m,), or a method of the desired measurement). In a `Servo`
+stack it takes part as a built-in member does; its s and L are checked at every update (a wrong
+shape, NaN or inf: ValueError naming the feature).
+
+Parameters
+----------
+name : str, optional
+    The feature's name in error messages; default the subclass's name.
+)doc")
+      .def_property_readonly(
+          "name",
+          [](const py::object& self) {
+            const auto& r = self.cast<const TaskFeatureRecipe&>();
+            if (!r.name.empty()) return py::str(r.name);
+            return py::str(py::type::handle_of(self).attr("__name__"));
+          },
+          doc::TaskFeature::name)
       .def("__repr__",
-           [](const TaskFeatureRecipe& r) { return "TaskFeature(name='" + r.name + "')"; });
+           [](const py::object& self) {
+             return "TaskFeature(name='" + std::string(py::str(self.attr("name"))) + "')";
+           })
+      .def("__reduce__", [](const py::object& self) -> py::tuple {
+        const auto& r = self.cast<const TaskFeatureRecipe&>();
+        const py::object rebuild = py::module_::import("visualservo._core").attr("_task_feature");
+        const py::tuple state = versioned_state(py::make_tuple(r.factory, r.args, r.name));
+        if (!is_python_subclass(self))
+          return py::make_tuple(rebuild, py::make_tuple(py::none(), state));
+        return py::make_tuple(rebuild, py::make_tuple(py::type::handle_of(self), state),
+                              py::getattr(self, "__dict__", py::none()));
+      });
+  // Rebuilds a pickled TaskFeature: a built-in recipe by its factory, a Python subclass by its
+  // class (its __dict__ then restored by pickle).
+  m.def("_task_feature", [](const py::object& cls, const py::object& state) -> py::object {
+    const py::object p = state_payload(state, "TaskFeature");
+    if (!py::isinstance<py::tuple>(p) || py::len(p) != 3 ||
+        !py::isinstance<py::str>(p[py::int_(0)]) || !py::isinstance<py::tuple>(p[py::int_(1)]) ||
+        !py::isinstance<py::str>(p[py::int_(2)])) {
+      throw py::value_error("TaskFeature: cannot unpickle this state: not a task feature");
+    }
+    const std::string factory = p[py::int_(0)].cast<std::string>();
+    const std::string name = p[py::int_(2)].cast<std::string>();
+    if (!cls.is_none()) {
+      if (!py::isinstance<py::type>(cls) ||
+          !PyType_IsSubtype(
+              reinterpret_cast<PyTypeObject*>(cls.ptr()),
+              reinterpret_cast<PyTypeObject*>(py::type::of<TaskFeatureRecipe>().ptr()))) {
+        throw py::value_error("TaskFeature: cannot unpickle this state: not a TaskFeature class");
+      }
+      py::object obj = cls.attr("__new__")(cls);
+      py::type::of<TaskFeatureRecipe>().attr("__init__")(
+          obj, name.empty() ? py::none() : py::object(py::str(name)));
+      return obj;
+    }
+    if (!is_recipe_factory(factory)) {
+      throw py::value_error("TaskFeature: cannot unpickle this state: unknown factory '" + factory +
+                            "'");
+    }
+    try {
+      return py::module_::import("visualservo._core").attr(factory.c_str())(*p[py::int_(1)]);
+    } catch (const py::error_already_set& e) {
+      throw py::value_error(std::string("TaskFeature: cannot unpickle this state: ") + e.what());
+    }
+  });
 
   m.def(
       "image_point_task_feature",
       [](const std::string& interaction) {
         const InteractionChoice c = interaction_choice_from_name(interaction);
-        return TaskFeatureRecipe{"image_points", [c](const Camera& camera, bool) {
-                                   return image_point_task_feature(camera, c);
-                                 }};
+        return TaskFeatureRecipe{
+            "image_points",
+            [c](const Camera& camera, bool) { return image_point_task_feature(camera, c); },
+            "image_point_task_feature", py::make_tuple(interaction)};
       },
       py::arg("interaction") = "current", named_errors, vs_doc(doc::image_point_task_feature, R"doc(
 Parameters
@@ -260,9 +359,10 @@ TaskFeature
   m.def(
       "points_with_depth_task_feature",
       []() {
-        return TaskFeatureRecipe{"points_with_depth", [](const Camera& camera, bool) {
-                                   return points_with_depth_task_feature(camera);
-                                 }};
+        return TaskFeatureRecipe{
+            "points_with_depth",
+            [](const Camera& camera, bool) { return points_with_depth_task_feature(camera); },
+            "points_with_depth_task_feature", py::tuple()};
       },
       vs_doc(doc::points_with_depth_task_feature, R"doc(
 Returns
@@ -273,7 +373,8 @@ TaskFeature
       "points_3d_task_feature",
       []() {
         return TaskFeatureRecipe{
-            "points_3d", [](const Camera& camera, bool) { return points_3d_task_feature(camera); }};
+            "points_3d", [](const Camera& camera, bool) { return points_3d_task_feature(camera); },
+            "points_3d_task_feature", py::tuple()};
       },
       vs_doc(doc::points_3d_task_feature, R"doc(
 Returns
@@ -283,9 +384,11 @@ TaskFeature
   m.def(
       "centroid_depth_task_feature",
       []() {
-        return TaskFeatureRecipe{"centroid_depth", [](const Camera& camera, bool uses_rig) {
+        return TaskFeatureRecipe{"centroid_depth",
+                                 [](const Camera& camera, bool uses_rig) {
                                    return centroid_depth_task_feature(camera, uses_rig);
-                                 }};
+                                 },
+                                 "centroid_depth_task_feature", py::tuple()};
       },
       vs_doc(doc::centroid_depth_task_feature, R"doc(
 Returns
@@ -302,7 +405,8 @@ TaskFeature
         return TaskFeatureRecipe{"line(" + std::to_string(i) + ", " + std::to_string(j) + ")",
                                  [i, j, c](const Camera& camera, bool uses_rig) {
                                    return target_line_task_feature(camera, i, j, c, uses_rig);
-                                 }};
+                                 },
+                                 "target_line_task_feature", py::make_tuple(i, j, interaction)};
       },
       py::arg("i"), py::arg("j"), py::arg("interaction") = "current", named_errors,
       vs_doc(doc::target_line_task_feature, R"doc(

@@ -302,6 +302,8 @@ void Servo::set_desired_measurement_with_3d(const Measurement& desired) {
   }
   task_->set_desired(*d);
   matched_->set_desired(*d, feature_dimension());
+  if (&desired != &desired_) desired_ = desired;
+  restored_.resize(0);
   const Eigen::VectorXd qdot = output_.qdot, qdot_secondary = output_.qdot_secondary;
   size_output();
   output_.qdot = qdot;
@@ -413,6 +415,76 @@ void Servo::set_end_effector_pose(const Pose& bTe) {
 }
 
 void Servo::restart() { started_ = false; }
+
+ServoState Servo::state() const {
+  ServoState s;
+  s.has_desired = has_desired();
+  if (s.has_desired) s.desired = desired_;
+  s.output = output_;
+  if (has_value()) s.value = value();
+  s.first_error_norm = first_error_norm_;
+  s.started = started_;
+  s.t0 = t0_;
+  s.twist0 = twist0_;
+  s.twist_e0 = twist_e0_;
+  s.qdot0 = qdot0_;
+  s.joint_space = joint_space_;
+  s.eJe = eJe_;
+  s.q = q_;
+  s.g = g_;
+  s.J = J_;
+  s.Jte = Jte_;
+  s.joint_rank = joint_rank_;
+  s.has_bTe = has_bTe_;
+  s.V_ce = V_ce_;
+  s.V_ec_eth = V_ec_eth_;
+  s.dof = dof_;
+  return s;
+}
+
+void Servo::restore(const ServoState& s) {
+  if (s.joint_space && (s.eJe.rows() != 6 || s.eJe.cols() < 1 || s.qdot0.size() > s.eJe.cols() ||
+                        s.J.cols() != (s.J.size() == 0 ? 0 : s.eJe.cols()) ||
+                        s.Jte.size() > s.eJe.cols() || s.joint_rank < 0)) {
+    fail_argument("state", "its joint-space arrays have inconsistent sizes");
+  }
+  if (!std::isfinite(s.t0) || !all_finite(s.V_ce) || !all_finite(s.V_ec_eth)) {
+    fail_argument("state", "holds non-finite values");
+  }
+  if (s.has_desired) {
+    set_desired_measurement_with_3d(s.desired);
+    const Eigen::Index m = feature_dimension();
+    if (s.output.error.size() != m || s.output.interaction_matrix.rows() != m ||
+        (s.value.size() != 0 && s.value.size() != m)) {
+      fail_argument("state", "its feature dimension differs from this servo's task (" +
+                                 std::to_string(m) + ")");
+    }
+  }
+  set_controlled_dof(s.dof);
+  if (s.joint_space) {
+    set_joint_state(s.eJe, s.q);
+  } else {
+    joint_space_ = false;
+    eJe_ = s.eJe;
+    q_ = s.q;
+  }
+  set_secondary_task(s.g);
+  J_ = s.J;
+  Jte_ = s.Jte;
+  joint_rank_ = s.joint_rank;
+  if (J_.size() != 0) svd_.compute(J_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  has_bTe_ = s.has_bTe;
+  V_ce_ = s.V_ce;
+  V_ec_eth_ = s.V_ec_eth;
+  output_ = s.output;
+  restored_ = s.value;
+  first_error_norm_ = s.first_error_norm;
+  started_ = s.started;
+  t0_ = s.t0;
+  twist0_ = s.twist0;
+  twist_e0_ = s.twist_e0;
+  qdot0_ = s.qdot0;
+}
 
 namespace {
 // 0 below 1/2, 1 above 1, a C1 cubic in between.
@@ -590,6 +662,7 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     fail(overflow ? ServoStatus::kNonFinite : ServoStatus::kSingular, t);
     return output_;
   }
+  if (restored_.size() != 0) restored_.resize(0);
   const FeatureBase& f = *task_->features();
   output_.has_time = std::isfinite(t);
   output_.time = output_.has_time ? t : 0.0;
@@ -665,12 +738,12 @@ bool Servo::has_desired() const {
 
 bool Servo::has_value() const {
   const FeatureBase* f = task_->features();
-  return f != nullptr && f->has_value();
+  return (f != nullptr && f->has_value()) || restored_.size() != 0;
 }
 
 const Eigen::VectorXd& Servo::value() const {
   const FeatureBase* f = task_->features();
-  return f && f->has_value() ? f->value() : zero_;
+  return f && f->has_value() ? f->value() : restored_.size() != 0 ? restored_ : zero_;
 }
 
 const Eigen::VectorXd& Servo::desired() const {

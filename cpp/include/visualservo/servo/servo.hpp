@@ -56,6 +56,43 @@ struct ServoOutput {
   bool has_time = false;
 };
 
+/// What a running Servo carries from one update to the next, beyond the model, options and
+/// task it was built from (Servo::state, Servo::restore): a servo rebuilt from those and
+/// restored from its state gives the next output bit for bit as the original would. The
+/// features are functions of the desired measurement and of the current one, so the state
+/// holds the desired measurement (replayed into the task) and the last update's s, not the
+/// features themselves.
+struct ServoState {
+  /// False: no desired state (then `desired` is unused).
+  bool has_desired = false;
+  /// The measurement the desired state was last set from, its 3D part included.
+  Measurement desired;
+  /// The output of the last update, and s of that update (empty: no update since the desired
+  /// state was set).
+  ServoOutput output;
+  Eigen::VectorXd value;
+  /// ||e|| of the first update (-1: none yet; the norm projector's reference).
+  double first_error_norm = -1.0;
+  /// Smooth start: started, its start time (s) and first outputs.
+  bool started = false;
+  double t0 = 0.0;
+  Twist twist0 = Twist::Zero(), twist_e0 = Twist::Zero();
+  Eigen::VectorXd qdot0;
+  /// Joint space: on, the robot Jacobian eJe (6, n), q (n,), the secondary task g (n,), and
+  /// the last joint-space task matrix J (m, n) and J^t e (n,) (projector()).
+  bool joint_space = false;
+  Eigen::MatrixXd eJe;
+  Eigen::VectorXd q, g;
+  Eigen::MatrixXd J;
+  Eigen::VectorXd Jte;
+  int joint_rank = 0;
+  /// Eye-to-hand: the end-effector pose was given, and its twist transforms cVe and eVc.
+  bool has_bTe = false;
+  Matrix6d V_ce = Matrix6d::Identity(), V_ec_eth = Matrix6d::Identity();
+  /// The controlled camera DoF.
+  std::array<bool, 6> dof = {true, true, true, true, true, true};
+};
+
 /// One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
 /// the controller knows; the desired state is set from a desired pose (set_desired_pose) or
 /// taught by showing (set_desired_measurement); then per sample update(measurement, t).
@@ -152,6 +189,12 @@ class Servo {
   bool stacked() const { return stacked_; }
   /// The task's feature stack (stacked() only; std::invalid_argument otherwise).
   const FeatureStack& feature_stack() const;
+  /// The state of this servo now (see ServoState; allocates).
+  ServoState state() const;
+  /// Takes `state` (from state() of a servo built from the same model, options and task):
+  /// replays its desired measurement into the task, then sets the rest.
+  /// std::invalid_argument naming "state" for arrays of inconsistent sizes.
+  void restore(const ServoState& state);
   /// Restart the smooth start at the next update (e.g. after a stop).
   void restart();
   /// The projector P of the last joint-space update (n x n; allocates).
@@ -215,7 +258,9 @@ class Servo {
   Measurement undistorted_;
   std::unique_ptr<MatchedPoints> matched_;  // the full measurement of matched points
   ServoOutput output_;
-  Eigen::VectorXd zero_;  // s before the first update
+  Eigen::VectorXd zero_;      // s before the first update
+  Measurement desired_;       // what set_desired_measurement_with_3d last received
+  Eigen::VectorXd restored_;  // s of a restored state, until the next update
   // Joint space.
   bool joint_space_ = false;
   Matrix6d V_ce_;  // cVe (signed -cVe eye-to-hand)

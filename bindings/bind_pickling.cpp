@@ -4,22 +4,110 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cstring>
+#include <memory>
+#include <vector>
+
 #include "bind_areas.hpp"
 #include "casters.hpp"
 #include "pickling.hpp"
 #include "visualservo/camera/camera.hpp"
 #include "visualservo/camera/pixel_noise.hpp"
 #include "visualservo/camera/stereo_rig.hpp"
+#include "visualservo/camera/textured_plane.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/core/enum_names.hpp"
+#include "visualservo/features/centroid_depth_feature.hpp"
+#include "visualservo/robots/cartesian_gantry.hpp"
+#include "visualservo/robots/eye_in_hand.hpp"
+#include "visualservo/robots/free_flying.hpp"
+#include "visualservo/robots/pa10_arm.hpp"
 #include "visualservo/servo/scheme.hpp"
 #include "visualservo/servo/servo.hpp"
+#include "visualservo/simulation/simulation_result.hpp"
+#include "visualservo/simulation/simulation_status.hpp"
 
 namespace visualservo::bindings {
 namespace {
 
-template <class T>
-py::class_<T> bound(py::module_& m, const char* name) {
-  return py::reinterpret_borrow<py::class_<T>>(m.attr(name));
+template <class T, class... Options>
+py::class_<T, Options...> bound(py::module_& m, const char* name) {
+  return py::reinterpret_borrow<py::class_<T, Options...>>(m.attr(name));
+}
+
+/// The tuple of `payload` with `size` items; ValueError naming `type` otherwise.
+py::tuple payload_tuple(const py::object& payload, std::size_t size, const char* type) {
+  if (!py::isinstance<py::tuple>(payload) || py::len(payload) != size) {
+    throw py::value_error(std::string(type) + ": cannot unpickle this state: not a " + type);
+  }
+  return payload.cast<py::tuple>();
+}
+
+/// Reads a payload's items; a wrong type or value in them is a ValueError naming `type`.
+template <class F>
+auto reading(const char* type, F&& f) {
+  try {
+    return f();
+  } catch (const py::cast_error& e) {
+    throw py::value_error(std::string(type) + ": cannot unpickle this state: damaged (" + e.what() +
+                          ")");
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string(type) + ": cannot unpickle this state: " + e.what());
+  }
+}
+
+/// The enum value `obj` (an int) of a name table's; cast_error for any other.
+template <class E>
+E enum_of(const py::handle& obj) {
+  const E value = static_cast<E>(obj.cast<int>());
+  if (std::string(enum_name(value)) == "unknown") throw py::cast_error("an unknown enum value");
+  return value;
+}
+
+Pose pose_of(const py::handle& obj) {
+  Pose p;
+  p.matrix() = obj.cast<Eigen::Matrix4d>();
+  return p;
+}
+
+Eigen::Matrix4d matrix_of(const Pose& p) { return p.matrix(); }
+
+py::bytes doubles_bytes(const std::vector<double>& v) {
+  return py::bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+std::vector<double> doubles_of(const py::handle& obj) {
+  if (!py::isinstance<py::bytes>(obj)) throw py::cast_error("not a bytes history");
+  const std::string b = obj.cast<std::string>();
+  if (b.size() % sizeof(double) != 0) throw py::cast_error("a history of partial doubles");
+  std::vector<double> v(b.size() / sizeof(double));
+  std::memcpy(v.data(), b.data(), b.size());
+  return v;
+}
+
+py::tuple limits_payload(const Robot& r) {
+  return py::make_tuple(Eigen::VectorXd(r.q()), Eigen::VectorXd(r.lower_limits()),
+                        Eigen::VectorXd(r.upper_limits()), Eigen::VectorXd(r.velocity_limits()));
+}
+
+JointLimits limits_of(const py::tuple& t) {
+  JointLimits l;
+  l.lower = t[1].cast<JointVector>();
+  l.upper = t[2].cast<JointVector>();
+  l.velocity = t[3].cast<JointVector>();
+  return l;
+}
+
+/// pickle of an arm (CartesianGantry, Pa10Arm): its joint positions and limits.
+template <class Arm, class Base>
+void def_arm_pickle(py::module_& m, const char* name) {
+  auto c = bound<Arm, Base>(m, name);
+  c.def(py::pickle([](const Arm& r) { return versioned_state(limits_payload(r)); },
+                   [name](const py::object& state) {
+                     const py::tuple t = payload_tuple(state_payload(state, name), 4, name);
+                     return reading(name,
+                                    [&] { return Arm(limits_of(t), t[0].cast<JointVector>()); });
+                   }));
 }
 
 py::tuple camera_payload(const Camera& c) {
@@ -142,6 +230,136 @@ void bind_pickling(py::module_& m) {
           return o;
         }));
     def_copy(c);
+  }
+  {
+    auto c = bound<TexturedPlane>(m, "TexturedPlane");
+    c.def(py::pickle(
+        [](const TexturedPlane& p) {
+          return versioned_state(
+              py::make_tuple(Eigen::MatrixXd(p.texture()), p.width(), p.height(), p.background()));
+        },
+        [](const py::object& state) {
+          const py::tuple t =
+              payload_tuple(state_payload(state, "TexturedPlane"), 4, "TexturedPlane");
+          return reading("TexturedPlane", [&] {
+            return TexturedPlane(GrayImage(t[0].cast<Eigen::MatrixXd>()), t[1].cast<double>(),
+                                 t[2].cast<double>(), t[3].cast<double>());
+          });
+        }));
+    def_copy(c);
+  }
+  {
+    auto c = bound<CentroidDepthFeature>(m, "CentroidDepthFeature");
+    c.def(py::pickle(
+        [](const CentroidDepthFeature& f) {
+          const bool value = f.has_value();
+          return versioned_state(py::make_tuple(
+              f.has_desired() ? f.desired() : Eigen::VectorXd(),
+              value ? f.value() : Eigen::VectorXd(), value ? f.error() : Eigen::VectorXd(),
+              value ? Eigen::MatrixXd(f.interaction_matrix()) : Eigen::MatrixXd(0, 6)));
+        },
+        [](const py::object& state) {
+          const char* type = "CentroidDepthFeature";
+          const py::tuple t = payload_tuple(state_payload(state, type), 4, type);
+          return reading(type, [&] {
+            CentroidDepthFeature f;
+            f.restore(t[0].cast<Eigen::VectorXd>(), t[1].cast<Eigen::VectorXd>(),
+                      t[2].cast<Eigen::VectorXd>(), t[3].cast<Eigen::MatrixXd>());
+            return f;
+          });
+        }));
+    def_copy(c);
+  }
+  def_arm_pickle<CartesianGantry, Robot>(m, "CartesianGantry");
+  def_arm_pickle<Pa10Arm, Robot>(m, "Pa10Arm");
+  {
+    auto c = bound<FreeFlyingCamera, Robot>(m, "FreeFlyingCamera");
+    c.def(py::pickle(
+        [](const FreeFlyingCamera& r) {
+          return versioned_state(
+              py::make_tuple(matrix_of(r.bTe()), Eigen::VectorXd(r.velocity_limits())));
+        },
+        [](const py::object& state) {
+          const char* type = "FreeFlyingCamera";
+          const py::tuple t = payload_tuple(state_payload(state, type), 2, type);
+          return reading(type,
+                         [&] { return FreeFlyingCamera(pose_of(t[0]), t[1].cast<JointVector>()); });
+        }));
+  }
+  {
+    auto c = bound<EyeInHand>(m, "EyeInHand");
+    c.def(
+        py::pickle([](const EyeInHand& e) { return versioned_state(py::cast(matrix_of(e.eTc()))); },
+                   [](const py::object& state) {
+                     const py::object p = state_payload(state, "EyeInHand");
+                     return reading("EyeInHand", [&] { return EyeInHand(pose_of(p)); });
+                   }));
+    def_copy(c);
+  }
+  {
+    auto c = bound<SimulationResult, std::shared_ptr<SimulationResult>>(m, "SimulationResult");
+    c.def(py::pickle(
+        [](const SimulationResult& r) {
+          const SimulationMetrics& k = r.metrics;
+          py::tuple scalars =
+              py::make_tuple(static_cast<int>(r.scheme), static_cast<int>(r.status), r.iterations,
+                             r.samples, r.points, r.feature_dimension, r.stereo, r.has_robot,
+                             r.image_width, r.image_height, r.joint_lower, r.joint_upper);
+          py::tuple metrics = py::make_tuple(k.path_length, k.straight_distance, k.path_ratio,
+                                             k.max_pixel_excursion, k.min_border_distance,
+                                             k.min_joint_limit_distance, k.time_to_converge,
+                                             k.final_translation_error, k.final_rotation_error);
+          py::tuple history = py::make_tuple(
+              doubles_bytes(r.t), doubles_bytes(r.cTo), doubles_bytes(r.wTc), doubles_bytes(r.wTe),
+              doubles_bytes(r.pixels), doubles_bytes(r.pixels_right), doubles_bytes(r.features),
+              doubles_bytes(r.error), doubles_bytes(r.velocity), doubles_bytes(r.q),
+              doubles_bytes(r.condition));
+          return versioned_state(py::make_tuple(scalars, metrics, history));
+        },
+        [](const py::object& state) {
+          const char* type = "SimulationResult";
+          const py::tuple p = payload_tuple(state_payload(state, type), 3, type);
+          return reading(type, [&] {
+            const py::tuple s = payload_tuple(p[0], 12, type);
+            const py::tuple k = payload_tuple(p[1], 9, type);
+            const py::tuple h = payload_tuple(p[2], 11, type);
+            auto r = std::make_shared<SimulationResult>();
+            r->scheme = enum_of<Scheme>(s[0]);
+            r->status = enum_of<SimulationStatus>(s[1]);
+            r->iterations = s[2].cast<int>();
+            r->samples = s[3].cast<int>();
+            r->points = s[4].cast<int>();
+            r->feature_dimension = s[5].cast<int>();
+            r->stereo = s[6].cast<bool>();
+            r->has_robot = s[7].cast<bool>();
+            r->image_width = s[8].cast<int>();
+            r->image_height = s[9].cast<int>();
+            r->joint_lower = s[10].cast<std::vector<double>>();
+            r->joint_upper = s[11].cast<std::vector<double>>();
+            SimulationMetrics& mt = r->metrics;
+            mt.path_length = k[0].cast<double>();
+            mt.straight_distance = k[1].cast<double>();
+            mt.path_ratio = k[2].cast<std::optional<double>>();
+            mt.max_pixel_excursion = k[3].cast<double>();
+            mt.min_border_distance = k[4].cast<std::optional<double>>();
+            mt.min_joint_limit_distance = k[5].cast<std::optional<double>>();
+            mt.time_to_converge = k[6].cast<std::optional<double>>();
+            mt.final_translation_error = k[7].cast<double>();
+            mt.final_rotation_error = k[8].cast<double>();
+            std::vector<double>* fields[] = {
+                &r->t,        &r->cTo,   &r->wTc,      &r->wTe, &r->pixels,   &r->pixels_right,
+                &r->features, &r->error, &r->velocity, &r->q,   &r->condition};
+            for (std::size_t i = 0; i < 11; ++i) *fields[i] = doubles_of(h[i]);
+            const std::size_t n = static_cast<std::size_t>(r->samples);
+            const std::size_t m = static_cast<std::size_t>(r->feature_dimension);
+            if (r->samples < 0 || r->t.size() != n || r->cTo.size() != 16 * n ||
+                r->velocity.size() != 6 * n || r->error.size() != m * n ||
+                r->features.size() != m * n || r->condition.size() != n) {
+              throw std::invalid_argument("its histories disagree with its sample count");
+            }
+            return r;
+          });
+        }));
   }
 }
 

@@ -39,4 +39,25 @@ void CentroidDepthFeature::update_from_points(const Eigen::Ref<const Points3>& p
   });
 }
 
+void CentroidDepthFeature::restore(const Eigen::VectorXd& s_star, const Eigen::VectorXd& s,
+                                   const Eigen::VectorXd& e, const InteractionMatrix& L) {
+  const bool desired = s_star.size() == 1, value = s.size() == 1;
+  if ((s_star.size() != 0 && !desired) || (s.size() != 0 && (!value || !desired)) ||
+      e.size() != s.size() || L.rows() != s.size() || (value && L.cols() != 6)) {
+    fail_argument("state", "not the state of a centroid depth feature");
+  }
+  if (!all_finite(s_star) || !all_finite(s) || !all_finite(e) || !all_finite(L)) {
+    fail_argument("state", "holds non-finite values");
+  }
+  *this = CentroidDepthFeature();
+  if (!desired) return;
+  s_star_ = s_star;
+  finish_desired(true, "state");
+  if (!value) return;
+  s_ = s;
+  e_ = e;
+  L_ = L;
+  has_value_ = true;
+}
+
 }  // namespace visualservo

@@ -19,6 +19,11 @@ class CentroidDepthFeature : public FeatureBase {
   void set_desired_from_points(const Eigen::Ref<const Points3>& points_d);
   /// s and L from the points (n, 3) in the current camera frame (finite, Z_g > 0).
   void update_from_points(const Eigen::Ref<const Points3>& points_c);
+  /// Takes the state of another CentroidDepthFeature, its desired(), value(), error() and
+  /// interaction_matrix() (empty s*: no desired value; empty s: no value), as pickle does.
+  /// std::invalid_argument naming "state" for wrong sizes or non-finite values.
+  void restore(const Eigen::VectorXd& s_star, const Eigen::VectorXd& s, const Eigen::VectorXd& e,
+               const InteractionMatrix& L);
 };
 
 }  // namespace visualservo

@@ -1,0 +1,352 @@
+"""pickle and copy.deepcopy of the public value types beyond tests/python/test_pickling.py: a
+walk of the public API finds every class, each value type round-trips exactly (also through a
+process pool), a servo mid-run continues bit for bit after the trip, and a state of another
+version or a damaged one is a clear ValueError."""
+
+import copy
+import enum
+import importlib
+import inspect
+import pickle
+import pkgutil
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+import visualservo as vs
+
+CAMERA = vs.Camera(800.0, 800.0, 320.0, 240.0, width=640, height=480)
+TARGET = vs.targets.tetrahedron(0.1)
+CDTO = vs.pose([0.0, 0.0, 0.5], [0.0, 0.0, 0.0])
+
+
+def _measurement(k):
+    points = vs.transform_points(vs.pose([0.02 + 1e-3 * k, 0.01, 0.6], [0.1, 0.0, 0.2]), TARGET)
+    return CAMERA.project(points), points[:, 2]
+
+
+class PyCentroidDepth(vs.TaskFeature):
+    """ln Z of the centroid of the measured points, a Python subclass of the library's base."""
+
+    def __init__(self):
+        super().__init__("py_centroid_depth")
+        self.calls = 0
+
+    def update(self, measurement):
+        self.calls += 1
+        rays = np.c_[CAMERA.normalize(measurement["pixels"]), np.ones(len(TARGET))]
+        g = (rays * measurement["depths"][:, None]).mean(axis=0)
+        return np.log([g[2]]), np.array([[0.0, 0.0, -1.0, -g[1], g[0], 0.0]]) / g[2]
+
+
+def _servo(kind):
+    """A servo after three updates of `kind`: its state is what the trip must carry."""
+    eJe = None
+    if kind == "ibvs":
+        servo = vs.Servo("ibvs", camera=CAMERA, target=TARGET)
+    elif kind == "smooth_start":
+        servo = vs.Servo("ibvs_depth", camera=CAMERA, target=TARGET, smooth_start=3.0)
+    elif kind == "joint_norm":
+        servo = vs.Servo("ibvs", camera=CAMERA, target=TARGET, projector="norm")
+        eJe = vs.Pa10Arm().jacobian()
+    elif kind == "estimated":
+        servo = vs.Servo("pbvs", camera=CAMERA, target=vs.targets.square(0.1), three_d="estimated")
+    elif kind == "dof":
+        servo = vs.Servo("ibvs", camera=CAMERA, target=TARGET, dof=[1, 1, 0, 1, 1, 1])
+    else:
+        servo = vs.Servo(
+            [vs.image_point_task_feature(), vs.CentroidDepthFeature()], camera=CAMERA, target=TARGET
+        )
+        servo.add_feature(PyCentroidDepth(), select=[True])
+        servo.add_feature(vs.target_line_task_feature(0, 1))
+    servo.set_desired_pose(CDTO)
+    for k in range(3):
+        servo.update(*_servo_input(servo, kind, k), eJe=eJe)
+    return servo, eJe
+
+
+def _servo_input(servo, kind, k):
+    pixels, depths = _measurement(k)
+    if kind == "estimated":
+        target = vs.targets.square(0.1)
+        points = vs.transform_points(vs.pose([0.02 + 1e-3 * k, 0.01, 0.6], [0.1, 0.0, 0.2]), target)
+        return CAMERA.project(points), 0.1 * k
+    return (pixels, depths), 0.1 * k
+
+
+SERVO_KINDS = ["ibvs", "smooth_start", "joint_norm", "estimated", "dof", "stack"]
+
+
+def _simulation_result():
+    return vs.simulate(
+        "ibvs", TARGET, vs.pose([0.02, 0.01, 0.6], [0.1, 0.0, 0.2]), CDTO, camera=CAMERA
+    )
+
+
+def _samples():
+    """One instance of every public value type this file covers, by class name."""
+    centroid = vs.CentroidDepthFeature()
+    centroid.set_desired_from_points(vs.transform_points(CDTO, TARGET))
+    centroid.update_from_points(vs.transform_points(vs.pose([0.01, 0.0, 0.7], [0, 0, 0.1]), TARGET))
+    return {
+        "Servo": _servo("smooth_start")[0],
+        "SimulationResult": _simulation_result(),
+        "FreeFlyingCamera": vs.FreeFlyingCamera(vs.pose([0.1, 0.2, 0.3], [0.1, 0.2, 0.3])),
+        "CartesianGantry": vs.CartesianGantry([0.1, 0.0, 0.2, 0.0, 0.1, 0.0]),
+        "Pa10Arm": vs.Pa10Arm([0.1, -0.2, 1.2, 0.1, 0.4, -0.3]),
+        "EyeInHand": vs.EyeInHand(vs.pose([0.0, 0.0, 0.1], [0.0, 0.0, 0.5])),
+        "TexturedPlane": vs.TexturedPlane(np.arange(12.0).reshape(3, 4), 0.4, 0.3, background=0.5),
+        "CentroidDepthFeature": centroid,
+        "TaskFeature": vs.target_line_task_feature(0, 2, interaction="mean"),
+    }
+
+
+# Public classes that are not values that travel: live resources (scenes, renderers, trackers,
+# clocks, protocol classes), views into another object, or bases that are never instantiated.
+NOT_VALUES = {
+    "ArmScene",
+    "PandaScene",
+    "UR5eScene",
+    "Renderer",
+    "DotTracker",
+    "KeypointTracker",
+    "KltTracker",
+    "KeypointMatcher",
+    "MarkerDetector",
+    "Clock",
+    "WallClock",
+    "Sensor",
+    "Robot",
+    "ProjectionSensor",
+    "KinematicRobot",
+    "FeatureBase",
+    "PoseFeatureBase",
+    "ServoSimulation",
+}
+# Already covered by tests/python/test_pickling.py.
+COVERED_ELSEWHERE = {
+    "Camera",
+    "StereoRig",
+    "PixelNoise",
+    "AdaptiveGain",
+    "JointLimitAvoidance",
+    "ServoOutput",
+    "SchemeTraits",
+}
+# Value types that do not pickle yet (each feature family needs its own state: its camera,
+# options and desired data): refused by pickle with a TypeError, never a wrong copy.
+NOT_YET = {
+    "ImagePointFeatures",
+    "PointsWithDepthFeatures",
+    "Points3DFeatures",
+    "PolarPointFeatures",
+    "PointMomentFeatures",
+    "LinearPointFeatures",
+    "LineFeatures",
+    "EllipseFeatures",
+    "PartitionedIbvsFeatures",
+    "PbvsCameraPoseFeatures",
+    "PbvsObjectPoseFeatures",
+    "PoseFpFeatures",
+    "TwoAndHalfDFeatures",
+    "StereoDisparityFeatures",
+    "StereoImagePointFeatures",
+    "PhotometricFeatures",
+    "ControlLaw",
+    "ControlOutput",
+    "RobustWeights",
+    "Posit",
+    "PoseEstimate",
+    "PoseCandidate",
+    "StereoPoseEstimate",
+    "PhotometricResult",
+    "InverseKinematicsResult",
+    "JointVelocities",
+    "JointLimits",
+    "StepResult",
+}
+
+
+def _public_classes():
+    """Every public class of the package and its public subpackages, by name."""
+    names = ["visualservo"] + [
+        m.name
+        for m in pkgutil.walk_packages(vs.__path__, "visualservo.")
+        if not any(part.startswith("_") for part in m.name.split("."))
+    ]
+    found = {}
+    for name in names:
+        try:
+            module = importlib.import_module(name)
+        except ImportError:  # an optional dependency's module
+            continue
+        for attr, obj in vars(module).items():
+            if attr.startswith("_") or not inspect.isclass(obj):
+                continue
+            if not (obj.__module__ or "").startswith("visualservo"):
+                continue
+            if issubclass(obj, (BaseException, enum.Enum)):
+                continue
+            found.setdefault(obj.__name__, obj)
+    return found
+
+
+def test_every_public_class_is_accounted_for():
+    from test_pickling_python import PYTHON_SAMPLES
+
+    classes = _public_classes()
+    accounted = set(_samples()) | NOT_VALUES | COVERED_ELSEWHERE | NOT_YET | set(PYTHON_SAMPLES)
+    missing = sorted(set(classes) - accounted)
+    assert not missing, f"public classes with no pickling test: {missing}"
+
+
+def _state(value):
+    return pickle.dumps(value)
+
+
+def _same(a, b, name):
+    """The same state: the copy pickles to the same bytes and shows the same public values."""
+    assert type(a) is type(b)
+    assert _state(a) == _state(b), name
+    assert repr(a) == repr(b)
+    for attr in dir(a):
+        if attr.startswith("_"):
+            continue
+        x = getattr(a, attr)
+        if callable(x):
+            continue
+        y = getattr(b, attr)
+        if isinstance(x, np.ndarray):
+            np.testing.assert_array_equal(x, y, err_msg=f"{name}.{attr}")
+        elif isinstance(x, (float, int, str, bool, tuple, type(None))):
+            assert x == y or (x != x and y != y), f"{name}.{attr}: {x!r} != {y!r}"
+
+
+@pytest.mark.parametrize("name", list(_samples()))
+def test_pickle_and_deepcopy_round_trip_exactly(name):
+    value = _samples()[name]
+    for make in (lambda v: pickle.loads(pickle.dumps(v)), copy.deepcopy):
+        _same(value, make(value), name)
+
+
+def test_robots_keep_their_kinematics_and_the_result_its_history():
+    samples = _samples()
+    for name in ("FreeFlyingCamera", "CartesianGantry", "Pa10Arm"):
+        robot = samples[name]
+        back = pickle.loads(pickle.dumps(robot))
+        np.testing.assert_array_equal(back.q, robot.q)
+        np.testing.assert_array_equal(back.bTe, robot.bTe)
+        np.testing.assert_array_equal(back.jacobian(), robot.jacobian())
+        np.testing.assert_array_equal(back.lower_limits, robot.lower_limits)
+        step, step_back = robot.step(np.full(6, 0.01), 0.1), back.step(np.full(6, 0.01), 0.1)
+        np.testing.assert_array_equal(back.q, robot.q)
+        assert repr(step) == repr(step_back)
+    result = samples["SimulationResult"]
+    back = pickle.loads(pickle.dumps(result))
+    assert back.status == result.status and back.iterations == result.iterations > 10
+    for attr in ("t", "cTo", "wTc", "pixels", "features", "error", "velocity", "condition"):
+        np.testing.assert_array_equal(getattr(back, attr), getattr(result, attr), err_msg=attr)
+    assert back.metrics == result.metrics
+    plane = samples["TexturedPlane"]
+    back = pickle.loads(pickle.dumps(plane))
+    cTo = vs.pose([0.0, 0.0, 1.0], [0.0, 0.0, 0.0])
+    np.testing.assert_array_equal(back.render(CAMERA, cTo), plane.render(CAMERA, cTo))
+
+
+@pytest.mark.parametrize("kind", SERVO_KINDS)
+def test_a_servo_mid_run_continues_bit_for_bit(kind):
+    servo, eJe = _servo(kind)
+    copies = [pickle.loads(pickle.dumps(servo)), copy.deepcopy(servo)]
+    for c in copies:
+        np.testing.assert_array_equal(c.value, servo.value)
+        np.testing.assert_array_equal(c.desired, servo.desired)
+        assert repr(c) == repr(servo) and c.feature_names == servo.feature_names
+    for k in range(3, 6):
+        out = servo.update(*_servo_input(servo, kind, k), eJe=eJe)
+        twist, error = out.twist.copy(), out.error.copy()
+        qdot = None if out.qdot is None else out.qdot.copy()
+        assert out.status == "ok"
+        assert (qdot is not None) == (kind == "joint_norm")
+        for c in copies:
+            o = c.update(*_servo_input(c, kind, k), eJe=eJe)
+            np.testing.assert_array_equal(o.twist, twist)
+            np.testing.assert_array_equal(o.error, error)
+            if qdot is not None:
+                np.testing.assert_array_equal(o.qdot, qdot)
+    if kind == "joint_norm":
+        for c in copies:
+            np.testing.assert_array_equal(c.projector(), servo.projector())
+    if kind == "stack":  # the Python member travelled with its own state
+        assert [c.feature_names for c in copies][0][2] == "py_centroid_depth"
+
+
+def test_a_servo_before_its_desired_state_travels_too():
+    servo = vs.Servo("ibvs", camera=CAMERA, target=TARGET, gain=(2.0, 0.3, 20.0))
+    back = pickle.loads(pickle.dumps(servo))
+    assert not back.has_desired and repr(back) == repr(servo)
+    back.set_desired_pose(CDTO)
+    servo.set_desired_pose(CDTO)
+    np.testing.assert_array_equal(
+        back.update(_measurement(0)).twist, servo.update(_measurement(0)).twist
+    )
+
+
+def _continue(servo_and_input):
+    servo, measurement, t = servo_and_input
+    return servo.update(measurement, t).twist, servo
+
+
+def test_servos_and_values_travel_through_a_process_pool():
+    samples = _samples()
+    servos = [_servo(kind)[0] for kind in ("ibvs", "smooth_start")]
+    inputs = [(s, *_servo_input(s, "ibvs", 4)) for s in servos]
+    with ProcessPoolExecutor(max_workers=1) as pool:
+        back = list(pool.map(_round_trip, samples.values()))
+        continued = list(pool.map(_continue, inputs))
+    for (name, value), b in zip(samples.items(), back):
+        _same(value, b, name)
+    for (servo, measurement, t), (twist, returned) in zip(inputs, continued):
+        np.testing.assert_array_equal(twist, servo.update(measurement, t).twist)
+        np.testing.assert_array_equal(returned.error, servo.error)
+
+
+def _round_trip(value):
+    return value
+
+
+@pytest.mark.parametrize("name", list(_samples()))
+def test_a_state_of_another_version_or_damaged_is_a_clear_value_error(name):
+    value = _samples()[name]
+    cls = type(value)
+    reduced = value.__reduce_ex__(2)
+    if name == "TaskFeature":  # rebuilt by its factory: the state is the factory's argument
+        rebuild, (klass, state) = reduced[0], reduced[1]
+        with pytest.raises(ValueError, match="TaskFeature: cannot unpickle a state of version 99"):
+            rebuild(klass, (99, state[1]))
+        with pytest.raises(ValueError, match="TaskFeature: cannot unpickle this state"):
+            rebuild(klass, (1, ("os.system", (), "")))
+        return
+    state = value.__getstate__()
+    assert state[0] == 1
+    with pytest.raises(ValueError, match=f"{name}: cannot unpickle a state of version 99"):
+        cls.__new__(cls).__setstate__((99, state[1]))
+    with pytest.raises(ValueError, match=f"{name}: cannot unpickle this state"):
+        cls.__new__(cls).__setstate__("garbage")
+    damaged = state[1][:-1] if isinstance(state[1], tuple) else "garbage"
+    with pytest.raises(ValueError, match=f"{name}: cannot unpickle this state"):
+        cls.__new__(cls).__setstate__((1, damaged))
+
+
+def test_a_damaged_servo_state_is_refused_naming_it():
+    servo = _servo("ibvs")[0]
+    version, (model, options, members, state) = servo.__getstate__()
+    bad = list(state)
+    bad[3] = np.zeros(3)  # s of another dimension than the task's
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*feature dimension"):
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*bytes"):
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options[:-1], members, state)))
+    bad = list(state)
+    bad[6] = float("nan")  # the smooth start's time
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*non-finite"):
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))

@@ -71,6 +71,26 @@ class Board:
                 (self.columns, self.rows), self.square, self.marker, aruco_dictionary(dictionary)
             )
 
+    def __getstate__(self):
+        # The OpenCV board does not pickle: it is rebuilt from the fields that made it.
+        state = dict(self.__dict__)
+        state["_charuco"] = None
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        if self.kind == "charuco":
+            import cv2
+
+            from ..imaging import aruco_dictionary
+
+            self._charuco = cv2.aruco.CharucoBoard(
+                (self.columns, self.rows),
+                self.square,
+                self.marker,
+                aruco_dictionary(self.dictionary),
+            )
+
     @property
     def object_points(self) -> np.ndarray:
         """Inner corners (n, 3) in the board frame, metres (z = 0), row by row."""

@@ -584,8 +584,9 @@ plane : TexturedPlane, optional
     Scheme 'photometric': the textured plane (its frame is the object frame), from which
     `set_desired_pose` renders the desired image.
 dof : sequence of 6 bool, optional
-    The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
-    the law is on L's controlled columns (Cartesian law only). Default all six.
+    The camera DoF the task controls (vx, vy, vz, wx, wy, wz). Cartesian law: the others get a
+    zero twist and the law is on L's controlled columns; joint space (``eJe`` given): the task
+    Jacobian is L S S^t cVe eJe, the uncontrolled DoF's rows of cVe eJe zeroed. Default all six.
 robust : {'none', 'huber', 'tukey'}, default 'none'
     The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
     absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,

@@ -736,6 +736,9 @@ inline constexpr char doc[] = R"doc(s = ln Z_g for the centroid P_g = (X_g, Y_g,
 (the depth row of eq. 4 divided by Z_g). No heap allocation per update once sized.)doc";
 inline constexpr char set_desired_from_points[] = R"doc(s* from the points (n >= 1, finite, centroid Z_g > 0) in the desired camera frame.)doc";
 inline constexpr char update_from_points[] = R"doc(s and L from the points (n, 3) in the current camera frame (finite, Z_g > 0).)doc";
+inline constexpr char restore[] = R"doc(Takes the state of another CentroidDepthFeature, its desired(), value(), error() and
+interaction_matrix() (empty s*: no desired value; empty s: no value), as pickle does.
+ValueError naming "state" for wrong sizes or non-finite values.)doc";
 }  // namespace
 
 // cpp/include/visualservo/features/choice_feature_base.hpp
@@ -1868,6 +1871,24 @@ for the rows of unmatched points), else empty; the number of matched points (n w
 Measurement::ids).)doc";
 inline constexpr char time[] = R"doc(Time (s) of the update; 0 when none was given (has_time false): never NaN.)doc";
 }  // namespace
+namespace ServoState {
+inline constexpr char doc[] = R"doc(What a running Servo carries from one update to the next, beyond the model, options and
+task it was built from (Servo::state, Servo::restore): a servo rebuilt from those and
+restored from its state gives the next output bit for bit as the original would. The
+features are functions of the desired measurement and of the current one, so the state
+holds the desired measurement (replayed into the task) and the last update's s, not the
+features themselves.)doc";
+inline constexpr char has_desired[] = R"doc(False: no desired state (then `desired` is unused).)doc";
+inline constexpr char desired[] = R"doc(The measurement the desired state was last set from, its 3D part included.)doc";
+inline constexpr char output[] = R"doc(The output of the last update, and s of that update (empty: no update since the desired
+state was set).)doc";
+inline constexpr char first_error_norm[] = R"doc(||e|| of the first update (-1: none yet; the norm projector's reference).)doc";
+inline constexpr char started[] = R"doc(Smooth start: started, its start time (s) and first outputs.)doc";
+inline constexpr char joint_space[] = R"doc(Joint space: on, the robot Jacobian eJe (6, n), q (n,), the secondary task g (n,), and
+the last joint-space task matrix J (m, n) and J^t e (n,) (projector()).)doc";
+inline constexpr char has_bTe[] = R"doc(Eye-to-hand: the end-effector pose was given, and its twist transforms cVe and eVc.)doc";
+inline constexpr char dof[] = R"doc(The controlled camera DoF.)doc";
+}  // namespace
 namespace Servo {
 inline constexpr char doc[] = R"doc(One visual servo task (ViSP users: a vpServo). Built once from the scheme and the models
 the controller knows; the desired state is set from a desired pose (set_desired_pose) or
@@ -1925,13 +1946,20 @@ inline constexpr char set_secondary_task[] = R"doc(A secondary joint velocity g 
 every update (empty: none).)doc";
 inline constexpr char set_end_effector_pose[] = R"doc(Eye-to-hand: the current end-effector pose bTe in the robot base frame (every sample).)doc";
 inline constexpr char set_controlled_dof[] = R"doc(The camera DoF the task controls (ViSP's setCameraDoF): mask (v_x, v_y, v_z, omega_x,
-omega_y, omega_z); the others get a zero twist, and the law is v_k = -lambda (L S)^+ e
-on the columns S of the controlled ones (Cartesian law only). ValueError
-naming "dof" for a mask with no DoF.)doc";
+omega_y, omega_z). Cartesian law: the others get a zero twist, and the law is
+v_k = -lambda (L S)^+ e on the columns S of the controlled ones. Joint space: the task
+Jacobian is J = L S S^t cVe eJe (the uncontrolled camera DoF leave the task; the joints
+may still move the camera along them) and qdot = -lambda J^+ e, full rank meaning as many
+independent rows as controlled DoF (or joints, if fewer). ValueError naming
+"dof" for a mask with no DoF.)doc";
 inline constexpr char add_feature[] = R"doc(Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
 cleared, set it again (set_desired_*).)doc";
 inline constexpr char stacked[] = R"doc(True for a task built from a stack of features (no scheme).)doc";
 inline constexpr char feature_stack[] = R"doc(The task's feature stack (stacked() only; ValueError otherwise).)doc";
+inline constexpr char state[] = R"doc(The state of this servo now (see ServoState; allocates).)doc";
+inline constexpr char restore[] = R"doc(Takes `state` (from state() of a servo built from the same model, options and task):
+replays its desired measurement into the task, then sets the rest.
+ValueError naming "state" for arrays of inconsistent sizes.)doc";
 inline constexpr char restart[] = R"doc(Restart the smooth start at the next update (e.g. after a stop).)doc";
 inline constexpr char projector[] = R"doc(The projector P of the last joint-space update (n x n; allocates).)doc";
 inline constexpr char has_value[] = R"doc(True once an update has computed s, e and L (false again after set_desired_*).)doc";

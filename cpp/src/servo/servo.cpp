@@ -503,7 +503,20 @@ void Servo::joint_law(const FeatureBase& f) {
   const Eigen::VectorXd& e = A ? *task_->control_error() : f.error();
   const Eigen::Index n = eJe_.cols();
   cJ_.noalias() = V_ce_ * eJe_;
-  J_.noalias() = (A ? *A : f.interaction_matrix()) * cJ_;
+  // A DoF mask: J = L S S^t cVe eJe, the rows of the uncontrolled camera DoF zeroed.
+  const Eigen::MatrixXd* cJ_task = &cJ_;
+  Eigen::Index controlled = 6;
+  if (!all_dof_) {
+    copy_same_size(cJ_, cJ_dof_);
+    for (Eigen::Index c = 0; c < 6; ++c) {
+      if (!dof_[c]) {
+        cJ_dof_.row(c).setZero();
+        --controlled;
+      }
+    }
+    cJ_task = &cJ_dof_;
+  }
+  J_.noalias() = (A ? *A : f.interaction_matrix()) * *cJ_task;
   const double error_norm = e.norm();
   output_.error_norm = error_norm;
   if (!J_.allFinite()) {
@@ -520,7 +533,7 @@ void Servo::joint_law(const FeatureBase& f) {
   }
   const Eigen::VectorXd& sigma = svd_.singularValues();
   const Eigen::Index k = sigma.size();
-  const Eigen::Index full = std::min<Eigen::Index>(k, 6);
+  const Eigen::Index full = std::min<Eigen::Index>(k, controlled);
   int rank = 0;
   for (Eigen::Index i = 0; i < k; ++i) {
     if (sigma(i) > options_.singular_threshold * sigma(0) && sigma(i) > 0.0) ++rank;
@@ -675,11 +688,10 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
   copy_same_size(f.error(), output_.error);
   copy_same_size(f.interaction_matrix(), output_.interaction_matrix);
   if (first_error_norm_ < 0.0) first_error_norm_ = f.error().norm();
-  if (!all_dof_) {
-    if (joint_space_) fail_argument("dof", "a DoF mask applies to the Cartesian law only");
-    masked_law(f, t);
-  } else if (joint_space_) {
+  if (joint_space_) {
     joint_law(f);
+  } else if (!all_dof_) {
+    masked_law(f, t);
   } else {
     const Matrix6d* L_inverse = task_->interaction_matrix_inverse();
     const InteractionMatrix* A = task_->control_matrix();  // the partitioned law

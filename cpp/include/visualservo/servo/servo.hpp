@@ -176,9 +176,12 @@ class Servo {
   /// Eye-to-hand: the current end-effector pose bTe in the robot base frame (every sample).
   void set_end_effector_pose(const Pose& bTe);
   /// The camera DoF the task controls (ViSP's setCameraDoF): mask (v_x, v_y, v_z, omega_x,
-  /// omega_y, omega_z); the others get a zero twist, and the law is v_k = -lambda (L S)^+ e
-  /// on the columns S of the controlled ones (Cartesian law only). std::invalid_argument
-  /// naming "dof" for a mask with no DoF.
+  /// omega_y, omega_z). Cartesian law: the others get a zero twist, and the law is
+  /// v_k = -lambda (L S)^+ e on the columns S of the controlled ones. Joint space: the task
+  /// Jacobian is J = L S S^t cVe eJe (the uncontrolled camera DoF leave the task; the joints
+  /// may still move the camera along them) and qdot = -lambda J^+ e, full rank meaning as many
+  /// independent rows as controlled DoF (or joints, if fewer). std::invalid_argument naming
+  /// "dof" for a mask with no DoF.
   void set_controlled_dof(const std::array<bool, 6>& dof);
   const std::array<bool, 6>& controlled_dof() const { return dof_; }
   /// Appends a member to the stack (stacked() only; FeatureStack::add): the desired state is
@@ -264,7 +267,7 @@ class Servo {
   // Joint space.
   bool joint_space_ = false;
   Matrix6d V_ce_;  // cVe (signed -cVe eye-to-hand)
-  Eigen::MatrixXd eJe_, cJ_, J_;
+  Eigen::MatrixXd eJe_, cJ_, cJ_dof_, J_;
   Eigen::VectorXd q_, g_, g_total_, ue_, w_, Jte_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   int joint_rank_ = 0;

@@ -1979,6 +1979,9 @@ class TexturedPlane:
         ValueError
             The plane passes through the optical centre.
         """
+    def __copy__(self) -> TexturedPlane: ...
+    def __deepcopy__(self, memo: typing.Any) -> TexturedPlane: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         texture: numpy.typing.ArrayLike,
@@ -1991,6 +1994,7 @@ class TexturedPlane:
         non-finite width/height, or a non-finite background.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def coverage(self, camera: Camera, cTo: numpy.typing.ArrayLike) -> float:
         """
         Fraction of the camera's pixels that see the texture at cTo (4, 4).
@@ -3134,6 +3138,7 @@ class FreeFlyingCamera(Robot):
     velocity_limits : array_like, shape (6,), keyword-only, optional
         Per twist component (m/s, rad/s), > 0; unlimited by default.
     """
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         bTe: numpy.typing.ArrayLike | None = None,
@@ -3144,6 +3149,7 @@ class FreeFlyingCamera(Robot):
         A free-flying frame at pose `bTe` with per-component twist limits `velocity_limits`
         (> 0, may be +inf). Throws ValueError for a non-rigid bTe or bad limits.
         """
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def bTe(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -3191,6 +3197,7 @@ class CartesianGantry(Robot):
         """
         The home configuration q = 0 (centre of travel, wrist at zero).
         """
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         q: numpy.typing.ArrayLike | None = None,
@@ -3202,6 +3209,7 @@ class CartesianGantry(Robot):
         """
         A gantry with `limits` (validated) at joint positions `q` (within the limits).
         """
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def inverse_kinematics(
         self, bTe: numpy.typing.ArrayLike
     ) -> numpy.typing.NDArray[numpy.float64]:
@@ -3288,6 +3296,7 @@ class Pa10Arm(Robot):
         """
         The home configuration (0, 30, 90, 0, 60, 0) deg, in radians.
         """
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         q: numpy.typing.ArrayLike | None = None,
@@ -3299,6 +3308,7 @@ class Pa10Arm(Robot):
         """
         A PA-10 with `limits` (validated) at joint positions `q` (within the limits).
         """
+    def __setstate__(self, arg0: typing.Any) -> None: ...
 
 class EyeInHand:
     """
@@ -3311,11 +3321,15 @@ class EyeInHand:
     eTc : array_like, shape (4, 4), optional
         Pose of the camera in the end-effector frame (default identity).
     """
+    def __copy__(self) -> EyeInHand: ...
+    def __deepcopy__(self, memo: typing.Any) -> EyeInHand: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(self, eTc: numpy.typing.ArrayLike | None = None) -> None:
         """
         Throws ValueError unless eTc is finite with a rotation block.
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def bTc(self, robot: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         bTc = bTe(q) * eTc: the camera pose in the robot base frame at the robot's current q.
@@ -3443,8 +3457,12 @@ class CentroidDepthFeature:
     As a member of a `Servo` task (``Servo([..., CentroidDepthFeature()])``) it is measured from the
     pixels and depths of the servo's camera (or the rig's 3D points).
     """
+    def __copy__(self) -> CentroidDepthFeature: ...
+    def __deepcopy__(self, memo: typing.Any) -> CentroidDepthFeature: ...
+    def __getstate__(self) -> tuple: ...
     def __init__(self) -> None: ...
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def set_desired_from_points(self, points_d: numpy.typing.ArrayLike) -> None:
         """
         s* from the points (n >= 1, finite, centroid Z_g > 0) in the desired camera frame.
@@ -3489,6 +3507,21 @@ class TaskFeature:
     name : str
         The member's name in error messages ("image_points", "centroid_depth", a user's class).
     """
+    def __init__(self, name: typing.Any = None) -> None:
+        """
+        The base of a user's feature written in Python: subclass it and define
+        ``update(measurement) -> (s, L)`` (measurement: a dict of the sample's fields 'pixels',
+        'depths', 'right', 'points', 'cTo', 'image'; s (m,), L (m, 6) in the controlled frame) and
+        optionally ``desired`` (an array (m,), or a method of the desired measurement). In a `Servo`
+        stack it takes part as a built-in member does; its s and L are checked at every update (a wrong
+        shape, NaN or inf: ValueError naming the feature).
+
+        Parameters
+        ----------
+        name : str, optional
+            The feature's name in error messages; default the subclass's name.
+        """
+    def __reduce__(self) -> tuple: ...
     def __repr__(self) -> str: ...
     @property
     def name(self) -> str:
@@ -3764,8 +3797,9 @@ class Servo:
         Scheme 'photometric': the textured plane (its frame is the object frame), from which
         `set_desired_pose` renders the desired image.
     dof : sequence of 6 bool, optional
-        The camera DoF the task controls (vx, vy, vz, wx, wy, wz); the others get a zero twist and
-        the law is on L's controlled columns (Cartesian law only). Default all six.
+        The camera DoF the task controls (vx, vy, vz, wx, wy, wz). Cartesian law: the others get a
+        zero twist and the law is on L's controlled columns; joint space (``eJe`` given): the task
+        Jacobian is L S S^t cVe eJe, the uncontrolled DoF's rows of cVe eJe zeroed. Default all six.
     robust : {'none', 'huber', 'tukey'}, default 'none'
         The robust law v = -lambda (W L)^+ W e with M-estimator weights (scale: the median
         absolute deviation; see RobustWeights) of the residuals r = e - L x of the weighted fit,
@@ -3799,6 +3833,7 @@ class Servo:
     with a zero twist; the next good update recovers. Bad input raises ValueError naming the
     argument.
     """
+    def __getstate__(self) -> tuple: ...
     def __init__(
         self,
         scheme: typing.Any,
@@ -3833,6 +3868,7 @@ class Servo:
         Validates the model and options (ValueError naming the field).
         """
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     def add_feature(
         self, feature: typing.Any, *, select: typing.Any = None, desired: typing.Any = None
     ) -> None:
@@ -3971,7 +4007,9 @@ class SimulationResult:
     ``condition`` (N,). ``wTe`` and ``q`` are None without a robot, ``pixels_right`` without a rig.
     """
     def __getattr__(self, arg0: str) -> typing.Any: ...
+    def __getstate__(self) -> tuple: ...
     def __repr__(self) -> str: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def cTo(self) -> typing.Any: ...
     @property
@@ -4170,6 +4208,7 @@ def _checked_pose(T: typing.Any, name: str) -> numpy.typing.NDArray[numpy.float6
     T as a validated (4, 4) pose (the pose caster's check; errors name `name`).
     """
 
+def _task_feature(arg0: typing.Any, arg1: typing.Any) -> typing.Any: ...
 def centroid_depth_task_feature() -> TaskFeature:
     """
     s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from

@@ -672,10 +672,10 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     // during a run a status, never NaN nor an exception. An overflow (values near 1e300, depths
     // near 0) is non_finite, every other degenerate case a singular task.
     const bool overflow = dynamic_cast<const FeatureOverflow*>(&degenerate) != nullptr;
+    restored_.resize(0);  // the features are left without a value: so is the servo
     fail(overflow ? ServoStatus::kNonFinite : ServoStatus::kSingular, t);
     return output_;
   }
-  if (restored_.size() != 0) restored_.resize(0);
   const FeatureBase& f = *task_->features();
   output_.has_time = std::isfinite(t);
   output_.time = output_.has_time ? t : 0.0;

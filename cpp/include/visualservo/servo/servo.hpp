@@ -261,13 +261,11 @@ class Servo {
   Measurement undistorted_;
   std::unique_ptr<MatchedPoints> matched_;  // the full measurement of matched points
   ServoOutput output_;
-  Eigen::VectorXd zero_;      // s before the first update
-  Measurement desired_;       // what set_desired_measurement_with_3d last received
-  Eigen::VectorXd restored_;  // s of a restored state, until the next update
+  Eigen::VectorXd zero_;  // s before the first update
   // Joint space.
   bool joint_space_ = false;
   Matrix6d V_ce_;  // cVe (signed -cVe eye-to-hand)
-  Eigen::MatrixXd eJe_, cJ_, cJ_dof_, J_;
+  Eigen::MatrixXd eJe_, cJ_, J_;
   Eigen::VectorXd q_, g_, g_total_, ue_, w_, Jte_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   int joint_rank_ = 0;
@@ -280,6 +278,10 @@ class Servo {
   double t0_ = 0.0;
   Twist twist0_ = Twist::Zero(), twist_e0_ = Twist::Zero();
   Eigen::VectorXd qdot0_;
+  // Cold data, last (the hot members above keep their places).
+  Eigen::MatrixXd cJ_dof_;    // cVe eJe with the uncontrolled DoF's rows zeroed
+  Measurement desired_;       // what set_desired_measurement_with_3d last received
+  Eigen::VectorXd restored_;  // s of a restored state, until the features have one
 };
 
 }  // namespace visualservo

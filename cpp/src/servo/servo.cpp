@@ -302,6 +302,8 @@ void Servo::set_desired_measurement_with_3d(const Measurement& desired) {
   }
   task_->set_desired(*d);
   matched_->set_desired(*d, feature_dimension());
+  if (&desired != &desired_) desired_ = desired;
+  restored_.resize(0);
   const Eigen::VectorXd qdot = output_.qdot, qdot_secondary = output_.qdot_secondary;
   size_output();
   output_.qdot = qdot;
@@ -472,6 +474,76 @@ void Servo::set_end_effector_pose(const Pose& bTe) {
 
 void Servo::restart() { started_ = false; }
 
+ServoState Servo::state() const {
+  ServoState s;
+  s.has_desired = has_desired();
+  if (s.has_desired) s.desired = desired_;
+  s.output = output_;
+  if (has_value()) s.value = value();
+  s.first_error_norm = first_error_norm_;
+  s.started = started_;
+  s.t0 = t0_;
+  s.twist0 = twist0_;
+  s.twist_e0 = twist_e0_;
+  s.qdot0 = qdot0_;
+  s.joint_space = joint_space_;
+  s.eJe = eJe_;
+  s.q = q_;
+  s.g = g_;
+  s.J = J_;
+  s.Jte = Jte_;
+  s.joint_rank = joint_rank_;
+  s.has_bTe = has_bTe_;
+  s.V_ce = V_ce_;
+  s.V_ec_eth = V_ec_eth_;
+  s.dof = dof_;
+  return s;
+}
+
+void Servo::restore(const ServoState& s) {
+  if (s.joint_space && (s.eJe.rows() != 6 || s.eJe.cols() < 1 || s.qdot0.size() > s.eJe.cols() ||
+                        s.J.cols() != (s.J.size() == 0 ? 0 : s.eJe.cols()) ||
+                        s.Jte.size() > s.eJe.cols() || s.joint_rank < 0)) {
+    fail_argument("state", "its joint-space arrays have inconsistent sizes");
+  }
+  if (!std::isfinite(s.t0) || !all_finite(s.V_ce) || !all_finite(s.V_ec_eth)) {
+    fail_argument("state", "holds non-finite values");
+  }
+  if (s.has_desired) {
+    set_desired_measurement_with_3d(s.desired);
+    const Eigen::Index m = feature_dimension();
+    if (s.output.error.size() != m || s.output.interaction_matrix.rows() != m ||
+        (s.value.size() != 0 && s.value.size() != m)) {
+      fail_argument("state", "its feature dimension differs from this servo's task (" +
+                                 std::to_string(m) + ")");
+    }
+  }
+  set_controlled_dof(s.dof);
+  if (s.joint_space) {
+    set_joint_state(s.eJe, s.q);
+  } else {
+    joint_space_ = false;
+    eJe_ = s.eJe;
+    q_ = s.q;
+  }
+  set_secondary_task(s.g);
+  J_ = s.J;
+  Jte_ = s.Jte;
+  joint_rank_ = s.joint_rank;
+  if (J_.size() != 0) svd_.compute(J_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  has_bTe_ = s.has_bTe;
+  V_ce_ = s.V_ce;
+  V_ec_eth_ = s.V_ec_eth;
+  output_ = s.output;
+  restored_ = s.value;
+  first_error_norm_ = s.first_error_norm;
+  started_ = s.started;
+  t0_ = s.t0;
+  twist0_ = s.twist0;
+  twist_e0_ = s.twist_e0;
+  qdot0_ = s.qdot0;
+}
+
 namespace {
 // 0 below 1/2, 1 above 1, a C1 cubic in between.
 double hand_over(double x) {
@@ -493,7 +565,20 @@ void Servo::joint_law(const FeatureBase& f) {
                                        : f.error();
   const Eigen::Index n = eJe_.cols();
   cJ_.noalias() = V_ce_ * eJe_;
-  J_.noalias() = (A ? *A : matched ? matched_->masked_matrix(f) : f.interaction_matrix()) * cJ_;
+  // A DoF mask: J = L S S^t cVe eJe, the rows of the uncontrolled camera DoF zeroed.
+  const Eigen::MatrixXd* cJ_task = &cJ_;
+  Eigen::Index controlled = 6;
+  if (!all_dof_) {
+    copy_same_size(cJ_, cJ_dof_);
+    for (Eigen::Index c = 0; c < 6; ++c) {
+      if (!dof_[c]) {
+        cJ_dof_.row(c).setZero();
+        --controlled;
+      }
+    }
+    cJ_task = &cJ_dof_;
+  }
+  J_.noalias() = (A ? *A : matched ? matched_->masked_matrix(f) : f.interaction_matrix()) * *cJ_task;
   const double error_norm = e.norm();
   output_.error_norm = error_norm;
   if (!J_.allFinite()) {
@@ -510,7 +595,7 @@ void Servo::joint_law(const FeatureBase& f) {
   }
   const Eigen::VectorXd& sigma = svd_.singularValues();
   const Eigen::Index k = sigma.size();
-  const Eigen::Index full = std::min<Eigen::Index>(k, 6);
+  const Eigen::Index full = std::min<Eigen::Index>(k, controlled);
   int rank = 0;
   for (Eigen::Index i = 0; i < k; ++i) {
     if (sigma(i) > options_.singular_threshold * sigma(0) && sigma(i) > 0.0) ++rank;
@@ -651,6 +736,7 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
     // during a run a status, never NaN nor an exception. An overflow (values near 1e300, depths
     // near 0) is non_finite, every other degenerate case a singular task.
     const bool overflow = dynamic_cast<const FeatureOverflow*>(&degenerate) != nullptr;
+    restored_.resize(0);  // the features are left without a value: so is the servo
     fail(overflow ? ServoStatus::kNonFinite : ServoStatus::kSingular, t);
     return output_;
   }
@@ -666,13 +752,13 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
   copy_same_size(f.error(), output_.error);
   copy_same_size(f.interaction_matrix(), output_.interaction_matrix);
   if (first_error_norm_ < 0.0) first_error_norm_ = f.error().norm();
-  if (!all_dof_) {
-    if (joint_space_) fail_argument("dof", "a DoF mask applies to the Cartesian law only");
-    if (matched) fail_argument("ids", "matched points do not combine with a DoF mask");
-    masked_law(f, t);
-  } else if (joint_space_) {
+  if (joint_space_) {
+    if (matched && !all_dof_) fail_argument("ids", "matched points do not combine with a DoF mask");
     joint_law(f);
     if (matched) copy_same_size(matched_->active_rows(), output_.weights);
+  } else if (!all_dof_) {
+    if (matched) fail_argument("ids", "matched points do not combine with a DoF mask");
+    masked_law(f, t);
   } else {
     const Matrix6d* L_inverse = task_->interaction_matrix_inverse();
     const InteractionMatrix* A = task_->control_matrix();  // the partitioned law
@@ -731,12 +817,12 @@ bool Servo::has_desired() const {
 
 bool Servo::has_value() const {
   const FeatureBase* f = task_->features();
-  return f != nullptr && f->has_value();
+  return (f != nullptr && f->has_value()) || restored_.size() != 0;
 }
 
 const Eigen::VectorXd& Servo::value() const {
   const FeatureBase* f = task_->features();
-  return f && f->has_value() ? f->value() : zero_;
+  return f && f->has_value() ? f->value() : restored_.size() != 0 ? restored_ : zero_;
 }
 
 const Eigen::VectorXd& Servo::desired() const {

@@ -128,9 +128,23 @@ if(VISUALSERVO_BUILD_PYTHON)
     target_precompile_headers(_core PRIVATE <pybind11/pybind11.h> <pybind11/eigen.h>
                               <pybind11/numpy.h> <pybind11/stl.h> ${VISUALSERVO_PCH_HEADERS})
   endif()
-  # The bindings stay one unit per area, with pybind11's link-time optimisation: in three unity
-  # batches without it they cost nearly as much CPU (121 against 138 s of a first build) and the
-  # Python loop of many small binding calls could not be shown to keep its speed.
+  # The bindings stay with pybind11's link-time optimisation (without it each unit generates its
+  # own code for the same pybind11 templates: bind_servo.cpp took 23 CPU-s at -O2 against 12 s
+  # compiled for LTO, -O1 18 s, -Os no less), and are compiled in two unity groups of about the
+  # same cost, so that the templates every area instantiates (class_, def, the casters) are
+  # parsed and instantiated twice instead of eleven times (benchmarks/README.md, "Build time").
+  option(VISUALSERVO_UNITY_BINDINGS "Compile the bindings as two unity groups" ON)
+  if(VISUALSERVO_UNITY_BINDINGS)
+    set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    foreach(_vs_binding IN LISTS VISUALSERVO_BINDINGS)
+      get_filename_component(_vs_name "${_vs_binding}" NAME_WE)
+      if(_vs_name MATCHES "^(bind_features|bind_servo|bind_camera|bind_geometry|module)$")
+        set_source_files_properties("${_vs_binding}" PROPERTIES UNITY_GROUP bindings_a)
+      else()
+        set_source_files_properties("${_vs_binding}" PROPERTIES UNITY_GROUP bindings_b)
+      endif()
+    endforeach()
+  endif()
   # visualservo.__version__, generated from the VERSION file next to the module.
   set(_vs_version_py "${PROJECT_BINARY_DIR}/python/visualservo/_version.py")
   file(CONFIGURE OUTPUT "${_vs_version_py}"

@@ -9,4 +9,21 @@
 # finds the same commands and the same inputs, and rebuilds nothing that did not change.
 cmake_minimum_required(VERSION 3.18)
 project(visualservo_pip LANGUAGES NONE)
+# pip shows the build's output only with -v: each compile announces itself on the terminal and
+# in build-pip/<tag>/progress.log (cmake/pip/progress.sh), ahead of any launcher given.
+get_filename_component(_vs_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+file(GLOB_RECURSE _vs_units "${_vs_root}/cpp/src/*.cpp")
+list(LENGTH _vs_units _vs_total)
+if(DEFINED VISUALSERVO_UNITY_BINDINGS AND NOT VISUALSERVO_UNITY_BINDINGS)
+  file(GLOB _vs_bindings "${_vs_root}/bindings/*.cpp")
+  list(LENGTH _vs_bindings _vs_binding_units)
+else()
+  set(_vs_binding_units 2)  # two unity groups
+endif()
+math(EXPR _vs_total "${_vs_total} + ${_vs_binding_units} + 2")  # and two precompiled headers
+set(_vs_progress_log "${CMAKE_CURRENT_BINARY_DIR}/progress.log")
+file(WRITE "${_vs_progress_log}" "")
+set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_CURRENT_SOURCE_DIR}/progress.sh" "${_vs_progress_log}"
+                                "${_vs_total}" ${CMAKE_CXX_COMPILER_LAUNCHER})
+message(STATUS "visualservo: compiling up to ${_vs_total} units, progress in ${_vs_progress_log}")
 add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../.." "${CMAKE_CURRENT_BINARY_DIR}/visualservo")

@@ -19,7 +19,8 @@ option(VISUALSERVO_BUILD_TESTS "Build the GoogleTest suite" ${_vs_default_tests}
 option(VISUALSERVO_BUILD_BENCHMARKS "Build benchmarks/ (never installed)" ${_vs_default_tests})
 option(VISUALSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Build speed (a first `pip install .` compiles everything). Precompiled headers: Eigen and the
-# standard library for the core, pybind11 as well for the module; off by default under ccache,
+# standard library for the core, pybind11 as well for the module when its units are not in
+# unity groups (VISUALSERVO_UNITY_BINDINGS below); off by default under ccache,
 # which does not cache units that use a precompiled header unless told to be sloppy about them.
 # Unity builds of the core library: a few units that share their Eigen instantiations (189
 # instead of 218 CPU-s of a first build), off by default because GCC then inlines differently and
@@ -123,7 +124,10 @@ if(VISUALSERVO_BUILD_PYTHON)
   pybind11_add_module(_core ${VISUALSERVO_BINDINGS})
   target_link_libraries(_core PRIVATE visualservo)
   target_compile_options(_core PRIVATE ${VISUALSERVO_WARNINGS})
-  if(VISUALSERVO_PRECOMPILE_HEADERS)
+  option(VISUALSERVO_UNITY_BINDINGS "Compile the bindings as two unity groups" ON)
+  # A precompiled header for the bindings pays for eleven units, not for two: it took 10.5
+  # CPU-s to build and saved 1.5 s in each unity group.
+  if(VISUALSERVO_PRECOMPILE_HEADERS AND NOT VISUALSERVO_UNITY_BINDINGS)
     # pybind11 first: Python.h must come before the standard headers.
     target_precompile_headers(_core PRIVATE <pybind11/pybind11.h> <pybind11/eigen.h>
                               <pybind11/numpy.h> <pybind11/stl.h> ${VISUALSERVO_PCH_HEADERS})
@@ -133,7 +137,6 @@ if(VISUALSERVO_BUILD_PYTHON)
   # compiled for LTO, -O1 18 s, -Os no less), and are compiled in two unity groups of about the
   # same cost, so that the templates every area instantiates (class_, def, the casters) are
   # parsed and instantiated twice instead of eleven times (benchmarks/README.md, "Build time").
-  option(VISUALSERVO_UNITY_BINDINGS "Compile the bindings as two unity groups" ON)
   if(VISUALSERVO_UNITY_BINDINGS)
     set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
     foreach(_vs_binding IN LISTS VISUALSERVO_BINDINGS)

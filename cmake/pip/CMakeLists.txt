@@ -17,10 +17,11 @@ list(LENGTH _vs_units _vs_total)
 if(DEFINED VISUALSERVO_UNITY_BINDINGS AND NOT VISUALSERVO_UNITY_BINDINGS)
   file(GLOB _vs_bindings "${_vs_root}/bindings/*.cpp")
   list(LENGTH _vs_bindings _vs_binding_units)
+  math(EXPR _vs_binding_units "${_vs_binding_units} + 1")  # and their precompiled header
 else()
   set(_vs_binding_units 2)  # two unity groups
 endif()
-math(EXPR _vs_total "${_vs_total} + ${_vs_binding_units} + 2")  # and two precompiled headers
+math(EXPR _vs_total "${_vs_total} + ${_vs_binding_units} + 1")  # and the core's precompiled header
 set(_vs_progress_log "${CMAKE_CURRENT_BINARY_DIR}/progress.log")
 file(WRITE "${_vs_progress_log}" "")
 set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_CURRENT_SOURCE_DIR}/progress.sh" "${_vs_progress_log}"

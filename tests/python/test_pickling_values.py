@@ -132,6 +132,8 @@ COVERED_ELSEWHERE = {
     "JointLimitAvoidance",
     "ServoOutput",
     "SchemeTraits",
+    "CameraInfo",  # test_ros2_messages_round_trip below
+    "RegionOfInterest",  # test_ros2_messages_round_trip below
     "ServoOptions",  # test_option_fields.py
     "SimulationOptions",  # test_option_fields.py
 }
@@ -352,3 +354,24 @@ def test_a_damaged_servo_state_is_refused_naming_it():
     bad[6] = float("nan")  # the smooth start's time
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*non-finite"):
         vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))
+
+
+def test_ros2_messages_round_trip():
+    pytest.importorskip(
+        "cyclonedds", reason="the ROS 2 messages need cyclonedds (pip install .[ros2])"
+    )
+    from visualservo.ros2 import CameraInfo, RegionOfInterest
+
+    roi = RegionOfInterest(x_offset=3, y_offset=4, height=100, width=200, do_rectify=True)
+    info = CameraInfo(
+        height=480,
+        width=640,
+        distortion_model="equidistant",
+        d=[0.1, -0.02, 0.003, -0.0004],
+        k=[500.0, 0.0, 320.5, 0.0, 501.0, 240.25, 0.0, 0.0, 1.0],
+        roi=roi,
+    )
+    for message in (roi, info):
+        for back in (pickle.loads(pickle.dumps(message)), copy.deepcopy(message)):
+            assert back == message and back is not message
+    assert pickle.loads(pickle.dumps(info)).roi.width == 200

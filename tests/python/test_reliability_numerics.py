@@ -1,6 +1,8 @@
 """Numbers that must not lie: decompositions at extreme scales, round-off path ratios, and one
 conditioning rule (singular / ill_conditioned) across ControlLaw, Servo and simulate."""
 
+import inspect
+
 import numpy as np
 import pytest
 import visualservo as vs
@@ -80,8 +82,11 @@ def test_one_default_across_control_law_servo_and_simulate():
     law = vs.ControlLaw()
     assert law.condition_limit == 1e4 and law.singular_threshold == 1e-6
     assert "condition_limit : float, default 1e4" in vs.ControlLaw.__doc__
-    for documented in (vs.Servo.__doc__, vs.simulate.__doc__):
-        assert "singular_threshold, condition_limit : float, default 1e-6, 1e4" in documented
+    for call in (vs.Servo, vs.simulate):
+        parameters = inspect.signature(call).parameters
+        assert parameters["condition_limit"].default == 1e4
+        assert parameters["singular_threshold"].default == 1e-6
+        assert "condition_limit : float, default 10000.0" in call.__doc__
 
 
 @pytest.mark.parametrize(

@@ -578,7 +578,10 @@ void Servo::joint_law(const FeatureBase& f) {
     }
     cJ_task = &cJ_dof_;
   }
-  J_.noalias() = (A ? *A : matched ? matched_->masked_matrix(f) : f.interaction_matrix()) * *cJ_task;
+  J_.noalias() = (A         ? *A
+                  : matched ? matched_->masked_matrix(f)
+                            : f.interaction_matrix()) *
+                 *cJ_task;
   const double error_norm = e.norm();
   output_.error_norm = error_norm;
   if (!J_.allFinite()) {

@@ -28,6 +28,15 @@ def wilson_interval(successes: int, n: int, z: float = _Z95) -> tuple:
     ``(p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n)`` with p = successes / n
     (Wilson 1927): unlike the normal approximation it stays inside [0, 1] and is informative at
     0 and n successes. (0, 1), the uninformative interval, for n = 0 (never NaN).
+
+    Parameters
+    ----------
+    successes : int
+        Number of successes, 0 <= successes <= n.
+    n : int
+        Number of trials, non-negative.
+    z : float, default 1.959964
+        Positive standard-normal quantile of the two-sided level (1.96 for 95 %).
     """
     successes = _checks.integer(successes, "successes")
     n = _checks.integer(n, "n")

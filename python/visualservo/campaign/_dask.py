@@ -8,7 +8,19 @@ from ._spec import Campaign
 
 
 def run_chunk(spec: dict, group: int, start: int, stop: int, threads: int = 1) -> dict:
-    """`Campaign.run_chunk` from a plain spec (what a Dask worker runs)."""
+    """`Campaign.run_chunk` from a plain spec (what a Dask worker runs).
+
+    Parameters
+    ----------
+    spec : dict
+        The campaign's spec, as `load_spec` reads it from TOML.
+    group : int
+        Index in ``Campaign.groups`` of the (scheme, task, perturbation, level) group.
+    start, stop : int
+        First and one-past-last seed numbers of the chunk.
+    threads : int, default 1
+        Worker threads of `simulate_many` (0: one per core); results do not depend on it.
+    """
     return Campaign(spec).run_chunk(group, start, stop, threads=threads)
 
 

@@ -37,7 +37,21 @@ def plot(
     of `visualservo.palette`, small horizontal offsets so that equal curves stay visible), bands
     for the 95% intervals, the legend outside the axes. PNG and SVG; returns the file names
     written to `out_dir`. `units`: {perturbation name: unit of its level} (e.g. from the
-    campaign's kinds, `PERTURBATIONS`)."""
+    campaign's kinds, `PERTURBATIONS`).
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        The table of `summarize` (its rate, rate_low, rate_high and ``{metric}_*`` columns).
+    out_dir : str or os.PathLike
+        Directory of the figures (created if missing).
+    metric : str, default "time_to_converge"
+        The metric whose median is plotted (the one `summary` was made with).
+    prefix : str, default "perturbation"
+        Start of the file names, ``{prefix}_{perturbation name}.png`` and ``.svg``.
+    units : dict, optional
+        {perturbation name: unit of its level}, shown on the level axis.
+    """
     matplotlib = require("matplotlib")
 
     matplotlib.use("Agg")

@@ -25,7 +25,19 @@ def _chunk_note(campaign: Campaign) -> str:
 
 
 def write_report(campaign: Campaign, frame, out_dir, elapsed_s: float | None = None) -> list:
-    """summary.csv, one figure per perturbation and report.md in `out_dir`; returns the names."""
+    """summary.csv, one figure per perturbation and report.md in `out_dir`; returns the names.
+
+    Parameters
+    ----------
+    campaign : Campaign
+        The campaign the runs belong to.
+    frame : pandas.DataFrame
+        Its runs table, one row per run (the input of `summarize`).
+    out_dir : str or os.PathLike
+        Existing directory the files are written to.
+    elapsed_s : float, optional
+        Wall-clock duration of the campaign, seconds, quoted in report.md when given.
+    """
     out = Path(out_dir)
     summary = summarize(frame)
     summary.to_csv(out / "summary.csv", index=False)

@@ -168,7 +168,13 @@ class Campaign:
     # ----------------------------------------------------------------------------------------
     @classmethod
     def from_toml(cls, path) -> Campaign:
-        """The campaign of a TOML file (errors name the key and its line)."""
+        """The campaign of a TOML file (errors name the key and its line).
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The UTF-8 TOML spec file.
+        """
         spec, lines, name = load_spec(path)
         return cls(spec, lines, name)
 
@@ -354,6 +360,13 @@ class Campaign:
         uniform in ``distance_m`` in a uniform random direction (desired-camera frame), redrawn
         (up to 1000 times, each draw a function of the seed number and the attempt) until every
         target point is in front of the camera and at least ``margin_px`` inside the image.
+
+        Parameters
+        ----------
+        t : int
+            Index of the task in ``tasks``.
+        seed_indices : array_like of int, shape (n,)
+            Seed numbers of the runs (0 <= i < ``seeds``); one pose per seed number.
         """
         return _sampling.initial_poses(self.tasks[t], self.seed, seed_indices)
 
@@ -368,5 +381,14 @@ class Campaign:
 
         A run that cannot be set up (ValueError from `simulate`) is a row with status
         ``invalid_setup`` and its message in ``error``; the other runs of the chunk still run.
+
+        Parameters
+        ----------
+        group : int
+            Index in ``groups`` of the (scheme, task, perturbation, level) group.
+        start, stop : int
+            First and one-past-last seed numbers of the chunk, 0 <= start <= stop <= ``seeds``.
+        threads : int, default 0
+            Worker threads of `simulate_many` (0: one per core); results do not depend on it.
         """
         return _chunk.run_chunk(self, group, start, stop, threads)

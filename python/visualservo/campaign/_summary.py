@@ -17,6 +17,18 @@ def bootstrap_median(values, resamples: int = 2000, level: float = 0.95, seed: i
     ones are left out (``len`` of what is left is the count of the statistic); with none left
     the result is (None, None, None), never NaN or inf (docs/conventions.md, "Missing
     measurements and metrics that do not apply").
+
+    Parameters
+    ----------
+    values : array_like or pandas.Series, shape (n,)
+        The sample, in the metric's own unit (e.g. seconds); None, <NA>, NaN and inf are left
+        out.
+    resamples : int, default 2000
+        Number of bootstrap resamples, in [1, 10**7].
+    level : float, default 0.95
+        Confidence level of the interval, in (0, 1].
+    seed : int, default 0
+        Non-negative seed of the resampling generator (same seed, same interval).
     """
     if hasattr(values, "dropna"):  # a pandas Series or array: <NA> left out
         values = values.dropna().to_numpy(dtype=np.float64)
@@ -44,6 +56,16 @@ def bootstrap_median(values, resamples: int = 2000, level: float = 0.95, seed: i
 def summarize(frame, metric: str = "time_to_converge", resamples: int = 2000):
     """Per (scheme, task, perturbation, level): runs, successes, rate with its Wilson 95%
     interval, and the median of `metric` over the converged runs with a bootstrap 95% interval.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        One row per run, with columns scheme, task, perturbation, level, converged (bool),
+        status and `metric` (the runs table of a campaign).
+    metric : str, default "time_to_converge"
+        Column whose median (over the converged runs) is summarized.
+    resamples : int, default 2000
+        Bootstrap resamples of each median's interval (`bootstrap_median`).
 
     Returns
     -------

@@ -61,7 +61,13 @@ class _Where:
 
 
 def load_spec(path) -> tuple:
-    """Read a TOML spec; returns (spec dict, {dotted key: line}, path as str)."""
+    """Read a TOML spec; returns (spec dict, {dotted key: line}, path as str).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The UTF-8 TOML spec file.
+    """
     try:
         text = Path(path).read_text(encoding="utf-8")
     except UnicodeDecodeError as error:

@@ -29,6 +29,13 @@ _MAD_TO_SIGMA = 1.482602218505602  # 1 / Phi^-1(3/4)
 def mad_scale(residuals, min_scale=0.0) -> float:
     """Robust scale of `residuals` (n,): ``max(1.4826 median(|r - median(r)|), min_scale)``.
 
+    Parameters
+    ----------
+    residuals : array_like, shape (n,)
+        Residuals r, in their own unit (the scale is returned in the same unit).
+    min_scale : float, default 0.0
+        Floor of the returned scale, same unit as `residuals`; non-negative.
+
     Raises
     ------
     ValueError
@@ -55,7 +62,20 @@ def _standardized(residuals, scale, min_scale):
 
 
 def huber_weights(residuals, scale=None, k=HUBER_K, min_scale=0.0) -> np.ndarray:
-    """Huber weights (n,) in (0, 1] of `residuals` (n,) (scale: given, or the MAD's)."""
+    """Huber weights (n,) in (0, 1] of `residuals` (n,) (scale: given, or the MAD's).
+
+    Parameters
+    ----------
+    residuals : array_like, shape (n,)
+        Residuals r, in their own unit; standardized as u = (r - median(r)) / scale.
+    scale : float, optional
+        Non-negative scale, same unit as `residuals`; None (default) uses
+        ``mad_scale(residuals, min_scale)``.
+    k : float, default 1.345
+        Huber threshold on |u|, positive: w = 1 for |u| <= k, k / |u| beyond.
+    min_scale : float, default 0.0
+        Floor of the MAD scale when `scale` is None, same unit as `residuals`.
+    """
     k = _checks.real_number(k, "k", minimum=0.0, strict=True)
     u = np.abs(_standardized(residuals, scale, min_scale))
     with np.errstate(divide="ignore"):
@@ -63,7 +83,20 @@ def huber_weights(residuals, scale=None, k=HUBER_K, min_scale=0.0) -> np.ndarray
 
 
 def tukey_weights(residuals, scale=None, c=TUKEY_C, min_scale=0.0) -> np.ndarray:
-    """Tukey biweight weights (n,) in [0, 1] of `residuals` (n,) (scale: given, or the MAD's)."""
+    """Tukey biweight weights (n,) in [0, 1] of `residuals` (n,) (scale: given, or the MAD's).
+
+    Parameters
+    ----------
+    residuals : array_like, shape (n,)
+        Residuals r, in their own unit; standardized as u = (r - median(r)) / scale.
+    scale : float, optional
+        Non-negative scale, same unit as `residuals`; None (default) uses
+        ``mad_scale(residuals, min_scale)``.
+    c : float, default 4.6851
+        Tukey cut-off on |u|, positive: w = (1 - (u / c)^2)^2 for |u| < c, 0 beyond.
+    min_scale : float, default 0.0
+        Floor of the MAD scale when `scale` is None, same unit as `residuals`.
+    """
     c = _checks.real_number(c, "c", minimum=0.0, strict=True)
     u = np.abs(_standardized(residuals, scale, min_scale))
     return np.where(u < c, (1.0 - np.minimum(u / c, 1.0) ** 2) ** 2, 0.0)

@@ -108,7 +108,13 @@ class Board:
         return (-s, -s, (self.columns + 1) * s, (self.rows + 1) * s)
 
     def image(self, texels_per_square=100) -> np.ndarray:
-        """The board as a uint8 grey image covering `extent` (black squares, white margin)."""
+        """The board as a uint8 grey image covering `extent` (black squares, white margin).
+
+        Parameters
+        ----------
+        texels_per_square : int, default 100
+            Image pixels along one square's side, in [8, 1000].
+        """
         n = _checks.integer(texels_per_square, "texels_per_square", minimum=8, maximum=1000)
         x0, y0, x1, y1 = self.extent
         width = int(round((x1 - x0) / self.square * n))
@@ -127,10 +133,13 @@ class Board:
     def detect(self, gray):
         """Corner ids (k,) and pixels (k, 2) of the board in an image, or None.
 
-        `gray`: uint8 grey or BGR, or float grey in [0, 1].
-
         A chessboard is found whole (``cv2.findChessboardCornersSB``, sub-pixel) or not at all;
         a ChArUco board may be partly seen (at least 6 corners kept).
+
+        Parameters
+        ----------
+        gray : numpy.ndarray, shape (h, w) or (h, w, 3)
+            uint8 grey or BGR image, or float grey in [0, 1].
         """
         import cv2
 
@@ -183,7 +192,14 @@ class Board:
 
 def parse_board(text: str) -> Board:
     """A Board from ``chessboard:COLSxROWS:SQUARE`` or ``charuco:COLSxROWS:SQUARE:MARKER[:DICT]``
-    (see the module notes). ValueError naming 'board' for anything else."""
+    (see the module notes). ValueError naming 'board' for anything else.
+
+    Parameters
+    ----------
+    text : str
+        The board spec: COLSxROWS inner corners (chessboard) or squares (ChArUco), SQUARE and
+        MARKER side lengths in m, DICT an ArUco dictionary name.
+    """
     if not isinstance(text, str):
         raise TypeError(f"board: expected a str, got {type(text).__name__}")
     parts = text.split(":")
@@ -286,6 +302,23 @@ def board_poses(board, camera, n=15, *, seed=0, distance=(0.3, 0.5), max_tilt=0.
     kept when every corner projects at least `margin` pixels inside the image; of 400
     candidates, n are chosen greedily, each covering the most cells of an 8 x 6 grid of the
     image not yet covered (the grid starts afresh once covered).
+
+    Parameters
+    ----------
+    board : Board
+        The calibration board (frame o: its corner model ``object_points``).
+    camera : Camera
+        The camera whose image the poses cover.
+    n : int, default 15
+        Number of poses, in [1, 400].
+    seed : int, default 0
+        Non-negative seed of the candidate draws.
+    distance : (float, float), default (0.3, 0.5)
+        Range (near, far) of the board centre's depth, m, both positive.
+    max_tilt : float, default 0.7
+        Largest rotation about the camera's x and y axes, rad, in [0, 1.4].
+    margin : float, default 8.0
+        Pixels every corner projects inside the image border.
 
     Returns
     -------

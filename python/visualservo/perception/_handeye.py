@@ -103,6 +103,11 @@ class HandEyeCalibration:
         campaign moves the controller's eTc by ``eTc @ error`` with an error of exactly the
         level's size in a random direction, the parametrization of ``X_covariance``.
 
+        Parameters
+        ----------
+        k : float, default 3.0
+            Positive multiple of the RMS error sizes (3: a 3-sigma level).
+
         Raises
         ------
         ValueError

@@ -97,6 +97,19 @@ class KeypointMatch:
     """
 
     def __init__(self, ids, pixels, desired_pixels, inliers, homography, model="homography"):
+        """Parameters
+        ----------
+        ids : array_like of int, shape (k,)
+            The `ids` attribute: reference keypoint index of each match.
+        pixels, desired_pixels : array_like, shape (k, 2)
+            Current and reference pixels (u, v) of the matches.
+        inliers : array_like of bool, shape (k,)
+            The RANSAC inlier mask.
+        homography : array_like, shape (3, 3), or None
+            H with desired ~ H [u, v, 1]^t (pixels), or None.
+        model : {'homography', 'fundamental'}, default 'homography'
+            The RANSAC model that chose the inliers.
+        """
         self.ids = np.asarray(ids, dtype=np.int64).reshape(-1)
         self.pixels = np.asarray(pixels, dtype=np.float64).reshape(-1, 2)
         self.desired_pixels = np.asarray(desired_pixels, dtype=np.float64).reshape(-1, 2)
@@ -140,6 +153,18 @@ def fit_model(pixels, desired_pixels, model="homography", threshold=3.0):
     The homography maps current pixels to desired pixels (refined on the inliers by OpenCV);
     with ``model='fundamental'`` the epipolar constraint rejects the outliers and no
     homography is returned. Fewer than 4 (homography) or 8 (fundamental) matches: no inlier.
+
+    Parameters
+    ----------
+    pixels : array_like, shape (k, 2)
+        Current pixels (u, v) of the matches.
+    desired_pixels : array_like, shape (k, 2)
+        Their reference (desired) pixels, row by row.
+    model : {'homography', 'fundamental'}, default 'homography'
+        The RANSAC model.
+    threshold : float, default 3.0
+        RANSAC inlier threshold, pixels (reprojection error for the homography, distance to
+        the epipolar line for the fundamental matrix).
     """
     import cv2
 
@@ -207,7 +232,12 @@ class KeypointMatcher:
     def detect(self, image, name: str = "image"):
         """Keypoints of `image`: (pixels (n, 2) float64, descriptors (n, d) or None if n = 0).
 
-        `image`: uint8 grey/BGR, or float grey in [0, 1], (H, W).
+        Parameters
+        ----------
+        image : numpy.ndarray, shape (H, W) or (H, W, 3)
+            uint8 grey/BGR, or float grey in [0, 1].
+        name : str, default "image"
+            Argument name the errors of a bad image give.
         """
         gray = gray8(image, name)
         cv2 = self._cv2
@@ -226,6 +256,11 @@ class KeypointMatcher:
 
     def set_reference(self, image) -> int:
         """Detect the reference (desired) image's keypoints; their ids are 0..n-1.
+
+        Parameters
+        ----------
+        image : numpy.ndarray, shape (H, W) or (H, W, 3)
+            The reference image: uint8 grey/BGR, or float grey in [0, 1].
 
         Returns
         -------
@@ -252,6 +287,11 @@ class KeypointMatcher:
 
     def match(self, image) -> KeypointMatch:
         """Match the keypoints of `image` to the reference ones.
+
+        Parameters
+        ----------
+        image : numpy.ndarray, shape (H, W) or (H, W, 3)
+            The current image, the reference's size: uint8 grey/BGR, or float grey in [0, 1].
 
         Returns
         -------

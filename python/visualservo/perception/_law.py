@@ -80,6 +80,19 @@ class MatchedStep:
     """
 
     def __init__(self, output, ids, weights, depths, error):
+        """Parameters
+        ----------
+        output : ControlOutput
+            The law's output.
+        ids : numpy.ndarray of int64, shape (k,)
+            The reference ids of the rows used.
+        weights : numpy.ndarray, shape (k,)
+            The weight of each point.
+        depths : numpy.ndarray, shape (k,)
+            Depths used in L, metres.
+        error : numpy.ndarray, shape (2 k,)
+            e = s - s* (undistorted pixels), before weighting.
+        """
         self.output = output
         self.ids = ids
         self.weights = weights
@@ -133,6 +146,8 @@ def matched_ibvs_step(
         Explicit weights in [0, 1] (instead of `robust`).
     interaction : {'current', 'desired', 'mean'}
         As ``ImagePointFeatures``.
+    min_scale : float, default 1.0
+        Pixels: the smallest MAD scale of the `robust` weights (`point_weights`).
     min_points : int, default 4
         Fewer inliers (or fewer points of non-zero weight than 3) raise ValueError.
 

@@ -146,7 +146,13 @@ class KeypointTracker:
         self._match = None
 
     def update(self, image) -> KeypointMatch:
-        """The match of `image` (see the class notes); its inliers are the points kept."""
+        """The match of `image` (see the class notes); its inliers are the points kept.
+
+        Parameters
+        ----------
+        image : numpy.ndarray, shape (H, W) or (H, W, 3)
+            The current image, the reference's size: uint8 grey/BGR, or float grey in [0, 1].
+        """
         gray = gray8(image)
         match = None
         self.last_redetected = False

@@ -101,12 +101,24 @@ class KinematicRobot:
         return np.array(v, dtype=np.float64)
 
     def command_joint_velocities(self, qdot) -> None:
-        """Hold the joint velocities `qdot` (n,) (rad/s or m/s) until the next command."""
+        """Hold the joint velocities `qdot` (n,) (rad/s or m/s) until the next command.
+
+        Parameters
+        ----------
+        qdot : array_like, shape (n,)
+            Joint velocities, rad/s (revolute joints) or m/s (prismatic joints); n = ``dof``.
+        """
         self._command = self._checked(qdot, "qdot", self._robot.dof)
         self._mode = "joint"
 
     def command_twist(self, twist_e) -> None:
-        """Hold the end-effector twist `twist_e` (6,) (v, omega) in frame e, m/s and rad/s."""
+        """Hold the end-effector twist `twist_e` (6,) (v, omega) in frame e, m/s and rad/s.
+
+        Parameters
+        ----------
+        twist_e : array_like, shape (6,)
+            End-effector twist (v, omega) in frame e, m/s and rad/s.
+        """
         self._command = self._checked(twist_e, "twist_e", 6)
         self._mode = "twist"
 
@@ -121,7 +133,13 @@ class KinematicRobot:
         return self._t0 + self._steps * self.dt
 
     def wait_until(self, t: float) -> None:
-        """Step the robot, the last command held, until the time reaches `t` (s)."""
+        """Step the robot, the last command held, until the time reaches `t` (s).
+
+        Parameters
+        ----------
+        t : float
+            Simulated time to reach, seconds (the steps end within dt / 2 of it).
+        """
         while self.now() + 0.5 * self.dt <= t:
             self._step()
 

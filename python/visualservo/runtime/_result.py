@@ -129,6 +129,19 @@ class RunResult:
     """
 
     def __init__(self, status, history, metrics, rate, message=""):
+        """Parameters
+        ----------
+        status : str
+            Why the run ended (the `status` attribute).
+        history : list of Cycle
+            Every cycle of the run.
+        metrics : dict
+            The run's metrics (the `metrics` attribute; None for one that does not apply).
+        rate : float
+            The loop's rate, Hz.
+        message : str, default ''
+            What happened, for a run that ended on an exception or a stop.
+        """
         self.status = status
         self.history = history
         self.metrics = metrics

@@ -150,9 +150,23 @@ class Robot(Protocol):
 
     def state(self) -> RobotState: ...
 
-    def command_joint_velocities(self, qdot: np.ndarray) -> None: ...
+    def command_joint_velocities(self, qdot: np.ndarray) -> None:
+        """Hold joint velocities until the next command.
 
-    def command_twist(self, twist_e: np.ndarray) -> None: ...
+        Parameters
+        ----------
+        qdot : numpy.ndarray, shape (n,)
+            Joint velocities, rad/s (revolute joints) or m/s (prismatic joints).
+        """
+
+    def command_twist(self, twist_e: np.ndarray) -> None:
+        """Hold an end-effector twist until the next command.
+
+        Parameters
+        ----------
+        twist_e : numpy.ndarray, shape (6,)
+            End-effector twist (v, omega) in frame e, m/s and rad/s.
+        """
 
     def stop(self) -> None: ...
 
@@ -167,7 +181,14 @@ class Clock(Protocol):
 
     def now(self) -> float: ...
 
-    def wait_until(self, t: float) -> None: ...
+    def wait_until(self, t: float) -> None:
+        """Return once the clock's time reaches `t`.
+
+        Parameters
+        ----------
+        t : float
+            Time to wait for, seconds, on the clock's own time base (that of ``now()``).
+        """
 
 
 class WallClock:
@@ -182,6 +203,13 @@ class WallClock:
         return time.monotonic()
 
     def wait_until(self, t: float) -> None:
+        """Sleep until ``time.monotonic()`` reaches `t`; return at once if it has.
+
+        Parameters
+        ----------
+        t : float
+            Time to wait for, seconds, on the ``time.monotonic`` time base.
+        """
         import time
 
         delay = t - time.monotonic()

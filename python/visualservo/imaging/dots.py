@@ -458,7 +458,13 @@ class DotTracker:
         )
 
     def reset(self, initial_pixels=None) -> None:
-        """Forget the track; the next frame is matched from `initial_pixels` or by POSIT."""
+        """Forget the track; the next frame is matched from `initial_pixels` or by POSIT.
+
+        Parameters
+        ----------
+        initial_pixels : array_like, shape (n, 2), optional
+            Approximate pixels (u, v) of the n model points, in model order; None: POSIT.
+        """
         self._guess = (
             None
             if initial_pixels is None
@@ -591,6 +597,11 @@ class DotTracker:
 
     def track(self, image) -> DotDetection:
         """Detect and associate the dots of one frame (uint8 grey, BGR or BGRA).
+
+        Parameters
+        ----------
+        image : numpy.ndarray of uint8, shape (H, W), (H, W, 1), (H, W, 3) or (H, W, 4)
+            The frame, the camera's width x height.
 
         Raises
         ------

@@ -13,6 +13,15 @@ __all__ = ["as_gray"]
 def as_gray(image, name: str = "image", camera=None) -> np.ndarray:
     """A uint8 (H, W) grey view or conversion of a uint8 grey, BGR or BGRA image.
 
+    Parameters
+    ----------
+    image : numpy.ndarray of uint8, shape (H, W), (H, W, 1), (H, W, 3) or (H, W, 4)
+        The image.
+    name : str, default "image"
+        Argument name the errors give.
+    camera : Camera, optional
+        When given, the image must be its width x height.
+
     Raises
     ------
     ValueError

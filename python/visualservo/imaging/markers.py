@@ -28,6 +28,11 @@ def dictionary_names() -> list[str]:
 def aruco_dictionary(name: str):
     """OpenCV's predefined dictionary `name` ('DICT_4X4_50', 'DICT_APRILTAG_36h11', ...).
 
+    Parameters
+    ----------
+    name : str
+        The name of a ``cv2.aruco`` predefined dictionary.
+
     Raises
     ------
     ValueError
@@ -153,6 +158,11 @@ class MarkerDetector:
 
     def detect(self, image) -> MarkerDetection:
         """The corners of the marker in `image` (uint8 grey, BGR or BGRA).
+
+        Parameters
+        ----------
+        image : numpy.ndarray of uint8, shape (H, W), (H, W, 1), (H, W, 3) or (H, W, 4)
+            The frame, the camera's width x height.
 
         Raises
         ------

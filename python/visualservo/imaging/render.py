@@ -117,6 +117,12 @@ class MarkerTarget:
         Metres (> 0), the black square's side (OpenCV's markerLength).
     margin : float
         Quiet zone width as a fraction of ``side`` (>= 0).
+
+    Other Parameters
+    ----------------
+    _texture, _bits
+        Computed from the others at construction (the marker's bit image and its side in
+        bits, border included); never passed.
     """
 
     dictionary: str
@@ -241,6 +247,15 @@ def dot_outline_centroids(camera: Camera, cTo, target: DotTarget) -> np.ndarray:
     the ellipse mapped through the distortion. The centroid of a projected disc is *not* the
     projection of its centre (``camera.project(points)``): the nearer half of the disc looks
     larger.
+
+    Parameters
+    ----------
+    camera : Camera
+        The camera (its intrinsics and distortion).
+    cTo : array_like, shape (4, 4)
+        Pose of the target's object frame o in the camera frame c.
+    target : DotTarget
+        The dots (centres and radii in frame o, metres).
 
     Raises
     ------
@@ -676,12 +691,34 @@ def render(camera: Camera, cTo, target, **options) -> np.ndarray:
 
     A 640 x 480 image of a 4-dot target takes about 0.5 ms (``benchmarks/python/bench.py``);
     build a ``Renderer`` once to render many images with one camera.
+
+    Parameters
+    ----------
+    camera : Camera
+        The camera whose image is rendered.
+    cTo : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame c.
+    target : DotTarget or MarkerTarget, or a sequence of them
+        What is drawn (in frame o).
+    **options
+        The keywords of ``Renderer.render``.
     """
     return Renderer(camera).render(cTo, target, **options)
 
 
 def render_stereo(rig: StereoRig, cTo, target, **options) -> tuple[np.ndarray, np.ndarray]:
     """Left and right images of `target` at pose `cTo` in the rig's cyclopean frame.
+
+    Parameters
+    ----------
+    rig : StereoRig
+        The rig: its camera (both sides) and ``cTl``, ``cTr``.
+    cTo : array_like, shape (4, 4)
+        Pose of the object frame o in the rig's cyclopean frame c.
+    target : DotTarget or MarkerTarget, or a sequence of them
+        What is drawn (in frame o).
+    **options
+        The keywords of ``Renderer.render``.
 
     Returns
     -------

@@ -65,6 +65,13 @@ def parse_target(spec: str, camera):
     dots' centres (n, 3) in metres from a text or CSV file, one point per line; dark dots on a
     light background, matched to the model at the first frame by POSIT over the permutations.
 
+    Parameters
+    ----------
+    spec : str
+        ``aruco:DICT:ID:SIDE`` or ``dots:FILE``.
+    camera : Camera
+        The camera of the images the detector will see.
+
     Returns
     -------
     (detector, model_points) : (MarkerDetector or DotTracker, numpy.ndarray (n, 3))

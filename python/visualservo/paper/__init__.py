@@ -54,7 +54,15 @@ STEREO_RATE_HZ = 30.0
 
 
 def monocular_camera(focal_px: float = MONOCULAR_FOCAL_PX, image_size=MONOCULAR_IMAGE_SIZE):
-    """The default monocular camera, principal point at the image centre."""
+    """The default monocular camera, principal point at the image centre.
+
+    Parameters
+    ----------
+    focal_px : float, default 500.0
+        Focal length in pixels, both axes (fu = fv).
+    image_size : (int, int), default (640, 480)
+        (width, height), pixels.
+    """
     width, height = image_size
     return core.Camera(focal_px, focal_px, width / 2.0, height / 2.0, width=width, height=height)
 

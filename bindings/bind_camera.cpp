@@ -209,13 +209,27 @@ Raises
 ValueError
     Wrong shape, NaN/inf, or a pixel where the model cannot be inverted.
 )doc"))
-      .def("distort", &Camera::distort, py::arg("undistorted"), named_errors, doc::Camera::distort)
+      .def("distort", &Camera::distort, py::arg("undistorted"), named_errors,
+           vs_doc(doc::Camera::distort, R"doc(
+Parameters
+----------
+undistorted : array_like, shape (n, 2)
+    Pixels of the distortion-free camera with the same K (what `undistort` returns).
+)doc"))
       .def_static(
           "from_matrix",
           [](const Eigen::Matrix3d& K, ImageSide width, ImageSide height) {
             return Camera::from_matrix(K, width, height);
           },
-          py::arg("K"), py::arg("width"), py::arg("height"), named_errors, doc::Camera::from_matrix)
+          py::arg("K"), py::arg("width"), py::arg("height"), named_errors,
+          vs_doc(doc::Camera::from_matrix, R"doc(
+Parameters
+----------
+K : array_like, shape (3, 3)
+    Upper-triangular camera matrix, pixels, K[2, 2] = 1, focal lengths > 0.
+width, height : int
+    Image size, pixels (> 0, at most 32768).
+)doc"))
       .def_property_readonly("fx", &Camera::fx)
       .def_property_readonly("fy", &Camera::fy)
       .def_property_readonly("cx", &Camera::cx)
@@ -243,17 +257,54 @@ Raises
 ValueError
     Wrong shape, NaN/inf, or a point at or behind the camera (Z <= 0).
 )doc"))
-      .def("normalize", &Camera::normalize, py::arg("pixels"), named_errors, doc::Camera::normalize)
+      .def("normalize", &Camera::normalize, py::arg("pixels"), named_errors,
+           vs_doc(doc::Camera::normalize, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels (u, v) as the image shows them.
+)doc"))
       .def("denormalize", &Camera::denormalize, py::arg("normalized"), named_errors,
-           doc::Camera::denormalize)
+           vs_doc(doc::Camera::denormalize, R"doc(
+Parameters
+----------
+normalized : array_like, shape (n, 2)
+    Undistorted normalized coordinates (x, y) = (X / Z, Y / Z), camera frame.
+)doc"))
       .def("in_view", &Camera::in_view, py::arg("pixels"), py::arg("margin") = 0.0, named_errors,
-           doc::Camera::in_view)
+           vs_doc(doc::Camera::in_view, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels (u, v).
+margin : float, default 0.0
+    Pixels a point must keep from the border (negative: allowed outside).
+)doc"))
       .def("all_in_view", &Camera::all_in_view, py::arg("pixels"), py::arg("margin") = 0.0,
-           named_errors, doc::Camera::all_in_view)
+           named_errors, vs_doc(doc::Camera::all_in_view, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels (u, v).
+margin : float, default 0.0
+    Pixels every point must keep from the border (as `in_view`).
+)doc"))
       .def("border_distance", &Camera::border_distance, py::arg("pixels"), named_errors,
-           doc::Camera::border_distance)
+           vs_doc(doc::Camera::border_distance, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels (u, v), at least one.
+)doc"))
       .def("sees", &Camera::sees, py::arg("points_c"), py::arg("margin") = 0.0, named_errors,
-           doc::Camera::sees)
+           vs_doc(doc::Camera::sees, R"doc(
+Parameters
+----------
+points_c : array_like, shape (n, 3)
+    Points in the camera frame, metres.
+margin : float, default 0.0
+    Pixels the projection must keep from the border (as `in_view`).
+)doc"))
       .def_property_readonly("horizontal_fov", &Camera::horizontal_fov, doc::Camera::horizontal_fov)
       .def_property_readonly("vertical_fov", &Camera::vertical_fov, doc::Camera::vertical_fov)
       .def("__repr__", &Camera::repr);
@@ -277,17 +328,42 @@ seed : int
       .def_static(
           "uniform", [](double u, double v, Seed seed) { return PixelNoise::uniform(u, v, seed); },
           py::arg("half_width_u"), py::arg("half_width_v"), py::arg("seed") = 0, named_errors,
-          doc::PixelNoise::uniform)
+          vs_doc(doc::PixelNoise::uniform, R"doc(
+Parameters
+----------
+half_width_u, half_width_v : float
+    Half-widths of the noise on u and on v, pixels, in [0, 1e6].
+seed : int, default 0
+    Seed of the object's own generator.
+)doc"))
       .def_static(
           "gaussian",
           [](double u, double v, Seed seed) { return PixelNoise::gaussian(u, v, seed); },
           py::arg("sigma_u"), py::arg("sigma_v"), py::arg("seed") = 0, named_errors,
-          doc::PixelNoise::gaussian)
+          vs_doc(doc::PixelNoise::gaussian, R"doc(
+Parameters
+----------
+sigma_u, sigma_v : float
+    Standard deviations of the noise on u and on v, pixels, in [0, 1e6].
+seed : int, default 0
+    Seed of the object's own generator.
+)doc"))
       .def_static("none", &PixelNoise::none, doc::PixelNoise::none)
-      .def("apply", &PixelNoise::apply, py::arg("pixels"), named_errors, doc::PixelNoise::apply)
+      .def("apply", &PixelNoise::apply, py::arg("pixels"), named_errors,
+           vs_doc(doc::PixelNoise::apply, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels (u, v); left unchanged (a copy is returned).
+)doc"))
       .def(
           "reseed", [](PixelNoise& noise, Seed seed) { noise.reseed(seed); }, py::arg("seed"),
-          named_errors, doc::PixelNoise::reseed)
+          named_errors, vs_doc(doc::PixelNoise::reseed, R"doc(
+Parameters
+----------
+seed : int
+    The generator's new seed (same seed, same noise from here on).
+)doc"))
       .def_property_readonly("kind", &PixelNoise::kind)
       .def_property_readonly("amplitude_u", &PixelNoise::amplitude_u)
       .def_property_readonly("amplitude_v", &PixelNoise::amplitude_v)
@@ -321,11 +397,21 @@ Returns
 (left, right) : tuple of numpy.ndarray, each shape (n, 2)
 )doc"))
       .def("triangulate", &StereoRig::triangulate, py::arg("left"), py::arg("right"), named_errors,
-           doc::StereoRig::triangulate)
+           vs_doc(doc::StereoRig::triangulate, R"doc(
+Parameters
+----------
+left, right : array_like, shape (n, 2)
+    Pixels (u, v) of the same n points in the left and right images.
+)doc"))
       .def_property_readonly("disparity_matrix", &StereoRig::disparity_matrix,
                              doc::StereoRig::disparity_matrix)
       .def("disparity_features", &StereoRig::disparity_features, py::arg("left"), py::arg("right"),
-           named_errors, doc::StereoRig::disparity_features)
+           named_errors, vs_doc(doc::StereoRig::disparity_features, R"doc(
+Parameters
+----------
+left, right : array_like, shape (n, 2)
+    Pixels (u, v) of the same n points in the left and right images.
+)doc"))
       .def("__repr__", &StereoRig::repr);
 }
 
@@ -336,7 +422,14 @@ void bind_camera(py::module_& m) {
   def_pixel_noise(m);
 
   m.def("quantize", &quantize, py::arg("pixels"), py::arg("step") = 1.0, named_errors,
-        doc::quantize);
+        vs_doc(doc::quantize, R"doc(
+Parameters
+----------
+pixels : array_like, shape (n, 2)
+    Pixels (u, v), finite.
+step : float, default 1.0
+    Quantisation step, pixels (finite, > 0).
+)doc"));
 
   // The per-iteration call of a Python loop, without pybind11's dispatcher.
   fast_method(m.attr("Camera"), "project", &project_to_python);

@@ -71,12 +71,26 @@ void def_adaptive_gain(py::module_& m) {
       .def(py::init([](double lambda_) {
              return renaming({{"lambda", "lambda_"}}, [&] { return AdaptiveGain(lambda_); });
            }),
-           py::arg("lambda_") = 0.5, doc::AdaptiveGain::ctor)
+           py::arg("lambda_") = 0.5, vs_doc(doc::AdaptiveGain::ctor, R"doc(
+Parameters
+----------
+lambda_ : float, default 0.5
+    The constant gain, 1/s (> 0); ``lambda`` is a Python keyword, hence the underscore.
+)doc"))
       .def_static(
           "adaptive",
           [](double g0, double ginf, double slope) { return AdaptiveGain(g0, ginf, slope); },
           py::arg("gain_at_zero"), py::arg("gain_at_infinity"), py::arg("slope_at_zero"),
-          doc::AdaptiveGain::ctor_2)
+          vs_doc(doc::AdaptiveGain::ctor_2, R"doc(
+Parameters
+----------
+gain_at_zero : float
+    l0 = lambda(0), 1/s.
+gain_at_infinity : float
+    l_inf, the limit of lambda(x) for a large error norm x, 1/s.
+slope_at_zero : float
+    l0', minus the slope of lambda at x = 0, 1/s per unit of ||e||.
+)doc"))
       .def("__call__", &AdaptiveGain::value, py::arg("error_norm"), doc::AdaptiveGain::value)
       .def_property_readonly("is_constant", &AdaptiveGain::is_constant)
       .def_property_readonly("gain_at_zero", &AdaptiveGain::gain_at_zero)
@@ -240,9 +254,24 @@ ControlOutput
           "weights", [](const ControlLaw& law) { return Eigen::VectorXd(law.weights()); },
           doc::ControlLaw::weights)
       .def("compute_with_inverse", &ControlLaw::compute_with_inverse, py::arg("L_inverse"),
-           py::arg("e"), named_errors, doc::ControlLaw::compute_with_inverse)
+           py::arg("e"), named_errors, vs_doc(doc::ControlLaw::compute_with_inverse, R"doc(
+Parameters
+----------
+L_inverse : array_like, shape (6, 6)
+    The inverse of the interaction matrix, in closed form.
+e : array_like, shape (6,)
+    The task error s - s*.
+)doc"))
       .def("set_saturation", &ControlLaw::set_saturation, py::arg("max_linear_speed"),
-           py::arg("max_angular_speed"), doc::ControlLaw::set_saturation)
+           py::arg("max_angular_speed"), vs_doc(doc::ControlLaw::set_saturation, R"doc(
+Parameters
+----------
+max_linear_speed : float
+    Largest norm of the translational velocity v, m/s (> 0, inf: no limit); beyond it the
+    whole twist is scaled down, its direction kept.
+max_angular_speed : float
+    Largest norm of the angular velocity omega, rad/s (> 0, inf: no limit).
+)doc"))
       .def_property("eTc", &ControlLaw::eTc, setter(&ControlLaw::set_eTc, "eTc"),
                     doc::ControlLaw::eTc)
       .def_property("gain", &ControlLaw::gain, &ControlLaw::set_gain)
@@ -266,29 +295,120 @@ void bind_control(py::module_& m) {
   def_control_law(m);
 
   m.def("pseudo_inverse", &pseudo_inverse, py::arg("L"), py::arg("relative_threshold") = 1e-6,
-        named_errors, doc::pseudo_inverse);
+        named_errors, vs_doc(doc::pseudo_inverse, R"doc(
+Parameters
+----------
+L : array_like, shape (m, 6)
+    The matrix to invert (an interaction matrix, m <= 6).
+relative_threshold : float, default 1e-6
+    Singular values at most this fraction of the largest count as zero; in [0, 1).
+)doc"));
 
   m.def("target_moment_matrix", &target_moment_matrix, py::arg("points_o"), named_errors,
-        doc::target_moment_matrix);
+        vs_doc(doc::target_moment_matrix, R"doc(
+Parameters
+----------
+points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres, n >= 3.
+)doc"));
   m.def("depth_moment_matrix", &depth_moment_matrix, py::arg("points_o"), py::arg("cRo"),
-        py::arg("K"), named_errors, doc::depth_moment_matrix);
+        py::arg("K"), named_errors, vs_doc(doc::depth_moment_matrix, R"doc(
+Parameters
+----------
+points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres, n >= 3.
+cRo : array_like, shape (3, 3)
+    Rotation of the object frame o in the camera frame c.
+K : array_like, shape (3, 3)
+    Intrinsic matrix A, pixels.
+)doc"));
   m.def("is_isotropic_target", &is_isotropic_target, py::arg("points_o"),
-        py::arg("tolerance") = 1e-9, named_errors, doc::is_isotropic_target);
+        py::arg("tolerance") = 1e-9, named_errors, vs_doc(doc::is_isotropic_target, R"doc(
+Parameters
+----------
+points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres.
+tolerance : float, default 1e-9
+    Relative tolerance on sum_i b_i b_i^t - alpha I, as a fraction of alpha.
+)doc"));
   m.def("points_with_depth_pseudo_inverse", &points_with_depth_pseudo_inverse, py::arg("K"),
-        py::arg("cTo"), py::arg("points_o"), named_errors, doc::points_with_depth_pseudo_inverse);
+        py::arg("cTo"), py::arg("points_o"), named_errors,
+        vs_doc(doc::points_with_depth_pseudo_inverse, R"doc(
+Parameters
+----------
+K : array_like, shape (3, 3)
+    Intrinsic matrix A, pixels.
+cTo : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame c (metres).
+points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres.
+)doc"));
   m.def("points_3d_pseudo_inverse", &points_3d_pseudo_inverse, py::arg("cTo"), py::arg("points_o"),
-        named_errors, doc::points_3d_pseudo_inverse);
+        named_errors, vs_doc(doc::points_3d_pseudo_inverse, R"doc(
+Parameters
+----------
+cTo : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame c (metres).
+points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres.
+)doc"));
 
   m.def("small_rotation_screw", &small_rotation_screw, py::arg("cTo"), py::arg("dTo"),
-        py::arg("gain"), named_errors, doc::small_rotation_screw);
+        py::arg("gain"), named_errors,
+        vs_doc(doc::small_rotation_screw, R"doc(
+Parameters
+----------
+cTo : array_like, shape (4, 4)
+    Current pose of the object frame o in the camera frame c (metres).
+dTo : array_like, shape (4, 4)
+)doc",
+               vs_entry(doc::PoseFeatureBase::dTo), R"doc(gain : float
+    lambda, 1/s.
+)doc"));
   m.def("exact_screw", &exact_screw, py::arg("cTo"), py::arg("dTo"), py::arg("gain"), named_errors,
-        doc::exact_screw);
+        vs_doc(doc::exact_screw, R"doc(
+Parameters
+----------
+cTo : array_like, shape (4, 4)
+    Current pose of the object frame o in the camera frame c (metres).
+dTo : array_like, shape (4, 4)
+)doc",
+               vs_entry(doc::PoseFeatureBase::dTo), R"doc(gain : float
+    lambda, 1/s.
+)doc"));
   m.def("centroid_velocity", &centroid_velocity, py::arg("points_c"), py::arg("twist"),
-        named_errors, doc::centroid_velocity);
+        named_errors, vs_doc(doc::centroid_velocity, R"doc(
+Parameters
+----------
+points_c : array_like, shape (n, 3)
+    Points in the camera frame, metres.
+twist : array_like, shape (6,)
+    Camera twist (v, omega) in the camera frame, m/s and rad/s.
+)doc"));
   m.def("predicted_centroid_velocity", &predicted_centroid_velocity, py::arg("points_c"),
-        py::arg("points_d"), py::arg("gain"), named_errors, doc::predicted_centroid_velocity);
+        py::arg("points_d"), py::arg("gain"), named_errors,
+        vs_doc(doc::predicted_centroid_velocity, R"doc(
+Parameters
+----------
+points_c : array_like, shape (n, 3)
+    Current points in the camera frame, metres.
+points_d : array_like, shape (n, 3)
+    The same points at the desired pose, camera frame, metres.
+gain : float
+    lambda, 1/s.
+)doc"));
   m.def("pose_fp_screw", &pose_fp_screw, py::arg("cTo"), py::arg("dTo"), py::arg("gain"),
-        named_errors, doc::pose_fp_screw);
+        named_errors,
+        vs_doc(doc::pose_fp_screw, R"doc(
+Parameters
+----------
+cTo : array_like, shape (4, 4)
+    Current pose of the object frame o in the camera frame c (metres).
+dTo : array_like, shape (4, 4)
+)doc",
+               vs_entry(doc::PoseFeatureBase::dTo), R"doc(gain : float
+    lambda, 1/s.
+)doc"));
 
   m.def("predict_object_position", &predict_object_position, py::arg("cTo0"), py::arg("dTo"),
         py::arg("gain"), py::arg("times"), named_errors,
@@ -309,7 +429,21 @@ void bind_control(py::module_& m) {
                                points_o.rows());
       },
       py::arg("cTo0"), py::arg("dTo"), py::arg("points_o"), py::arg("gain"), py::arg("times"),
-      named_errors, doc::predict_object_points);
+      named_errors,
+      vs_doc(doc::predict_object_points, R"doc(
+Parameters
+----------
+cTo0 : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame at t = 0 (metres).
+dTo : array_like, shape (4, 4)
+)doc",
+             vs_entry(doc::PoseFeatureBase::dTo), R"doc(points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres.
+gain : float
+    Constant lambda, 1/s (> 0).
+times : array_like, shape (N,)
+    Times t, seconds (finite, >= 0).
+)doc"));
   m.def(
       "predict_image_points",
       [](const Pose& cTo0, const Pose& dTo, const Eigen::Ref<const Points3>& points_o, double gain,
@@ -318,7 +452,21 @@ void bind_control(py::module_& m) {
                                points_o.rows());
       },
       py::arg("cTo0"), py::arg("dTo"), py::arg("points_o"), py::arg("gain"), py::arg("times"),
-      named_errors, doc::predict_image_points);
+      named_errors,
+      vs_doc(doc::predict_image_points, R"doc(
+Parameters
+----------
+cTo0 : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame at t = 0 (metres).
+dTo : array_like, shape (4, 4)
+)doc",
+             vs_entry(doc::PoseFeatureBase::dTo), R"doc(points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres.
+gain : float
+    Constant lambda, 1/s (> 0).
+times : array_like, shape (N,)
+    Times t, seconds (finite, >= 0).
+)doc"));
   m.def(
       "predict_camera_pose",
       [](const Pose& wTo, const Pose& cTo0, const Pose& dTo, double gain,
@@ -326,7 +474,21 @@ void bind_control(py::module_& m) {
         return poses_to_array(predict_camera_pose(wTo, cTo0, dTo, gain, times));
       },
       py::arg("wTo"), py::arg("cTo0"), py::arg("dTo"), py::arg("gain"), py::arg("times"),
-      named_errors, doc::predict_camera_pose);
+      named_errors,
+      vs_doc(doc::predict_camera_pose, R"doc(
+Parameters
+----------
+wTo : array_like, shape (4, 4)
+    Pose of the object frame o in the world frame w (metres).
+cTo0 : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame at t = 0 (metres).
+dTo : array_like, shape (4, 4)
+)doc",
+             vs_entry(doc::PoseFeatureBase::dTo), R"doc(gain : float
+    Constant lambda, 1/s (> 0).
+times : array_like, shape (N,)
+    Times t, seconds (finite, >= 0).
+)doc"));
 }
 
 }  // namespace visualservo::bindings

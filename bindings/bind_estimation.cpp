@@ -293,10 +293,26 @@ PoseEstimate
         return reprojection_rms(object_points, image_points, as_camera(camera), cTo);
       },
       py::arg("object_points"), py::arg("image_points"), py::arg("camera"), py::arg("cTo"),
-      named_errors, doc::reprojection_rms);
+      named_errors, vs_doc(doc::reprojection_rms, R"doc(
+Parameters
+----------
+object_points : array_like, shape (n, 3)
+    Model points P_i in the object frame, metres.
+image_points : array_like, shape (n, 2)
+    Measured pixels m_i (u, v).
+camera : Camera
+    The camera pi(K, .) projects with.
+cTo : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame c (metres).
+)doc"));
 
   m.def("pose_to_rvec_tvec", &pose_to_rvec_tvec, py::arg("cTo"), named_errors,
         vs_doc(doc::pose_to_rvec_tvec, R"doc(
+Parameters
+----------
+cTo : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame c (metres).
+
 Returns
 -------
 rvec : numpy.ndarray, shape (3,)
@@ -310,7 +326,14 @@ tvec : numpy.ndarray, shape (3,)
         const Eigen::Vector3d r = as_any_vector3(rvec);
         return pose_from_rvec_tvec(r, as_any_vector3(tvec));
       },
-      py::arg("rvec"), py::arg("tvec"), named_errors, doc::pose_from_rvec_tvec);
+      py::arg("rvec"), py::arg("tvec"), named_errors, vs_doc(doc::pose_from_rvec_tvec, R"doc(
+Parameters
+----------
+rvec : array_like, shape (3,) or (3, 1)
+    Rodrigues axis-angle u theta of cRo, rad (as cv2.solvePnP returns it).
+tvec : array_like, shape (3,) or (3, 1)
+    c_t_o, metres.
+)doc"));
 
   m.def("fit_rigid_pose", &fit_rigid_pose, py::arg("model_points_o"), py::arg("measured_points_c"),
         named_errors, vs_doc(doc::fit_rigid_pose, R"doc(

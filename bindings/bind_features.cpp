@@ -54,12 +54,25 @@ ValueError
     for set_desired), NaN/inf, or a depth <= 0.
 )doc";
 
-constexpr const char* kPointsDoc = R"doc(
+constexpr const char* kPointsCurrentDoc = R"doc(
 
 Parameters
 ----------
-points : array_like, shape (n, 3)
-    Points in the (current or desired) camera frame, metres, Z > 0.
+points_c : array_like, shape (n, 3)
+    Points in the current camera frame, metres, Z > 0.
+
+Raises
+------
+ValueError
+    Wrong shape or number of points, NaN/inf, or a point at or behind the camera.
+)doc";
+
+constexpr const char* kPointsDesiredDoc = R"doc(
+
+Parameters
+----------
+points_d : array_like, shape (n, 3)
+    Points in the desired camera frame, metres, Z > 0.
 
 Raises
 ------
@@ -97,13 +110,27 @@ void bind_features_a(py::module_& m);  // the polar, partitioned and moment fami
 
 namespace {
 
-const std::string kLinesDoc = std::string(R"doc(
+const std::string kLinesCurrentDoc = std::string(R"doc(
 
 Parameters
 ----------
-lines : array_like, shape (n, 6)
+lines_c : array_like, shape (n, 6)
 )doc") + vs_entry(doc::Lines3) +
-                              R"doc(
+                                     R"doc(
+Raises
+------
+ValueError
+    Wrong shape or number of lines, NaN/inf, a point at or behind the camera, coincident points,
+    or a line whose image is degenerate (through the optical centre: a point).
+)doc";
+
+const std::string kLinesDesiredDoc = std::string(R"doc(
+
+Parameters
+----------
+lines_d : array_like, shape (n, 6)
+)doc") + vs_entry(doc::Lines3) +
+                                     R"doc(
 Raises
 ------
 ValueError
@@ -127,13 +154,27 @@ ValueError
     Wrong shapes or number of lines, NaN/inf, or a plane through the optical centre (D = 0).
 )doc";
 
-const std::string kCirclesDoc = std::string(R"doc(
+const std::string kCirclesCurrentDoc = std::string(R"doc(
 
 Parameters
 ----------
-circles : array_like, shape (n, 7)
+circles_c : array_like, shape (n, 7)
 )doc") + vs_entry(doc::Circles3) +
-                                R"doc(
+                                       R"doc(
+Raises
+------
+ValueError
+    Wrong shape or number of circles, NaN/inf, a radius <= 0, a non-unit normal, a circle not
+    wholly in front of the camera, or one seen edge-on (its image is a segment).
+)doc";
+
+const std::string kCirclesDesiredDoc = std::string(R"doc(
+
+Parameters
+----------
+circles_d : array_like, shape (n, 7)
+)doc") + vs_entry(doc::Circles3) +
+                                       R"doc(
 Raises
 ------
 ValueError
@@ -188,11 +229,11 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
       .def("set_desired", &LineFeatures::set_desired, py::arg("rho_theta"), py::arg("planes"),
            named_errors, vs_doc(doc::LineFeatures::set_desired, kRhoThetaDoc))
       .def("set_desired_from_lines", &LineFeatures::set_desired_from_lines, py::arg("lines_d"),
-           named_errors, vs_doc(doc::LineFeatures::set_desired_from_lines, kLinesDoc))
+           named_errors, vs_doc(doc::LineFeatures::set_desired_from_lines, kLinesDesiredDoc))
       .def("update", &LineFeatures::update, py::arg("rho_theta"), py::arg("planes"), named_errors,
            vs_doc(doc::LineFeatures::update, kRhoThetaDoc))
       .def("update_from_lines", &LineFeatures::update_from_lines, py::arg("lines_c"), named_errors,
-           vs_doc(doc::LineFeatures::update_from_lines, kLinesDoc))
+           vs_doc(doc::LineFeatures::update_from_lines, kLinesCurrentDoc))
       .def_property_readonly("line_count", &LineFeatures::line_count)
       .def_property_readonly(
           "interaction", [](const LineFeatures& f) { return interaction_choice_name(f.choice()); })
@@ -214,11 +255,11 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
            named_errors, vs_doc(doc::EllipseFeatures::set_desired, kEllipsesDoc))
       .def("set_desired_from_circles", &EllipseFeatures::set_desired_from_circles,
            py::arg("circles_d"), named_errors,
-           vs_doc(doc::EllipseFeatures::set_desired_from_circles, kCirclesDoc))
+           vs_doc(doc::EllipseFeatures::set_desired_from_circles, kCirclesDesiredDoc))
       .def("update", &EllipseFeatures::update, py::arg("ellipses"), py::arg("planes"), named_errors,
            vs_doc(doc::EllipseFeatures::update, kEllipsesDoc))
       .def("update_from_circles", &EllipseFeatures::update_from_circles, py::arg("circles_c"),
-           named_errors, vs_doc(doc::EllipseFeatures::update_from_circles, kCirclesDoc))
+           named_errors, vs_doc(doc::EllipseFeatures::update_from_circles, kCirclesCurrentDoc))
       .def_property_readonly("ellipse_count", &EllipseFeatures::ellipse_count)
       .def_property_readonly(
           "interaction",
@@ -244,7 +285,14 @@ background : float, default 0
           [](const TexturedPlane& p, const Camera& camera, const Pose& cTo) {
             return p.render(camera, cTo);
           },
-          py::arg("camera"), py::arg("cTo"), named_errors, doc::TexturedPlane::render)
+          py::arg("camera"), py::arg("cTo"), named_errors, vs_doc(doc::TexturedPlane::render, R"doc(
+Parameters
+----------
+camera : Camera
+    The camera (its K and image size; the image is camera.height x camera.width).
+cTo : array_like, shape (4, 4)
+    Pose of the plane's object frame o in the camera frame c.
+)doc"))
       .def(
           "coverage",
           [](const TexturedPlane& p, const Camera& camera, const Pose& cTo) {
@@ -252,9 +300,21 @@ background : float, default 0
             return p.render_into(camera, cTo, image);
           },
           py::arg("camera"), py::arg("cTo"), named_errors,
-          "Fraction of the camera's pixels that see the texture at cTo (4, 4).")
+          vs_doc("Fraction of the camera's pixels that see the texture at cTo (4, 4).", R"doc(
+Parameters
+----------
+camera : Camera
+    The camera (its K and image size).
+cTo : array_like, shape (4, 4)
+    Pose of the plane's object frame o in the camera frame c.
+)doc"))
       .def_static("inverse_depth_plane", &TexturedPlane::inverse_depth_plane, py::arg("cTo"),
                   named_errors, vs_doc(doc::TexturedPlane::inverse_depth_plane, R"doc(
+Parameters
+----------
+cTo : array_like, shape (4, 4)
+    Pose of the plane's object frame o in the camera frame c (metres).
+
 Raises
 ------
 ValueError
@@ -303,12 +363,39 @@ border : int, default 2
 
 void bind_lines_ellipses_photometric(py::module_& m) {
   py::module_ targets = m.attr("targets").cast<py::module_>();
-  targets.def("square_lines", &square_lines, py::arg("side"), named_errors, doc::square_lines);
-  targets.def("circle", &circle, py::arg("radius"), named_errors, doc::circle);
+  targets.def("square_lines", &square_lines, py::arg("side"), named_errors,
+              vs_doc(doc::square_lines, R"doc(
+Parameters
+----------
+side : float
+    Side length, metres (> 0).
+)doc"));
+  targets.def("circle", &circle, py::arg("radius"), named_errors, vs_doc(doc::circle, R"doc(
+Parameters
+----------
+radius : float
+    Metres (> 0).
+)doc"));
   targets.def("circle_pair", &circle_pair, py::arg("radius") = 0.03, py::arg("spacing") = 0.12,
-              py::arg("tilt") = 0.0, named_errors, doc::circle_pair);
+              py::arg("tilt") = 0.0, named_errors, vs_doc(doc::circle_pair, R"doc(
+Parameters
+----------
+radius : float, default 0.03
+    Radius of the first circle, metres (> 0).
+spacing : float, default 0.12
+    Distance between the two centres, metres (> 0).
+tilt : float, default 0.0
+    Rotation of the second circle's normal about x, rad.
+)doc"));
   m.def("transform_lines", &transform_lines, py::arg("aTo"), py::arg("lines_o"), named_errors,
-        doc::transform_lines);
+        vs_doc(doc::transform_lines, R"doc(
+Parameters
+----------
+aTo : array_like, shape (4, 4)
+    Pose of frame o in frame a (metres).
+lines_o : array_like, shape (n, 6)
+    Lines in frame o, each by two points (X1, Y1, Z1, X2, Y2, Z2), metres.
+)doc"));
   m.def(
       "project_lines",
       [](const Eigen::Ref<const Lines3>& lines_c) {
@@ -331,9 +418,16 @@ planes : numpy.ndarray, shape (n, 4)
     Planes (A, B, C, D) holding each line, perpendicular to its interpretation plane, with
     ``|(A, B, C)| = 1`` and D < 0.
 )doc",
-          kLinesDoc));
+          kLinesCurrentDoc));
   m.def("transform_circles", &transform_circles, py::arg("aTo"), py::arg("circles_o"), named_errors,
-        doc::transform_circles);
+        vs_doc(doc::transform_circles, R"doc(
+Parameters
+----------
+aTo : array_like, shape (4, 4)
+    Pose of frame o in frame a (metres).
+circles_o : array_like, shape (n, 7)
+    Circles in frame o: centre (X, Y, Z), unit normal (nx, ny, nz), radius r, metres.
+)doc"));
   m.def(
       "project_circles",
       [](const Eigen::Ref<const Circles3>& circles_c) {
@@ -355,7 +449,7 @@ ellipses : numpy.ndarray, shape (n, 5)
 planes : numpy.ndarray, shape (n, 3)
     (A, B, C) with 1/Z = A x + B y + C on each circle's plane.
 )doc",
-             kCirclesDoc));
+             kCirclesCurrentDoc));
 
   def_line_features(m);
   def_ellipse_features(m);
@@ -388,9 +482,9 @@ void def_linear_point_features(py::module_& m) {
                                                doc::LinearPointFeatures::doc)
       .def("set_desired_from_points", &LinearPointFeatures::set_desired_from_points,
            py::arg("points_d"), named_errors,
-           vs_doc(doc::LinearPointFeatures::set_desired_from_points, kPointsDoc))
+           vs_doc(doc::LinearPointFeatures::set_desired_from_points, kPointsDesiredDoc))
       .def("update_from_points", &LinearPointFeatures::update_from_points, py::arg("points_c"),
-           named_errors, vs_doc(doc::LinearPointFeatures::update_from_points, kPointsDoc))
+           named_errors, vs_doc(doc::LinearPointFeatures::update_from_points, kPointsCurrentDoc))
       .def_property_readonly("feature_matrix", &LinearPointFeatures::feature_matrix,
                              doc::LinearPointFeatures::feature_matrix)
       .def_property_readonly("point_count", &LinearPointFeatures::point_count,
@@ -417,11 +511,11 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
            named_errors, vs_doc(doc::ImagePointFeatures::set_desired, kPixelsDepthsDoc))
       .def("set_desired_from_points", &ImagePointFeatures::set_desired_from_points,
            py::arg("points_d"), named_errors,
-           vs_doc(doc::ImagePointFeatures::set_desired_from_points, kPointsDoc))
+           vs_doc(doc::ImagePointFeatures::set_desired_from_points, kPointsDesiredDoc))
       .def("update", &ImagePointFeatures::update, py::arg("pixels"), py::arg("depths"),
            named_errors, vs_doc(doc::ImagePointFeatures::update, kPixelsDepthsDoc))
       .def("update_from_points", &ImagePointFeatures::update_from_points, py::arg("points_c"),
-           named_errors, vs_doc(doc::ImagePointFeatures::update_from_points, kPointsDoc))
+           named_errors, vs_doc(doc::ImagePointFeatures::update_from_points, kPointsCurrentDoc))
       .def_property_readonly("camera", &ImagePointFeatures::camera, doc::ImagePointFeatures::camera)
       .def_property_readonly("point_count", &ImagePointFeatures::point_count,
                              doc::ImagePointFeatures::point_count)
@@ -469,11 +563,12 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
            named_errors, vs_doc(doc::StereoImagePointFeatures::set_desired, kLeftRightDoc))
       .def("set_desired_from_points", &StereoImagePointFeatures::set_desired_from_points,
            py::arg("points_d"), named_errors,
-           vs_doc(doc::StereoImagePointFeatures::set_desired_from_points, kPointsDoc))
+           vs_doc(doc::StereoImagePointFeatures::set_desired_from_points, kPointsDesiredDoc))
       .def("update", &StereoImagePointFeatures::update, py::arg("left"), py::arg("right"),
            named_errors, vs_doc(doc::StereoImagePointFeatures::update, kLeftRightDoc))
       .def("update_from_points", &StereoImagePointFeatures::update_from_points, py::arg("points_c"),
-           named_errors, vs_doc(doc::StereoImagePointFeatures::update_from_points, kPointsDoc))
+           named_errors,
+           vs_doc(doc::StereoImagePointFeatures::update_from_points, kPointsCurrentDoc))
       .def_property_readonly("rig", &StereoImagePointFeatures::rig)
       .def_property_readonly("point_count", &StereoImagePointFeatures::point_count)
       .def_property_readonly("interaction", &StereoImagePointFeatures::choice)
@@ -572,7 +667,16 @@ dTo : array_like, shape (4, 4)
            vs_doc(doc::TwoAndHalfDFeatures::update, update_pose_doc()))
       .def("update_from_ratio", &TwoAndHalfDFeatures::update_from_ratio, py::arg("x"), py::arg("y"),
            py::arg("depth_ratio"), py::arg("dRc"), named_errors,
-           doc::TwoAndHalfDFeatures::update_from_ratio)
+           vs_doc(doc::TwoAndHalfDFeatures::update_from_ratio, R"doc(
+Parameters
+----------
+x, y : float
+    Normalized coordinates of the reference point in the current image.
+depth_ratio : float
+    rho = Z / Z*, > 0.
+dRc : array_like, shape (3, 3)
+    Rotation of the current camera frame in the desired camera frame.
+)doc"))
       .def_property_readonly("desired_depth", &TwoAndHalfDFeatures::desired_depth,
                              doc::TwoAndHalfDFeatures::desired_depth)
       .def_property_readonly("depth", &TwoAndHalfDFeatures::depth, doc::TwoAndHalfDFeatures::depth)
@@ -620,7 +724,14 @@ void bind_features(py::module_& m) {
         require_finite_result(L, "x, y, Z", "the matrix overflows (x, y too large or Z too small)");
         return L;
       },
-      py::arg("x"), py::arg("y"), py::arg("Z"), doc::normalized_point_interaction);
+      py::arg("x"), py::arg("y"), py::arg("Z"), vs_doc(doc::normalized_point_interaction, R"doc(
+Parameters
+----------
+x, y : float
+    Normalized image coordinates (X / Z, Y / Z), finite.
+Z : float
+    Depth of the point in the camera frame, metres (> 0).
+)doc"));
   m.def(
       "pixel_point_interaction",
       [](const Camera& camera, double u, double v, double Z) {
@@ -631,7 +742,17 @@ void bind_features(py::module_& m) {
         require_finite_result(L, "u, v, Z", "the matrix overflows (u, v too large or Z too small)");
         return L;
       },
-      py::arg("camera"), py::arg("u"), py::arg("v"), py::arg("Z"), doc::pixel_point_interaction);
+      py::arg("camera"), py::arg("u"), py::arg("v"), py::arg("Z"),
+      vs_doc(doc::pixel_point_interaction, R"doc(
+Parameters
+----------
+camera : Camera
+    Its K gives a_u, a_v, a_uv and the principal point.
+u, v : float
+    The pixel, finite.
+Z : float
+    Depth of the point in the camera frame, metres (> 0).
+)doc"));
   m.def(
       "linear_point_interaction",
       [](const Eigen::Matrix3d& A, const Eigen::Vector3d& p) {
@@ -641,7 +762,14 @@ void bind_features(py::module_& m) {
         require_finite_result(L, "A, p", "the matrix overflows (A or p too large)");
         return L;
       },
-      py::arg("A"), py::arg("p"), named_errors, doc::linear_point_interaction);
+      py::arg("A"), py::arg("p"), named_errors, vs_doc(doc::linear_point_interaction, R"doc(
+Parameters
+----------
+A : array_like, shape (3, 3)
+    The linear map of the feature (K, the stereo A or the identity).
+p : array_like, shape (3,)
+    The point in the camera frame, metres.
+)doc"));
   bind_features_a(m);
   bind_lines_ellipses_photometric(m);
 }
@@ -668,12 +796,27 @@ ValueError
     for set_desired), NaN/inf, or a depth <= 0.
 )doc";
 
-constexpr const char* kFeaturesAPointsDoc = R"doc(
+constexpr const char* kFeaturesAPointsCurrentDoc = R"doc(
 
 Parameters
 ----------
-points : array_like, shape (n, 3)
-    Points in the (current or desired) camera frame, metres, Z > 0.
+points_c : array_like, shape (n, 3)
+    Points in the current camera frame, metres, Z > 0.
+
+Raises
+------
+DegenerateFeature
+    (a ValueError) The feature is undefined at this configuration.
+ValueError
+    Wrong shape or number of points, NaN/inf, or a point at or behind the camera.
+)doc";
+
+constexpr const char* kFeaturesAPointsDesiredDoc = R"doc(
+
+Parameters
+----------
+points_d : array_like, shape (n, 3)
+    Points in the desired camera frame, metres, Z > 0.
 
 Raises
 ------
@@ -698,11 +841,11 @@ void def_features_a_updates(C& c, const UpdateDocs& docs) {
   c.def("set_desired", &F::set_desired, py::arg("pixels"), py::arg("depths"), named_errors,
         vs_doc(docs.set_desired, kFeaturesAPixelsDepthsDoc))
       .def("set_desired_from_points", &F::set_desired_from_points, py::arg("points_d"),
-           named_errors, vs_doc(docs.set_desired_from_points, kFeaturesAPointsDoc))
+           named_errors, vs_doc(docs.set_desired_from_points, kFeaturesAPointsDesiredDoc))
       .def("update", &F::update, py::arg("pixels"), py::arg("depths"), named_errors,
            vs_doc(docs.update, kFeaturesAPixelsDepthsDoc))
       .def("update_from_points", &F::update_from_points, py::arg("points_c"), named_errors,
-           vs_doc(docs.update_from_points, kFeaturesAPointsDoc))
+           vs_doc(docs.update_from_points, kFeaturesAPointsCurrentDoc))
       .def_property_readonly("camera", &F::camera, docs.camera)
       .def_property_readonly("point_count", &F::point_count)
       .def("__repr__", &F::repr);

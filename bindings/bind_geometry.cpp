@@ -72,7 +72,14 @@ ValueError
     If R is not a rotation matrix or contains NaN/inf.
 )doc"));
   m.def("is_rotation", &is_rotation, py::arg("R"), py::arg("tolerance") = 1e-6, named_errors,
-        doc::is_rotation);
+        vs_doc(doc::is_rotation, R"doc(
+Parameters
+----------
+R : array_like, shape (3, 3)
+    The matrix to test.
+tolerance : float, default 1e-6
+    Largest entry of ``|R^t R - I|`` accepted (finite, >= 0).
+)doc"));
   m.def("pose", &pose, py::arg("translation"), py::arg("thetau"), named_errors,
         vs_doc(doc::pose, R"doc(
 Parameters
@@ -105,8 +112,21 @@ Returns
 -------
 numpy.ndarray, shape (4, 4)
 )doc"));
-  m.def("compose", &compose, py::arg("aTb"), py::arg("bTc"), named_errors, doc::compose);
-  m.def("pose_vector", &pose_vector, py::arg("T"), named_errors, doc::pose_vector);
+  m.def("compose", &compose, py::arg("aTb"), py::arg("bTc"), named_errors,
+        vs_doc(doc::compose, R"doc(
+Parameters
+----------
+aTb : array_like, shape (4, 4)
+    Pose of frame b in frame a (metres).
+bTc : array_like, shape (4, 4)
+    Pose of frame c in frame b (metres).
+)doc"));
+  m.def("pose_vector", &pose_vector, py::arg("T"), named_errors, vs_doc(doc::pose_vector, R"doc(
+Parameters
+----------
+T : array_like, shape (4, 4)
+    A pose aTb (metres).
+)doc"));
   m.def("exp_twist", &exp_twist, py::arg("twist"), py::arg("dt"), named_errors,
         vs_doc(doc::exp_twist, R"doc(
 Parameters
@@ -151,7 +171,12 @@ Returns
 -------
 numpy.ndarray, shape (3, 3)
 )doc"));
-  m.def("sinc", &sinc, py::arg("theta"), doc::sinc);
+  m.def("sinc", &sinc, py::arg("theta"), vs_doc(doc::sinc, R"doc(
+Parameters
+----------
+theta : float
+    Angle, rad.
+)doc"));
   m.def("transform_points",
         py::overload_cast<const Pose&, const Eigen::Ref<const Points3>&>(&transform_points),
         py::arg("aTo"), py::arg("points_o"), named_errors, vs_doc(doc::transform_points, R"doc(
@@ -174,9 +199,27 @@ numpy.ndarray, shape (n, 3)
 
   py::module_ targets =
       m.def_submodule("targets", "Point models of targets, centred on their centroid.");
-  targets.def("tetrahedron", &tetrahedron, py::arg("edge"), doc::tetrahedron);
-  targets.def("square", &square, py::arg("side"), py::arg("center") = false, doc::square);
-  targets.def("cube", &cube, py::arg("edge"), doc::cube);
+  targets.def("tetrahedron", &tetrahedron, py::arg("edge"), vs_doc(doc::tetrahedron, R"doc(
+Parameters
+----------
+edge : float
+    Edge length, metres (> 0).
+)doc"));
+  targets.def("square", &square, py::arg("side"), py::arg("center") = false,
+              vs_doc(doc::square, R"doc(
+Parameters
+----------
+side : float
+    Side length, metres (> 0).
+center : bool, default False
+    Add the origin as a 5th point.
+)doc"));
+  targets.def("cube", &cube, py::arg("edge"), vs_doc(doc::cube, R"doc(
+Parameters
+----------
+edge : float
+    Edge length, metres (> 0).
+)doc"));
 }
 
 }  // namespace visualservo::bindings

@@ -199,11 +199,26 @@ void def_robot(py::module_& m) {
       .def_property_readonly("upper_limits", &Robot::upper_limits)
       .def_property_readonly("velocity_limits", &Robot::velocity_limits)
       .def("set_joint_limits", &Robot::set_joint_limits, py::arg("lower_limits"),
-           py::arg("upper_limits"), named_errors, doc::Robot::set_joint_limits)
+           py::arg("upper_limits"), named_errors, vs_doc(doc::Robot::set_joint_limits, R"doc(
+Parameters
+----------
+lower_limits, upper_limits : array_like, shape (dof,)
+    Joint position limits, rad (revolute) or m (prismatic); -inf / +inf for none.
+)doc"))
       .def("set_velocity_limits", &Robot::set_velocity_limits, py::arg("velocity_limits"),
-           named_errors, doc::Robot::set_velocity_limits)
+           named_errors, vs_doc(doc::Robot::set_velocity_limits, R"doc(
+Parameters
+----------
+velocity_limits : array_like, shape (dof,)
+    Largest joint speeds, rad/s (revolute) or m/s (prismatic).
+)doc"))
       .def("within_limits", &Robot::within_limits, py::arg("q"), named_errors,
-           doc::Robot::within_limits)
+           vs_doc(doc::Robot::within_limits, R"doc(
+Parameters
+----------
+q : array_like, shape (dof,)
+    Joint positions, rad (revolute) or m (prismatic).
+)doc"))
       .def_property_readonly("bTe", &Robot::bTe, doc::Robot::bTe)
       .def("forward_kinematics", &Robot::forward_kinematics, py::arg("q"), named_errors,
            vs_doc(doc::Robot::forward_kinematics, R"doc(
@@ -248,7 +263,12 @@ Returns
 JointVelocities
 )doc"))
       .def("velocity_scale", &Robot::velocity_scale, py::arg("qdot"), named_errors,
-           doc::Robot::velocity_scale)
+           vs_doc(doc::Robot::velocity_scale, R"doc(
+Parameters
+----------
+qdot : array_like, shape (dof,)
+    Joint velocities, rad/s (revolute) or m/s (prismatic).
+)doc"))
       .def("step", &Robot::step, py::arg("qdot"), py::arg("dt"), named_errors,
            vs_doc(doc::Robot::step, R"doc(
 Parameters
@@ -267,7 +287,12 @@ StepResult
           [](const Robot& r, const OptionalJoints& q) {
             return q ? r.joint_limit_distance(*q) : r.joint_limit_distance();
           },
-          py::arg("q") = py::none(), named_errors, doc::Robot::joint_limit_distance)
+          py::arg("q") = py::none(), named_errors, vs_doc(doc::Robot::joint_limit_distance, R"doc(
+Parameters
+----------
+q : array_like, shape (dof,), optional
+    Joint positions, rad (revolute) or m (prismatic); None: the robot's current q.
+)doc"))
       .def(
           "solve_inverse_kinematics",
           [](const Robot& r, const Pose& bTe, const OptionalJoints& q_start, double tolerance,
@@ -343,7 +368,12 @@ lower_limits, upper_limits, velocity_limits : array_like, shape (6,), keyword-on
                   doc::CartesianGantry::default_limits)
       .def_static("home", &CartesianGantry::home, doc::CartesianGantry::home)
       .def("inverse_kinematics", &CartesianGantry::inverse_kinematics, py::arg("bTe"), named_errors,
-           doc::CartesianGantry::inverse_kinematics);
+           vs_doc(doc::CartesianGantry::inverse_kinematics, R"doc(
+Parameters
+----------
+bTe : array_like, shape (4, 4)
+    Pose of the end effector in the base frame (metres).
+)doc"));
 }
 
 void def_pa10_arm(py::module_& m) {
@@ -406,13 +436,33 @@ eTc : array_like, shape (4, 4), optional
             if (py::isinstance<Robot>(robot)) return e.bTc(robot.cast<const Robot&>());
             return e.bTc(pose_from_python(robot, "robot"));
           },
-          py::arg("robot"), doc::EyeInHand::bTc)
+          py::arg("robot"), vs_doc(doc::EyeInHand::bTc, R"doc(
+Parameters
+----------
+robot : Robot or array_like, shape (4, 4)
+    The robot (its current bTe(q) is used), or an end-effector pose bTe in the base frame.
+)doc"))
       .def("end_effector_twist", &EyeInHand::end_effector_twist, py::arg("c_twist"), named_errors,
-           doc::EyeInHand::end_effector_twist)
+           vs_doc(doc::EyeInHand::end_effector_twist, R"doc(
+Parameters
+----------
+c_twist : array_like, shape (6,)
+    Camera twist (v, omega) in the camera frame c, m/s and rad/s.
+)doc"))
       .def("camera_twist", &EyeInHand::camera_twist, py::arg("e_twist"), named_errors,
-           doc::EyeInHand::camera_twist)
+           vs_doc(doc::EyeInHand::camera_twist, R"doc(
+Parameters
+----------
+e_twist : array_like, shape (6,)
+    End-effector twist (v, omega) in the end-effector frame e, m/s and rad/s.
+)doc"))
       .def("camera_jacobian", &EyeInHand::camera_jacobian, py::arg("robot"),
-           doc::EyeInHand::camera_jacobian)
+           vs_doc(doc::EyeInHand::camera_jacobian, R"doc(
+Parameters
+----------
+robot : Robot
+    The robot carrying the camera, at its current q.
+)doc"))
       .def(
           "joint_velocities",
           [](const EyeInHand& e, const Robot& robot, const Twist& c_twist, double threshold,

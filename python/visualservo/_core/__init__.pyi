@@ -183,6 +183,13 @@ class Camera:
         """
         From an OpenCV-style camera matrix [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]; errors in K
         name "K".
+
+        Parameters
+        ----------
+        K : array_like, shape (3, 3)
+            Upper-triangular camera matrix, pixels, K[2, 2] = 1, focal lengths > 0.
+        width, height : int
+            Image size, pixels (> 0, at most 32768).
         """
     @staticmethod
     def from_opencv(
@@ -238,12 +245,24 @@ class Camera:
     ) -> bool:
         """
         True if every pixel is in view (with `margin`).
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels (u, v).
+        margin : float, default 0.0
+            Pixels every point must keep from the border (as `in_view`).
         """
     def border_distance(self, pixels: numpy.typing.ArrayLike) -> float:
         """
         Smallest signed distance (pixels) of any of the pixels to the image border: positive
         inside, negative outside. Throws ValueError naming "pixels" for no pixels (no
         distance: never +inf, docs/conventions.md) or a NaN or inf coordinate.
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels (u, v), at least one.
         """
     def denormalize(
         self, normalized: numpy.typing.ArrayLike
@@ -251,10 +270,20 @@ class Camera:
         """
         Pixels (n, 2) of undistorted normalized coordinates (n, 2): distortion, then K. The
         inverse of normalize.
+
+        Parameters
+        ----------
+        normalized : array_like, shape (n, 2)
+            Undistorted normalized coordinates (x, y) = (X / Z, Y / Z), camera frame.
         """
     def distort(self, undistorted: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Distorted pixels (n, 2) of undistorted pixels (n, 2): the inverse of undistort.
+
+        Parameters
+        ----------
+        undistorted : array_like, shape (n, 2)
+            Pixels of the distortion-free camera with the same K (what `undistort` returns).
         """
     def distortion_jacobian(self, normalized: numpy.typing.ArrayLike) -> typing.Any:
         """
@@ -280,12 +309,24 @@ class Camera:
         """
         Per point: margin <= u <= width - margin and margin <= v <= height - margin (false for a
         NaN or inf pixel). Throws ValueError for a non-finite margin.
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels (u, v).
+        margin : float, default 0.0
+            Pixels a point must keep from the border (negative: allowed outside).
         """
     def normalize(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Undistorted normalized coordinates (x, y) (n, 2) of pixels (n, 2): K^-1, then the inverse
         of the distortion (as cv::undistortPoints without R and P). Throws ValueError
         naming "pixels" if a pixel is not finite or lies where the distortion cannot be inverted.
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels (u, v) as the image shows them.
         """
     def normalize_jacobian(self, pixels: numpy.typing.ArrayLike) -> typing.Any:
         """
@@ -350,6 +391,13 @@ class Camera:
         """
         Per point in the camera frame: in front of the camera (Z > 0) and projecting into the image
         (false for a non-finite point). Throws ValueError for a non-finite margin.
+
+        Parameters
+        ----------
+        points_c : array_like, shape (n, 3)
+            Points in the camera frame, metres.
+        margin : float, default 0.0
+            Pixels the projection must keep from the border (as `in_view`).
         """
     def to_opencv(
         self,
@@ -467,6 +515,13 @@ class PixelNoise:
     ) -> PixelNoise:
         """
         Gaussian noise with standard deviations (pixels, at most 1e6).
+
+        Parameters
+        ----------
+        sigma_u, sigma_v : float
+            Standard deviations of the noise on u and on v, pixels, in [0, 1e6].
+        seed : int, default 0
+            Seed of the object's own generator.
         """
     @staticmethod
     def none() -> PixelNoise:
@@ -481,6 +536,13 @@ class PixelNoise:
     ) -> PixelNoise:
         """
         Uniform noise in [-half_width, half_width) on u and v (pixels, at most 1e6).
+
+        Parameters
+        ----------
+        half_width_u, half_width_v : float
+            Half-widths of the noise on u and on v, pixels, in [0, 1e6].
+        seed : int, default 0
+            Seed of the object's own generator.
         """
     def __copy__(self) -> PixelNoise: ...
     def __deepcopy__(self, memo: typing.Any) -> PixelNoise: ...
@@ -501,10 +563,20 @@ class PixelNoise:
     def apply(self, pixels: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Noisy copy of `pixels` (n, 2).
+
+        Parameters
+        ----------
+        pixels : array_like, shape (n, 2)
+            Pixels (u, v); left unchanged (a copy is returned).
         """
     def reseed(self, seed: typing.SupportsIndex) -> None:
         """
         Restarts the generator from `seed`.
+
+        Parameters
+        ----------
+        seed : int
+            The generator's new seed (same seed, same noise from here on).
         """
     @property
     def amplitude_u(self) -> float: ...
@@ -546,6 +618,11 @@ class StereoRig:
         """
         The disparity features of eq. (12), one row per point:
         ((u_l + u_r) / d, (v_l + v_r) / d, 1 / d) with d = u_l - u_r (pixels). Throws if d <= 0.
+
+        Parameters
+        ----------
+        left, right : array_like, shape (n, 2)
+            Pixels (u, v) of the same n points in the left and right images.
         """
     def project(
         self, points_c: numpy.typing.ArrayLike
@@ -568,6 +645,11 @@ class StereoRig:
         """
         Points (n, 3) in the cyclopean frame from left/right pixels: Z = a_u b / (u_l - u_r), with
         v taken as the mean of v_l and v_r. Throws ValueError if a disparity is <= 0.
+
+        Parameters
+        ----------
+        left, right : array_like, shape (n, 2)
+            Pixels (u, v) of the same n points in the left and right images.
         """
     @property
     def baseline(self) -> float: ...
@@ -657,8 +739,8 @@ class LinearPointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_d : array_like, shape (n, 3)
+            Points in the desired camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -671,8 +753,8 @@ class LinearPointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_c : array_like, shape (n, 3)
+            Points in the current camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -740,8 +822,8 @@ class ImagePointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_d : array_like, shape (n, 3)
+            Points in the desired camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -771,8 +853,8 @@ class ImagePointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_c : array_like, shape (n, 3)
+            Points in the current camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -950,8 +1032,8 @@ class StereoImagePointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_d : array_like, shape (n, 3)
+            Points in the desired camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -978,8 +1060,8 @@ class StereoImagePointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_c : array_like, shape (n, 3)
+            Points in the current camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1212,6 +1294,15 @@ class TwoAndHalfDFeatures(PoseFeatureBase):
         et al. 1999): the normalized coordinates (x, y) of the reference point, the depth ratio
         rho = Z / Z* (> 0) and the rotation dRc = c*Rc. The depth Z = rho Z* of L uses the
         desired depth Z* of the constructor.
+
+        Parameters
+        ----------
+        x, y : float
+            Normalized coordinates of the reference point in the current image.
+        depth_ratio : float
+            rho = Z / Z*, > 0.
+        dRc : array_like, shape (3, 3)
+            Rotation of the current camera frame in the desired camera frame.
         """
     @property
     def depth(self) -> float:
@@ -1320,8 +1411,8 @@ class PolarPointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_d : array_like, shape (n, 3)
+            Points in the desired camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1355,8 +1446,8 @@ class PolarPointFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_c : array_like, shape (n, 3)
+            Points in the current camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1456,8 +1547,8 @@ class PartitionedIbvsFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_d : array_like, shape (n, 3)
+            Points in the desired camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1491,8 +1582,8 @@ class PartitionedIbvsFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_c : array_like, shape (n, 3)
+            Points in the current camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1650,8 +1741,8 @@ class PointMomentFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_d : array_like, shape (n, 3)
+            Points in the desired camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1685,8 +1776,8 @@ class PointMomentFeatures(FeatureBase):
 
         Parameters
         ----------
-        points : array_like, shape (n, 3)
-            Points in the (current or desired) camera frame, metres, Z > 0.
+        points_c : array_like, shape (n, 3)
+            Points in the current camera frame, metres, Z > 0.
 
         Raises
         ------
@@ -1806,7 +1897,7 @@ class LineFeatures(FeatureBase):
 
         Parameters
         ----------
-        lines : array_like, shape (n, 6)
+        lines_d : array_like, shape (n, 6)
             n 3D lines, one per row, each by two distinct points (X1, Y1, Z1, X2, Y2, Z2), metres, in
             the frame the name says.
 
@@ -1841,7 +1932,7 @@ class LineFeatures(FeatureBase):
 
         Parameters
         ----------
-        lines : array_like, shape (n, 6)
+        lines_c : array_like, shape (n, 6)
             n 3D lines, one per row, each by two distinct points (X1, Y1, Z1, X2, Y2, Z2), metres, in
             the frame the name says.
 
@@ -1901,7 +1992,7 @@ class EllipseFeatures(FeatureBase):
 
         Parameters
         ----------
-        circles : array_like, shape (n, 7)
+        circles_d : array_like, shape (n, 7)
             n 3D circles, one per row: centre (X, Y, Z), unit normal (nx, ny, nz), radius r (metres).
 
         Raises
@@ -1935,7 +2026,7 @@ class EllipseFeatures(FeatureBase):
 
         Parameters
         ----------
-        circles : array_like, shape (n, 7)
+        circles_c : array_like, shape (n, 7)
             n 3D circles, one per row: centre (X, Y, Z), unit normal (nx, ny, nz), radius r (metres).
 
         Raises
@@ -1976,6 +2067,11 @@ class TexturedPlane:
         coordinates of the camera: n / d with n = cRo e_z and d = n . c_t_o. Throws
         ValueError if the plane passes through the optical centre.
 
+        Parameters
+        ----------
+        cTo : array_like, shape (4, 4)
+            Pose of the plane's object frame o in the camera frame c (metres).
+
         Raises
         ------
         ValueError
@@ -2000,12 +2096,26 @@ class TexturedPlane:
     def coverage(self, camera: Camera, cTo: numpy.typing.ArrayLike) -> float:
         """
         Fraction of the camera's pixels that see the texture at cTo (4, 4).
+
+        Parameters
+        ----------
+        camera : Camera
+            The camera (its K and image size).
+        cTo : array_like, shape (4, 4)
+            Pose of the plane's object frame o in the camera frame c.
         """
     def render(
         self, camera: Camera, cTo: numpy.typing.ArrayLike
     ) -> numpy.typing.NDArray[numpy.float64]:
         """
         The same into a new image.
+
+        Parameters
+        ----------
+        camera : Camera
+            The camera (its K and image size; the image is camera.height x camera.width).
+        cTo : array_like, shape (4, 4)
+            Pose of the plane's object frame o in the camera frame c.
         """
     @property
     def background(self) -> float: ...
@@ -2133,6 +2243,15 @@ class AdaptiveGain:
         """
         Adaptive: gain_at_zero >= gain_at_infinity > 0, slope_at_zero > 0 (ignored if the two
         gains are equal). Throws ValueError otherwise.
+
+        Parameters
+        ----------
+        gain_at_zero : float
+            l0 = lambda(0), 1/s.
+        gain_at_infinity : float
+            l_inf, the limit of lambda(x) for a large error norm x, 1/s.
+        slope_at_zero : float
+            l0', minus the slope of lambda at x = 0, 1/s per unit of ||e||.
         """
     def __call__(self, error_norm: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -2145,6 +2264,11 @@ class AdaptiveGain:
     def __init__(self, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         """
         A constant gain lambda > 0.
+
+        Parameters
+        ----------
+        lambda_ : float, default 0.5
+            The constant gain, 1/s (> 0); ``lambda`` is a Python keyword, hence the underscore.
         """
     def __repr__(self) -> str: ...
     def __setstate__(self, arg0: typing.Any) -> None: ...
@@ -2429,6 +2553,13 @@ class ControlLaw:
         """
         Twist from a closed-form L^-1 (6 x 6) and e (6,). The condition number is that of L^-1
         (equal to that of L): Frobenius-norm bound, or exact SVD above the fast limit.
+
+        Parameters
+        ----------
+        L_inverse : array_like, shape (6, 6)
+            The inverse of the interaction matrix, in closed form.
+        e : array_like, shape (6,)
+            The task error s - s*.
         """
     def set_saturation(
         self,
@@ -2437,6 +2568,14 @@ class ControlLaw:
     ) -> None:
         """
         Saturation limits (m/s, rad/s; > 0, +inf = none).
+
+        Parameters
+        ----------
+        max_linear_speed : float
+            Largest norm of the translational velocity v, m/s (> 0, inf: no limit); beyond it the
+            whole twist is scaled down, its direction kept.
+        max_angular_speed : float
+            Largest norm of the angular velocity omega, rad/s (> 0, inf: no limit).
         """
     @property
     def condition_limit(self) -> float: ...
@@ -2982,6 +3121,11 @@ class Robot:
         limits (negative outside). Joints with an infinite range are ignored; empty (None in
         Python) if no joint has a finite range, e.g. FreeFlyingCamera (docs/conventions.md,
         "Missing measurements and metrics that do not apply").
+
+        Parameters
+        ----------
+        q : array_like, shape (dof,), optional
+            Joint positions, rad (revolute) or m (prismatic); None: the robot's current q.
         """
     def joint_velocities(
         self,
@@ -3018,10 +3162,20 @@ class Robot:
         """
         Replaces the joint position limits. Throws ValueError if a lower limit is not
         below its upper limit, a bound is NaN, or the current q lies outside the new limits.
+
+        Parameters
+        ----------
+        lower_limits, upper_limits : array_like, shape (dof,)
+            Joint position limits, rad (revolute) or m (prismatic); -inf / +inf for none.
         """
     def set_velocity_limits(self, velocity_limits: numpy.typing.ArrayLike) -> None:
         """
         Replaces the joint velocity limits (each > 0, may be +inf).
+
+        Parameters
+        ----------
+        velocity_limits : array_like, shape (dof,)
+            Largest joint speeds, rad/s (revolute) or m/s (prismatic).
         """
     def solve_inverse_kinematics(
         self,
@@ -3079,11 +3233,21 @@ class Robot:
         The uniform factor s in (0, 1] such that s ``|qdot_i|`` <= velocity limit i for every joint
         (1 if qdot already respects the limits). Throws ValueError naming "qdot" for
         NaN or inf.
+
+        Parameters
+        ----------
+        qdot : array_like, shape (dof,)
+            Joint velocities, rad/s (revolute) or m/s (prismatic).
         """
     def within_limits(self, q: numpy.typing.ArrayLike) -> bool:
         """
         True if lower <= q <= upper for every joint. Throws ValueError naming "q" for
         NaN or inf.
+
+        Parameters
+        ----------
+        q : array_like, shape (dof,)
+            Joint positions, rad (revolute) or m (prismatic).
         """
     @property
     def bTe(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3222,6 +3386,11 @@ class CartesianGantry(Robot):
         Closed-form inverse kinematics: the joint positions giving `bTe`, with pitch in
         [-90, 90] deg and yaw, roll in (-180, 180] deg (roll = 0 at the wrist singularity). Does
         not check the joint limits (set_q does). Throws ValueError for a non-rigid bTe.
+
+        Parameters
+        ----------
+        bTe : array_like, shape (4, 4)
+            Pose of the end effector in the base frame (metres).
         """
 
 class Pa10Arm(Robot):
@@ -3338,14 +3507,29 @@ class EyeInHand:
     def bTc(self, robot: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         bTc = bTe(q) * eTc: the camera pose in the robot base frame at the robot's current q.
+
+        Parameters
+        ----------
+        robot : Robot or array_like, shape (4, 4)
+            The robot (its current bTe(q) is used), or an end-effector pose bTe in the base frame.
         """
     def camera_jacobian(self, robot: Robot) -> numpy.typing.NDArray[numpy.float64]:
         """
         The camera Jacobian cJ(q) = cVe eJ(q): c_v = cJ qdot, at the robot's current q.
+
+        Parameters
+        ----------
+        robot : Robot
+            The robot carrying the camera, at its current q.
         """
     def camera_twist(self, e_twist: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         The camera twist c_v = cVe e_v of an end-effector twist.
+
+        Parameters
+        ----------
+        e_twist : array_like, shape (6,)
+            End-effector twist (v, omega) in the end-effector frame e, m/s and rad/s.
         """
     def end_effector_twist(
         self, c_twist: numpy.typing.ArrayLike
@@ -3353,6 +3537,11 @@ class EyeInHand:
         """
         The end-effector twist e_v = eVc c_v producing the camera twist `c_twist` (camera frame,
         m/s and rad/s). Throws ValueError for a non-finite twist.
+
+        Parameters
+        ----------
+        c_twist : array_like, shape (6,)
+            Camera twist (v, omega) in the camera frame c, m/s and rad/s.
         """
     def joint_velocities(
         self,
@@ -4997,6 +5186,13 @@ def centroid_velocity(
     """
     The velocity (m/s, camera frame) of the centroid of points (n, 3) given in the camera
     frame, under the camera twist: the mean of p_i_dot = -v + [p_i]x omega.
+
+    Parameters
+    ----------
+    points_c : array_like, shape (n, 3)
+        Points in the camera frame, metres.
+    twist : array_like, shape (6,)
+        Camera twist (v, omega) in the camera frame, m/s and rad/s.
     """
 
 def compose(
@@ -5004,6 +5200,13 @@ def compose(
 ) -> numpy.typing.NDArray[numpy.float64]:
     """
     aTc = aTb * bTc.
+
+    Parameters
+    ----------
+    aTb : array_like, shape (4, 4)
+        Pose of frame b in frame a (metres).
+    bTc : array_like, shape (4, 4)
+        Pose of frame c in frame b (metres).
     """
 
 def depth_moment_matrix(
@@ -5014,6 +5217,15 @@ def depth_moment_matrix(
     target_moment_matrix up to the factor A^t A (eq. 19 is this with A = I). Throws
     ValueError unless cRo is a rotation and K an intrinsic matrix
     (require_camera_matrix), or if M overflows.
+
+    Parameters
+    ----------
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres, n >= 3.
+    cRo : array_like, shape (3, 3)
+        Rotation of the object frame o in the camera frame c.
+    K : array_like, shape (3, 3)
+        Intrinsic matrix A, pixels.
     """
 
 def exact_screw(
@@ -5025,6 +5237,15 @@ def exact_screw(
     Eq. (20): v = -lambda ((p* - p) + [p]x R u sin(theta), R u sin(theta)): exact, for any
     rotation, for 3D-point features of a target with isotropic moments (is_isotropic_target:
     tetrahedron, cube).
+
+    Parameters
+    ----------
+    cTo : array_like, shape (4, 4)
+        Current pose of the object frame o in the camera frame c (metres).
+    dTo : array_like, shape (4, 4)
+        The desired pose dTo of the object in the desired camera frame.
+    gain : float
+        lambda, 1/s.
     """
 
 def exp_twist(
@@ -5107,6 +5328,13 @@ def is_isotropic_target(
     the condition actually used by the exact screw of eq. (20) (eq. 52). True for the regular
     tetrahedron and the cube, false for the square (its M is diagonal but sum b b^t is not
     isotropic), for which eq. (20) holds only when u is normal to or in its plane.
+
+    Parameters
+    ----------
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres.
+    tolerance : float, default 1e-9
+        Relative tolerance on sum_i b_i b_i^t - alpha I, as a fraction of alpha.
     """
 
 def is_rotation(
@@ -5115,6 +5343,13 @@ def is_rotation(
     """
     True if R is finite, R^t R = I within `tolerance` (max-abs) and det R > 0. Throws
     ValueError naming "tolerance" unless it is finite and >= 0.
+
+    Parameters
+    ----------
+    R : array_like, shape (3, 3)
+        The matrix to test.
+    tolerance : float, default 1e-6
+        Largest entry of ``|R^t R - I|`` accepted (finite, >= 0).
     """
 
 def l_omega(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -5157,6 +5392,13 @@ def linear_point_interaction(
     The 3x6 interaction matrix of the linear point feature s_i = A p_i (p_i in metres, camera
     frame): [-A, A [p_i]x], eq. (5) with A = K, eq. (15) with the stereo A of eq. (14), and
     eq. (16) with A = I.
+
+    Parameters
+    ----------
+    A : array_like, shape (3, 3)
+        The linear map of the feature (K, the stereo A or the identity).
+    p : array_like, shape (3,)
+        The point in the camera frame, metres.
     """
 
 def normalized_point_interaction(
@@ -5172,6 +5414,13 @@ def normalized_point_interaction(
 
         [[-1/Z, 0, x/Z, x y, -(1 + x^2), y],
          [0, -1/Z, y/Z, 1 + y^2, -x y, -x]]
+
+    Parameters
+    ----------
+    x, y : float
+        Normalized image coordinates (X / Z, Y / Z), finite.
+    Z : float
+        Depth of the point in the camera frame, metres (> 0).
     """
 
 def pixel_point_interaction(
@@ -5183,6 +5432,15 @@ def pixel_point_interaction(
     """
     The 2x6 interaction matrix of the pixel (u, v) at depth Z, eq. (2):
     [[a_u, a_uv], [0, a_v]] times normalized_point_interaction(x, y, Z).
+
+    Parameters
+    ----------
+    camera : Camera
+        Its K gives a_u, a_v, a_uv and the principal point.
+    u, v : float
+        The pixel, finite.
+    Z : float
+        Depth of the point in the camera frame, metres (> 0).
     """
 
 def plane_inverse_depth(
@@ -5229,6 +5487,13 @@ def points_3d_pseudo_inverse(
     """
     L^+ (6 x 3n) of the 3D-point interaction matrix (eq. 16), eqs. (17)-(19): the above with
     A = I, T_i = R M^-1 [b_i]x R^t.
+
+    Parameters
+    ----------
+    cTo : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame c (metres).
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres.
     """
 
 def points_3d_task_feature() -> TaskFeature:
@@ -5250,6 +5515,15 @@ def points_with_depth_pseudo_inverse(
     ValueError for < 3 points, collinear points, non-finite input, a K that is not an
     intrinsic matrix (require_camera_matrix), a cTo whose rotation block is not a rotation, or a
     result that overflows.
+
+    Parameters
+    ----------
+    K : array_like, shape (3, 3)
+        Intrinsic matrix A, pixels.
+    cTo : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame c (metres).
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres.
     """
 
 def points_with_depth_task_feature() -> TaskFeature:
@@ -5315,12 +5589,28 @@ def pose_fp_screw(
     Eqs. (31)-(32): the camera twist of the pose-in-F_p law,
     v = -lambda (-c_p_o + d_p_o - [c_p_o]x dRo u theta, -dRo u theta), u theta of dRo^t cRo.
     Equals -lambda L^-1 e of PoseFpFeatures.
+
+    Parameters
+    ----------
+    cTo : array_like, shape (4, 4)
+        Current pose of the object frame o in the camera frame c (metres).
+    dTo : array_like, shape (4, 4)
+        The desired pose dTo of the object in the desired camera frame.
+    gain : float
+        lambda, 1/s.
     """
 
 def pose_from_rvec_tvec(rvec: typing.Any, tvec: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     The pose cTo with rotation R(rvec) (eq. 68) and translation tvec. Throws
     ValueError for non-finite input.
+
+    Parameters
+    ----------
+    rvec : array_like, shape (3,) or (3, 1)
+        Rodrigues axis-angle u theta of cRo, rad (as cv2.solvePnP returns it).
+    tvec : array_like, shape (3,) or (3, 1)
+        c_t_o, metres.
     """
 
 def pose_to_rvec_tvec(
@@ -5329,6 +5619,11 @@ def pose_to_rvec_tvec(
     """
     OpenCV's pose representation of cTo: rvec = u theta of cRo (Rodrigues axis-angle, radians,
     theta in [0, pi]) and tvec = c_t_o (metres), as cv2.solvePnP returns them.
+
+    Parameters
+    ----------
+    cTo : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame c (metres).
 
     Returns
     -------
@@ -5341,6 +5636,11 @@ def pose_to_rvec_tvec(
 def pose_vector(T: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     """
     The pose (t, u theta) as a 6-vector, translation first, for errors and reports.
+
+    Parameters
+    ----------
+    T : array_like, shape (4, 4)
+        A pose aTb (metres).
     """
 
 def posit(
@@ -5405,6 +5705,19 @@ def predict_camera_pose(
     """
     Eq. (35): the camera pose wTc(t) for the object at wTo: wRc(t) = wRo R(u theta e^-lambda t)
     dRo^t with u theta of cRo(0)^t dRo, and w_p_c(t) = -wRc(t) c_p_o(t) + w_p_o.
+
+    Parameters
+    ----------
+    wTo : array_like, shape (4, 4)
+        Pose of the object frame o in the world frame w (metres).
+    cTo0 : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame at t = 0 (metres).
+    dTo : array_like, shape (4, 4)
+        The desired pose dTo of the object in the desired camera frame.
+    gain : float
+        Constant lambda, 1/s (> 0).
+    times : array_like, shape (N,)
+        Times t, seconds (finite, >= 0).
     """
 
 def predict_image_points(
@@ -5418,6 +5731,19 @@ def predict_image_points(
     Eq. (28), for small rotations: c_p_i(t) ~ d_p_i + (c_p_i(0) - d_p_i) exp(-lambda t), the
     straight 3D lines whose projections are straight image lines; one (n, 3) array per time
     (camera frame; project with Camera.project for pixels).
+
+    Parameters
+    ----------
+    cTo0 : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame at t = 0 (metres).
+    dTo : array_like, shape (4, 4)
+        The desired pose dTo of the object in the desired camera frame.
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres.
+    gain : float
+        Constant lambda, 1/s (> 0).
+    times : array_like, shape (N,)
+        Times t, seconds (finite, >= 0).
     """
 
 def predict_object_orientation(
@@ -5451,6 +5777,19 @@ def predict_object_points(
     """
     Eq. (67), exact: c_p_i(t) = cRo(t) o_p_i + c_p_o(t) for the model points_o (n, 3); one
     (n, 3) array per time.
+
+    Parameters
+    ----------
+    cTo0 : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame at t = 0 (metres).
+    dTo : array_like, shape (4, 4)
+        The desired pose dTo of the object in the desired camera frame.
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres.
+    gain : float
+        Constant lambda, 1/s (> 0).
+    times : array_like, shape (N,)
+        Times t, seconds (finite, >= 0).
     """
 
 def predict_object_position(
@@ -5484,6 +5823,15 @@ def predicted_centroid_velocity(
     """
     Eq. (11): lambda (p* - p) for the centroids p, p* of points_c and points_d (n, 3 each):
     equal to centroid_velocity under -lambda L^+ e for points with depth or 3D points.
+
+    Parameters
+    ----------
+    points_c : array_like, shape (n, 3)
+        Current points in the camera frame, metres.
+    points_d : array_like, shape (n, 3)
+        The same points at the desired pose, camera frame, metres.
+    gain : float
+        lambda, 1/s.
     """
 
 def project_circles(circles_c: numpy.typing.ArrayLike) -> tuple[typing.Any, typing.Any]:
@@ -5501,7 +5849,7 @@ def project_circles(circles_c: numpy.typing.ArrayLike) -> tuple[typing.Any, typi
 
     Parameters
     ----------
-    circles : array_like, shape (n, 7)
+    circles_c : array_like, shape (n, 7)
         n 3D circles, one per row: centre (X, Y, Z), unit normal (nx, ny, nz), radius r (metres).
 
     Raises
@@ -5527,7 +5875,7 @@ def project_lines(lines_c: numpy.typing.ArrayLike) -> tuple[typing.Any, typing.A
 
     Parameters
     ----------
-    lines : array_like, shape (n, 6)
+    lines_c : array_like, shape (n, 6)
         n 3D lines, one per row, each by two distinct points (X1, Y1, Z1, X2, Y2, Z2), metres, in
         the frame the name says.
 
@@ -5544,6 +5892,13 @@ def pseudo_inverse(
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, n]"]:
     """
     The pseudo-inverse (6 x m) of L (m x 6) with the relative singular-value threshold.
+
+    Parameters
+    ----------
+    L : array_like, shape (m, 6)
+        The matrix to invert (an interaction matrix, m <= 6).
+    relative_threshold : float, default 1e-6
+        Singular values at most this fraction of the largest count as zero; in [0, 1).
     """
 
 def quantize(
@@ -5554,6 +5909,13 @@ def quantize(
     that reports integer pixel coordinates when step = 1. A pixel with ``|p / step|`` >= 2^52 (a step
     so small that p is already a multiple of it to within rounding) is kept as it is. Throws
     ValueError naming "step" unless it is finite and > 0, "pixels" for NaN/inf.
+
+    Parameters
+    ----------
+    pixels : array_like, shape (n, 2)
+        Pixels (u, v), finite.
+    step : float, default 1.0
+        Quantisation step, pixels (finite, > 0).
     """
 
 def refine_pose(
@@ -5607,6 +5969,17 @@ def reprojection_rms(
     object frame (metres) and measured pixels m_i (n, 2). 1e300 (1e300, finite) if a
     point has Z <= 0 in the camera. Throws ValueError for mismatched counts, no points or
     non-finite input. Does not allocate.
+
+    Parameters
+    ----------
+    object_points : array_like, shape (n, 3)
+        Model points P_i in the object frame, metres.
+    image_points : array_like, shape (n, 2)
+        Measured pixels m_i (u, v).
+    camera : Camera
+        The camera pi(K, .) projects with.
+    cTo : array_like, shape (4, 4)
+        Pose of the object frame o in the camera frame c (metres).
     """
 
 def rotation(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -6128,6 +6501,11 @@ def simulation_statuses() -> list:
 def sinc(theta: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     sinc(theta) = sin(theta) / theta, with sinc(0) = 1. Eq. (77).
+
+    Parameters
+    ----------
+    theta : float
+        Angle, rad.
     """
 
 def skew(a: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -6153,6 +6531,15 @@ def small_rotation_screw(
     Eq. (10): v ~ -lambda ((p* - p) + [p]x R u theta, R u theta), u theta of R^t R*, with
     R = cRo, R* = dRo, p = c_t_o, p* = d_t_o: the screw of -lambda L^+ e for points with depth
     or 3D points when theta is small. Camera twist (m/s, rad/s), gain lambda in 1/s.
+
+    Parameters
+    ----------
+    cTo : array_like, shape (4, 4)
+        Current pose of the object frame o in the camera frame c (metres).
+    dTo : array_like, shape (4, 4)
+        The desired pose dTo of the object in the desired camera frame.
+    gain : float
+        lambda, 1/s.
     """
 
 def stereo_pose(
@@ -6211,6 +6598,11 @@ def target_moment_matrix(points_o: numpy.typing.ArrayLike) -> numpy.typing.NDArr
     """
     M = sum_i [b_i]x^2, eq. (19), with b_i = points_o_i - centroid (the model relative to its
     centroid, object frame, metres). Needs >= 3 points; invertible unless they are collinear.
+
+    Parameters
+    ----------
+    points_o : array_like, shape (n, 3)
+        Model points in the object frame, metres, n >= 3.
     """
 
 def thetau(R: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -6241,6 +6633,13 @@ def transform_circles(
 ) -> numpy.typing.NDArray[numpy.float64]:
     """
     Circles (n, 7) moved to frame a (centre by aTo, normal by its rotation).
+
+    Parameters
+    ----------
+    aTo : array_like, shape (4, 4)
+        Pose of frame o in frame a (metres).
+    circles_o : array_like, shape (n, 7)
+        Circles in frame o: centre (X, Y, Z), unit normal (nx, ny, nz), radius r, metres.
     """
 
 def transform_lines(
@@ -6248,6 +6647,13 @@ def transform_lines(
 ) -> numpy.typing.NDArray[numpy.float64]:
     """
     Lines `lines_o` (n, 6) moved to frame a: both points by aTo.
+
+    Parameters
+    ----------
+    aTo : array_like, shape (4, 4)
+        Pose of frame o in frame a (metres).
+    lines_o : array_like, shape (n, 6)
+        Lines in frame o, each by two points (X1, Y1, Z1, X2, Y2, Z2), metres.
     """
 
 def transform_points(

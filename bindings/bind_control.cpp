@@ -89,7 +89,7 @@ gain_at_zero : float
 gain_at_infinity : float
     l_inf, the limit of lambda(x) for a large error norm x, 1/s.
 slope_at_zero : float
-    l0', minus the slope of lambda at x = 0, 1/s per unit of ||e||.
+    l0', minus the slope of lambda at x = 0, 1/s per unit of ``||e||``.
 )doc"))
       .def("__call__", &AdaptiveGain::value, py::arg("error_norm"), doc::AdaptiveGain::value)
       .def_property_readonly("is_constant", &AdaptiveGain::is_constant)

@@ -2251,7 +2251,7 @@ class AdaptiveGain:
         gain_at_infinity : float
             l_inf, the limit of lambda(x) for a large error norm x, 1/s.
         slope_at_zero : float
-            l0', minus the slope of lambda at x = 0, 1/s per unit of ||e||.
+            l0', minus the slope of lambda at x = 0, 1/s per unit of ``||e||``.
         """
     def __call__(self, error_norm: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """

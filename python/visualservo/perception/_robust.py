@@ -72,7 +72,7 @@ def huber_weights(residuals, scale=None, k=HUBER_K, min_scale=0.0) -> np.ndarray
         Non-negative scale, same unit as `residuals`; None (default) uses
         ``mad_scale(residuals, min_scale)``.
     k : float, default 1.345
-        Huber threshold on |u|, positive: w = 1 for |u| <= k, k / |u| beyond.
+        Huber threshold on ``|u|``, positive: w = 1 for ``|u| <= k``, ``k / |u|`` beyond.
     min_scale : float, default 0.0
         Floor of the MAD scale when `scale` is None, same unit as `residuals`.
     """
@@ -93,7 +93,7 @@ def tukey_weights(residuals, scale=None, c=TUKEY_C, min_scale=0.0) -> np.ndarray
         Non-negative scale, same unit as `residuals`; None (default) uses
         ``mad_scale(residuals, min_scale)``.
     c : float, default 4.6851
-        Tukey cut-off on |u|, positive: w = (1 - (u / c)^2)^2 for |u| < c, 0 beyond.
+        Tukey cut-off on ``|u|``, positive: w = (1 - (u / c)^2)^2 for ``|u| < c``, 0 beyond.
     min_scale : float, default 0.0
         Floor of the MAD scale when `scale` is None, same unit as `residuals`.
     """

@@ -157,26 +157,20 @@ const ControlOutput& ControlLaw::compute_weighted(const Eigen::Ref<const Interac
       // A fit beyond the largest double (e near 1e300): the weights of e itself, and the final
       // law reports the overflow.
       if (!x.allFinite()) x.setZero();
-      if (iteration + 1 == kRobustIterations || k == 0) {
-        We_ = e;
-        We_.noalias() -= L * x;  // r = e - L x
-        robust_.compute(We_, active);
-        break;
-      }
       gathered_residuals(k, x);
       robust_.compute_into(rows_r_.head(k), rows_w_.head(k), rows_scratch_);
+      if (iteration + 1 == kRobustIterations || k == 0) break;
       reweighted_fit(L, e, k, true, x);
     }
+    // The final weights of the gathered rows, in place (the rows not gathered weigh 0).
+    robust_.set_weights(rows_w_.head(k), rows_index_.head(k), m);
   }
   const Eigen::VectorXd& w = robust_.weights();
   if (robust_.kind() != RobustKind::kNone && !rows_scaled_ && k >= 6) {
     // The law on the final weights, by the normal equations of the gathered rows where they
     // vouch for the solution (full rank, kappa_F below the fast limit: what the pseudo-inverse's
     // fast path finds and reports), else by the pseudo-inverse below.
-    for (Eigen::Index j = 0; j < k; ++j) {
-      rows_w_(j) = w(rows_index_(j));
-      rows_r_(j) = rows_w_(j) * rows_e_(j);
-    }
+    for (Eigen::Index j = 0; j < k; ++j) rows_r_(j) = rows_w_(j) * rows_e_(j);
     const double error_norm = checked_error_norm(rows_r_.head(k));  // ||W e||
     Vector6d x;
     double kappa = 0.0;

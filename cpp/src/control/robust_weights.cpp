@@ -122,6 +122,20 @@ void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residu
   }
 }
 
+void RobustWeights::set_weights(const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                const Eigen::Ref<const Eigen::VectorXi>& rows, Eigen::Index m) {
+  if (rows.size() != weights.size() || m < rows.size()) {
+    fail_argument("rows", "must have one entry per weight, at most m");
+  }
+  if (weights_.size() != m) weights_.resize(m);
+  weights_.setZero();
+  for (Eigen::Index j = 0; j < rows.size(); ++j) {
+    const int i = rows(j);
+    if (i < 0 || i >= m) fail_argument("rows", "must be row indices in [0, m)");
+    weights_(i) = weights(j);
+  }
+}
+
 const Eigen::VectorXd& RobustWeights::compute(const Eigen::Ref<const Eigen::VectorXd>& residuals,
                                               const Eigen::Ref<const Eigen::VectorXd>& active) {
   const Eigen::Index m = residuals.size();

@@ -60,6 +60,11 @@ class RobustWeights {
   /// and "weights" or "scratch" for sizes that do not fit.
   void compute_into(const Eigen::Ref<const Eigen::VectorXd>& residuals,
                     Eigen::Ref<Eigen::VectorXd> weights, Eigen::Ref<Eigen::VectorXd> scratch);
+  /// weights() becomes (m,): weights(j) at row rows(j), 0 elsewhere (compute_into's weights of
+  /// the active rows, placed). Throws std::invalid_argument naming "rows" for sizes or rows that
+  /// do not fit.
+  void set_weights(const Eigen::Ref<const Eigen::VectorXd>& weights,
+                   const Eigen::Ref<const Eigen::VectorXi>& rows, Eigen::Index m);
 
   RobustKind kind() const { return kind_; }
   double tuning() const { return tuning_; }

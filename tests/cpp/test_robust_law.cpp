@@ -243,3 +243,39 @@ TEST(RobustLaw, ReweightingOfVaryingMasksAllocatesNothing) {
     }
   }
 }
+
+TEST(RobustWeights, WeightsAtScalesWhoseProductWithTheTuningOverflowsOrUnderflows) {
+  // c sigma beyond the largest double or below the smallest normal one: the weights still follow
+  // the definitions u = |r - med| / sigma (no NaN from inf / inf or 0 * inf).
+  Eigen::VectorXd r(7);
+  r << 0.1, -0.2, 0.05, 0.3, -0.1, 0.0, 9.0;
+  for (const double unit : {1e307, 1e-300}) {
+    const double tuning = unit > 1.0 ? 1e3 : 1e-20;
+    const Eigen::VectorXd ru = unit * r;
+    const double med = 0.05 * unit, sigma = 1.4826 * 0.15 * unit;
+    vs::RobustWeights huber(vs::RobustKind::kHuber, tuning, 0.0);
+    vs::RobustWeights tukey(vs::RobustKind::kTukey, tuning, 0.0);
+    const Eigen::VectorXd wh = huber.compute(ru), wt = tukey.compute(ru);
+    EXPECT_NEAR(huber.scale() / sigma, 1.0, 1e-14) << unit;
+    for (int i = 0; i < 7; ++i) {
+      const double u = std::abs(ru(i) - med) / sigma, q = u / tuning;
+      EXPECT_NEAR(wh(i), u <= tuning ? 1.0 : tuning / u, 1e-14) << unit << " " << i;
+      EXPECT_NEAR(wt(i), q < 1 ? std::pow(1 - q * q, 2) : 0.0, 1e-14) << unit << " " << i;
+    }
+  }
+}
+
+TEST(RobustWeights, SetWeightsPlacesTheGatheredRows) {
+  vs::RobustWeights robust(vs::RobustKind::kTukey);
+  Eigen::VectorXd w(3);
+  w << 0.25, 0.5, 1.0;
+  Eigen::VectorXi rows(3);
+  rows << 4, 0, 2;
+  robust.set_weights(w, rows, 6);
+  Eigen::VectorXd expected(6);
+  expected << 0.5, 0.0, 1.0, 0.0, 0.25, 0.0;
+  EXPECT_EQ(robust.weights(), expected);
+  rows(1) = 6;
+  EXPECT_THROW(robust.set_weights(w, rows, 6), std::invalid_argument);
+  EXPECT_THROW(robust.set_weights(w, rows.head(2), 6), std::invalid_argument);
+}

@@ -111,6 +111,22 @@ void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residu
   median_ = median_in_place(scratch, n);
   scratch.head(n) = (residuals.array() - median_).abs();
   scale_ = std::max(1.4826 * median_in_place(scratch, n), min_scale_);
+  const double med = median_, c_sigma = tuning_ * scale_;
+  if (c_sigma > 0.0 && std::isfinite(c_sigma) && std::isfinite(1.0 / c_sigma)) {
+    // d_i = |r_i - med| (scratch is reordered). In products and one quotient that vectorise (the
+    // two quotients a weight took were a tenth of a 200-point robust update, perf), equal to the
+    // definitions below to rounding: Huber c / max(d / sigma, c) = c sigma / max(d, c sigma),
+    // Tukey q = d / (c sigma). A scale whose product with c overflows or underflows, or 0
+    // (min_scale 0), takes the definitions.
+    const auto d = (residuals.array() - med).abs();
+    if (kind_ == RobustKind::kHuber) {
+      weights.array() = c_sigma / d.max(c_sigma);
+    } else {
+      const double inverse = 1.0 / c_sigma;
+      weights.array() = (1.0 - (d * inverse).square().min(1.0)).square();
+    }
+    return;
+  }
   if (kind_ == RobustKind::kHuber) {
     for (Eigen::Index i = 0; i < n; ++i) {
       weights(i) = huber_weight(std::abs(residuals(i) - median_) / scale_, tuning_);

@@ -82,7 +82,8 @@ double median_in_place(Eigen::Ref<Eigen::VectorXd> values, Eigen::Index n) {
   double* middle = begin + n / 2;
   select_in_place(begin, n, n / 2);
   if (n % 2 == 1) return *middle;
-  const double lower = *std::max_element(begin, middle);  // the largest of the lower half
+  // The largest of the lower half (vectorised: std::max_element's branch took a pass as long).
+  const double lower = values.head(n / 2).maxCoeff();
   return 0.5 * (lower + *middle);
 }
 

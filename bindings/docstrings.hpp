@@ -460,6 +460,9 @@ least n values) as work space: compute(residuals) for a caller that holds the ve
 workspace sized once for the largest n), weights() untouched; scale() and median() are
 those of these residuals. Throws ValueError naming "residuals" for NaN or inf
 and "weights" or "scratch" for sizes that do not fit.)doc";
+inline constexpr char set_weights[] = R"doc(weights() becomes (m,): weights(j) at row rows(j), 0 elsewhere (compute_into's weights of
+the active rows, placed). Throws ValueError naming "rows" for sizes or rows that
+do not fit.)doc";
 inline constexpr char weights[] = R"doc(The weights of the last compute (m,).)doc";
 inline constexpr char scale[] = R"doc(sigma and med of the last compute.)doc";
 }  // namespace

@@ -82,7 +82,8 @@ double median_in_place(Eigen::Ref<Eigen::VectorXd> values, Eigen::Index n) {
   double* middle = begin + n / 2;
   select_in_place(begin, n, n / 2);
   if (n % 2 == 1) return *middle;
-  const double lower = *std::max_element(begin, middle);  // the largest of the lower half
+  // The largest of the lower half (vectorised: std::max_element's branch took a pass as long).
+  const double lower = values.head(n / 2).maxCoeff();
   return 0.5 * (lower + *middle);
 }
 
@@ -111,6 +112,22 @@ void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residu
   median_ = median_in_place(scratch, n);
   scratch.head(n) = (residuals.array() - median_).abs();
   scale_ = std::max(1.4826 * median_in_place(scratch, n), min_scale_);
+  const double med = median_, c_sigma = tuning_ * scale_;
+  if (c_sigma > 0.0 && std::isfinite(c_sigma) && std::isfinite(1.0 / c_sigma)) {
+    // d_i = |r_i - med| (scratch is reordered). In products and one quotient that vectorise (the
+    // two quotients a weight took were a tenth of a 200-point robust update, perf), equal to the
+    // definitions below to rounding: Huber c / max(d / sigma, c) = c sigma / max(d, c sigma),
+    // Tukey q = d / (c sigma). A scale whose product with c overflows or underflows, or 0
+    // (min_scale 0), takes the definitions.
+    const auto d = (residuals.array() - med).abs();
+    if (kind_ == RobustKind::kHuber) {
+      weights.array() = c_sigma / d.max(c_sigma);
+    } else {
+      const double inverse = 1.0 / c_sigma;
+      weights.array() = (1.0 - (d * inverse).square().min(1.0)).square();
+    }
+    return;
+  }
   if (kind_ == RobustKind::kHuber) {
     for (Eigen::Index i = 0; i < n; ++i) {
       weights(i) = huber_weight(std::abs(residuals(i) - median_) / scale_, tuning_);
@@ -119,6 +136,20 @@ void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residu
     for (Eigen::Index i = 0; i < n; ++i) {
       weights(i) = tukey_weight(std::abs(residuals(i) - median_) / scale_, tuning_);
     }
+  }
+}
+
+void RobustWeights::set_weights(const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                const Eigen::Ref<const Eigen::VectorXi>& rows, Eigen::Index m) {
+  if (rows.size() != weights.size() || m < rows.size()) {
+    fail_argument("rows", "must have one entry per weight, at most m");
+  }
+  if (weights_.size() != m) weights_.resize(m);
+  weights_.setZero();
+  for (Eigen::Index j = 0; j < rows.size(); ++j) {
+    const int i = rows(j);
+    if (i < 0 || i >= m) fail_argument("rows", "must be row indices in [0, m)");
+    weights_(i) = weights(j);
   }
 }
 

@@ -66,6 +66,22 @@ times : array_like, shape (N,)
     Seconds, >= 0.
 )doc";
 
+// The parameters of the predicted object and image points.
+const std::string kPredictedPointsArgs = std::string(R"doc(
+Parameters
+----------
+cTo0 : array_like, shape (4, 4)
+    Pose of the object frame o in the camera frame at t = 0 (metres).
+dTo : array_like, shape (4, 4)
+)doc") + vs_entry(doc::PoseFeatureBase::dTo) +
+                                         R"doc(points_o : array_like, shape (n, 3)
+    Model points in the object frame, metres.
+gain : float
+    Constant lambda, 1/s (> 0).
+times : array_like, shape (N,)
+    Times t, seconds (finite, >= 0).
+)doc";
+
 void def_adaptive_gain(py::module_& m) {
   py::class_<AdaptiveGain>(m, "AdaptiveGain", doc::AdaptiveGain::doc)
       .def(py::init([](double lambda_) {
@@ -429,21 +445,7 @@ dTo : array_like, shape (4, 4)
                                points_o.rows());
       },
       py::arg("cTo0"), py::arg("dTo"), py::arg("points_o"), py::arg("gain"), py::arg("times"),
-      named_errors,
-      vs_doc(doc::predict_object_points, R"doc(
-Parameters
-----------
-cTo0 : array_like, shape (4, 4)
-    Pose of the object frame o in the camera frame at t = 0 (metres).
-dTo : array_like, shape (4, 4)
-)doc",
-             vs_entry(doc::PoseFeatureBase::dTo), R"doc(points_o : array_like, shape (n, 3)
-    Model points in the object frame, metres.
-gain : float
-    Constant lambda, 1/s (> 0).
-times : array_like, shape (N,)
-    Times t, seconds (finite, >= 0).
-)doc"));
+      named_errors, vs_doc(doc::predict_object_points, kPredictedPointsArgs));
   m.def(
       "predict_image_points",
       [](const Pose& cTo0, const Pose& dTo, const Eigen::Ref<const Points3>& points_o, double gain,
@@ -452,21 +454,7 @@ times : array_like, shape (N,)
                                points_o.rows());
       },
       py::arg("cTo0"), py::arg("dTo"), py::arg("points_o"), py::arg("gain"), py::arg("times"),
-      named_errors,
-      vs_doc(doc::predict_image_points, R"doc(
-Parameters
-----------
-cTo0 : array_like, shape (4, 4)
-    Pose of the object frame o in the camera frame at t = 0 (metres).
-dTo : array_like, shape (4, 4)
-)doc",
-             vs_entry(doc::PoseFeatureBase::dTo), R"doc(points_o : array_like, shape (n, 3)
-    Model points in the object frame, metres.
-gain : float
-    Constant lambda, 1/s (> 0).
-times : array_like, shape (N,)
-    Times t, seconds (finite, >= 0).
-)doc"));
+      named_errors, vs_doc(doc::predict_image_points, kPredictedPointsArgs));
   m.def(
       "predict_camera_pose",
       [](const Pose& wTo, const Pose& cTo0, const Pose& dTo, double gain,

@@ -78,3 +78,17 @@ def test_readme_robot_example_runs():
     cdTc = vs.compose(namespace["cdTo"], vs.inverse(scene.true_cTo()))
     assert np.linalg.norm(cdTc[:3, 3]) < 2e-3  # metres, from the physics' own pose
     assert namespace["task"].feature_names == ["image_points", "centroid_depth"]
+
+
+def test_readme_calibrate_then_keypoints_example_runs():
+    """Calibrated from rendered boards, the keypoint servo on texture reaches its goal."""
+    import pytest
+
+    pytest.importorskip("cv2", reason="perception needs OpenCV (pip install '.[perception]')")
+    code = re.findall(r"```python\n(.*?)```", README.read_text(), re.S)[3]
+    namespace: dict = {}
+    exec(compile(code, str(README), "exec"), namespace)
+    run, lens, calibrated = namespace["run"], namespace["lens"], namespace["model"]
+    assert run.status == "converged"
+    assert run.final_translation_error < 3e-3
+    np.testing.assert_allclose(np.asarray(calibrated.K), np.asarray(lens.K), rtol=5e-3, atol=1.0)

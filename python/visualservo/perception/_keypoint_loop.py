@@ -176,6 +176,7 @@ def simulate_keypoints(
     cdTo,
     *,
     camera=None,
+    controller_camera=None,
     plane=None,
     detector="orb",
     features=500,
@@ -198,6 +199,11 @@ def simulate_keypoints(
     camera : Camera, optional
         Default ``keypoint_camera()`` (320 x 240). Without distortion: ``TexturedPlane``
         renders through the pinhole model.
+    controller_camera : Camera, optional
+        The servo's model of the camera (a calibrated one, say, with its distortion): it
+        back-projects the reference keypoints onto the plane, gives the depths from the
+        homography and undistorts the pixels in the law, while ``camera`` renders the images.
+        Its image size must be the camera's. Default: ``camera``.
     plane : TexturedPlane, optional
         Default ``keypoint_plane()`` (a photograph mosaic, 1.5 x 1.0 m).
     detector : {'orb', 'akaze', 'sift'}, default 'orb'
@@ -236,6 +242,16 @@ def simulate_keypoints(
         raise ValueError(
             "camera: TexturedPlane renders through the pinhole model only; pass camera.pinhole()"
         )
+    model = camera if controller_camera is None else controller_camera
+    if not isinstance(model, _core.Camera):
+        raise TypeError(
+            f"controller_camera: expected a Camera, got {type(controller_camera).__name__}"
+        )
+    if (model.width, model.height) != (camera.width, camera.height):
+        raise ValueError(
+            f"controller_camera: image size {model.width} x {model.height} differs from the "
+            f"camera's {camera.width} x {camera.height}"
+        )
     if depth not in DEPTH_SOURCES or depth == "given":
         raise ValueError(f"depth: unknown '{depth}'; valid: 'homography', 'desired'")
     gain = _checks.real_number(gain, "gain", minimum=0.0, strict=True)
@@ -249,9 +265,12 @@ def simulate_keypoints(
     matcher = KeypointMatcher(detector, features)
     desired_image = plane.render(camera, cdTo)
     matcher.set_reference(desired_image)
-    ref_points_o, desired_depths = reference_points_on_plane(camera, cdTo, matcher.reference_pixels)
+    # The texture points the reference keypoints see (the truth, for the match error) and the
+    # servo's model of them, through its own camera model.
+    true_points_o, _ = reference_points_on_plane(camera, cdTo, matcher.reference_pixels)
+    ref_points_o, desired_depths = reference_points_on_plane(model, cdTo, matcher.reference_pixels)
     tracker = KeypointTracker(matcher, KltTracker(), redetect_below, reference_image=desired_image)
-    servo = keypoint_servo(camera, ref_points_o, cdTo, gain, robust, interaction, min_points)
+    servo = keypoint_servo(model, ref_points_o, cdTo, gain, robust, interaction, min_points)
     steps = int(math.floor(max_time / dt + 1e-9))
     h = {k: [] for k in ("t", "cTo", "matches", "inliers", "rms", "v", "redetected")}
     status = "max_time"
@@ -274,7 +293,7 @@ def simulate_keypoints(
             h["v"].append(twist)
             status = "tracking_lost"
             break
-        pts_c = ref_points_o[live.ids] @ cTo[:3, :3].T + cTo[:3, 3]
+        pts_c = true_points_o[live.ids] @ cTo[:3, :3].T + cTo[:3, 3]
         if np.all(pts_c[:, 2] > 0):
             truth = np.asarray(camera.project(pts_c))
             err = float(np.max(np.linalg.norm(truth - live.pixels, axis=1)))
@@ -289,7 +308,7 @@ def simulate_keypoints(
             h["v"].append(twist)
             break
         try:
-            out = keypoint_servo_step(servo, camera, match, desired_depths, depth)
+            out = keypoint_servo_step(servo, model, match, desired_depths, depth)
         except ValueError:  # enough inliers, but no depth from the homography
             h["v"].append(twist)
             status = "estimation_failed"

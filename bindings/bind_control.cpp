@@ -6,6 +6,7 @@
 
 #include "bind_areas.hpp"
 #include "casters.hpp"
+#include "pickling.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
 #include "visualservo/control/analytic_pseudo_inverse.hpp"
 #include "visualservo/control/analytic_screw.hpp"
@@ -112,6 +113,21 @@ slope_at_zero : float
       .def_property_readonly("gain_at_zero", &AdaptiveGain::gain_at_zero)
       .def_property_readonly("gain_at_infinity", &AdaptiveGain::gain_at_infinity)
       .def_property_readonly("slope_at_zero", &AdaptiveGain::slope_at_zero)
+      .def("__eq__",
+           [](const AdaptiveGain& a, const py::object& other) -> py::object {
+             if (!py::isinstance<AdaptiveGain>(other)) {
+               return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+             }
+             const auto& b = other.cast<const AdaptiveGain&>();
+             return py::bool_(a.gain_at_zero() == b.gain_at_zero() &&
+                              a.gain_at_infinity() == b.gain_at_infinity() &&
+                              a.slope_at_zero() == b.slope_at_zero());
+           })
+      .def("__hash__",
+           [](const AdaptiveGain& g) {
+             return py::hash(
+                 py::make_tuple(g.gain_at_zero(), g.gain_at_infinity(), g.slope_at_zero()));
+           })
       .def("__repr__", &AdaptiveGain::repr);
 }
 
@@ -144,7 +160,8 @@ saturation_scale : float
 }
 
 void def_robust_weights(py::module_& m) {
-  py::class_<RobustWeights>(m, "RobustWeights", vs_doc(doc::RobustWeights::doc, R"doc(
+  py::class_<RobustWeights>(m, "RobustWeights", py::dynamic_attr(),
+                            vs_doc(doc::RobustWeights::doc, R"doc(
 Parameters
 ----------
 kind : {'none', 'huber', 'tukey'}, default 'none'
@@ -158,11 +175,19 @@ min_scale : float, default 1e-6
            doc::RobustWeights::ctor)
       .def(
           "compute",
-          [](RobustWeights& r, const Eigen::Ref<const Eigen::VectorXd>& residuals,
+          [](Self<RobustWeights> self, const Eigen::Ref<const Eigen::VectorXd>& residuals,
              const py::object& active) {
-            if (active.is_none()) return Eigen::VectorXd(r.compute(residuals));
+            RobustWeights& r = *self.ptr;
+            const Eigen::VectorXd kept = residuals;
+            if (active.is_none()) {
+              Eigen::VectorXd w = r.compute(residuals);
+              record_call(self.obj, "compute", CallSlot::kUpdate, py::make_tuple(kept, py::none()));
+              return w;
+            }
             const Eigen::VectorXd mask = py::cast<Eigen::VectorXd>(active);
-            return Eigen::VectorXd(r.compute(residuals, mask));
+            Eigen::VectorXd w = r.compute(residuals, mask);
+            record_call(self.obj, "compute", CallSlot::kUpdate, py::make_tuple(kept, mask));
+            return w;
           },
           py::arg("residuals"), py::arg("active") = py::none(), named_errors,
           vs_doc(doc::RobustWeights::compute, R"doc(
@@ -186,7 +211,7 @@ numpy.ndarray, shape (m,)
 }
 
 void def_control_law(py::module_& m) {
-  py::class_<ControlLaw>(m, "ControlLaw", vs_doc(doc::ControlLaw::doc, R"doc(
+  py::class_<ControlLaw>(m, "ControlLaw", py::dynamic_attr(), vs_doc(doc::ControlLaw::doc, R"doc(
 Parameters
 ----------
 gain : AdaptiveGain or float, default 0.5
@@ -207,8 +232,8 @@ condition_limit : float, default 1e4
            }),
            py::arg("gain"), py::arg("singular_threshold") = kDefaultSingularThreshold,
            py::arg("condition_limit") = kDefaultConditionLimit, doc::ControlLaw::ctor)
-      .def("compute", &ControlLaw::compute, py::arg("L"), py::arg("e"), named_errors,
-           vs_doc(doc::ControlLaw::compute, R"doc(
+      .def("compute", recorded<ControlLaw>(&ControlLaw::compute, "compute", CallSlot::kUpdate),
+           py::arg("L"), py::arg("e"), named_errors, vs_doc(doc::ControlLaw::compute, R"doc(
 Parameters
 ----------
 L : array_like, shape (m, 6)
@@ -223,8 +248,11 @@ Raises
 ValueError
     Mismatched sizes or NaN/inf.
 )doc"))
-      .def("compute_partitioned", &ControlLaw::compute_partitioned, py::arg("L"), py::arg("e"),
-           named_errors, vs_doc(doc::ControlLaw::compute_partitioned, R"doc(
+      .def("compute_partitioned",
+           recorded<ControlLaw>(&ControlLaw::compute_partitioned, "compute_partitioned",
+                                CallSlot::kUpdate),
+           py::arg("L"), py::arg("e"), named_errors,
+           vs_doc(doc::ControlLaw::compute_partitioned, R"doc(
 Parameters
 ----------
 L : array_like, shape (m + 2, 6)
@@ -244,12 +272,17 @@ ValueError
 )doc"))
       .def(
           "compute_weighted",
-          [](ControlLaw& law, const Eigen::Ref<const InteractionMatrix>& L,
+          [](Self<ControlLaw> self, const Eigen::Ref<const InteractionMatrix>& L,
              const Eigen::Ref<const Eigen::VectorXd>& e, const py::object& active) {
-            if (active.is_none())
-              return law.compute_weighted(L, e, Eigen::VectorXd::Ones(e.size()));
-            const Eigen::VectorXd mask = py::cast<Eigen::VectorXd>(active);
-            return law.compute_weighted(L, e, mask);
+            ControlLaw& law = *self.ptr;
+            const bool all = active.is_none();
+            const Eigen::VectorXd mask = all ? Eigen::VectorXd(Eigen::VectorXd::Ones(e.size()))
+                                             : Eigen::VectorXd(py::cast<Eigen::VectorXd>(active));
+            ControlOutput out = law.compute_weighted(L, e, mask);
+            record_call(self.obj, "compute_weighted", CallSlot::kUpdate,
+                        py::make_tuple(InteractionMatrix(L), Eigen::VectorXd(e),
+                                       all ? py::object(py::none()) : py::cast(mask)));
+            return out;
           },
           py::arg("L"), py::arg("e"), py::arg("active") = py::none(), named_errors,
           vs_doc(doc::ControlLaw::compute_weighted, R"doc(
@@ -269,8 +302,11 @@ ControlOutput
       .def_property_readonly(
           "weights", [](const ControlLaw& law) { return Eigen::VectorXd(law.weights()); },
           doc::ControlLaw::weights)
-      .def("compute_with_inverse", &ControlLaw::compute_with_inverse, py::arg("L_inverse"),
-           py::arg("e"), named_errors, vs_doc(doc::ControlLaw::compute_with_inverse, R"doc(
+      .def("compute_with_inverse",
+           recorded<ControlLaw>(&ControlLaw::compute_with_inverse, "compute_with_inverse",
+                                CallSlot::kUpdate),
+           py::arg("L_inverse"), py::arg("e"), named_errors,
+           vs_doc(doc::ControlLaw::compute_with_inverse, R"doc(
 Parameters
 ----------
 L_inverse : array_like, shape (6, 6)

@@ -8,6 +8,7 @@
 #include "casters.hpp"
 #include "integer_caster.hpp"
 #include "line_ellipse_casters.hpp"
+#include "pickling.hpp"
 #include "visualservo/camera/textured_plane.hpp"
 #include "visualservo/core/checks.hpp"
 #include "visualservo/features/ellipse_features.hpp"
@@ -96,9 +97,11 @@ ValueError
 // The methods of PixelDepthPointFeatures<F>, bound on each family (the base is not a Python class).
 template <typename F>
 void def_pixel_depth_methods(py::class_<F, LinearPointFeatures>& c) {
-  c.def("set_desired", &F::set_desired, py::arg("pixels"), py::arg("depths"), named_errors,
+  c.def("set_desired", recorded<F>(&F::set_desired, "set_desired", CallSlot::kDesired),
+        py::arg("pixels"), py::arg("depths"), named_errors,
         vs_doc(doc::PixelDepthPointFeatures::set_desired, kPixelsDepthsDoc))
-      .def("update", &F::update, py::arg("pixels"), py::arg("depths"), named_errors,
+      .def("update", recorded<F>(&F::update, "update", CallSlot::kUpdate), py::arg("pixels"),
+           py::arg("depths"), named_errors,
            vs_doc(doc::PixelDepthPointFeatures::update, kPixelsDepthsDoc))
       .def_property_readonly("camera", &F::camera, doc::PixelDepthPointFeatures::camera);
 }
@@ -226,13 +229,22 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
              return LineFeatures(interaction_choice_from_name(interaction));
            }),
            py::arg("interaction") = "current")
-      .def("set_desired", &LineFeatures::set_desired, py::arg("rho_theta"), py::arg("planes"),
-           named_errors, vs_doc(doc::LineFeatures::set_desired, kRhoThetaDoc))
-      .def("set_desired_from_lines", &LineFeatures::set_desired_from_lines, py::arg("lines_d"),
-           named_errors, vs_doc(doc::LineFeatures::set_desired_from_lines, kLinesDesiredDoc))
-      .def("update", &LineFeatures::update, py::arg("rho_theta"), py::arg("planes"), named_errors,
+      .def("set_desired",
+           recorded<LineFeatures>(&LineFeatures::set_desired, "set_desired", CallSlot::kDesired),
+           py::arg("rho_theta"), py::arg("planes"), named_errors,
+           vs_doc(doc::LineFeatures::set_desired, kRhoThetaDoc))
+      .def("set_desired_from_lines",
+           recorded<LineFeatures>(&LineFeatures::set_desired_from_lines, "set_desired_from_lines",
+                                  CallSlot::kDesired),
+           py::arg("lines_d"), named_errors,
+           vs_doc(doc::LineFeatures::set_desired_from_lines, kLinesDesiredDoc))
+      .def("update", recorded<LineFeatures>(&LineFeatures::update, "update", CallSlot::kUpdate),
+           py::arg("rho_theta"), py::arg("planes"), named_errors,
            vs_doc(doc::LineFeatures::update, kRhoThetaDoc))
-      .def("update_from_lines", &LineFeatures::update_from_lines, py::arg("lines_c"), named_errors,
+      .def("update_from_lines",
+           recorded<LineFeatures>(&LineFeatures::update_from_lines, "update_from_lines",
+                                  CallSlot::kUpdate),
+           py::arg("lines_c"), named_errors,
            vs_doc(doc::LineFeatures::update_from_lines, kLinesCurrentDoc))
       .def_property_readonly("line_count", &LineFeatures::line_count)
       .def_property_readonly(
@@ -251,15 +263,25 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
              return EllipseFeatures(interaction_choice_from_name(interaction));
            }),
            py::arg("interaction") = "current")
-      .def("set_desired", &EllipseFeatures::set_desired, py::arg("ellipses"), py::arg("planes"),
-           named_errors, vs_doc(doc::EllipseFeatures::set_desired, kEllipsesDoc))
-      .def("set_desired_from_circles", &EllipseFeatures::set_desired_from_circles,
+      .def("set_desired",
+           recorded<EllipseFeatures>(&EllipseFeatures::set_desired, "set_desired",
+                                     CallSlot::kDesired),
+           py::arg("ellipses"), py::arg("planes"), named_errors,
+           vs_doc(doc::EllipseFeatures::set_desired, kEllipsesDoc))
+      .def("set_desired_from_circles",
+           recorded<EllipseFeatures>(&EllipseFeatures::set_desired_from_circles,
+                                     "set_desired_from_circles", CallSlot::kDesired),
            py::arg("circles_d"), named_errors,
            vs_doc(doc::EllipseFeatures::set_desired_from_circles, kCirclesDesiredDoc))
-      .def("update", &EllipseFeatures::update, py::arg("ellipses"), py::arg("planes"), named_errors,
+      .def("update",
+           recorded<EllipseFeatures>(&EllipseFeatures::update, "update", CallSlot::kUpdate),
+           py::arg("ellipses"), py::arg("planes"), named_errors,
            vs_doc(doc::EllipseFeatures::update, kEllipsesDoc))
-      .def("update_from_circles", &EllipseFeatures::update_from_circles, py::arg("circles_c"),
-           named_errors, vs_doc(doc::EllipseFeatures::update_from_circles, kCirclesCurrentDoc))
+      .def("update_from_circles",
+           recorded<EllipseFeatures>(&EllipseFeatures::update_from_circles, "update_from_circles",
+                                     CallSlot::kUpdate),
+           py::arg("circles_c"), named_errors,
+           vs_doc(doc::EllipseFeatures::update_from_circles, kCirclesCurrentDoc))
       .def_property_readonly("ellipse_count", &EllipseFeatures::ellipse_count)
       .def_property_readonly(
           "interaction",
@@ -344,9 +366,14 @@ border : int, default 2
            }),
            py::arg("camera"), py::arg("border") = 2, py::arg("interaction") = "desired",
            named_errors, doc::PhotometricFeatures::ctor)
-      .def("set_desired", &PhotometricFeatures::set_desired, py::arg("image"), py::arg("plane"),
-           named_errors, vs_doc(doc::PhotometricFeatures::set_desired, kImageDoc))
-      .def("update", &PhotometricFeatures::update, py::arg("image"), py::arg("plane"), named_errors,
+      .def("set_desired",
+           recorded<PhotometricFeatures>(&PhotometricFeatures::set_desired, "set_desired",
+                                         CallSlot::kDesired),
+           py::arg("image"), py::arg("plane"), named_errors,
+           vs_doc(doc::PhotometricFeatures::set_desired, kImageDoc))
+      .def("update",
+           recorded<PhotometricFeatures>(&PhotometricFeatures::update, "update", CallSlot::kUpdate),
+           py::arg("image"), py::arg("plane"), named_errors,
            vs_doc(doc::PhotometricFeatures::update, kImageDoc))
       .def_property_readonly("normal_matrix", &PhotometricFeatures::normal_matrix,
                              doc::PhotometricFeatures::normal_matrix)
@@ -458,7 +485,7 @@ planes : numpy.ndarray, shape (n, 3)
 }
 
 void def_feature_base(py::module_& m) {
-  py::class_<FeatureBase>(m, "FeatureBase", vs_doc(doc::FeatureBase::doc, R"doc(
+  py::class_<FeatureBase>(m, "FeatureBase", py::dynamic_attr(), vs_doc(doc::FeatureBase::doc, R"doc(
 Notes
 -----
 The arrays (``value``, ``desired``, ``error``, ``interaction_matrix``) are copies.
@@ -480,11 +507,16 @@ The arrays (``value``, ``desired``, ``error``, ``interaction_matrix``) are copie
 void def_linear_point_features(py::module_& m) {
   py::class_<LinearPointFeatures, FeatureBase>(m, "LinearPointFeatures",
                                                doc::LinearPointFeatures::doc)
-      .def("set_desired_from_points", &LinearPointFeatures::set_desired_from_points,
+      .def("set_desired_from_points",
+           recorded<LinearPointFeatures>(&LinearPointFeatures::set_desired_from_points,
+                                         "set_desired_from_points", CallSlot::kDesired),
            py::arg("points_d"), named_errors,
            vs_doc(doc::LinearPointFeatures::set_desired_from_points, kPointsDesiredDoc))
-      .def("update_from_points", &LinearPointFeatures::update_from_points, py::arg("points_c"),
-           named_errors, vs_doc(doc::LinearPointFeatures::update_from_points, kPointsCurrentDoc))
+      .def("update_from_points",
+           recorded<LinearPointFeatures>(&LinearPointFeatures::update_from_points,
+                                         "update_from_points", CallSlot::kUpdate),
+           py::arg("points_c"), named_errors,
+           vs_doc(doc::LinearPointFeatures::update_from_points, kPointsCurrentDoc))
       .def_property_readonly("feature_matrix", &LinearPointFeatures::feature_matrix,
                              doc::LinearPointFeatures::feature_matrix)
       .def_property_readonly("point_count", &LinearPointFeatures::point_count,
@@ -507,15 +539,25 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
 )doc"))
       .def(py::init<const Camera&, InteractionChoice>(), py::arg("camera"),
            py::arg("interaction") = InteractionChoice::kCurrent, named_errors)
-      .def("set_desired", &ImagePointFeatures::set_desired, py::arg("pixels"), py::arg("depths"),
-           named_errors, vs_doc(doc::ImagePointFeatures::set_desired, kPixelsDepthsDoc))
-      .def("set_desired_from_points", &ImagePointFeatures::set_desired_from_points,
+      .def("set_desired",
+           recorded<ImagePointFeatures>(&ImagePointFeatures::set_desired, "set_desired",
+                                        CallSlot::kDesired),
+           py::arg("pixels"), py::arg("depths"), named_errors,
+           vs_doc(doc::ImagePointFeatures::set_desired, kPixelsDepthsDoc))
+      .def("set_desired_from_points",
+           recorded<ImagePointFeatures>(&ImagePointFeatures::set_desired_from_points,
+                                        "set_desired_from_points", CallSlot::kDesired),
            py::arg("points_d"), named_errors,
            vs_doc(doc::ImagePointFeatures::set_desired_from_points, kPointsDesiredDoc))
-      .def("update", &ImagePointFeatures::update, py::arg("pixels"), py::arg("depths"),
-           named_errors, vs_doc(doc::ImagePointFeatures::update, kPixelsDepthsDoc))
-      .def("update_from_points", &ImagePointFeatures::update_from_points, py::arg("points_c"),
-           named_errors, vs_doc(doc::ImagePointFeatures::update_from_points, kPointsCurrentDoc))
+      .def("update",
+           recorded<ImagePointFeatures>(&ImagePointFeatures::update, "update", CallSlot::kUpdate),
+           py::arg("pixels"), py::arg("depths"), named_errors,
+           vs_doc(doc::ImagePointFeatures::update, kPixelsDepthsDoc))
+      .def("update_from_points",
+           recorded<ImagePointFeatures>(&ImagePointFeatures::update_from_points,
+                                        "update_from_points", CallSlot::kUpdate),
+           py::arg("points_c"), named_errors,
+           vs_doc(doc::ImagePointFeatures::update_from_points, kPointsCurrentDoc))
       .def_property_readonly("camera", &ImagePointFeatures::camera, doc::ImagePointFeatures::camera)
       .def_property_readonly("point_count", &ImagePointFeatures::point_count,
                              doc::ImagePointFeatures::point_count)
@@ -559,15 +601,25 @@ interaction : {'current', 'desired', 'mean'}, default 'current'
 )doc"))
       .def(py::init<const StereoRig&, InteractionChoice>(), py::arg("rig"),
            py::arg("interaction") = InteractionChoice::kCurrent, named_errors)
-      .def("set_desired", &StereoImagePointFeatures::set_desired, py::arg("left"), py::arg("right"),
-           named_errors, vs_doc(doc::StereoImagePointFeatures::set_desired, kLeftRightDoc))
-      .def("set_desired_from_points", &StereoImagePointFeatures::set_desired_from_points,
+      .def("set_desired",
+           recorded<StereoImagePointFeatures>(&StereoImagePointFeatures::set_desired, "set_desired",
+                                              CallSlot::kDesired),
+           py::arg("left"), py::arg("right"), named_errors,
+           vs_doc(doc::StereoImagePointFeatures::set_desired, kLeftRightDoc))
+      .def("set_desired_from_points",
+           recorded<StereoImagePointFeatures>(&StereoImagePointFeatures::set_desired_from_points,
+                                              "set_desired_from_points", CallSlot::kDesired),
            py::arg("points_d"), named_errors,
            vs_doc(doc::StereoImagePointFeatures::set_desired_from_points, kPointsDesiredDoc))
-      .def("update", &StereoImagePointFeatures::update, py::arg("left"), py::arg("right"),
-           named_errors, vs_doc(doc::StereoImagePointFeatures::update, kLeftRightDoc))
-      .def("update_from_points", &StereoImagePointFeatures::update_from_points, py::arg("points_c"),
-           named_errors,
+      .def("update",
+           recorded<StereoImagePointFeatures>(&StereoImagePointFeatures::update, "update",
+                                              CallSlot::kUpdate),
+           py::arg("left"), py::arg("right"), named_errors,
+           vs_doc(doc::StereoImagePointFeatures::update, kLeftRightDoc))
+      .def("update_from_points",
+           recorded<StereoImagePointFeatures>(&StereoImagePointFeatures::update_from_points,
+                                              "update_from_points", CallSlot::kUpdate),
+           py::arg("points_c"), named_errors,
            vs_doc(doc::StereoImagePointFeatures::update_from_points, kPointsCurrentDoc))
       .def_property_readonly("rig", &StereoImagePointFeatures::rig)
       .def_property_readonly("point_count", &StereoImagePointFeatures::point_count)
@@ -583,10 +635,16 @@ Parameters
 rig : StereoRig
 )doc"))
       .def(py::init<const StereoRig&>(), py::arg("rig"))
-      .def("set_desired", &StereoDisparityFeatures::set_desired, py::arg("left"), py::arg("right"),
-           named_errors, vs_doc(doc::StereoDisparityFeatures::set_desired, kLeftRightDoc))
-      .def("update", &StereoDisparityFeatures::update, py::arg("left"), py::arg("right"),
-           named_errors, vs_doc(doc::StereoDisparityFeatures::update, kLeftRightDoc))
+      .def("set_desired",
+           recorded<StereoDisparityFeatures>(&StereoDisparityFeatures::set_desired, "set_desired",
+                                             CallSlot::kDesired),
+           py::arg("left"), py::arg("right"), named_errors,
+           vs_doc(doc::StereoDisparityFeatures::set_desired, kLeftRightDoc))
+      .def("update",
+           recorded<StereoDisparityFeatures>(&StereoDisparityFeatures::update, "update",
+                                             CallSlot::kUpdate),
+           py::arg("left"), py::arg("right"), named_errors,
+           vs_doc(doc::StereoDisparityFeatures::update, kLeftRightDoc))
       .def_property_readonly("rig", &StereoDisparityFeatures::rig)
       .def("__repr__", &StereoDisparityFeatures::repr);
 }
@@ -623,8 +681,8 @@ Parameters
 dTo : array_like, shape (4, 4)
 )doc") + vs_entry(doc::PoseFeatureBase::dTo) + R"doc()doc"))
       .def(py::init<const Pose&>(), py::arg("dTo"), named_errors, doc::PoseFpFeatures::ctor)
-      .def("update", &PoseFpFeatures::update, py::arg("cTo"), named_errors,
-           vs_doc(doc::PoseFpFeatures::update, update_pose_doc()))
+      .def("update", recorded<PoseFpFeatures>(&PoseFpFeatures::update, "update", CallSlot::kUpdate),
+           py::arg("cTo"), named_errors, vs_doc(doc::PoseFpFeatures::update, update_pose_doc()))
       .def_property_readonly("pTo", &PoseFpFeatures::pTo, doc::PoseFpFeatures::pTo)
       .def_property_readonly("interaction_matrix_fp", &PoseFpFeatures::interaction_matrix_fp,
                              doc::PoseFpFeatures::interaction_matrix_fp)
@@ -642,7 +700,10 @@ Parameters
 dTo : array_like, shape (4, 4)
 )doc"))
       .def(py::init<const Pose&>(), py::arg("dTo"), named_errors)
-      .def("update", &PbvsCameraPoseFeatures::update, py::arg("cTo"), named_errors,
+      .def("update",
+           recorded<PbvsCameraPoseFeatures>(&PbvsCameraPoseFeatures::update, "update",
+                                            CallSlot::kUpdate),
+           py::arg("cTo"), named_errors,
            vs_doc(doc::PbvsCameraPoseFeatures::update, update_pose_doc()))
       .def_property_readonly("dTc", &PbvsCameraPoseFeatures::dTc, doc::PbvsCameraPoseFeatures::dTc)
       .def("__repr__", &PbvsCameraPoseFeatures::repr);
@@ -663,10 +724,14 @@ dTo : array_like, shape (4, 4)
       .def(py::init<const Pose&, const Eigen::Vector3d&>(), py::arg("dTo"),
            py::arg("reference_o") = Eigen::Vector3d::Zero(), named_errors,
            doc::TwoAndHalfDFeatures::ctor)
-      .def("update", &TwoAndHalfDFeatures::update, py::arg("cTo"), named_errors,
+      .def("update",
+           recorded<TwoAndHalfDFeatures>(&TwoAndHalfDFeatures::update, "update", CallSlot::kUpdate),
+           py::arg("cTo"), named_errors,
            vs_doc(doc::TwoAndHalfDFeatures::update, update_pose_doc()))
-      .def("update_from_ratio", &TwoAndHalfDFeatures::update_from_ratio, py::arg("x"), py::arg("y"),
-           py::arg("depth_ratio"), py::arg("dRc"), named_errors,
+      .def("update_from_ratio",
+           recorded<TwoAndHalfDFeatures>(&TwoAndHalfDFeatures::update_from_ratio,
+                                         "update_from_ratio", CallSlot::kUpdate),
+           py::arg("x"), py::arg("y"), py::arg("depth_ratio"), py::arg("dRc"), named_errors,
            vs_doc(doc::TwoAndHalfDFeatures::update_from_ratio, R"doc(
 Parameters
 ----------
@@ -693,7 +758,10 @@ Parameters
 dTo : array_like, shape (4, 4)
 )doc"))
       .def(py::init<const Pose&>(), py::arg("dTo"), named_errors)
-      .def("update", &PbvsObjectPoseFeatures::update, py::arg("cTo"), named_errors,
+      .def("update",
+           recorded<PbvsObjectPoseFeatures>(&PbvsObjectPoseFeatures::update, "update",
+                                            CallSlot::kUpdate),
+           py::arg("cTo"), named_errors,
            vs_doc(doc::PbvsObjectPoseFeatures::update, update_pose_doc()))
       .def("__repr__", &PbvsObjectPoseFeatures::repr);
 }
@@ -838,13 +906,18 @@ struct UpdateDocs {
 
 template <typename F, typename C>
 void def_features_a_updates(C& c, const UpdateDocs& docs) {
-  c.def("set_desired", &F::set_desired, py::arg("pixels"), py::arg("depths"), named_errors,
+  c.def("set_desired", recorded<F>(&F::set_desired, "set_desired", CallSlot::kDesired),
+        py::arg("pixels"), py::arg("depths"), named_errors,
         vs_doc(docs.set_desired, kFeaturesAPixelsDepthsDoc))
-      .def("set_desired_from_points", &F::set_desired_from_points, py::arg("points_d"),
-           named_errors, vs_doc(docs.set_desired_from_points, kFeaturesAPointsDesiredDoc))
-      .def("update", &F::update, py::arg("pixels"), py::arg("depths"), named_errors,
-           vs_doc(docs.update, kFeaturesAPixelsDepthsDoc))
-      .def("update_from_points", &F::update_from_points, py::arg("points_c"), named_errors,
+      .def("set_desired_from_points",
+           recorded<F>(&F::set_desired_from_points, "set_desired_from_points", CallSlot::kDesired),
+           py::arg("points_d"), named_errors,
+           vs_doc(docs.set_desired_from_points, kFeaturesAPointsDesiredDoc))
+      .def("update", recorded<F>(&F::update, "update", CallSlot::kUpdate), py::arg("pixels"),
+           py::arg("depths"), named_errors, vs_doc(docs.update, kFeaturesAPixelsDepthsDoc))
+      .def("update_from_points",
+           recorded<F>(&F::update_from_points, "update_from_points", CallSlot::kUpdate),
+           py::arg("points_c"), named_errors,
            vs_doc(docs.update_from_points, kFeaturesAPointsCurrentDoc))
       .def_property_readonly("camera", &F::camera, docs.camera)
       .def_property_readonly("point_count", &F::point_count)
@@ -949,8 +1022,11 @@ pose with the same moments (see the tests), and a symmetric target's symmetry is
       c, {doc::PointMomentFeatures::set_desired, doc::PointMomentFeatures::set_desired_from_points,
           doc::PointMomentFeatures::update, doc::PointMomentFeatures::update_from_points,
           doc::PointMomentFeatures::camera});
-  c.def("update_with_plane", &PointMomentFeatures::update_with_plane, py::arg("pixels"),
-        py::arg("plane"), named_errors, vs_doc(doc::PointMomentFeatures::update_with_plane, R"doc(
+  c.def("update_with_plane",
+        recorded<PointMomentFeatures>(&PointMomentFeatures::update_with_plane, "update_with_plane",
+                                      CallSlot::kUpdate),
+        py::arg("pixels"), py::arg("plane"), named_errors,
+        vs_doc(doc::PointMomentFeatures::update_with_plane, R"doc(
 Parameters
 ----------
 pixels : array_like, shape (n, 2)

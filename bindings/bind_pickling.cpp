@@ -4,7 +4,11 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstring>
+#include <functional>
+#include <limits>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -16,14 +20,36 @@
 #include "visualservo/camera/stereo_rig.hpp"
 #include "visualservo/camera/textured_plane.hpp"
 #include "visualservo/control/adaptive_gain.hpp"
+#include "visualservo/control/control_law.hpp"
+#include "visualservo/control/robust_weights.hpp"
 #include "visualservo/core/enum_names.hpp"
+#include "visualservo/estimation/pose_estimate.hpp"
+#include "visualservo/estimation/posit.hpp"
+#include "visualservo/estimation/stereo_pose.hpp"
 #include "visualservo/features/centroid_depth_feature.hpp"
+#include "visualservo/features/ellipse_features.hpp"
+#include "visualservo/features/image_point_features.hpp"
+#include "visualservo/features/line_features.hpp"
+#include "visualservo/features/partitioned_ibvs_features.hpp"
+#include "visualservo/features/pbvs_camera_pose_features.hpp"
+#include "visualservo/features/pbvs_object_pose_features.hpp"
+#include "visualservo/features/photometric_features.hpp"
+#include "visualservo/features/point_moment_features.hpp"
+#include "visualservo/features/points_3d_features.hpp"
+#include "visualservo/features/points_with_depth_features.hpp"
+#include "visualservo/features/polar_point_features.hpp"
+#include "visualservo/features/pose_fp_features.hpp"
+#include "visualservo/features/stereo_disparity_features.hpp"
+#include "visualservo/features/stereo_image_point_features.hpp"
+#include "visualservo/features/two_and_half_d_features.hpp"
 #include "visualservo/robots/cartesian_gantry.hpp"
 #include "visualservo/robots/eye_in_hand.hpp"
 #include "visualservo/robots/free_flying.hpp"
 #include "visualservo/robots/pa10_arm.hpp"
+#include "visualservo/robots/robot.hpp"
 #include "visualservo/servo/scheme.hpp"
 #include "visualservo/servo/servo.hpp"
+#include "visualservo/simulation/photometric_simulation.hpp"
 #include "visualservo/simulation/simulation_result.hpp"
 #include "visualservo/simulation/simulation_status.hpp"
 
@@ -53,6 +79,9 @@ auto reading(const char* type, F&& f) {
                           ")");
   } catch (const std::invalid_argument& e) {
     throw py::value_error(std::string(type) + ": cannot unpickle this state: " + e.what());
+  } catch (const py::builtin_exception& e) {  // a str caster's TypeError or ValueError
+    throw py::value_error(std::string(type) + ": cannot unpickle this state: damaged (" + e.what() +
+                          ")");
   }
 }
 
@@ -125,6 +154,236 @@ Camera camera_of(const py::object& payload, const char* type) {
                 t[7].cast<Eigen::VectorXd>());
 }
 
+// --- Values replayed from their calls (pickling.hpp): the constructor's arguments (read from
+// the value's properties), settings made after construction, the desired call and the last
+// update, rebuilt by _replay.
+
+struct ReplaySpec {
+  std::vector<const char*> ctor;  // the properties that are the constructor's arguments
+  // Settings made after construction (ControlLaw's saturation, eTc, M-estimator): read, applied.
+  std::function<py::tuple(const py::object&)> settings;
+  std::function<void(const py::object&, const py::tuple&)> apply;
+};
+
+std::map<std::string, ReplaySpec>& replay_specs() {
+  static std::map<std::string, ReplaySpec> specs;
+  return specs;
+}
+
+[[noreturn]] void refuse(const std::string& type, const std::string& why) {
+  throw py::value_error(type + ": cannot unpickle this state: " + why);
+}
+
+/// Replays `call` ((name, args) or None) on `obj`: only a method of its own whose name starts
+/// with `prefix` (set_desired..., update..., compute...).
+void replay_call(const py::object& obj, const py::handle& call, const std::string& type,
+                 const char* const* prefixes) {
+  if (call.is_none()) return;
+  if (!py::isinstance<py::tuple>(call) || py::len(call) != 2 ||
+      !py::isinstance<py::str>(call[py::int_(0)]) ||
+      !py::isinstance<py::tuple>(call[py::int_(1)])) {
+    refuse(type, "not a recorded call");
+  }
+  const std::string name = call[py::int_(0)].cast<std::string>();
+  bool allowed = false;
+  for (const char* const* p = prefixes; *p; ++p) allowed |= name.rfind(*p, 0) == 0;
+  if (!allowed || !py::hasattr(py::type::handle_of(obj), name.c_str())) {
+    refuse(type, "no method '" + name + "' to replay");
+  }
+  obj.attr(name.c_str())(*call[py::int_(1)]);
+}
+
+py::object rebuild_replayed(const std::string& name, const py::object& state) {
+  const auto it = replay_specs().find(name);
+  if (it == replay_specs().end()) refuse(name, "not a value visualservo rebuilds");
+  const ReplaySpec& spec = it->second;
+  const py::tuple p = payload_tuple(state_payload(state, name.c_str()), 4, name.c_str());
+  try {
+    if (!py::isinstance<py::tuple>(p[0]) || py::len(p[0]) != spec.ctor.size()) {
+      refuse(name, "not its constructor's arguments");
+    }
+    const py::object cls = py::module_::import("visualservo._core").attr(name.c_str());
+    py::object obj = cls(*p[0]);
+    if (spec.apply) {
+      if (!py::isinstance<py::tuple>(p[1])) refuse(name, "not its settings");
+      spec.apply(obj, p[1].cast<py::tuple>());
+    }
+    static const char* const desired[] = {"set_desired", nullptr};
+    static const char* const update[] = {"update", "compute", nullptr};
+    replay_call(obj, p[2], name, desired);
+    replay_call(obj, p[3], name, update);
+    return obj;
+  } catch (const py::error_already_set& e) {
+    refuse(name, std::string("damaged (") + e.what() + ")");
+  } catch (const py::cast_error& e) {
+    refuse(name, std::string("damaged (") + e.what() + ")");
+  }
+}
+
+/// pickle (by replay), copy.copy and copy.deepcopy (the C++ copy, with its calls) of `T`.
+template <class T, class... Options>
+void def_replayed(py::module_& m, const char* name, ReplaySpec spec) {
+  replay_specs()[name] = spec;
+  auto c = bound<T, Options...>(m, name);
+  c.def("__reduce__", [name](const py::object& self) {
+    const ReplaySpec& spec = replay_specs().at(name);
+    py::tuple ctor(spec.ctor.size());
+    for (std::size_t i = 0; i < spec.ctor.size(); ++i) ctor[i] = self.attr(spec.ctor[i]);
+    const py::tuple calls = recorded_calls(self);
+    const py::object settings = spec.settings ? py::object(spec.settings(self)) : py::none();
+    return py::make_tuple(
+        py::module_::import("visualservo._core").attr("_replay"),
+        py::make_tuple(name, versioned_state(py::make_tuple(ctor, settings, calls[0], calls[1]))));
+  });
+  const auto copy = [](const py::object& self) {
+    py::object out = py::cast(T(self.cast<const T&>()));
+    py::dict d = out.attr("__dict__");
+    d[kCallsKey] = recorded_calls(self);
+    return out;
+  };
+  c.def("__copy__", copy);
+  c.def(
+      "__deepcopy__", [copy](const py::object& self, const py::object&) { return copy(self); },
+      py::arg("memo"));
+}
+
+// --- Result structs: their fields in order, each as Python shows it.
+
+struct FieldWriter {
+  py::list out;
+  template <class V>
+  void operator()(const V& v) {
+    if constexpr (std::is_same_v<V, Pose>) {
+      out.append(py::cast(matrix_of(v)));
+    } else if constexpr (std::is_same_v<V, Eigen::Array<bool, 6, 1>>) {
+      py::tuple t(6);
+      for (int i = 0; i < 6; ++i) t[i] = py::bool_(v(i));
+      out.append(t);
+    } else {
+      out.append(py::cast(v));
+    }
+  }
+};
+
+struct FieldReader {
+  py::tuple in;
+  std::size_t i = 0;
+  template <class V>
+  void operator()(V& v) {
+    const py::handle item = in[i++];
+    if constexpr (std::is_same_v<V, Pose>) {
+      v = pose_of(item);
+    } else if constexpr (std::is_same_v<V, Eigen::Array<bool, 6, 1>>) {
+      const auto b = item.cast<std::vector<bool>>();
+      if (b.size() != 6) throw std::invalid_argument("not 6 joints");
+      for (int k = 0; k < 6; ++k) v(k) = b[k];
+    } else if constexpr (std::is_same_v<V, double>) {
+      if (!py::isinstance<py::float_>(item) && !py::isinstance<py::int_>(item)) {
+        throw py::cast_error("not a float");
+      }
+      v = item.cast<double>();
+    } else if constexpr (std::is_same_v<V, bool>) {
+      if (!py::isinstance<py::bool_>(item)) throw py::cast_error("not a bool");
+      v = item.cast<bool>();
+    } else {
+      v = item.cast<V>();
+    }
+  }
+};
+
+struct FieldCounter {
+  std::size_t n = 0;
+  template <class V>
+  void operator()(const V&) {
+    ++n;
+  }
+};
+
+template <class V, class S>
+void struct_fields(V& v, S& o, ControlOutput*) {
+  v(o.twist), v(o.twist_e), v(o.status), v(o.condition_number), v(o.used_svd), v(o.rank), v(o.gain),
+      v(o.error_norm), v(o.saturation_scale);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, PoseCandidate*) {
+  v(o.cTo), v(o.reprojection_rms);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, PoseEstimate*) {
+  v(o.cTo), v(o.iterations), v(o.refinement_iterations), v(o.reprojection_rms), v(o.status),
+      v(o.coplanar), v(o.candidates[0].cTo), v(o.candidates[0].reprojection_rms),
+      v(o.candidates[1].cTo), v(o.candidates[1].reprojection_rms), v(o.candidate_count);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, StereoPoseEstimate*) {
+  v(o.cTo), v(o.points_c), v(o.residual_rms), v(o.reprojection_rms), v(o.status),
+      v(o.refinement_iterations);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, PhotometricResult*) {
+  v(o.status), v(o.iterations), v(o.translation_error), v(o.rotation_error), v(o.corner_error_px),
+      v(o.cost), v(o.cTo), v(o.cost_history), v(o.twists), v(o.positions);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, InverseKinematicsResult*) {
+  v(o.q), v(o.converged), v(o.iterations), v(o.position_error), v(o.rotation_error);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, JointVelocities*) {
+  v(o.qdot), v(o.achieved_twist), v(o.manipulability), v(o.min_singular_value),
+      v(o.condition_number), v(o.damping), v(o.singular), v(o.velocity_scale),
+      v(o.velocity_limited);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, JointLimits*) {
+  v(o.lower), v(o.upper), v(o.velocity);
+}
+template <class V, class S>
+void struct_fields(V& v, S& o, StepResult*) {
+  v(o.limit_reached), v(o.joint), v(o.clamped), v(o.velocity_scale);
+}
+
+/// The checks a read struct passes beyond its fields' types (its counts in range).
+void check_struct(const PoseEstimate& e) {
+  if (e.candidate_count < 0 || e.candidate_count > 2) {
+    throw std::invalid_argument("a candidate count out of [0, 2]");
+  }
+}
+void check_struct(const StepResult& s) {
+  if (s.joint < -1 || s.joint > 5) throw std::invalid_argument("a joint index out of [-1, 5]");
+}
+template <class S>
+void check_struct(const S&) {}
+
+/// pickle (its fields), copy.copy and copy.deepcopy of the result struct `S`.
+template <class S, class... Options>
+void def_struct_pickle(py::module_& m, const char* name) {
+  auto c = bound<S, Options...>(m, name);
+  c.def(py::pickle(
+      [](const S& o) {
+        FieldWriter w;
+        struct_fields(w, o, static_cast<S*>(nullptr));
+        return versioned_state(py::tuple(w.out));
+      },
+      [name](const py::object& state) {
+        FieldCounter n;
+        const S defaults{};
+        struct_fields(n, defaults, static_cast<S*>(nullptr));
+        const py::tuple t = payload_tuple(state_payload(state, name), n.n, name);
+        try {
+          S o{};
+          FieldReader r{t};
+          struct_fields(r, o, static_cast<S*>(nullptr));
+          check_struct(o);
+          return o;
+        } catch (const py::error_already_set& e) {
+          refuse(name, std::string("damaged (") + e.what() + ")");
+        } catch (const std::exception& e) {
+          refuse(name, std::string("damaged (") + e.what() + ")");
+        }
+      }));
+  def_copy(c);
+}
 }  // namespace
 
 void bind_pickling(py::module_& m) {
@@ -270,6 +529,85 @@ void bind_pickling(py::module_& m) {
         }));
     def_copy(c);
   }
+  // The feature families, ControlLaw and RobustWeights: replayed from their calls.
+  const ReplaySpec camera_spec{{"camera"}, nullptr, nullptr};
+  const ReplaySpec camera_choice_spec{{"camera", "interaction"}, nullptr, nullptr};
+  const ReplaySpec choice_spec{{"interaction"}, nullptr, nullptr};
+  const ReplaySpec pose_spec{{"dTo"}, nullptr, nullptr};
+  def_replayed<ImagePointFeatures, FeatureBase>(m, "ImagePointFeatures", camera_choice_spec);
+  def_replayed<PolarPointFeatures, FeatureBase>(m, "PolarPointFeatures", camera_choice_spec);
+  def_replayed<PointsWithDepthFeatures, LinearPointFeatures>(m, "PointsWithDepthFeatures",
+                                                             camera_spec);
+  def_replayed<Points3DFeatures, LinearPointFeatures>(m, "Points3DFeatures", camera_spec);
+  def_replayed<PartitionedIbvsFeatures, FeatureBase>(m, "PartitionedIbvsFeatures", camera_spec);
+  def_replayed<PointMomentFeatures, FeatureBase>(
+      m, "PointMomentFeatures",
+      ReplaySpec{{"camera", "orientation", "invariants"}, nullptr, nullptr});
+  def_replayed<LineFeatures, FeatureBase>(m, "LineFeatures", choice_spec);
+  def_replayed<EllipseFeatures, FeatureBase>(m, "EllipseFeatures", choice_spec);
+  def_replayed<PbvsCameraPoseFeatures, PoseFeatureBase>(m, "PbvsCameraPoseFeatures", pose_spec);
+  def_replayed<PbvsObjectPoseFeatures, PoseFeatureBase>(m, "PbvsObjectPoseFeatures", pose_spec);
+  def_replayed<PoseFpFeatures, PoseFeatureBase>(m, "PoseFpFeatures", pose_spec);
+  def_replayed<TwoAndHalfDFeatures, PoseFeatureBase>(
+      m, "TwoAndHalfDFeatures", ReplaySpec{{"dTo", "reference_o"}, nullptr, nullptr});
+  def_replayed<StereoDisparityFeatures, LinearPointFeatures>(m, "StereoDisparityFeatures",
+                                                             ReplaySpec{{"rig"}, nullptr, nullptr});
+  def_replayed<StereoImagePointFeatures, FeatureBase>(
+      m, "StereoImagePointFeatures", ReplaySpec{{"rig", "interaction"}, nullptr, nullptr});
+  def_replayed<PhotometricFeatures, FeatureBase>(
+      m, "PhotometricFeatures", ReplaySpec{{"camera", "border", "interaction"}, nullptr, nullptr});
+  def_replayed<RobustWeights>(m, "RobustWeights",
+                              ReplaySpec{{"kind", "tuning", "min_scale"}, nullptr, nullptr});
+  def_replayed<ControlLaw>(
+      m, "ControlLaw",
+      ReplaySpec{
+          {"gain", "singular_threshold", "condition_limit"},
+          [](const py::object& law) {
+            const py::object robust = law.attr("robust");
+            return py::make_tuple(law.attr("max_linear_speed"), law.attr("max_angular_speed"),
+                                  law.attr("eTc"), robust.attr("kind"), robust.attr("tuning"),
+                                  robust.attr("min_scale"));
+          },
+          [](const py::object& law, const py::tuple& t) {
+            if (py::len(t) != 6) refuse("ControlLaw", "not its settings");
+            law.attr("set_saturation")(t[0], t[1]);
+            law.attr("eTc") = t[2];
+            law.attr("robust") =
+                py::module_::import("visualservo._core").attr("RobustWeights")(t[3], t[4], t[5]);
+          }});
+  m.def("_replay", &rebuild_replayed, py::arg("name"), py::arg("state"),
+        "Rebuilds a pickled value from its constructor's arguments and recorded calls.");
+  {
+    // A solver is its model points and its model kind (the planarity tolerance only chose it).
+    auto c = bound<Posit>(m, "Posit");
+    c.def(py::pickle(
+        [](const Posit& p) {
+          return versioned_state(py::make_tuple(Points3(p.object_points()), p.kind()));
+        },
+        [](const py::object& state) {
+          const py::tuple t = payload_tuple(state_payload(state, "Posit"), 2, "Posit");
+          return reading("Posit", [&] {
+            const Points3 points = t[0].cast<Points3>();
+            const ModelKind kind = t[1].cast<ModelKind>();
+            Posit p = kind == ModelKind::kNonCoplanar ? Posit(points, PositMethod::kNonCoplanar)
+                      : kind == ModelKind::kCoplanar
+                          ? Posit(points, PositMethod::kCoplanar, std::nextafter(1.0, 0.0))
+                          : Posit(points, PositMethod::kAuto, 0.0);
+            if (p.kind() != kind) throw std::invalid_argument("a model of another kind");
+            return p;
+          });
+        }));
+    def_copy(c);
+  }
+  def_struct_pickle<ControlOutput>(m, "ControlOutput");
+  def_struct_pickle<PoseCandidate>(m, "PoseCandidate");
+  def_struct_pickle<PoseEstimate>(m, "PoseEstimate");
+  def_struct_pickle<StereoPoseEstimate>(m, "StereoPoseEstimate");
+  def_struct_pickle<PhotometricResult>(m, "PhotometricResult");
+  def_struct_pickle<InverseKinematicsResult>(m, "InverseKinematicsResult");
+  def_struct_pickle<JointVelocities>(m, "JointVelocities");
+  def_struct_pickle<JointLimits>(m, "JointLimits");
+  def_struct_pickle<StepResult>(m, "StepResult");
   def_arm_pickle<CartesianGantry, Robot>(m, "CartesianGantry");
   def_arm_pickle<Pa10Arm, Robot>(m, "Pa10Arm");
   {

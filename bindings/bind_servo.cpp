@@ -453,7 +453,7 @@ ServoState servo_state_of(const py::handle& obj) {
 }
 
 py::tuple servo_pickle_state(BoundServo& s) {
-  return versioned_state(py::make_tuple(model_payload(s.model()), raw_bytes(s.options()),
+  return versioned_state(py::make_tuple(model_payload(s.model()), fields_dict(s.options()),
                                         s.members(), servo_state_payload(s.state())));
 }
 
@@ -462,7 +462,13 @@ std::unique_ptr<BoundServo> servo_from_pickle_state(const py::object& state) {
   try {
     if (!py::isinstance<py::tuple>(p) || py::len(p) != 4) throw py::value_error("not a servo");
     const ServoModel model = model_of(p[py::int_(0)]);
-    const ServoOptions options = from_raw_bytes<ServoOptions>(p[py::int_(1)], "Servo");
+    // The options as their own pickle writes them (every field by name, checked); the raw
+    // bytes that states of earlier releases hold are read as before.
+    const py::object written = p[py::int_(1)];
+    const ServoOptions options =
+        py::isinstance<py::bytes>(written)
+            ? from_raw_bytes<ServoOptions>(written, "Servo")
+            : options_from_dict<ServoOptions>(written, "Servo", &validate_servo_options);
     const py::object members = p[py::int_(2)];
     std::unique_ptr<BoundServo> servo;
     if (members.is_none()) {

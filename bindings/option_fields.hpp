@@ -273,15 +273,44 @@ std::string field_signature(const Options& defaults = Options{}) {
   return out;
 }
 
-/// "Name(a=1, b='x', ...)": every keyword field of `options`.
+/// The repr of `value` as a Python expression that evaluates to it: a non-finite float as
+/// float('inf') / -float('inf') / float('nan') (the repr of a float prints a bare inf).
+inline std::string evaluable_repr(const py::object& value) {
+  if (py::isinstance<py::float_>(value)) {
+    const double v = value.cast<double>();
+    if (std::isnan(v)) return "float('nan')";
+    if (std::isinf(v)) return v > 0 ? "float('inf')" : "-float('inf')";
+  }
+  return py::repr(value);
+}
+
+// One field's value in a repr, as its keyword takes it (eval of the repr gives it back).
+inline std::string field_repr(const AdaptiveGain& g) {
+  if (g.is_constant()) return evaluable_repr(py::float_(g.gain_at_zero()));
+  return "(" + evaluable_repr(py::float_(g.gain_at_zero())) + ", " +
+         evaluable_repr(py::float_(g.gain_at_infinity())) + ", " +
+         evaluable_repr(py::float_(g.slope_at_zero())) + ")";
+}
+inline std::string field_repr(const JointLimitAvoidance& a) {
+  const py::object shown = field_to_python(a);
+  if (py::isinstance<py::bool_>(shown)) return py::repr(shown);
+  return "JointLimitAvoidance(activation=" + evaluable_repr(py::float_(a.activation)) +
+         ", gain=" + evaluable_repr(py::float_(a.gain)) + ")";
+}
+template <typename V>
+std::string field_repr(const V& value) {
+  return evaluable_repr(field_to_python(value));
+}
+
+/// "Name(a=1, b='x', ...)": every keyword field of `options`, an expression that evaluates to
+/// them in the package's namespace.
 template <typename Options>
 std::string fields_repr(const char* name, const Options& options) {
   std::string out = std::string(name) + "(";
   bool first = true;
   visit_fields(options, [&](const FieldInfo& f, const auto& value) {
     if (!f.keyword) return;
-    out += (first ? "" : ", ") + std::string(f.name) + "=" +
-           std::string(py::repr(field_to_python(value)));
+    out += (first ? "" : ", ") + std::string(f.name) + "=" + field_repr(value);
     first = false;
   });
   return out + ")";
@@ -318,6 +347,27 @@ Options options_from_python(const py::handle& scheme, const py::dict& kwargs,
   fields_from_kwargs(kwargs, o);
   validate(o);
   return o;
+}
+
+/// The options of a fields_dict `payload` (the payload of their pickled state): every field
+/// checked as a keyword is; ValueError naming `name` for a payload that is not a dict.
+template <typename Options>
+Options options_from_dict(const py::object& payload, const char* name,
+                          void (*validate)(const Options&)) {
+  if (!py::isinstance<py::dict>(payload)) {
+    throw py::value_error(std::string(name) + ": cannot unpickle this state: no dict payload");
+  }
+  const auto d = py::reinterpret_borrow<py::dict>(payload);
+  py::dict keywords;
+  py::object scheme = py::str("ibvs");
+  for (const auto& item : d) {
+    if (py::str(item.first).cast<std::string>() == "scheme") {
+      scheme = py::reinterpret_borrow<py::object>(item.second);
+    } else {
+      keywords[item.first] = item.second;
+    }
+  }
+  return options_from_python<Options>(scheme, keywords, validate);
 }
 
 /// Binds an options struct as a read-only Python value: built from keywords (its signature
@@ -375,22 +425,7 @@ list of tuple (str, object, str)
   });
   c.def(py::pickle([](const Options& o) { return versioned_state(fields_dict(o)); },
                    [name, validate](const py::object& state) {
-                     const py::object payload = state_payload(state, name);
-                     if (!py::isinstance<py::dict>(payload)) {
-                       throw py::value_error(std::string(name) +
-                                             ": cannot unpickle this state: no dict payload");
-                     }
-                     const auto d = py::reinterpret_borrow<py::dict>(payload);
-                     py::dict keywords;
-                     py::object scheme = py::str("ibvs");
-                     for (const auto& item : d) {
-                       if (py::str(item.first).cast<std::string>() == "scheme") {
-                         scheme = py::reinterpret_borrow<py::object>(item.second);
-                       } else {
-                         keywords[item.first] = item.second;
-                       }
-                     }
-                     return options_from_python<Options>(scheme, keywords, validate);
+                     return options_from_dict<Options>(state_payload(state, name), name, validate);
                    }));
   def_copy(c);
 }

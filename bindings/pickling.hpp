@@ -4,11 +4,14 @@
 // ValueError instead of being read as something else; copy.copy and copy.deepcopy are the C++
 // copy (every bound value type owns its data).
 
+#include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 
 #include <cstring>
 #include <string>
 #include <type_traits>
+
+#include "visualservo/features/feature_base.hpp"
 
 namespace visualservo::bindings {
 
@@ -72,3 +75,116 @@ void def_copy(py::class_<T, Options...>& c) {
 }
 
 }  // namespace visualservo::bindings
+
+// The values whose state is the calls that made it (the feature families, ControlLaw,
+// RobustWeights): their bound set_desired / update / compute methods keep their last successful
+// call (its arguments copied) in the instance's __dict__, and a pickled state is the
+// constructor's arguments and these calls, replayed on unpickling. Every such state is a
+// function of them only, so the replay is exact, workspaces included.
+
+namespace visualservo::bindings {
+
+/// The instance a method runs on, with its Python object: as `C&` in the signature.
+template <class C>
+struct Self {
+  py::object obj;
+  C* ptr = nullptr;
+};
+
+/// Which of the replayed calls a method is: the desired value (resets the last update) or the
+/// last update.
+enum class CallSlot { kDesired = 0, kUpdate = 1 };
+
+/// The key of the calls in an instance's __dict__.
+inline constexpr const char* kCallsKey = "_calls";
+
+/// The calls (desired, update) of `self`: (None, None) before any.
+inline py::tuple recorded_calls(const py::object& self) {
+  const py::dict d = self.attr("__dict__");
+  if (d.contains(kCallsKey)) return d[kCallsKey].cast<py::tuple>();
+  return py::make_tuple(py::none(), py::none());
+}
+
+/// Keeps the call `name(*args)` in `slot` of `self`'s calls; a desired call forgets the update.
+inline void record_call(const py::object& self, const char* name, CallSlot slot,
+                        const py::tuple& args) {
+  const py::tuple calls = recorded_calls(self);
+  const py::object call = py::make_tuple(py::str(name), args);
+  py::dict d = self.attr("__dict__");
+  if (slot == CallSlot::kDesired) {
+    d[kCallsKey] = py::make_tuple(call, py::none());
+  } else {
+    d[kCallsKey] = py::make_tuple(calls[0], call);
+  }
+}
+
+/// Forgets the calls a failed call undid: a feature family without a desired value forgets both,
+/// one without a value its update; other values keep theirs (their calls check before changing).
+template <class C>
+void forget_failed_call(const py::object& self, const C& obj) {
+  if constexpr (std::is_base_of_v<FeatureBase, C>) {
+    const py::tuple calls = recorded_calls(self);
+    py::dict d = self.attr("__dict__");
+    if (!obj.has_desired()) {
+      d[kCallsKey] = py::make_tuple(py::none(), py::none());
+    } else if (!obj.has_value()) {
+      d[kCallsKey] = py::make_tuple(calls[0], py::none());
+    }
+  }
+}
+
+/// An argument as kept: a copy (Eigen arguments as owned arrays).
+template <class A>
+py::object kept_argument(const A& a) {
+  using D = std::decay_t<A>;
+  if constexpr (std::is_base_of_v<Eigen::EigenBase<D>, D>) {
+    return py::cast(typename D::PlainObject(a));
+  } else {
+    return py::cast(a);
+  }
+}
+
+/// The bound method `method` of `C` (or of a base of C) that keeps its last successful call in
+/// `slot` under `name`: the same signature and result.
+template <class C, class B, class R, class... A>
+auto recorded(R (B::*method)(A...), const char* name, CallSlot slot) {
+  static_assert(std::is_base_of_v<B, C>);
+  return [method, name, slot](Self<C> self, A... a) -> R {
+    C& obj = *self.ptr;
+    try {
+      if constexpr (std::is_void_v<R>) {
+        (obj.*method)(a...);
+        record_call(self.obj, name, slot, py::make_tuple(kept_argument(a)...));
+      } else {
+        decltype(auto) result = (obj.*method)(a...);
+        record_call(self.obj, name, slot, py::make_tuple(kept_argument(a)...));
+        return result;
+      }
+    } catch (...) {
+      forget_failed_call(self.obj, obj);
+      throw;
+    }
+  };
+}
+
+}  // namespace visualservo::bindings
+
+namespace pybind11::detail {
+
+// Loads as `C&` does (the signature shows C) and keeps the Python object.
+template <class C>
+struct type_caster<visualservo::bindings::Self<C>> {
+  PYBIND11_TYPE_CASTER(visualservo::bindings::Self<C>, make_caster<C>::name);
+  bool load(handle src, bool convert) {
+    make_caster<C> inner;
+    if (!inner.load(src, convert)) return false;
+    value.ptr = &cast_op<C&>(inner);
+    value.obj = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const visualservo::bindings::Self<C>& src, return_value_policy, handle) {
+    return src.obj.inc_ref();
+  }
+};
+
+}  // namespace pybind11::detail

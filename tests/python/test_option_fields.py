@@ -161,6 +161,29 @@ def test_options_values_reprs_and_pickles():
         vs.ServoOptions(interaction=3)
 
 
+@pytest.mark.parametrize(
+    "options",
+    [
+        vs.ServoOptions(),
+        vs.SimulationOptions(),
+        vs.ServoOptions(
+            "pbvs",
+            gain=(2.0, 0.3, 20.0),
+            max_linear_speed=0.1 / 3.0,
+            joint_limit_avoidance=vs.JointLimitAvoidance(0.15, 1.0 / 3.0),
+        ),
+        vs.SimulationOptions("ibvs_depth", gain=0.1 + 0.2, max_angular_speed=math.inf, seed=7),
+    ],
+)
+def test_an_options_repr_evaluates_to_equal_options(options):
+    text = repr(options)
+    assert "=inf" not in text  # a bare inf is not a Python expression
+    back = eval(text, dict(vars(vs)))
+    assert type(back) is type(options) and back == options and repr(back) == text
+    if options.max_linear_speed == math.inf:
+        assert "max_linear_speed=float('inf')" in text
+
+
 def test_unknown_keywords_are_refused_with_the_list_of_valid_ones():
     with pytest.raises(ValueError, match="bogus.*valid: .*gain.*dt"):
         vs.simulate("ibvs", TETRA, CTO, CDTO, camera=CAMERA, bogus=1)

@@ -121,6 +121,7 @@ NOT_VALUES = {
     "KinematicRobot",
     "FeatureBase",
     "PoseFeatureBase",
+    "LinearPointFeatures",
     "ServoSimulation",
 }
 # Already covered by tests/python/test_pickling.py.
@@ -136,38 +137,6 @@ COVERED_ELSEWHERE = {
     "RegionOfInterest",  # test_ros2_messages_round_trip below
     "ServoOptions",  # test_option_fields.py
     "SimulationOptions",  # test_option_fields.py
-}
-# Value types that do not pickle yet (each feature family needs its own state: its camera,
-# options and desired data): refused by pickle with a TypeError, never a wrong copy.
-NOT_YET = {
-    "ImagePointFeatures",
-    "PointsWithDepthFeatures",
-    "Points3DFeatures",
-    "PolarPointFeatures",
-    "PointMomentFeatures",
-    "LinearPointFeatures",
-    "LineFeatures",
-    "EllipseFeatures",
-    "PartitionedIbvsFeatures",
-    "PbvsCameraPoseFeatures",
-    "PbvsObjectPoseFeatures",
-    "PoseFpFeatures",
-    "TwoAndHalfDFeatures",
-    "StereoDisparityFeatures",
-    "StereoImagePointFeatures",
-    "PhotometricFeatures",
-    "ControlLaw",
-    "ControlOutput",
-    "RobustWeights",
-    "Posit",
-    "PoseEstimate",
-    "PoseCandidate",
-    "StereoPoseEstimate",
-    "PhotometricResult",
-    "InverseKinematicsResult",
-    "JointVelocities",
-    "JointLimits",
-    "StepResult",
 }
 
 
@@ -196,10 +165,12 @@ def _public_classes():
 
 
 def test_every_public_class_is_accounted_for():
+    from test_pickling_families import SAMPLE_NAMES
     from test_pickling_python import PYTHON_SAMPLES
 
     classes = _public_classes()
-    accounted = set(_samples()) | NOT_VALUES | COVERED_ELSEWHERE | NOT_YET | set(PYTHON_SAMPLES)
+    accounted = set(_samples()) | NOT_VALUES | COVERED_ELSEWHERE | set(PYTHON_SAMPLES)
+    accounted |= set(SAMPLE_NAMES)
     missing = sorted(set(classes) - accounted)
     assert not missing, f"public classes with no pickling test: {missing}"
 
@@ -348,8 +319,15 @@ def test_a_damaged_servo_state_is_refused_naming_it():
     bad[3] = np.zeros(3)  # s of another dimension than the task's
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*feature dimension"):
         vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))
+    assert options == vs.ServoOptions("ibvs").__getstate__()[1]  # its options' own state
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*gain"):
+        bad = {**options, "gain": -1.0}
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, bad, members, state)))
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*unknown keyword"):
+        bad = {**options, "foreign": 1}
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, bad, members, state)))
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*bytes"):
-        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options[:-1], members, state)))
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, b"\0" * 7, members, state)))
     bad = list(state)
     bad[6] = float("nan")  # the smooth start's time
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*non-finite"):

@@ -193,7 +193,9 @@ void replay_call(const py::object& obj, const py::handle& call, const std::strin
   obj.attr(name.c_str())(*call[py::int_(1)]);
 }
 
-py::object rebuild_replayed(const std::string& name, const py::object& state) {
+/// The value of `name` (of the Python subclass `cls` of it, if not None) that `state` holds.
+py::object rebuild_replayed(const std::string& name, const py::object& state,
+                            const py::object& cls) {
   const auto it = replay_specs().find(name);
   if (it == replay_specs().end()) refuse(name, "not a value visualservo rebuilds");
   const ReplaySpec& spec = it->second;
@@ -202,8 +204,19 @@ py::object rebuild_replayed(const std::string& name, const py::object& state) {
     if (!py::isinstance<py::tuple>(p[0]) || py::len(p[0]) != spec.ctor.size()) {
       refuse(name, "not its constructor's arguments");
     }
-    const py::object cls = py::module_::import("visualservo._core").attr(name.c_str());
-    py::object obj = cls(*p[0]);
+    const py::object base = py::module_::import("visualservo._core").attr(name.c_str());
+    py::object obj;
+    if (cls.is_none()) {
+      obj = base(*p[0]);
+    } else {
+      if (!py::isinstance<py::type>(cls) ||
+          !PyType_IsSubtype(reinterpret_cast<PyTypeObject*>(cls.ptr()),
+                            reinterpret_cast<PyTypeObject*>(base.ptr()))) {
+        refuse(name, "not a class derived from " + name);
+      }
+      obj = cls.attr("__new__")(cls);
+      base.attr("__init__")(obj, *p[0]);
+    }
     if (spec.apply) {
       if (!py::isinstance<py::tuple>(p[1])) refuse(name, "not its settings");
       spec.apply(obj, p[1].cast<py::tuple>());
@@ -225,26 +238,47 @@ template <class T, class... Options>
 void def_replayed(py::module_& m, const char* name, ReplaySpec spec) {
   replay_specs()[name] = spec;
   auto c = bound<T, Options...>(m, name);
-  c.def("__reduce__", [name](const py::object& self) {
+  // The state of `self`; a Python subclass adds its class and its own __dict__ entries.
+  const auto state_of = [name](const py::object& self) {
     const ReplaySpec& spec = replay_specs().at(name);
     py::tuple ctor(spec.ctor.size());
     for (std::size_t i = 0; i < spec.ctor.size(); ++i) ctor[i] = self.attr(spec.ctor[i]);
     const py::tuple calls = recorded_calls(self);
     const py::object settings = spec.settings ? py::object(spec.settings(self)) : py::none();
-    return py::make_tuple(
-        py::module_::import("visualservo._core").attr("_replay"),
-        py::make_tuple(name, versioned_state(py::make_tuple(ctor, settings, calls[0], calls[1]))));
-  });
-  const auto copy = [](const py::object& self) {
-    py::object out = py::cast(T(self.cast<const T&>()));
-    py::dict d = out.attr("__dict__");
-    d[kCallsKey] = recorded_calls(self);
+    return versioned_state(py::make_tuple(ctor, settings, calls[0], calls[1]));
+  };
+  const auto own_dict = [](const py::object& self) {
+    py::dict out = instance_dict(self).attr("copy")();
+    if (out.contains(kCallsKey)) out.attr("pop")(kCallsKey);
     return out;
   };
-  c.def("__copy__", copy);
-  c.def(
-      "__deepcopy__", [copy](const py::object& self, const py::object&) { return copy(self); },
-      py::arg("memo"));
+  c.def("__reduce__", [name, state_of, own_dict](const py::object& self) -> py::tuple {
+    const py::object rebuild = py::module_::import("visualservo._core").attr("_replay");
+    if (py::type::handle_of(self).is(py::type::of<T>())) {
+      return py::make_tuple(rebuild, py::make_tuple(name, state_of(self)));
+    }
+    return py::make_tuple(rebuild, py::make_tuple(name, state_of(self), py::type::handle_of(self)),
+                          own_dict(self));
+  });
+  // The C++ copy with its calls; a Python subclass's copy is rebuilt (its class kept), its own
+  // __dict__ entries deep-copied.
+  const auto copy = [name, state_of, own_dict](const py::object& self, const py::object& memo) {
+    if (!py::type::handle_of(self).is(py::type::of<T>())) {
+      py::object out = rebuild_replayed(
+          name, state_of(self), py::reinterpret_borrow<py::object>(py::type::handle_of(self)));
+      const py::object entries =
+          memo.is_none() ? py::object(own_dict(self))
+                         : py::module_::import("copy").attr("deepcopy")(own_dict(self), memo);
+      instance_dict(out).attr("update")(entries);
+      return out;
+    }
+    py::object out = py::cast(T(self.cast<const T&>()));
+    const py::tuple calls = recorded_calls(self);
+    set_calls(instance_dict(out), calls[0], calls[1]);
+    return out;
+  };
+  c.def("__copy__", [copy](const py::object& self) { return copy(self, py::none()); });
+  c.def("__deepcopy__", copy, py::arg("memo"));
 }
 
 // --- Result structs: their fields in order, each as Python shows it.
@@ -576,6 +610,7 @@ void bind_pickling(py::module_& m) {
                 py::module_::import("visualservo._core").attr("RobustWeights")(t[3], t[4], t[5]);
           }});
   m.def("_replay", &rebuild_replayed, py::arg("name"), py::arg("state"),
+        py::arg("cls") = py::none(),
         "Rebuilds a pickled value from its constructor's arguments and recorded calls.");
   {
     // A solver is its model points and its model kind (the planarity tolerance only chose it).

@@ -98,23 +98,48 @@ enum class CallSlot { kDesired = 0, kUpdate = 1 };
 /// The key of the calls in an instance's __dict__.
 inline constexpr const char* kCallsKey = "_calls";
 
-/// The calls (desired, update) of `self`: (None, None) before any.
-inline py::tuple recorded_calls(const py::object& self) {
-  const py::dict d = self.attr("__dict__");
-  if (d.contains(kCallsKey)) return d[kCallsKey].cast<py::tuple>();
+/// The key of the calls, created once (interned, alive as long as the process).
+inline PyObject* calls_key() {
+  static PyObject* const key = PyUnicode_InternFromString(kCallsKey);
+  return key;
+}
+
+/// The __dict__ of `self` (a type with py::dynamic_attr()).
+inline py::dict instance_dict(const py::object& self) {
+  PyObject* d = PyObject_GenericGetDict(self.ptr(), nullptr);
+  if (!d) throw py::error_already_set();
+  return py::reinterpret_steal<py::dict>(d);
+}
+
+/// Sets the calls (desired, update) of `self`.
+inline void set_calls(const py::dict& d, const py::object& desired, const py::object& update) {
+  if (PyDict_SetItem(d.ptr(), calls_key(), py::make_tuple(desired, update).ptr()) != 0) {
+    throw py::error_already_set();
+  }
+}
+
+/// The calls (desired, update) of `self`, each (name, args) or None: (None, None) before any.
+inline py::tuple recorded_calls(const py::dict& d) {
+  PyObject* calls = PyDict_GetItemWithError(d.ptr(), calls_key());
+  if (!calls && PyErr_Occurred()) throw py::error_already_set();
+  if (calls && PyTuple_Check(calls) && PyTuple_GET_SIZE(calls) == 2) {
+    return py::reinterpret_borrow<py::tuple>(calls);
+  }
   return py::make_tuple(py::none(), py::none());
+}
+inline py::tuple recorded_calls(const py::object& self) {
+  return recorded_calls(instance_dict(self));
 }
 
 /// Keeps the call `name(*args)` in `slot` of `self`'s calls; a desired call forgets the update.
-inline void record_call(const py::object& self, const char* name, CallSlot slot,
+inline void record_call(const py::object& self, const py::str& name, CallSlot slot,
                         const py::tuple& args) {
-  const py::tuple calls = recorded_calls(self);
-  const py::object call = py::make_tuple(py::str(name), args);
-  py::dict d = self.attr("__dict__");
+  const py::dict d = instance_dict(self);
+  const py::object call = py::make_tuple(name, args);
   if (slot == CallSlot::kDesired) {
-    d[kCallsKey] = py::make_tuple(call, py::none());
+    set_calls(d, call, py::none());
   } else {
-    d[kCallsKey] = py::make_tuple(calls[0], call);
+    set_calls(d, recorded_calls(d)[0], call);
   }
 }
 
@@ -123,12 +148,11 @@ inline void record_call(const py::object& self, const char* name, CallSlot slot,
 template <class C>
 void forget_failed_call(const py::object& self, const C& obj) {
   if constexpr (std::is_base_of_v<FeatureBase, C>) {
-    const py::tuple calls = recorded_calls(self);
-    py::dict d = self.attr("__dict__");
+    const py::dict d = instance_dict(self);
     if (!obj.has_desired()) {
-      d[kCallsKey] = py::make_tuple(py::none(), py::none());
+      set_calls(d, py::none(), py::none());
     } else if (!obj.has_value()) {
-      d[kCallsKey] = py::make_tuple(calls[0], py::none());
+      set_calls(d, recorded_calls(d)[0], py::none());
     }
   }
 }
@@ -149,7 +173,7 @@ py::object kept_argument(const A& a) {
 template <class C, class B, class R, class... A>
 auto recorded(R (B::*method)(A...), const char* name, CallSlot slot) {
   static_assert(std::is_base_of_v<B, C>);
-  return [method, name, slot](Self<C> self, A... a) -> R {
+  return [method, name = py::str(name), slot](Self<C> self, A... a) -> R {
     C& obj = *self.ptr;
     try {
       if constexpr (std::is_void_v<R>) {

@@ -402,3 +402,24 @@ def test_a_state_of_another_version_or_damaged_is_a_clear_value_error(name):
     for bad in ("garbage", state[1][:-1], tuple("x" for _ in state[1])):
         with pytest.raises(ValueError, match=f"{name}: cannot unpickle this state"):
             cls.__new__(cls).__setstate__((1, bad))
+
+
+class NamedImagePoints(vs.ImagePointFeatures):
+    """A Python subclass of a family with state of its own."""
+
+    def __init__(self, camera, label):
+        super().__init__(camera, "current")
+        self.label = label
+
+
+def test_a_python_subclass_of_a_family_keeps_its_class_and_its_attributes():
+    f = NamedImagePoints(CAM, ["a", 1])
+    FAMILIES["ImagePointFeatures"][1](f)
+    FAMILIES["ImagePointFeatures"][2](f, 0)
+    for back in (pickle.loads(pickle.dumps(f)), copy.deepcopy(f), copy.copy(f)):
+        assert type(back) is NamedImagePoints and back.label == ["a", 1]
+        np.testing.assert_array_equal(back.interaction_matrix, f.interaction_matrix)
+        FAMILIES["ImagePointFeatures"][2](back, 1)
+    assert copy.deepcopy(f).label is not f.label and copy.copy(f).label is f.label
+    with pytest.raises(ValueError, match="ImagePointFeatures: cannot unpickle this state: not a"):
+        vs._core._replay("ImagePointFeatures", f.__reduce__()[1][1], vs.LineFeatures)

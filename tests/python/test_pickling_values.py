@@ -334,6 +334,54 @@ def test_a_damaged_servo_state_is_refused_naming_it():
         vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))
 
 
+# A Servo pickled by the release that wrote its options as the raw bytes of the C++ struct
+# (ibvs, camera CAMERA, target TARGET, gain (2, 0.3, 20), max_linear_speed 0.2, desired CDTO,
+# one update with _measurement(0) at t = 0), zlib-compressed and base64-encoded.
+LEGACY_SERVO = (
+    "eNprYJm6hpcBDHoEyzKLSxNzilOLyvL14pPzi1Kn9LAGg3hTJk/RbJzizaihkcHQw+acmJtalAgXc3fohBiAxCiBMf"
+    "KgDAYo8G1g8n3A2COWV5pbUAmxRC+3NKckM7GoKLFySg9PfFFqcn5ecUlRaXIJ0IoeVrDKKT3seSkQJZOneDO0TnFm"
+    "TJrSPiVoioY3ozdr65QMrh7WlJLKglSQFqY0iymdHRBZ5h5Gmyl+fn5e/4EATHgzlExJ6nTWYCASTAEqL5nSNiXJL4"
+    "MzgwdkdwYfzGYWb+a2KRliHc4JXMn/AyWkFtmj0fvRaHsS+XBxkCuw2c8Csb8B4tYP9sT5ifrqQO7zZhjsLsR0H4gj"
+    "1unMgE82wxgo6VcyxXkGmqEOxmBwGeoGE4fet1sXfD+2wQ7M7TjsMGsmCJyEyn+oB1P1mK6DqNsJVVfngMpncIBQnQ"
+    "4w9cj2PASaN8VPo0MDW+AzQQLfwbOn93CQb7nDg5Uxud/PljsohC2exGFU4LC9uMhm7aYCqHyRg+MaN1XBlDSouiKH"
+    "vOdPKqJS0x1wBA/EfEgAYbEeErYKht/kWxcqPrSfL3zg6549d+E0TBxX2qZW3iLX/oFNuQ/sCaRcbwZ8gQ/iCPcwZZ"
+    "ogisIMcSwFIVh7yRRguc4NLur9S0sKSkvghTumwWyQWDWYsHvpggzOdvvEWxue+6rNsF/2tHL6sbb59m/u5F7QCFlk"
+    "/4hJ50Dv2fL993ZYHbymtAmHL6hrGgfENIcDLmVyLn9kHBxu3pe/8V7GoUF20deiEiuHllA1Ect6F4cN1RXLZO7aOj"
+    "DIHjdSDOc8cKPizpzVZ1wdFNRajk/5pYAjuXN4s4FThFMDIzDLxkfebO+ffAAWXfxfJiSHOE6D8yMYpGfxMiH4Th4l"
+    "1XvOINTDsz6Z5hRuOpzypSHc4aWTVuLe+nAH6dOnhaLykx1adqpO89jkeEDD1+qjt4/3gd7CPxa+aZEOJdMOT2xz0D"
+    "0QJyTx3rM/8MDNdsc/5txCDkubCiaJqHQ6zKw80KQQw3ig+bbg0s/MnQ5ab1c+uvWE8YDEDIWJPoqdDgaF7pvPJjyw"
+    "38/ieWalcKfDFuOZvhIqnTBzDszcNvmNk0/nAag5DlZb4ubN5ew8ADXHIXMhi+sths4DUHP2F8RmKEzk8HN4oGW9QI"
+    "7L78CHT7VrWR4aH3igd7vo15XQAwZ3d4R73vJxCFAK0o9isnc4ENH96oO224EDS+3/rSxXciBYYJMvWQIUADZdgnyn"
+    "xD5ONXW3vwwp5t0dQi/cEM2cVuXN5m7/ARIb3oiWDZzR4c0Cai+04UugMansV5wPljus4+ZVETpY5LDj9LY5dqWVDo"
+    "scA7LuN2c73L7LFXuLv8hhmfR3Lc/ZRQ6XmPg2OOUUO1zQjD3KXJoB9j3chZ1wq3HnLwYSAf7cSh3TkIK8k6zyjUxJ"
+    "og32ZsDiLjZYKaDASGqRT25VMXT14UhGo0FIWhBqdIBByRQQBBYsegBsLYXP"
+)
+
+
+def test_a_servo_pickled_with_raw_options_still_reads_or_is_refused_clearly():
+    import base64
+    import zlib
+
+    data = zlib.decompress(base64.b64decode(LEGACY_SERVO))
+    try:
+        back = pickle.loads(data)
+    except ValueError as error:  # a build whose ServoOptions has another layout
+        assert str(error).startswith("Servo: cannot unpickle this state") and "bytes" in str(error)
+        return
+    servo = vs.Servo(
+        "ibvs", camera=CAMERA, target=TARGET, gain=(2.0, 0.3, 20.0), max_linear_speed=0.2
+    )
+    servo.set_desired_pose(CDTO)
+    servo.update(_measurement(0), 0.0)
+    assert back.options == servo.options
+    assert isinstance(back.__getstate__()[1][1], dict)  # written again in the readable form
+    for k in (1, 2):
+        np.testing.assert_array_equal(
+            back.update(_measurement(k), 0.1 * k).twist,
+            servo.update(_measurement(k), 0.1 * k).twist,
+        )
+
+
 def test_ros2_messages_round_trip():
     pytest.importorskip(
         "cyclonedds", reason="the ROS 2 messages need cyclonedds (pip install .[ros2])"

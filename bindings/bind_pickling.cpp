@@ -386,6 +386,7 @@ void check_struct(const PoseEstimate& e) {
 void check_struct(const StepResult& s) {
   if (s.joint < -1 || s.joint > 5) throw std::invalid_argument("a joint index out of [-1, 5]");
 }
+void check_struct(const JointLimits& l) { validate_joint_limits(l); }
 template <class S>
 void check_struct(const S&) {}
 

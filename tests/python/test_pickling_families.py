@@ -402,6 +402,13 @@ def test_a_state_of_another_version_or_damaged_is_a_clear_value_error(name):
     for bad in ("garbage", state[1][:-1], tuple("x" for _ in state[1])):
         with pytest.raises(ValueError, match=f"{name}: cannot unpickle this state"):
             cls.__new__(cls).__setstate__((1, bad))
+    if name == "JointLimits":  # read back through the constructor's checks
+        lower, upper, velocity = state[1]
+        with pytest.raises(ValueError, match="JointLimits: cannot unpickle this state: .*upper"):
+            cls.__new__(cls).__setstate__((1, (upper, lower, velocity)))
+    if name == "StepResult":
+        with pytest.raises(ValueError, match="StepResult: cannot unpickle this state: .*joint"):
+            cls.__new__(cls).__setstate__((1, (state[1][0], 9, *state[1][2:])))
 
 
 class NamedImagePoints(vs.ImagePointFeatures):

@@ -121,6 +121,7 @@ NOT_VALUES = {
     "KinematicRobot",
     "FeatureBase",
     "PoseFeatureBase",
+    "LinearPointFeatures",
     "ServoSimulation",
 }
 # Already covered by tests/python/test_pickling.py.
@@ -136,38 +137,6 @@ COVERED_ELSEWHERE = {
     "RegionOfInterest",  # test_ros2_messages_round_trip below
     "ServoOptions",  # test_option_fields.py
     "SimulationOptions",  # test_option_fields.py
-}
-# Value types that do not pickle yet (each feature family needs its own state: its camera,
-# options and desired data): refused by pickle with a TypeError, never a wrong copy.
-NOT_YET = {
-    "ImagePointFeatures",
-    "PointsWithDepthFeatures",
-    "Points3DFeatures",
-    "PolarPointFeatures",
-    "PointMomentFeatures",
-    "LinearPointFeatures",
-    "LineFeatures",
-    "EllipseFeatures",
-    "PartitionedIbvsFeatures",
-    "PbvsCameraPoseFeatures",
-    "PbvsObjectPoseFeatures",
-    "PoseFpFeatures",
-    "TwoAndHalfDFeatures",
-    "StereoDisparityFeatures",
-    "StereoImagePointFeatures",
-    "PhotometricFeatures",
-    "ControlLaw",
-    "ControlOutput",
-    "RobustWeights",
-    "Posit",
-    "PoseEstimate",
-    "PoseCandidate",
-    "StereoPoseEstimate",
-    "PhotometricResult",
-    "InverseKinematicsResult",
-    "JointVelocities",
-    "JointLimits",
-    "StepResult",
 }
 
 
@@ -196,10 +165,12 @@ def _public_classes():
 
 
 def test_every_public_class_is_accounted_for():
+    from test_pickling_families import SAMPLE_NAMES
     from test_pickling_python import PYTHON_SAMPLES
 
     classes = _public_classes()
-    accounted = set(_samples()) | NOT_VALUES | COVERED_ELSEWHERE | NOT_YET | set(PYTHON_SAMPLES)
+    accounted = set(_samples()) | NOT_VALUES | COVERED_ELSEWHERE | set(PYTHON_SAMPLES)
+    accounted |= set(SAMPLE_NAMES)
     missing = sorted(set(classes) - accounted)
     assert not missing, f"public classes with no pickling test: {missing}"
 
@@ -348,12 +319,67 @@ def test_a_damaged_servo_state_is_refused_naming_it():
     bad[3] = np.zeros(3)  # s of another dimension than the task's
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*feature dimension"):
         vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))
+    assert options == vs.ServoOptions("ibvs").__getstate__()[1]  # its options' own state
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*gain"):
+        bad = {**options, "gain": -1.0}
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, bad, members, state)))
+    with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*unknown keyword"):
+        bad = {**options, "foreign": 1}
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, bad, members, state)))
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*bytes"):
-        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options[:-1], members, state)))
+        vs.Servo.__new__(vs.Servo).__setstate__((1, (model, b"\0" * 7, members, state)))
     bad = list(state)
     bad[6] = float("nan")  # the smooth start's time
     with pytest.raises(ValueError, match="Servo: cannot unpickle this state: .*non-finite"):
         vs.Servo.__new__(vs.Servo).__setstate__((1, (model, options, members, tuple(bad))))
+
+
+# A Servo pickled by the release that wrote its options as the raw bytes of the C++ struct
+# (ibvs, camera CAMERA, target TARGET, gain (2, 0.3, 20), max_linear_speed 0.2, desired CDTO,
+# one update with _measurement(0) at t = 0), zlib-compressed and base64-encoded.
+LEGACY_SERVO = (
+    "eNprYJm6hpcBDHoEyzKLSxNzilOLyvL14pPzi1Kn9LAGg3hTJk/RbJzizaihkcHQw+acmJtalAgXc3fohBiAxCiBMf"
+    "KgDAYo8G1g8n3A2COWV5pbUAmxRC+3NKckM7GoKLFySg9PfFFqcn5ecUlRaXIJ0IoeVrDKKT3seSkQJZOneDO0TnFm"
+    "TJrSPiVoioY3ozdr65QMrh7WlJLKglSQFqY0iymdHRBZ5h5Gmyl+fn5e/4EATHgzlExJ6nTWYCASTAEqL5nSNiXJL4"
+    "MzgwdkdwYfzGYWb+a2KRliHc4JXMn/AyWkFtmj0fvRaHsS+XBxkCuw2c8Csb8B4tYP9sT5ifrqQO7zZhjsLsR0H4gj"
+    "1unMgE82wxgo6VcyxXkGmqEOxmBwGeoGE4fet1sXfD+2wQ7M7TjsMGsmCJyEyn+oB1P1mK6DqNsJVVfngMpncIBQnQ"
+    "4w9cj2PASaN8VPo0MDW+AzQQLfwbOn93CQb7nDg5Uxud/PljsohC2exGFU4LC9uMhm7aYCqHyRg+MaN1XBlDSouiKH"
+    "vOdPKqJS0x1wBA/EfEgAYbEeErYKht/kWxcqPrSfL3zg6549d+E0TBxX2qZW3iLX/oFNuQ/sCaRcbwZ8gQ/iCPcwZZ"
+    "ogisIMcSwFIVh7yRRguc4NLur9S0sKSkvghTumwWyQWDWYsHvpggzOdvvEWxue+6rNsF/2tHL6sbb59m/u5F7QCFlk"
+    "/4hJ50Dv2fL993ZYHbymtAmHL6hrGgfENIcDLmVyLn9kHBxu3pe/8V7GoUF20deiEiuHllA1Ect6F4cN1RXLZO7aOj"
+    "DIHjdSDOc8cKPizpzVZ1wdFNRajk/5pYAjuXN4s4FThFMDIzDLxkfebO+ffAAWXfxfJiSHOE6D8yMYpGfxMiH4Th4l"
+    "1XvOINTDsz6Z5hRuOpzypSHc4aWTVuLe+nAH6dOnhaLykx1adqpO89jkeEDD1+qjt4/3gd7CPxa+aZEOJdMOT2xz0D"
+    "0QJyTx3rM/8MDNdsc/5txCDkubCiaJqHQ6zKw80KQQw3ig+bbg0s/MnQ5ab1c+uvWE8YDEDIWJPoqdDgaF7pvPJjyw"
+    "38/ieWalcKfDFuOZvhIqnTBzDszcNvmNk0/nAag5DlZb4ubN5ew8ADXHIXMhi+sths4DUHP2F8RmKEzk8HN4oGW9QI"
+    "7L78CHT7VrWR4aH3igd7vo15XQAwZ3d4R73vJxCFAK0o9isnc4ENH96oO224EDS+3/rSxXciBYYJMvWQIUADZdgnyn"
+    "xD5ONXW3vwwp5t0dQi/cEM2cVuXN5m7/ARIb3oiWDZzR4c0Cai+04UugMansV5wPljus4+ZVETpY5LDj9LY5dqWVDo"
+    "scA7LuN2c73L7LFXuLv8hhmfR3Lc/ZRQ6XmPg2OOUUO1zQjD3KXJoB9j3chZ1wq3HnLwYSAf7cSh3TkIK8k6zyjUxJ"
+    "og32ZsDiLjZYKaDASGqRT25VMXT14UhGo0FIWhBqdIBByRQQBBYsegBsLYXP"
+)
+
+
+def test_a_servo_pickled_with_raw_options_still_reads_or_is_refused_clearly():
+    import base64
+    import zlib
+
+    data = zlib.decompress(base64.b64decode(LEGACY_SERVO))
+    try:
+        back = pickle.loads(data)
+    except ValueError as error:  # a build whose ServoOptions has another layout
+        assert str(error).startswith("Servo: cannot unpickle this state") and "bytes" in str(error)
+        return
+    servo = vs.Servo(
+        "ibvs", camera=CAMERA, target=TARGET, gain=(2.0, 0.3, 20.0), max_linear_speed=0.2
+    )
+    servo.set_desired_pose(CDTO)
+    servo.update(_measurement(0), 0.0)
+    assert back.options == servo.options
+    assert isinstance(back.__getstate__()[1][1], dict)  # written again in the readable form
+    for k in (1, 2):
+        np.testing.assert_array_equal(
+            back.update(_measurement(k), 0.1 * k).twist,
+            servo.update(_measurement(k), 0.1 * k).twist,
+        )
 
 
 def test_ros2_messages_round_trip():

@@ -630,10 +630,19 @@ class DotTracker:
             grown = len(areas) and areas.max() > self._merge_area(self._areas.max())
             return self._lost("merged" if grown else "missing")
         else:
-            prediction = self._last if self._before is None else 2 * self._last - self._before
-            d = np.linalg.norm(prediction[:, None, :] - blobs[None, :, :], axis=2)
-            order = np.argmin(d, axis=1)
-            if np.max(d[np.arange(n), order]) > self._gate(self._last):
+            # At constant velocity from the last two frames, else where they were last (a
+            # motion that reverses each frame, as a saturated loop's chatter does, puts the dots
+            # twice their step from the constant-velocity prediction but one step from the
+            # last pixels).
+            predictions = [self._last]
+            if self._before is not None:
+                predictions.insert(0, 2 * self._last - self._before)
+            for prediction in predictions:
+                d = np.linalg.norm(prediction[:, None, :] - blobs[None, :, :], axis=2)
+                order = np.argmin(d, axis=1)
+                if np.max(d[np.arange(n), order]) <= self._gate(self._last):
+                    break
+            else:
                 return self._lost("jumped")  # no blob near a dot's prediction
             if len(set(order.tolist())) < n or np.any(areas[order] > self._merge_area(self._areas)):
                 return self._lost("merged")  # two dots in one blob

@@ -429,6 +429,10 @@ def _loop(
     }
     states = []
     status = "running"
+    # A status a step decided (an overflowing step, a joint limit, the camera running away):
+    # as in the C++ loop, the run ends with it at the next sample, after that sample's view
+    # and convergence checks.
+    pending = None
     path_length = 0.0
     steps = int(math.ceil(max_time / dt - 1e-9))
     T = cTo.copy()
@@ -477,6 +481,10 @@ def _loop(
             record(found, truth, zero, None)
             status = "converged"
             break
+        if pending is not None:
+            record(found, truth, zero, None)
+            status = pending
+            break
         if not all(f.valid for f in found):
             record(found, truth, zero, None)
             status = "tracking_lost"
@@ -513,18 +521,14 @@ def _loop(
             moved = np.inf if T_next is None else float(np.linalg.norm(wTc[:3, 3] - before))
         if not math.isfinite(path_length + moved):
             wTc = wTc_before
-            status = "diverged"
-            break
+            pending = "diverged"
+            continue
         T = T_next
         path_length += moved
         if limit_reached:
-            record(found, sensing.project(T), zero, None)
-            status = "joint_limit"
-            break
-        if np.linalg.norm(T[:3, 3]) > divergence_factor * reference:
-            record(None, sensing.project(T), zero, None)
-            status = "diverged"
-            break
+            pending = "joint_limit"
+        if not np.linalg.norm(T[:3, 3]) <= divergence_factor * reference:
+            pending = "diverged"
     assert status in _STATUSES, status
     return _History(
         status=status,

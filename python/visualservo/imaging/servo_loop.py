@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import _core as core
 from ._image_sensing import _ImageSensing
+from ._path_metrics import path_metrics
 from .render import DotTarget, MarkerTarget
 
 __all__ = ["ImageSimulationResult", "simulate_images"]
@@ -55,12 +56,15 @@ class ImageSimulationResult:
     detection_states : list of str
         The tracker's state at each sample.
     metrics : dict
-        path_length, straight_distance, path_ratio, time_to_converge, final_translation_error,
-        final_rotation_error, max_detection_error (px, detected vs true pixels over the samples
-        both flags hold). A metric that does not apply is None, never NaN or inf (as in
-        ``SimulationResult.metrics``): time_to_converge of a run that did not converge,
-        path_ratio when the straight distance is 0 and the camera moved, max_detection_error
-        when no sample was both detected and in front.
+        path_length, straight_distance, path_ratio, max_pixel_excursion,
+        min_border_distance, min_joint_limit_distance (from the true pixels and the joint
+        positions, as ``SimulationResult.metrics`` defines them), time_to_converge,
+        final_translation_error, final_rotation_error, max_detection_error (px, detected vs
+        true pixels over the samples both flags hold). A metric that does not apply is None,
+        never NaN or inf (as in ``SimulationResult.metrics``): time_to_converge of a run that
+        did not converge, path_ratio when the straight distance is 0 and the camera moved,
+        min_joint_limit_distance without a robot, max_detection_error when no sample was both
+        detected and in front.
     """
 
     def __init__(self, **fields):
@@ -552,12 +556,22 @@ def _result(setup: _Setup, history: _History) -> ImageSimulationResult:
     detected = np.array(h["pixels"])
     true_px = np.array(h["true"])
     both = np.array(h["detected"]) & np.array(h["front"])
+    image_path = path_metrics(
+        true_px,
+        h["front"],
+        setup.sensing.project(setup.cdTo)[0],
+        true_camera,
+        true_pixels_right=np.array(h["true_right"]) if stereo else None,
+        q=h["q"] if robot is not None else None,
+        robot=robot,
+    )
     metrics = {
         "path_length": path_length,
         "straight_distance": straight,
         "path_ratio": path_length / straight
         if straight > 0
         else (1.0 if path_length == 0 else None),
+        **image_path,
         "time_to_converge": h["t"][-1] if status == "converged" else None,
         "final_translation_error": et,
         "final_rotation_error": er,

@@ -86,7 +86,6 @@ def summary_row(
         "path_ratio": _number(m["path_ratio"]),
         "end_distance_m": end_distance,
         "path_ratio_to_end": float(m["path_length"]) / end_distance if end_distance > 0 else None,
-        # Image-sensing runs do not record these three (None: not measured).
         "max_pixel_excursion_px": _number(m.get("max_pixel_excursion")),
         "min_border_distance_px": _number(m.get("min_border_distance")),
         "min_joint_limit_distance": _number(m.get("min_joint_limit_distance")),

@@ -44,6 +44,9 @@ numpydoc_class_members_toctree = False
 # The notebooks: executed while the docs are built (a few seconds each), so that the pages show
 # their outputs; a failing cell fails the build.
 nb_execution_mode = "force"
+# In a temporary working directory: what the notebooks write (figures, GIFs, camera files) does
+# not overwrite the copies committed beside them, so a build leaves the source tree as it was.
+nb_execution_in_temp = True
 nb_execution_timeout = 600
 nb_execution_raise_on_error = True
 nb_merge_streams = True

@@ -19,6 +19,15 @@ EXPECTED = [
 ]
 
 
+def _snapshot(folder: Path) -> dict:
+    """Every file under `folder` with its size and modification time."""
+    return {
+        str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
+        for p in sorted(folder.rglob("*"))
+        if p.is_file() and ".ipynb_checkpoints" not in p.parts
+    }
+
+
 def test_the_notebooks_exist():
     assert [p.name for p in NOTEBOOKS] == EXPECTED
 
@@ -52,7 +61,11 @@ def test_notebook_executes(path, monkeypatch, tmp_path):
     client = NotebookClient(
         book, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
     )
+    # Executed in tmp_path: the figures, GIFs and camera files it writes go there, and the
+    # copies committed beside the notebooks stay as they are.
+    before = _snapshot(ROOT / "notebooks")
     client.execute()
+    assert _snapshot(ROOT / "notebooks") == before
     outputs = [o for cell in book.cells if cell.cell_type == "code" for o in cell.outputs]
     assert not [o for o in outputs if o.output_type == "error"]
     text = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")

@@ -164,7 +164,7 @@ def test_tracking_a_moving_target_and_the_loss_states():
     ("dictionary", "camera"),
     [("DICT_4X4_50", CAMERA), ("DICT_APRILTAG_36h11", CAMERA), ("DICT_5X5_100", LENS)],
 )
-def test_marker_corners_within_three_tenths_of_a_pixel(dictionary, camera):
+def test_marker_corners_within_two_hundredths_of_a_pixel(dictionary, camera):
     marker = im.MarkerTarget(dictionary, 7, 0.08)
     detector = im.MarkerDetector(dictionary, 7, 0.08, camera)
     assert np.array_equal(detector.model_points, marker.model_points)
@@ -175,10 +175,25 @@ def test_marker_corners_within_three_tenths_of_a_pixel(dictionary, camera):
         assert found.valid and found.state == "tracking"
         truth = camera.project(vs.transform_points(cTo, detector.model_points))
         worst = max(worst, np.abs(found.pixels - truth).max())
-    assert worst < 0.3
+    assert worst < 0.02  # measured 0.010 (the 'edges' refinement; OpenCV's own: 0.26)
     # Another id of the same dictionary is not reported.
     other = im.MarkerDetector(dictionary, 8, 0.08, camera).detect(renderer.render(POSES[0], marker))
     assert other.state == "not_found" and not other.valid and other.pixels is None
+
+
+@pytest.mark.parametrize("dictionary", ["DICT_4X4_50", "DICT_APRILTAG_36h11"])
+def test_marker_corners_at_every_distance(dictionary):
+    # The edge profile's half-width (0.45 of a bit, 1 to 4 px) varies with the marker's size in
+    # the image; at every size the sides are located without bias (a sampling grid that
+    # stopped short of the profile's end moved them outward by up to 0.25 px).
+    marker = im.MarkerTarget(dictionary, 7, 0.08)
+    detector = im.MarkerDetector(dictionary, 7, 0.08, CAMERA)
+    renderer = im.Renderer(CAMERA)
+    for z in (0.45, 0.55, 0.65, 0.8, 1.0):
+        cTo = vs.pose([0.005, -0.003, z], [0.2, -0.1, 0.7])
+        found = detector.detect(renderer.render(cTo, marker))
+        truth = CAMERA.project(vs.transform_points(cTo, detector.model_points))
+        assert found.valid and np.abs(found.pixels - truth).max() < 0.02, z  # measured 0.017
 
 
 def test_markers_in_noisy_blurred_cluttered_bgr_frames():

@@ -188,7 +188,10 @@ class MarkerDetector:
         bits = self._dictionary.markerSize + 2
         side_px = np.mean(np.linalg.norm(corners - np.roll(corners, 1, axis=0), axis=1))
         reach = float(np.clip(0.45 * side_px / bits, 1.0, 4.0))  # stay within the border bit
-        offsets = np.arange(-reach, reach + 1e-9, 0.25)
+        # Samples from -reach to +reach, both ends included, at most 0.25 px apart: the step's
+        # position below assumes the profile is integrated over exactly [-reach, reach] (a grid
+        # that stopped short of +reach moved every side outward by the shortfall, up to 0.25 px).
+        offsets = np.linspace(-reach, reach, int(np.ceil(2.0 * reach / 0.25)) + 1)
         image = gray.astype(np.float32)
         centre = corners.mean(axis=0)
         lines = []

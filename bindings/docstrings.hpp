@@ -504,9 +504,18 @@ points (with expected < 0, a desired value: at least 3, as many depths as pixels
 pixels, finite depths > 0; throws ValueError naming "pixels" or "depths".)doc";
 inline constexpr char fail_pixel_overflow[] = R"doc(Throws ValueError naming `name`: a pixel of its points overflows (a point too close
 to the plane Z = 0).)doc";
+inline constexpr char kMaxCameraImageSide[] = R"doc(Largest image side (pixels) a camera takes: the value of Camera.kMaxImageSide, here so that
+an intrinsic matrix is checked without a camera.)doc";
+inline constexpr char kMaxCameraPrincipalPointOffset[] = R"doc(How far outside its image a camera's principal point may lie, in image sizes: the value of
+Camera.kMaxPrincipalPointOffset.)doc";
+inline constexpr char require_principal_point[] = R"doc(Throws ValueError("<name>: must lie within ...") unless the principal point
+coordinate `c` (pixels) lies within 10.0 image sizes of an image
+`size` pixels long: -10 size <= c <= 11 size. `side` names the size ("width" or "height").)doc";
 inline constexpr char require_camera_matrix[] = R"doc(Throws ValueError naming `name` unless K is a valid intrinsic matrix
-[[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
-Camera.from_matrix accepts (defined with the camera, in camera.cpp).)doc";
+[[fx, skew, cx], [0, fy, cy], [0, 0, 1]]: finite, upper triangular with K[2, 2] = 1, fx, fy
+> 0, its principal point within reach of the largest image (require_principal_point with
+32768), 1 / fx, 1 / fy and K^-1 finite. What Camera.from_matrix accepts for
+some image size.)doc";
 
 // cpp/include/visualservo/core/enum_names.hpp
 inline constexpr char EnumNames[] = R"doc(Specialised once per enumeration (see the file comment).)doc";

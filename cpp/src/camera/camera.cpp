@@ -50,17 +50,8 @@ Camera::Camera(double fx, double fy, double cx, double cy, double skew, int widt
     fail_argument("height", "must be <= " + std::to_string(kMaxImageSide) + " pixels, got " +
                                 std::to_string(height));
   }
-  const auto require_principal = [](double c, int size, const char* name, const char* side) {
-    const double reach = kMaxPrincipalPointOffset * size;
-    if (c < -reach || c > size + reach) {
-      std::ostringstream os;
-      os << "must lie within " << kMaxPrincipalPointOffset << " image " << side
-         << "s of the image, in [" << -reach << ", " << size + reach << "], got " << c;
-      fail_argument(name, os.str());
-    }
-  };
-  require_principal(cx, width, "cx", "width");
-  require_principal(cy, height, "cy", "height");
+  require_principal_point(cx, width, "cx", "width");
+  require_principal_point(cy, height, "cy", "height");
   // Focal lengths so small (denormal) or so large that K^-1 overflows cannot be inverted.
   if (!std::isfinite(1.0 / fx)) fail_argument("fx", "is too small: 1 / fx overflows");
   if (!std::isfinite(1.0 / fy)) fail_argument("fy", "is too small: 1 / fy overflows");
@@ -410,13 +401,7 @@ bool Camera::undistort_normalized(double xd, double yd, double& x, double& y) co
 }
 
 Camera Camera::from_matrix(const Eigen::Matrix3d& K, int width, int height) {
-  require_finite(K, "K");
-  if (K(1, 0) != 0.0 || K(2, 0) != 0.0 || K(2, 1) != 0.0 || K(2, 2) != 1.0) {
-    fail_argument(
-        "K", "must be upper triangular with K[2, 2] = 1 ([[fx, s, cx], [0, fy, cy], [0, 0, 1]])");
-  }
-  if (!(K(0, 0) > 0.0) || !(K(1, 1) > 0.0))
-    fail_argument("K", "its focal lengths K[0, 0] and K[1, 1] must be > 0");
+  require_camera_matrix(K, "K");
   try {
     return Camera(K(0, 0), K(1, 1), K(0, 2), K(1, 2), K(0, 1), width, height);
   } catch (const std::invalid_argument& error) {
@@ -424,18 +409,6 @@ Camera Camera::from_matrix(const Eigen::Matrix3d& K, int width, int height) {
     const std::string what = error.what();
     if (what.rfind("width", 0) == 0 || what.rfind("height", 0) == 0) throw;
     throw std::invalid_argument("K: " + what);
-  }
-}
-
-void require_camera_matrix(const Eigen::Matrix3d& K, const char* name) {
-  require_finite(K, name);
-  try {
-    // K alone has no image: checked as the largest image's, whose principal point may lie
-    // anywhere a camera's can.
-    Camera::from_matrix(K, Camera::kMaxImageSide, Camera::kMaxImageSide);
-  } catch (const std::invalid_argument& error) {
-    const std::string what = error.what();
-    fail_argument(std::string(name), what.rfind("K: ", 0) == 0 ? what.substr(3) : what);
   }
 }
 

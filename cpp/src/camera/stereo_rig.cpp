@@ -11,8 +11,8 @@ void require_stereo_pairs(const Eigen::Ref<const Points2>& left,
     fail_argument("right", "has " + std::to_string(right.rows()) + " points but left has " +
                                std::to_string(left.rows()));
   }
-  if (!left.allFinite()) fail_argument("left", "contains NaN or inf");
-  if (!right.allFinite()) fail_argument("right", "contains NaN or inf");
+  require_finite(left, "left");
+  require_finite(right, "right");
   for (Eigen::Index i = 0; i < left.rows(); ++i) {
     const double d = left(i, 0) - right(i, 0);
     if (!(d > 0.0)) {

@@ -61,7 +61,7 @@ void ControlLaw::set_saturation(double max_linear_speed, double max_angular_spee
 }
 
 void ControlLaw::set_eTc(const Pose& eTc) {
-  if (!eTc.matrix().allFinite()) fail_argument("eTc", "contains NaN or inf");
+  require_finite(eTc.matrix(), "eTc");
   eTc_ = eTc;
   V_ec_ = twist_transform(eTc);
 }
@@ -337,8 +337,8 @@ const ControlOutput& ControlLaw::compute_with_inverse(const Matrix6d& L_inverse,
     os << "has size " << e.size() << " but L^-1 is 6 x 6";
     fail_argument("e", os.str());
   }
-  if (!e.allFinite()) fail_argument("e", "contains NaN or inf");
-  if (!L_inverse.allFinite()) fail_argument("L_inverse", "contains NaN or inf");
+  require_finite(e, "e");
+  require_finite(L_inverse, "L_inverse");
   out_.error_norm = checked_error_norm(e);
   // Fast: kappa_F = ||L^-1||_F ||L||_F >= kappa_2; exact SVD only when it exceeds the limit.
   lu_.compute(L_inverse);

@@ -93,4 +93,40 @@ void require_target_in_front(const Points3& points, const char* name) {
   }
 }
 
+void require_principal_point(double c, int size, const std::string& name, const char* side) {
+  const double reach = kMaxCameraPrincipalPointOffset * size;
+  if (c < -reach || c > size + reach) {
+    std::ostringstream os;
+    os << "must lie within " << kMaxCameraPrincipalPointOffset << " image " << side
+       << "s of the image, in [" << -reach << ", " << size + reach << "], got " << c;
+    fail_argument(name, os.str());
+  }
+}
+
+void require_camera_matrix(const Eigen::Matrix3d& K, const char* name) {
+  require_finite(K, name);
+  if (K(1, 0) != 0.0 || K(2, 0) != 0.0 || K(2, 1) != 0.0 || K(2, 2) != 1.0) {
+    fail_argument(
+        name, "must be upper triangular with K[2, 2] = 1 ([[fx, s, cx], [0, fy, cy], [0, 0, 1]])");
+  }
+  const double fx = K(0, 0), fy = K(1, 1), cx = K(0, 2), cy = K(1, 2), skew = K(0, 1);
+  if (!(fx > 0.0) || !(fy > 0.0))
+    fail_argument(name, "its focal lengths K[0, 0] and K[1, 1] must be > 0");
+  // K alone has no image: its principal point may lie anywhere a camera's can, that is within
+  // reach of the largest image.
+  const std::string prefix = std::string(name) + ": ";
+  require_principal_point(cx, kMaxCameraImageSide, prefix + "cx", "width");
+  require_principal_point(cy, kMaxCameraImageSide, prefix + "cy", "height");
+  // Focal lengths so small (denormal) or so large that K^-1 overflows cannot be inverted. The
+  // entries of K^-1 besides 1 / fx and 1 / fy: -skew / (fx fy) and the principal point's.
+  if (!std::isfinite(1.0 / fx)) fail_argument(prefix + "fx", "is too small: 1 / fx overflows");
+  if (!std::isfinite(1.0 / fy)) fail_argument(prefix + "fy", "is too small: 1 / fy overflows");
+  const double fxfy = fx * fy;
+  if (!std::isfinite(-skew / fxfy) || !std::isfinite((skew * cy - cx * fy) / fxfy) ||
+      !std::isfinite(-cy / fy)) {
+    fail_argument(prefix + "fx, fy",
+                  "K^-1 overflows (fx * fy or the principal point too large or small)");
+  }
+}
+
 }  // namespace visualservo

@@ -30,7 +30,7 @@ void PoseFeatureBase::finish_pose_update(bool extra_finite, const char* inputs) 
 }
 
 void PoseFeatureBase::require_pose(const Pose& cTo, const char* name) {
-  if (!cTo.matrix().allFinite()) fail_not_finite(name);
+  require_finite(cTo.matrix(), name);
   const Eigen::Matrix3d R = cTo.linear();
   if (!is_rotation(R, 1e-6)) fail_argument(name, "rotation block is not a rotation matrix");
 }

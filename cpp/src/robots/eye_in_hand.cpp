@@ -24,12 +24,12 @@ EyeInHand::EyeInHand(const Pose& eTc)
 Pose EyeInHand::bTc(const Robot& robot) const { return robot.bTe() * eTc_; }
 
 Twist EyeInHand::end_effector_twist(const Twist& c_twist) const {
-  if (!c_twist.allFinite()) fail_argument("c_twist", "contains NaN or inf");
+  require_finite(c_twist, "c_twist");
   return eVc_ * c_twist;
 }
 
 Twist EyeInHand::camera_twist(const Twist& e_twist) const {
-  if (!e_twist.allFinite()) fail_argument("e_twist", "contains NaN or inf");
+  require_finite(e_twist, "e_twist");
   return cVe_ * e_twist;
 }
 

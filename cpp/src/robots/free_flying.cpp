@@ -70,7 +70,7 @@ Matrix6d FreeFlyingCamera::jacobian(const JointVector& q) const {
 JointVelocities FreeFlyingCamera::joint_velocities(const Twist& e_twist,
                                                    const DampingOptions& options) const {
   validate_damping_options(options);
-  if (!e_twist.allFinite()) fail_argument("e_twist", "contains NaN or inf");
+  require_finite(e_twist, "e_twist");
   JointVelocities out;
   out.manipulability = 1.0;
   out.min_singular_value = 1.0;

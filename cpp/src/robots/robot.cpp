@@ -84,9 +84,7 @@ std::string Robot::repr() const {
   return os.str();
 }
 
-void Robot::require_finite_q(const JointVector& q, const char* name) {
-  if (!q.allFinite()) fail_argument(name, "contains NaN or inf");
-}
+void Robot::require_finite_q(const JointVector& q, const char* name) { require_finite(q, name); }
 
 void Robot::set_q(const JointVector& q) {
   require_finite_q(q, "q");
@@ -130,7 +128,7 @@ JointVelocities Robot::damped_inverse(const Matrix6d& J, const Twist& e_twist,
                                       const DampingOptions& options,
                                       bool scale_to_velocity_limits) const {
   validate_damping_options(options);
-  if (!e_twist.allFinite()) fail_argument("e_twist", "contains NaN or inf");
+  require_finite(e_twist, "e_twist");
   JointVelocities out;
   // J^t J = V diag(s^2) V^t (fixed-size symmetric eigensolver, about twice as fast as a 6 x 6
   // Jacobi SVD). Then qdot = (J^t J + lambda^2 I)^-1 J^t v = V diag(1 / (s^2 + lambda^2)) V^t J^t

@@ -16,10 +16,7 @@ namespace {
 void require_pose(const Pose& T, const char* name) {
   require_finite(T.matrix(), name);
   const Eigen::Matrix3d R = T.linear();
-  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
-      R.determinant() < 0.0) {
-    fail_argument(name, "the rotation block is not a rotation matrix");
-  }
+  if (!is_rotation(R, 1e-6)) require_rotation(R, std::string(name) + " (rotation block)");
 }
 
 // Largest pixel displacement of the texture's corners between two views; kNoReprojection

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "visualservo/core/checks.hpp"  // require_camera_matrix, defined in camera.cpp
+#include "visualservo/core/checks.hpp"
 #include "visualservo/core/enum_names.hpp"
 #include "visualservo/core/types.hpp"
 
@@ -60,11 +60,11 @@ class Camera {
 
   /// Largest image side (pixels): 32768, beyond the widest sensors, so that width * height
   /// (at most 2^30) indexes an image with an int.
-  static constexpr int kMaxImageSide = 32768;
+  static constexpr int kMaxImageSide = kMaxCameraImageSide;
   /// How far outside the image the principal point may lie, in image sizes: -10 width <= cx <=
   /// 11 width and -10 height <= cy <= 11 height (a cropped image moves it out of the image,
   /// never by ten image sizes).
-  static constexpr double kMaxPrincipalPointOffset = 10.0;
+  static constexpr double kMaxPrincipalPointOffset = kMaxCameraPrincipalPointOffset;
 
   /// fx = a_u, fy = a_v, skew = a_uv (pixels); cx = u0, cy = v0 (pixels); width, height (pixels).
   /// Throws std::invalid_argument for non-positive focal lengths, an image side outside

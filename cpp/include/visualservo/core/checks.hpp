@@ -115,9 +115,24 @@ inline void require_pixels_and_depths(const Eigen::Ref<const Points2>& pixels,
 /// to the plane Z = 0).
 [[noreturn]] void fail_pixel_overflow(const char* name);
 
+/// Largest image side (pixels) a camera takes: the value of Camera::kMaxImageSide, here so that
+/// an intrinsic matrix is checked without a camera.
+inline constexpr int kMaxCameraImageSide = 32768;
+
+/// How far outside its image a camera's principal point may lie, in image sizes: the value of
+/// Camera::kMaxPrincipalPointOffset.
+inline constexpr double kMaxCameraPrincipalPointOffset = 10.0;
+
+/// Throws std::invalid_argument("<name>: must lie within ...") unless the principal point
+/// coordinate `c` (pixels) lies within kMaxCameraPrincipalPointOffset image sizes of an image
+/// `size` pixels long: -10 size <= c <= 11 size. `side` names the size ("width" or "height").
+void require_principal_point(double c, int size, const std::string& name, const char* side);
+
 /// Throws std::invalid_argument naming `name` unless K is a valid intrinsic matrix
-/// [[fx, skew, cx], [0, fy, cy], [0, 0, 1]] (finite, fx, fy > 0, K^-1 finite): what
-/// Camera::from_matrix accepts (defined with the camera, in camera.cpp).
+/// [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]: finite, upper triangular with K[2, 2] = 1, fx, fy
+/// > 0, its principal point within reach of the largest image (require_principal_point with
+/// kMaxCameraImageSide), 1 / fx, 1 / fy and K^-1 finite. What Camera::from_matrix accepts for
+/// some image size.
 void require_camera_matrix(const Eigen::Matrix3d& K, const char* name);
 
 }  // namespace visualservo

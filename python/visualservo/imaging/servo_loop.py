@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import _core as core
 from ._image_sensing import _ImageSensing
+from ._path_metrics import path_metrics
 from .render import DotTarget, MarkerTarget
 
 __all__ = ["ImageSimulationResult", "simulate_images"]
@@ -55,12 +56,15 @@ class ImageSimulationResult:
     detection_states : list of str
         The tracker's state at each sample.
     metrics : dict
-        path_length, straight_distance, path_ratio, time_to_converge, final_translation_error,
-        final_rotation_error, max_detection_error (px, detected vs true pixels over the samples
-        both flags hold). A metric that does not apply is None, never NaN or inf (as in
-        ``SimulationResult.metrics``): time_to_converge of a run that did not converge,
-        path_ratio when the straight distance is 0 and the camera moved, max_detection_error
-        when no sample was both detected and in front.
+        path_length, straight_distance, path_ratio, max_pixel_excursion,
+        min_border_distance, min_joint_limit_distance (from the true pixels and the joint
+        positions, as ``SimulationResult.metrics`` defines them), time_to_converge,
+        final_translation_error, final_rotation_error, max_detection_error (px, detected vs
+        true pixels over the samples both flags hold). A metric that does not apply is None,
+        never NaN or inf (as in ``SimulationResult.metrics``): time_to_converge of a run that
+        did not converge, path_ratio when the straight distance is 0 and the camera moved,
+        min_joint_limit_distance without a robot, max_detection_error when no sample was both
+        detected and in front.
     """
 
     def __init__(self, **fields):
@@ -429,6 +433,10 @@ def _loop(
     }
     states = []
     status = "running"
+    # A status a step decided (an overflowing step, a joint limit, the camera running away):
+    # as in the C++ loop, the run ends with it at the next sample, after that sample's view
+    # and convergence checks.
+    pending = None
     path_length = 0.0
     steps = int(math.ceil(max_time / dt - 1e-9))
     T = cTo.copy()
@@ -477,6 +485,10 @@ def _loop(
             record(found, truth, zero, None)
             status = "converged"
             break
+        if pending is not None:
+            record(found, truth, zero, None)
+            status = pending
+            break
         if not all(f.valid for f in found):
             record(found, truth, zero, None)
             status = "tracking_lost"
@@ -513,18 +525,14 @@ def _loop(
             moved = np.inf if T_next is None else float(np.linalg.norm(wTc[:3, 3] - before))
         if not math.isfinite(path_length + moved):
             wTc = wTc_before
-            status = "diverged"
-            break
+            pending = "diverged"
+            continue
         T = T_next
         path_length += moved
         if limit_reached:
-            record(found, sensing.project(T), zero, None)
-            status = "joint_limit"
-            break
-        if np.linalg.norm(T[:3, 3]) > divergence_factor * reference:
-            record(None, sensing.project(T), zero, None)
-            status = "diverged"
-            break
+            pending = "joint_limit"
+        if not np.linalg.norm(T[:3, 3]) <= divergence_factor * reference:
+            pending = "diverged"
     assert status in _STATUSES, status
     return _History(
         status=status,
@@ -548,12 +556,22 @@ def _result(setup: _Setup, history: _History) -> ImageSimulationResult:
     detected = np.array(h["pixels"])
     true_px = np.array(h["true"])
     both = np.array(h["detected"]) & np.array(h["front"])
+    image_path = path_metrics(
+        true_px,
+        h["front"],
+        setup.sensing.project(setup.cdTo)[0],
+        true_camera,
+        true_pixels_right=np.array(h["true_right"]) if stereo else None,
+        q=h["q"] if robot is not None else None,
+        robot=robot,
+    )
     metrics = {
         "path_length": path_length,
         "straight_distance": straight,
         "path_ratio": path_length / straight
         if straight > 0
         else (1.0 if path_length == 0 else None),
+        **image_path,
         "time_to_converge": h["t"][-1] if status == "converged" else None,
         "final_translation_error": et,
         "final_rotation_error": er,

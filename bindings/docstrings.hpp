@@ -1806,22 +1806,35 @@ stack is then that member exactly), else nullptr.)doc";
 }  // namespace
 
 // cpp/include/visualservo/servo/matched_points.hpp
-inline constexpr char scheme_takes_matched_points[] = R"doc(The point schemes measured per point (rows of L and e grouped by point, in the points'
-order): 'ibvs', 'ibvs_depth', 'polar', and 'points3d' with a monocular camera.)doc";
+inline constexpr char scheme_takes_matched_points[] = R"doc(The point schemes, measured per point: 'ibvs', 'ibvs_depth', 'polar', 'points3d' (monocular, or
+with a stereo rig on the rig's 3D points), 'stereo_ibvs' and 'stereo_disparity' (a point matched
+in both images: its left and right pixels).)doc";
+namespace MatchedLayout {
+inline constexpr char doc[] = R"doc(Where each point of a point scheme sits in L and e, and what a measurement of it holds.)doc";
+inline constexpr char rows[] = R"doc(The rows of point i of L and e: rows[row_start[i], row_start[i + 1]) (n + 1 and m
+entries). A map rather than a stride, so that a scheme may place a point's rows anywhere.)doc";
+inline constexpr char pixels[] = R"doc(The fields of a measurement of matched points: pixels (k, 2) (left image for a rig),
+right (k, 2), points (k, 3) in the controlled frame.)doc";
+inline constexpr char min_points[] = R"doc(The fewest points the scheme's features take.)doc";
+}  // namespace
+inline constexpr char matched_layout[] = R"doc(The layout of `scheme` on n points whose stacked L has m rows (a multiple of n for the
+schemes of scheme_takes_matched_points; the others' layout is never used).)doc";
 namespace Servo {
 namespace MatchedPoints {
 inline constexpr char doc[] = R"doc(Servo's workspace for matched points (Measurement.ids).
 
 expand(m) returns the measurement of all n desired points: the matched ones with their
-measured pixels (and depths, if given), the others at their desired pixels and depths; the
-mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
-as the row weights of ControlLaw.compute_weighted the twist is that of the matched rows
-alone. No heap allocation once sized.)doc";
-inline constexpr char set_desired[] = R"doc(The desired measurement (pixels and depths of the n points, as the task got them) and the
-task's dimension m (a multiple of n).)doc";
-inline constexpr char expand[] = R"doc(The full measurement of `m` (ids (k,), pixels (k, 2), depths (k,) or empty). Throws
-ValueError naming "ids" (out of range, repeated, more than n) or "pixels" /
-"depths" (sizes other than k).)doc";
+measured pixels (right pixels, points, and depths if given), the others at their desired
+state; the mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With
+the mask as the row weights of ControlLaw.compute_weighted the twist is that of the matched
+rows alone. No heap allocation once sized.)doc";
+inline constexpr char set_desired[] = R"doc(The desired measurement (the n points' pixels, right pixels, points and depths, as the
+task got them) and the rows of each point in L and e.)doc";
+inline constexpr char check[] = R"doc(Checks the ids of `m` (k,) and the sizes of its fields: the pixels (k, 2) if `pixels`, the
+right pixels (k, 2) if `right`, the points (k, 3) if `points`, the depths (k,) or none.
+Throws ValueError naming "ids" (out of range, repeated, more than n) or the
+field of the wrong size.)doc";
+inline constexpr char expand[] = R"doc(The full measurement of `m` (checked as the layout's fields need).)doc";
 inline constexpr char expanded[] = R"doc(The full measurement of the last expand.)doc";
 inline constexpr char active_rows[] = R"doc(1 on the rows of matched points, 0 elsewhere (m,), after expand.)doc";
 inline constexpr char all_rows[] = R"doc(Every row active (m,): the mask of a measurement of all points.)doc";
@@ -1831,7 +1844,8 @@ inline constexpr char in_use[] = R"doc(Whether the last update measured matched 
 came since): the joint-space law then takes masked_matrix and masked_error.)doc";
 inline constexpr char masked_matrix[] = R"doc(diag(active_rows()) L and diag(active_rows()) e of `f` (after expand): the unmatched rows
 zero, so that J = L cVe eJe and its SVD are those of the matched rows alone.)doc";
-inline constexpr char min_points[] = R"doc(The fewest points for an update: `option` if > 0, else enough rows for rank 6.)doc";
+inline constexpr char min_points[] = R"doc(The fewest points for an update: `option` if > 0, else enough rows for rank 6 and at
+least the scheme's features' minimum.)doc";
 }  // namespace
 }  // namespace
 
@@ -1852,10 +1866,16 @@ cyclopean frame; docs/conventions.md). Which fields a scheme reads:
 With three_d='estimated' only the pixels (and right pixels) are needed: Servo fills the
 3D part (depths, points, cTo) by POSIT or stereo triangulation.
 
-Matched points (monocular point schemes with three_d='true'): with `ids` (k,) the
-pixels (k, 2) are those of the desired points ids(j) (distinct, in [0, n)), any k; the depths
-(k,) are given, or empty for the desired points' depths. Servo stacks only the matched rows of
-L and e (status='too_few_points' below ServoOptions.min_points).)doc";
+Matched points (the point schemes ibvs, ibvs_depth, polar, points3d, stereo_ibvs,
+stereo_disparity): with `ids` (k,) the pixels (k, 2) are those of the desired points ids(j)
+(distinct, in [0, n)), any k; the depths (k,) are given, or empty for the desired points'
+depths. With a stereo rig a point is matched in both images, as a stereo keypoint matcher
+gives it (a left keypoint matched to the desired image and to its right-image partner on
+the epipolar line): ids (k,), its left pixels (k, 2) and right pixels (k, 2); points3d on a
+rig takes the points (k, 3) (three_d='true') or triangulates them from the left and
+right pixels ('estimated'). Servo stacks only the rows of the matched points in L and e (all
+the rows of each: for stereo_ibvs its left and its right rows), status='too_few_points'
+below ServoOptions.min_points (the stereo schemes need at least 3 points).)doc";
 inline constexpr char pixels[] = R"doc(Pixels (n, 2) of the target points (left image for a stereo rig).)doc";
 inline constexpr char right[] = R"doc(Right-image pixels (n, 2) (stereo rig only).)doc";
 inline constexpr char depths[] = R"doc(Depths Z (n,) of the points in the controlled frame, metres.)doc";

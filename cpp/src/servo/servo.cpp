@@ -301,7 +301,9 @@ void Servo::set_desired_measurement_with_3d(const Measurement& desired) {
     fail_argument("measurement", "the model camera cannot undistort the desired pixels");
   }
   task_->set_desired(*d);
-  matched_->set_desired(*d, feature_dimension());
+  const bool rig_points = uses_rig_ && options_.scheme == Scheme::kPoints3d;
+  const Eigen::Index n = rig_points ? d->points.rows() : d->pixels.rows();
+  matched_->set_desired(*d, matched_layout(options_.scheme, uses_rig_, n, feature_dimension()));
   if (&desired != &desired_) desired_ = desired;
   restored_.resize(0);
   const Eigen::VectorXd qdot = output_.qdot, qdot_secondary = output_.qdot_secondary;
@@ -334,15 +336,37 @@ const ServoOutput& Servo::update(const Measurement& m, double t) {
     // The pose from the matched points alone (POSIT on the model points of their ids), then the
     // law on their rows with the depths of that pose. A new estimator per update: the subset
     // changes from frame to frame (this path allocates, unlike three_d='true').
-    if (uses_rig_) {
-      fail_argument("ids", "matched points with three_d='estimated' need a monocular camera");
-    }
     if (stacked_ || !scheme_takes_matched_points(options_.scheme, uses_rig_)) {
       fail_argument("ids",
-                    "matched points need a monocular point scheme (ibvs, ibvs_depth, "
-                    "polar, points3d)");
+                    "matched points need a point scheme (ibvs, ibvs_depth, polar, points3d, "
+                    "stereo_ibvs, stereo_disparity)");
     }
     if (!all_dof_) fail_argument("ids", "matched points do not combine with a DoF mask");
+    if (uses_rig_) {
+      // A rig: the matched points triangulated one by one (each from its left and right
+      // pixels), then the law on their rows.
+      matched_->check(m, true, true, false);  // bad ids, pixels or right pixels throw
+      work_.ids = m.ids;
+      work_.pixels = m.pixels;
+      work_.right = m.right;
+      try {
+        work_.points = model_.rig->triangulate(m.pixels, m.right);
+      } catch (const std::invalid_argument&) {
+        fail(ServoStatus::kEstimationFailed, t);  // e.g. a non-positive disparity
+        return output_;
+      }
+      work_.depths = work_.points.col(2);
+      if (!(work_.depths.minCoeff() > 0.0)) {
+        fail(ServoStatus::kEstimationFailed, t);
+        return output_;
+      }
+      try {
+        return update_with_3d(work_, t);
+      } catch (const std::invalid_argument&) {
+        fail(ServoStatus::kEstimationFailed, t);
+        return output_;
+      }
+    }
     matched_->expand(m);  // checks the ids, pixels and depths first: bad input throws
     const Eigen::Index k = m.ids.size();
     if (k < std::max<Eigen::Index>(4, matched_->min_points(options_.min_points))) {
@@ -717,8 +741,8 @@ const ServoOutput& Servo::update_with_3d(const Measurement& measured, double t) 
   if (matched) {
     if (stacked_ || !scheme_takes_matched_points(options_.scheme, uses_rig_)) {
       fail_argument("ids",
-                    "matched points need a monocular point scheme (ibvs, ibvs_depth, "
-                    "polar, points3d)");
+                    "matched points need a point scheme (ibvs, ibvs_depth, polar, points3d, "
+                    "stereo_ibvs, stereo_disparity)");
     }
     matched_->expand(*undistorted_measurement);  // checks the ids first: bad input throws
     output_.matched_points = static_cast<int>(measured.ids.size());

@@ -4221,10 +4221,12 @@ class Servo:
     v = -lambda (L^t L)^-1 L^t e, Collewet and Marchand 2011). Or by keywords: ``pixels=``,
     ``depths=``, ``right=``, ``points=``, ``cTo=``, ``image=``.
 
-    Matched points ('ibvs', 'ibvs_depth', 'polar', monocular 'points3d'; ``three_d='true'``):
-    ``update(pixels=..., ids=..., depths=...)`` with the (k, 2) pixels of the desired points
-    ``ids`` (k,) (distinct indices into the desired points, any k) and their depths (k,), or no
-    depths (the desired ones): only the matched rows of L and e enter the law.
+    Matched points ('ibvs', 'ibvs_depth', 'polar', 'points3d', 'stereo_ibvs',
+    'stereo_disparity'): ``update(pixels=..., ids=..., depths=...)`` with the (k, 2) pixels of the
+    desired points ``ids`` (k,) (distinct indices into the desired points, any k) and their depths
+    (k,), or no depths (the desired ones): only the matched rows of L and e enter the law. With a
+    stereo rig, points matched in both images: ``update(pixels=left, right=right, ids=...)``
+    ((k, 2) each), or ``update(points=..., ids=...)`` ((k, 3), 'points3d' with a rig).
 
     A numerical failure is the output's status ('singular', 'estimation_failed', 'non_finite',
     'too_few_points'),

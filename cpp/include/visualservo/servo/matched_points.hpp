@@ -13,25 +13,45 @@
 
 namespace visualservo {
 
-/// The point schemes measured per point (rows of L and e grouped by point, in the points'
-/// order): kIbvs, kIbvsDepth, kPolar, and kPoints3d with a monocular camera.
+/// The point schemes, measured per point: kIbvs, kIbvsDepth, kPolar, kPoints3d (monocular, or
+/// with a stereo rig on the rig's 3D points), kStereoIbvs and kStereoDisparity (a point matched
+/// in both images: its left and right pixels).
 bool scheme_takes_matched_points(Scheme scheme, bool uses_rig);
+
+/// Where each point of a point scheme sits in L and e, and what a measurement of it holds.
+struct MatchedLayout {
+  /// The rows of point i of L and e: rows[row_start[i], row_start[i + 1]) (n + 1 and m
+  /// entries). A map rather than a stride, so that a scheme may place a point's rows anywhere.
+  std::vector<Eigen::Index> row_start, rows;
+  /// The fields of a measurement of matched points: pixels (k, 2) (left image for a rig),
+  /// right (k, 2), points (k, 3) in the controlled frame.
+  bool pixels = true, right = false, points = false;
+  /// The fewest points the scheme's features take.
+  Eigen::Index min_points = 0;
+};
+
+/// The layout of `scheme` on n points whose stacked L has m rows (a multiple of n for the
+/// schemes of scheme_takes_matched_points; the others' layout is never used).
+MatchedLayout matched_layout(Scheme scheme, bool uses_rig, Eigen::Index n, Eigen::Index m);
 
 /// Servo's workspace for matched points (Measurement::ids).
 ///
 /// expand(m) returns the measurement of all n desired points: the matched ones with their
-/// measured pixels (and depths, if given), the others at their desired pixels and depths; the
-/// mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With the mask
-/// as the row weights of ControlLaw::compute_weighted the twist is that of the matched rows
-/// alone. No heap allocation once sized.
+/// measured pixels (right pixels, points, and depths if given), the others at their desired
+/// state; the mask active_rows() is 1 on the matched points' rows of e and L, 0 elsewhere. With
+/// the mask as the row weights of ControlLaw::compute_weighted the twist is that of the matched
+/// rows alone. No heap allocation once sized.
 class Servo::MatchedPoints {
  public:
-  /// The desired measurement (pixels and depths of the n points, as the task got them) and the
-  /// task's dimension m (a multiple of n).
-  void set_desired(const Measurement& desired, Eigen::Index feature_dimension);
-  /// The full measurement of `m` (ids (k,), pixels (k, 2), depths (k,) or empty). Throws
-  /// std::invalid_argument naming "ids" (out of range, repeated, more than n) or "pixels" /
-  /// "depths" (sizes other than k).
+  /// The desired measurement (the n points' pixels, right pixels, points and depths, as the
+  /// task got them) and the rows of each point in L and e.
+  void set_desired(const Measurement& desired, MatchedLayout layout);
+  /// Checks the ids of `m` (k,) and the sizes of its fields: the pixels (k, 2) if `pixels`, the
+  /// right pixels (k, 2) if `right`, the points (k, 3) if `points`, the depths (k,) or none.
+  /// Throws std::invalid_argument naming "ids" (out of range, repeated, more than n) or the
+  /// field of the wrong size.
+  void check(const Measurement& m, bool pixels, bool right, bool points);
+  /// The full measurement of `m` (checked as the layout's fields need).
   const Measurement& expand(const Measurement& m);
   /// The full measurement of the last expand.
   const Measurement& expanded() const { return full_; }
@@ -51,18 +71,20 @@ class Servo::MatchedPoints {
   /// zero, so that J = L cVe eJe and its SVD are those of the matched rows alone.
   const InteractionMatrix& masked_matrix(const FeatureBase& f);
   const Eigen::VectorXd& masked_error(const FeatureBase& f);
-  /// The fewest points for an update: `option` if > 0, else enough rows for rank 6.
+  /// The fewest points for an update: `option` if > 0, else enough rows for rank 6 and at
+  /// least the scheme's features' minimum.
   Eigen::Index min_points(int option) const;
-  Eigen::Index points() const { return desired_.pixels.rows(); }
+  Eigen::Index points() const { return n_; }
 
  private:
   Measurement desired_, full_;
+  MatchedLayout layout_;
   Eigen::VectorXd active_, all_;
   std::vector<char> seen_;
   InteractionMatrix masked_L_;
   Eigen::VectorXd masked_e_;
   bool in_use_ = false;
-  Eigen::Index rows_per_point_ = 0;
+  Eigen::Index n_ = 0;
 };
 
 }  // namespace visualservo

@@ -21,10 +21,16 @@ namespace visualservo {
 /// With ThreeDSource::kEstimated only the pixels (and right pixels) are needed: Servo fills the
 /// 3D part (depths, points, cTo) by POSIT or stereo triangulation.
 ///
-/// Matched points (monocular point schemes with ThreeDSource::kTrue): with `ids` (k,) the
-/// pixels (k, 2) are those of the desired points ids(j) (distinct, in [0, n)), any k; the depths
-/// (k,) are given, or empty for the desired points' depths. Servo stacks only the matched rows of
-/// L and e (ServoStatus::kTooFewPoints below ServoOptions::min_points).
+/// Matched points (the point schemes ibvs, ibvs_depth, polar, points3d, stereo_ibvs,
+/// stereo_disparity): with `ids` (k,) the pixels (k, 2) are those of the desired points ids(j)
+/// (distinct, in [0, n)), any k; the depths (k,) are given, or empty for the desired points'
+/// depths. With a stereo rig a point is matched in both images, as a stereo keypoint matcher
+/// gives it (a left keypoint matched to the desired image and to its right-image partner on
+/// the epipolar line): ids (k,), its left pixels (k, 2) and right pixels (k, 2); points3d on a
+/// rig takes the points (k, 3) (ThreeDSource::kTrue) or triangulates them from the left and
+/// right pixels (kEstimated). Servo stacks only the rows of the matched points in L and e (all
+/// the rows of each: for stereo_ibvs its left and its right rows), ServoStatus::kTooFewPoints
+/// below ServoOptions::min_points (the stereo schemes need at least 3 points).
 struct Measurement {
   /// Pixels (n, 2) of the target points (left image for a stereo rig).
   Points2 pixels;

@@ -13,9 +13,58 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__SSE2__) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define VISUALSERVO_AVX_SUMS 1
+#endif
 
 namespace visualservo {
 namespace {
+
+#if defined(VISUALSERVO_AVX_SUMS)
+// The sums of normal_equations_fit in one pass with 256-bit registers, on processors with AVX
+// (checked at run time: the library is built for baseline x86-64). Every entry is the same
+// sequence of products and additions as in the two SSE2 passes (lane by lane, no fused
+// multiply-add: the target is AVX alone), so the sums are bit for bit those of the SSE2 code,
+// in about half the time (one load of each row instead of two, four lanes instead of two).
+// u[i][c] for c >= i (and some entries below), g[c].
+__attribute__((target("avx"))) void normal_sums_avx(const double* rows, const double* w,
+                                                    const double* b, Eigen::Index k, bool weighted,
+                                                    double (*u)[6], double* g) {
+  __m256d n0 = _mm256_setzero_pd(), n0h = n0, n1 = n0, n1h = n0, n2 = n0, n3 = n0, n4 = n0;
+  __m256d n5 = n0, g0 = n0, g0h = n0;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const double wj = weighted ? w[j] * w[j] : 1.0;
+    const double* r = rows + 6 * j;
+    const __m256d s = _mm256_set1_pd(wj);
+    const __m256d lo = _mm256_loadu_pd(r), hi = _mm256_loadu_pd(r + 2);  // r0..r3, r2..r5
+    const __m256d q0 = _mm256_mul_pd(s, _mm256_broadcast_sd(r));         // wj r_0 in each lane
+    n0 = _mm256_add_pd(n0, _mm256_mul_pd(q0, lo));
+    n0h = _mm256_add_pd(n0h, _mm256_mul_pd(q0, hi));
+    const __m256d q1 = _mm256_mul_pd(s, _mm256_broadcast_sd(r + 1));
+    n1 = _mm256_add_pd(n1, _mm256_mul_pd(q1, lo));
+    n1h = _mm256_add_pd(n1h, _mm256_mul_pd(q1, hi));
+    n2 = _mm256_add_pd(n2, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 2)), hi));
+    n3 = _mm256_add_pd(n3, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 3)), hi));
+    n4 = _mm256_add_pd(n4, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 4)), hi));
+    n5 = _mm256_add_pd(n5, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 5)), hi));
+    const __m256d eb = _mm256_set1_pd(wj * b[j]);
+    g0 = _mm256_add_pd(g0, _mm256_mul_pd(eb, lo));
+    g0h = _mm256_add_pd(g0h, _mm256_mul_pd(eb, hi));
+  }
+  // The entries that two registers hold (columns 2 and 3) are equal: the later store keeps one.
+  _mm256_storeu_pd(&u[0][0], n0), _mm256_storeu_pd(&u[0][2], n0h);
+  _mm256_storeu_pd(&u[1][0], n1), _mm256_storeu_pd(&u[1][2], n1h);
+  _mm256_storeu_pd(&u[2][2], n2), _mm256_storeu_pd(&u[3][2], n3);
+  _mm256_storeu_pd(&u[4][2], n4), _mm256_storeu_pd(&u[5][2], n5);
+  _mm256_storeu_pd(g, g0), _mm256_storeu_pd(g + 2, g0h);
+}
+
+bool has_avx() {
+  static const bool avx = __builtin_cpu_supports("avx");
+  return avx;
+}
+#endif
 
 // Reweighting steps of the robust law (each a weighted least-squares fit and new weights).
 constexpr int kRobustIterations = 5;
@@ -248,6 +297,11 @@ bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x
   // pass over all 15 spilled them): rows 0 and 1 of N with g, then rows 2 to 5. The rows are
   // still in the L1 cache for the second.
   double u[6][6];
+#if defined(VISUALSERVO_AVX_SUMS)
+  if (has_avx()) {
+    normal_sums_avx(rows, w, b, k, weighted, u, g.data());
+  } else
+#endif
   {
     __m128d a00 = _mm_setzero_pd(), a01 = a00, a02 = a00, a10 = a00, a11 = a00, a12 = a00;
     __m128d g0 = a00, g1 = a00, g2 = a00;
@@ -273,8 +327,6 @@ bool ControlLaw::normal_equations_fit(Eigen::Index k, bool weighted, Vector6d& x
     _mm_storeu_pd(g.data(), g0);
     _mm_storeu_pd(g.data() + 2, g1);
     _mm_storeu_pd(g.data() + 4, g2);
-  }
-  {
     __m128d a21 = _mm_setzero_pd(), a22 = a21, a31 = a21, a32 = a21, a42 = a21, a52 = a21;
     for (Eigen::Index j = 0; j < k; ++j) {
       const double wj = weighted ? w[j] * w[j] : 1.0;

@@ -6,6 +6,10 @@
 
 #include "visualservo/core/checks.hpp"
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
+
 namespace visualservo {
 
 const char* robust_kind_name(RobustKind kind) { return enum_name(kind); }
@@ -64,6 +68,138 @@ void select_in_place(double* v, Eigen::Index n, Eigen::Index k) {
   std::nth_element(v + lo, v + k, v + hi);
 }
 
+// One round's partition of src[0, len) about `pivot`: the values below it to the front of src
+// (in order), those above it to other[0, greater) (in order), the equal ones dropped; returns
+// how many are below. Without a branch: each value is stored to both places and the counts
+// advance by the comparisons (so the stores never depend on a prediction).
+Eigen::Index partition_scalar(double* src, double* other, Eigen::Index len, double pivot,
+                              Eigen::Index& greater) {
+  Eigen::Index less = 0;
+  greater = 0;
+  for (Eigen::Index i = 0; i < len; ++i) {
+    const double x = src[i];
+    src[less] = x;  // less <= i: a value already read
+    other[greater] = x;
+    less += x < pivot;
+    greater += x > pivot;
+  }
+  return less;
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define VISUALSERVO_AVX2_PARTITION 1
+// The 32-bit lane indices that move the values of a 4-bit mask's set lanes (of four doubles) to
+// the front, in order.
+struct CompressTable {
+  alignas(32) int lanes[16][8];
+  int count[16];
+  constexpr CompressTable() : lanes(), count() {
+    for (int mask = 0; mask < 16; ++mask) {
+      int out = 0;
+      for (int lane = 0; lane < 4; ++lane) {
+        if (mask & (1 << lane)) {
+          lanes[mask][2 * out] = 2 * lane;
+          lanes[mask][2 * out + 1] = 2 * lane + 1;
+          ++out;
+        }
+      }
+      count[mask] = out;
+    }
+  }
+};
+constexpr CompressTable kCompress;
+
+// partition_scalar four values at a time, on processors with AVX2 (checked at run time): two
+// comparisons, and each side's values moved to the front of the register and stored at once.
+// The stores of four values stay within what was read: less and greater are at most i, and
+// the block [i, i + 4) is loaded before it is overwritten. Same result as partition_scalar.
+__attribute__((target("avx2"))) Eigen::Index partition_avx2(double* src, double* other,
+                                                            Eigen::Index len, double pivot,
+                                                            Eigen::Index& greater_out) {
+  const __m256d p = _mm256_set1_pd(pivot);
+  Eigen::Index less = 0, greater = 0, i = 0;
+  for (; i + 4 <= len; i += 4) {
+    const __m256d x = _mm256_loadu_pd(src + i);
+    const int below = _mm256_movemask_pd(_mm256_cmp_pd(x, p, _CMP_LT_OQ));
+    const int above = _mm256_movemask_pd(_mm256_cmp_pd(x, p, _CMP_GT_OQ));
+    const __m256i xi = _mm256_castpd_si256(x);
+    const __m256i lb = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.lanes[below]));
+    const __m256i la = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.lanes[above]));
+    _mm256_storeu_pd(src + less, _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(xi, lb)));
+    _mm256_storeu_pd(other + greater, _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(xi, la)));
+    less += kCompress.count[below];
+    greater += kCompress.count[above];
+  }
+  for (; i < len; ++i) {
+    const double x = src[i];
+    src[less] = x;
+    other[greater] = x;
+    less += x < pivot;
+    greater += x > pivot;
+  }
+  greater_out = greater;
+  return less;
+}
+
+bool has_avx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+}
+#endif
+
+// The median of v[0, n) (n > 0; finite values), overwriting v and buffer[0, n): the same value
+// as median_in_place, about twice as fast. Quickselect with the same median-of-three pivot, but
+// each round partitions out of place, three ways and without a branch (x < pivot to the front of
+// the range, x > pivot to the other buffer, the values equal to the pivot dropped and counted):
+// the in-place partition's swap read back the value it had just stored, a store-to-load
+// dependency on every element. The ranges then alternate between v and buffer. For an even n the
+// two middle order statistics are selected together (the lower one is the largest below the
+// upper one's part, or the pivot) and averaged as median_in_place does.
+double median_with_buffer(double* v, double* buffer, Eigen::Index n) {
+  const bool even = n % 2 == 0;
+  Eigen::Index k = n / 2;  // the upper middle; for an even n also the order statistic k - 1
+  double* src = v;
+  double* other = buffer;
+  Eigen::Index len = n;
+  for (int round = 0;; ++round) {
+    if (len <= 24 || round >= 40) {
+      std::nth_element(src, src + k, src + len);
+      const double at = src[k];
+      if (!even) return at;
+      return 0.5 * (*std::max_element(src, src + k) + at);  // k >= 1 here (see below)
+    }
+    double a = src[0], b = src[len / 2], c = src[len - 1];
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    const double pivot = b;
+    Eigen::Index greater = 0;
+#if defined(VISUALSERVO_AVX2_PARTITION)
+    const Eigen::Index less = has_avx2() ? partition_avx2(src, other, len, pivot, greater)
+                                         : partition_scalar(src, other, len, pivot, greater);
+#else
+    const Eigen::Index less = partition_scalar(src, other, len, pivot, greater);
+#endif
+    const Eigen::Index equal = len - less - greater;  // >= 1: the pivot is one of the values
+    if (k < less) {                                   // both wanted statistics below the pivot
+      len = less;
+      continue;
+    }
+    if (k < less + equal) {
+      if (!even) return pivot;
+      if (k - 1 >= less) return 0.5 * (pivot + pivot);
+      return 0.5 * (*std::max_element(src, src + less) + pivot);
+    }
+    if (even && k - 1 < less + equal) {  // k = less + equal: the smallest above, the pivot below
+      return 0.5 * (pivot + *std::min_element(other, other + greater));
+    }
+    // Both above the pivot (so k - 1 >= 0 there too).
+    k -= less + equal;
+    std::swap(src, other);
+    len = greater;
+  }
+}
+
 // The weights of u = |r - med| / sigma without a branch on u (whether a residual is an
 // outlier changes from call to call, and the branches mispredicted): Huber 1 for u <= c, c / u
 // beyond, as c / max(u, c) (c / c is exactly 1); Tukey (1 - q^2)^2 for q = u / c < 1, 0 beyond,
@@ -109,9 +245,17 @@ void RobustWeights::compute_into(const Eigen::Ref<const Eigen::VectorXd>& residu
     return;
   }
   scratch.head(n) = residuals;
-  median_ = median_in_place(scratch, n);
+  // The weights are free until the end: the medians' second buffer (unless they alias the
+  // residuals, which the medians must leave intact).
+  const double* r_begin = residuals.data();
+  const double* w_begin = weights.data();
+  const bool buffer = w_begin + n <= r_begin || r_begin + n <= w_begin;
+  median_ =
+      buffer ? median_with_buffer(scratch.data(), weights.data(), n) : median_in_place(scratch, n);
   scratch.head(n) = (residuals.array() - median_).abs();
-  scale_ = std::max(1.4826 * median_in_place(scratch, n), min_scale_);
+  const double mad =
+      buffer ? median_with_buffer(scratch.data(), weights.data(), n) : median_in_place(scratch, n);
+  scale_ = std::max(1.4826 * mad, min_scale_);
   const double med = median_, c_sigma = tuning_ * scale_;
   if (c_sigma > 0.0 && std::isfinite(c_sigma) && std::isfinite(1.0 / c_sigma)) {
     // d_i = |r_i - med| (scratch is reordered). In products and one quotient that vectorise (the

@@ -24,15 +24,17 @@ namespace {
 #if defined(VISUALSERVO_AVX_SUMS)
 // The sums of normal_equations_fit in one pass with 256-bit registers, on processors with AVX
 // (checked at run time: the library is built for baseline x86-64). Every entry is the same
-// sequence of products and additions as in the two SSE2 passes (lane by lane, no fused
-// multiply-add: the target is AVX alone), so the sums are bit for bit those of the SSE2 code,
-// in about half the time (one load of each row instead of two, four lanes instead of two).
-// u[i][c] for c >= i (and some entries below), g[c].
+// sequence of products and additions as in the two SSE2 passes, lane by lane (no fused
+// multiply-add: the target is AVX alone), so the sums are bit for bit those of the SSE2 code, in
+// about half the time: one load of each row instead of two, four lanes instead of two, and the
+// three entries of rows 4 and 5 in one register (lane shuffles within 128 bits, cheap on every
+// AVX processor, rather than permutations across them). u[i][c] for c >= i (and some entries
+// below), g[c].
 __attribute__((target("avx"))) void normal_sums_avx(const double* rows, const double* w,
                                                     const double* b, Eigen::Index k, bool weighted,
                                                     double (*u)[6], double* g) {
-  __m256d n0 = _mm256_setzero_pd(), n0h = n0, n1 = n0, n1h = n0, n2 = n0, n3 = n0, n4 = n0;
-  __m256d n5 = n0, g0 = n0, g0h = n0;
+  __m256d n0 = _mm256_setzero_pd(), n0h = n0, n1 = n0, n1h = n0, n2 = n0, n3 = n0, n45 = n0;
+  __m256d g0 = n0, g0h = n0;
   for (Eigen::Index j = 0; j < k; ++j) {
     const double wj = weighted ? w[j] * w[j] : 1.0;
     const double* r = rows + 6 * j;
@@ -46,8 +48,9 @@ __attribute__((target("avx"))) void normal_sums_avx(const double* rows, const do
     n1h = _mm256_add_pd(n1h, _mm256_mul_pd(q1, hi));
     n2 = _mm256_add_pd(n2, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 2)), hi));
     n3 = _mm256_add_pd(n3, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 3)), hi));
-    n4 = _mm256_add_pd(n4, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 4)), hi));
-    n5 = _mm256_add_pd(n5, _mm256_mul_pd(_mm256_mul_pd(s, _mm256_broadcast_sd(r + 5)), hi));
+    const __m256d r45 = _mm256_broadcast_pd(reinterpret_cast<const __m128d*>(r + 4));
+    const __m256d q45 = _mm256_mul_pd(s, _mm256_permute_pd(r45, 0xC));  // wj (r4, r4, r5, r5)
+    n45 = _mm256_add_pd(n45, _mm256_mul_pd(q45, _mm256_permute_pd(r45, 0xE)));  // r4 r5 r5 r5
     const __m256d eb = _mm256_set1_pd(wj * b[j]);
     g0 = _mm256_add_pd(g0, _mm256_mul_pd(eb, lo));
     g0h = _mm256_add_pd(g0h, _mm256_mul_pd(eb, hi));
@@ -56,7 +59,11 @@ __attribute__((target("avx"))) void normal_sums_avx(const double* rows, const do
   _mm256_storeu_pd(&u[0][0], n0), _mm256_storeu_pd(&u[0][2], n0h);
   _mm256_storeu_pd(&u[1][0], n1), _mm256_storeu_pd(&u[1][2], n1h);
   _mm256_storeu_pd(&u[2][2], n2), _mm256_storeu_pd(&u[3][2], n3);
-  _mm256_storeu_pd(&u[4][2], n4), _mm256_storeu_pd(&u[5][2], n5);
+  double last[4];  // (4,4), (4,5), (5,5), (5,5)
+  _mm256_storeu_pd(last, n45);
+  u[4][4] = last[0];
+  u[4][5] = last[1];
+  u[5][5] = last[2];
   _mm256_storeu_pd(g, g0), _mm256_storeu_pd(g + 2, g0h);
 }
 
@@ -189,14 +196,16 @@ const ControlOutput& ControlLaw::compute_weighted(const Eigen::Ref<const Interac
       rows_scratch_.resize(m);
       rows_index_.resize(m);
     }
+    // Without a branch on the mask (a matcher's subset is irregular, and the branch
+    // mispredicted): every row is copied to slot k, which only an active row keeps (k <= i < m).
     double largest = 0.0;
     for (Eigen::Index i = 0; i < m; ++i) {
-      if (active(i) == 0.0) continue;
+      const bool keep = active(i) != 0.0;
       rows_L_.row(k) = L.row(i);
       rows_e_(k) = e(i);
       rows_index_(k) = static_cast<int>(i);
-      largest = std::max(largest, L.row(i).cwiseAbs().maxCoeff());
-      ++k;
+      largest = std::max(largest, keep ? L.row(i).cwiseAbs().maxCoeff() : 0.0);
+      k += keep;
     }
     // Entries whose squares overflow or underflow: the pseudo-inverse scales them exactly.
     rows_scaled_ = largest > 0x1p400 || (largest > 0.0 && largest < 0x1p-400);

@@ -196,16 +196,14 @@ const ControlOutput& ControlLaw::compute_weighted(const Eigen::Ref<const Interac
       rows_scratch_.resize(m);
       rows_index_.resize(m);
     }
-    // Without a branch on the mask (a matcher's subset is irregular, and the branch
-    // mispredicted): every row is copied to slot k, which only an active row keeps (k <= i < m).
     double largest = 0.0;
     for (Eigen::Index i = 0; i < m; ++i) {
-      const bool keep = active(i) != 0.0;
+      if (active(i) == 0.0) continue;
       rows_L_.row(k) = L.row(i);
       rows_e_(k) = e(i);
       rows_index_(k) = static_cast<int>(i);
-      largest = std::max(largest, keep ? L.row(i).cwiseAbs().maxCoeff() : 0.0);
-      k += keep;
+      largest = std::max(largest, L.row(i).cwiseAbs().maxCoeff());
+      ++k;
     }
     // Entries whose squares overflow or underflow: the pseudo-inverse scales them exactly.
     rows_scaled_ = largest > 0x1p400 || (largest > 0.0 && largest < 0x1p-400);

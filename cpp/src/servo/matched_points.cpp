@@ -51,6 +51,14 @@ void Servo::MatchedPoints::set_desired(const Measurement& desired, MatchedLayout
   active_ = Eigen::VectorXd::Zero(m);
   all_ = Eigen::VectorXd::Ones(m);
   seen_.assign(static_cast<std::size_t>(n_), 0);
+  // A layout of consecutive rows per point, in the points' order, takes the direct path.
+  per_point_ = n_ > 0 ? m / n_ : 0;
+  for (Eigen::Index i = 0; i <= n_ && per_point_ > 0; ++i) {
+    if (layout_.row_start[static_cast<std::size_t>(i)] != i * per_point_) per_point_ = 0;
+  }
+  for (Eigen::Index r = 0; r < m && per_point_ > 0; ++r) {
+    if (layout_.rows[static_cast<std::size_t>(r)] != r) per_point_ = 0;
+  }
 }
 
 const ControlOutput& Servo::MatchedPoints::law(ControlLaw& law, const FeatureBase& f, bool matched,
@@ -134,6 +142,10 @@ const Measurement& Servo::MatchedPoints::expand(const Measurement& m) {
     if (layout_.right) full_.right.row(id) = m.right.row(j);
     if (layout_.points) full_.points.row(id) = m.points.row(j);
     if (depths) full_.depths(id) = m.depths(j);
+    if (per_point_ > 0) {  // the rows of point i are i r, ..., i r + r - 1
+      active_.segment(id * per_point_, per_point_).setOnes();
+      continue;
+    }
     const auto i = static_cast<std::size_t>(id);
     for (Eigen::Index r = layout_.row_start[i]; r < layout_.row_start[i + 1]; ++r) {
       active_(layout_.rows[static_cast<std::size_t>(r)]) = 1.0;

@@ -85,6 +85,7 @@ class Servo::MatchedPoints {
   Eigen::VectorXd masked_e_;
   bool in_use_ = false;
   Eigen::Index n_ = 0;
+  Eigen::Index per_point_ = 0;  // rows per point when they are consecutive, else 0
 };
 
 }  // namespace visualservo

@@ -41,7 +41,19 @@ def main(repeats: int = 2000) -> None:
             p, d, ids = frames[i % 16]
             servo.update(pixels=p, depths=d, ids=ids)
         elapsed = (time.perf_counter() - start) / repeats
-        print(f"Servo.update, 200 matched points of 250, robust={kind!r}: {elapsed * 1e6:.1f} us")
+        # On a shared machine the wall time counts the other processes' time slices: the CPU
+        # time of the least disturbed of 40 batches of 320 updates is the figure to compare.
+        batches = []
+        for _ in range(40):
+            cpu = time.process_time()
+            for i in range(320):
+                p, d, ids = frames[i % 16]
+                servo.update(pixels=p, depths=d, ids=ids)
+            batches.append((time.process_time() - cpu) / 320)
+        print(
+            f"Servo.update, 200 matched points of 250, robust={kind!r}: {elapsed * 1e6:.1f} us"
+            f" (CPU time, best batch: {min(batches) * 1e6:.1f} us)"
+        )
 
 
 if __name__ == "__main__":

@@ -168,11 +168,20 @@ double median_with_buffer(double* v, double* buffer, Eigen::Index n) {
       if (!even) return at;
       return 0.5 * (*std::max_element(src, src + k) + at);  // k >= 1 here (see below)
     }
-    double a = src[0], b = src[len / 2], c = src[len - 1];
-    if (a > b) std::swap(a, b);
-    if (b > c) std::swap(b, c);
-    if (a > b) std::swap(a, b);
-    const double pivot = b;
+    // The pivot: the median of three, or for a long range the median of three medians of
+    // three (Tukey's ninther: fewer rounds; any pivot selects the same value).
+    const auto median3 = [](double a, double b, double c) {
+      return std::max(std::min(a, b), std::min(std::max(a, b), c));
+    };
+    double pivot = 0.0;
+    if (len > 128) {
+      const Eigen::Index e = len / 8;
+      const Eigen::Index m = len / 2;
+      pivot = median3(median3(src[0], src[e], src[2 * e]), median3(src[m - e], src[m], src[m + e]),
+                      median3(src[len - 1 - 2 * e], src[len - 1 - e], src[len - 1]));
+    } else {
+      pivot = median3(src[0], src[len / 2], src[len - 1]);
+    }
     Eigen::Index greater = 0;
 #if defined(VISUALSERVO_AVX2_PARTITION)
     const Eigen::Index less = has_avx2() ? partition_avx2(src, other, len, pivot, greater)

@@ -968,7 +968,6 @@ ValueError
       .def_property_readonly("feature_names",
                              [](const BoundServo& s) {
                                py::list names;
-                               if (!s.stacked()) return names;
                                const FeatureStack& st = s.feature_stack();
                                for (std::size_t k = 0; k < st.size(); ++k) {
                                  names.append(st.member(k).name());

@@ -34,6 +34,7 @@
 #include "visualservo/geometry/targets.hpp"
 #include "visualservo/geometry/twist_transform.hpp"
 #include "visualservo/servo/matched_points.hpp"
+#include "visualservo/servo/scheme_stack.hpp"
 #include "visualservo/servo/task_feature.hpp"
 
 namespace visualservo {
@@ -84,8 +85,8 @@ Servo::Servo(const ServoModel& model, const ServoOptions& options)
       camera_(controlled_camera(model, options)),
       law_(options.gain, options.singular_threshold, options.condition_limit) {
   uses_rig_ = servo_uses_rig(model_, options_);
-  task_ = make_scheme_feature(options_.scheme, options_.interaction, camera_, model_.rig, uses_rig_,
-                              model_.target, model_.plane);
+  task_ = make_scheme_stack(options_.scheme, options_.interaction, camera_, model_.rig, uses_rig_,
+                            model_.target, model_.plane);
   if (options_.three_d == ThreeDSource::kEstimated && !uses_rig_) {
     estimator_ = std::make_unique<Estimator>(model_.target, options_.refine_pose);
   }
@@ -129,17 +130,12 @@ void Servo::finish_construction() {
   V_ec_eth_ = Matrix6d::Identity();
 }
 
-const FeatureStack& Servo::feature_stack() const {
-  if (!stacked_) fail_argument("features", "this servo runs a named scheme, not a stack");
-  return static_cast<const FeatureStack&>(*task_);
-}
-
 void Servo::add_feature(std::unique_ptr<TaskFeature> feature, std::vector<Eigen::Index> select,
                         Eigen::VectorXd desired) {
   if (!stacked_) {
     fail_argument("feature", "this servo runs a named scheme: build it from a list of features");
   }
-  static_cast<FeatureStack&>(*task_).add(std::move(feature), std::move(select), std::move(desired));
+  task_->add(std::move(feature), std::move(select), std::move(desired));
   size_output();
   first_error_norm_ = -1.0;
   started_ = false;

@@ -190,8 +190,9 @@ class Servo {
                    Eigen::VectorXd desired = Eigen::VectorXd());
   /// True for a task built from a stack of features (no scheme).
   bool stacked() const { return stacked_; }
-  /// The task's feature stack (stacked() only; std::invalid_argument otherwise).
-  const FeatureStack& feature_stack() const;
+  /// The task's feature stack: the given one, or the named scheme's (make_scheme_stack: e.g.
+  /// ibvs_depth = scaled_image_points + point_depths).
+  const FeatureStack& feature_stack() const { return *task_; }
   /// The state of this servo now (see ServoState; allocates).
   ServoState state() const;
   /// Takes `state` (from state() of a servo built from the same model, options and task):
@@ -249,7 +250,7 @@ class Servo {
   bool uses_rig_ = false;
   Camera camera_;
   ControlLaw law_;
-  std::unique_ptr<TaskFeature> task_;
+  std::unique_ptr<FeatureStack> task_;  // the scheme's stack (make_scheme_stack) or the given one
   bool stacked_ = false;
   std::array<bool, 6> dof_ = {true, true, true, true, true, true};
   bool all_dof_ = true;

@@ -46,51 +46,88 @@ void require_pose(const Pose& cTo, const char* name) {
   fail_argument("cTo", "too large: the interaction matrix or its inverse overflows");
 }
 
-// Rows [first, first + count) of each point's (u Z, v Z, Z) of PointsWithDepthFeatures (s_i =
-// K p_i, L_i = [-K, K [p_i]x] with p_i = K^-1 s_i, LinearPointFeatures).
-class PointsWithDepthRows final : public TaskFeature {
+// What the linear point families read of a measurement: one camera's pixels and depths
+// (PointsWithDepthFeatures: s_i = (u Z, v Z, Z) = K p_i) or the rig's left and right pixels
+// (StereoDisparityFeatures: s_i = ((u_l + u_r) / d, (v_l + v_r) / d, 1 / d) = A p_i, eq. 14).
+struct PixelsAndDepths {
+  static const char* inputs() { return "pixels, depths"; }
+  static Eigen::Index check_desired(const Measurement& d) {
+    require_pixels_and_depths(d.pixels, d.depths);
+    return d.pixels.rows();
+  }
+  static void check_update(const Measurement& m, Eigen::Index n) {
+    require_pixels_and_depths(m.pixels, m.depths, n);
+  }
+  static void fill(const Measurement& m, Eigen::VectorXd& s) {
+    const Eigen::Ref<const Points2> pixels = m.pixels;
+    const Eigen::Ref<const Eigen::VectorXd> depths = m.depths;
+    for (Eigen::Index i = 0; i < pixels.rows(); ++i) {
+      const double Z = depths(i);
+      s.segment<3>(3 * i) << pixels(i, 0) * Z, pixels(i, 1) * Z, Z;
+    }
+  }
+};
+
+struct StereoPixels {
+  static const char* inputs() { return "left, right"; }
+  static Eigen::Index check_desired(const Measurement& d) {
+    require_point_count(d.pixels.rows(), 3, "left");
+    require_stereo_pairs(d.pixels, d.right);
+    return d.pixels.rows();
+  }
+  static void check_update(const Measurement& m, Eigen::Index n) {
+    require_same_count(m.pixels.rows(), n, "left");
+    require_stereo_pairs(m.pixels, m.right);
+  }
+  static void fill(const Measurement& m, Eigen::VectorXd& s) {
+    const Points2& left = m.pixels;
+    const Points2& right = m.right;
+    for (Eigen::Index i = 0; i < left.rows(); ++i) {
+      const double inv_d = 1.0 / (left(i, 0) - right(i, 0));
+      s.segment<3>(3 * i) << (left(i, 0) + right(i, 0)) * inv_d, (left(i, 1) + right(i, 1)) * inv_d,
+          inv_d;
+    }
+  }
+};
+
+// Rows [first, first + count) of each point of a linear point family (s_i = A p_i, L_i = [-A,
+// A [p_i]x] with p_i = A^-1 s_i, LinearPointFeatures).
+template <class Source>
+class LinearPointRows final : public TaskFeature {
  public:
-  PointsWithDepthRows(const Camera& camera, Eigen::Index first, Eigen::Index count,
-                      const char* name)
-      : name_(name), first_(first), count_(count), A_(camera.K()), A_inverse_(A_.inverse()) {}
+  LinearPointRows(const Eigen::Matrix3d& A, Eigen::Index first, Eigen::Index count,
+                  const char* name)
+      : name_(name), first_(first), count_(count), A_(A), A_inverse_(A.inverse()) {}
   std::string name() const override { return name_; }
   void set_desired(const Measurement& d) override {
-    require_pixels_and_depths(d.pixels, d.depths);
-    n_ = d.pixels.rows();
+    n_ = Source::check_desired(d);
     s3_.resize(3 * n_);
-    fill(d.pixels, d.depths);
+    Source::fill(d, s3_);
     f_.s_star_.resize(count_ * n_);
     for (Eigen::Index i = 0; i < n_; ++i) {
       f_.s_star_.segment(count_ * i, count_) = s3_.segment(3 * i + first_, count_);
     }
-    f_.finish_desired(s3_.allFinite(), "pixels, depths");
+    f_.finish_desired(s3_.allFinite(), Source::inputs());
   }
   void update(const Measurement& m) override {
     f_.require_desired("update");
-    require_pixels_and_depths(m.pixels, m.depths, n_);
-    fill(m.pixels, m.depths);
+    Source::check_update(m, n_);
+    Source::fill(m, s3_);
     for (Eigen::Index i = 0; i < n_; ++i) {
       const Eigen::Vector3d p = A_inverse_ * s3_.segment<3>(3 * i);
       L3_ = linear_point_interaction(A_, p);
       f_.s_.segment(count_ * i, count_) = s3_.segment(3 * i + first_, count_);
       f_.L_.middleRows(count_ * i, count_) = L3_.middleRows(first_, count_);
     }
-    f_.finish_update("pixels, depths");
+    f_.finish_update(Source::inputs());
   }
   const FeatureBase* features() const override { return &f_; }
 
  private:
-  void fill(const Eigen::Ref<const Points2>& pixels,
-            const Eigen::Ref<const Eigen::VectorXd>& depths) {
-    for (Eigen::Index i = 0; i < pixels.rows(); ++i) {
-      const double Z = depths(i);
-      s3_.segment<3>(3 * i) << pixels(i, 0) * Z, pixels(i, 1) * Z, Z;
-    }
-  }
   const char* name_;
   Eigen::Index first_, count_, n_ = 0;
   Eigen::Matrix3d A_, A_inverse_;
-  Eigen::VectorXd s3_;  // (u Z, v Z, Z) of every point, as the family's s
+  Eigen::VectorXd s3_;  // s_i of every point, as the family's s
   Eigen::Matrix<double, 3, 6> L3_;
   MemberState f_;
 };
@@ -421,11 +458,22 @@ class TwoAndHalfDLaw final : public StackLaw {
 }  // namespace
 
 std::unique_ptr<TaskFeature> scaled_image_point_task_feature(const Camera& camera) {
-  return std::make_unique<PointsWithDepthRows>(camera, 0, 2, "scaled_image_points");
+  return std::make_unique<LinearPointRows<PixelsAndDepths>>(camera.K(), 0, 2,
+                                                            "scaled_image_points");
 }
 
 std::unique_ptr<TaskFeature> point_depth_task_feature(const Camera& camera) {
-  return std::make_unique<PointsWithDepthRows>(camera, 2, 1, "point_depths");
+  return std::make_unique<LinearPointRows<PixelsAndDepths>>(camera.K(), 2, 1, "point_depths");
+}
+
+std::unique_ptr<TaskFeature> scaled_cyclopean_point_task_feature(const StereoRig& rig) {
+  return std::make_unique<LinearPointRows<StereoPixels>>(rig.disparity_matrix(), 0, 2,
+                                                         "scaled_cyclopean_points");
+}
+
+std::unique_ptr<TaskFeature> inverse_disparity_task_feature(const StereoRig& rig) {
+  return std::make_unique<LinearPointRows<StereoPixels>>(rig.disparity_matrix(), 2, 1,
+                                                         "inverse_disparities");
 }
 
 std::unique_ptr<TaskFeature> camera_translation_task_feature() {
@@ -490,6 +538,11 @@ std::unique_ptr<FeatureStack> make_scheme_stack(Scheme scheme, InteractionChoice
       stack->set_law(std::make_unique<TwoAndHalfDLaw>());
       return stack;
     }
+    case Scheme::kStereoDisparity:  // eq. (14): ((u_l + u_r) / d, (v_l + v_r) / d) then 1 / d
+      stack->add(scaled_cyclopean_point_task_feature(*rig));
+      stack->add(inverse_disparity_task_feature(*rig));
+      stack->interleave({2, 1});
+      return stack;
     case Scheme::kStereoIbvs:  // (u_l, v_l, u_r, v_r), point by point
       stack->add(stereo_camera_point_task_feature(*rig, false, interaction));
       stack->add(stereo_camera_point_task_feature(*rig, true, interaction));

@@ -1,6 +1,7 @@
 #pragma once
 /// A named scheme as the stack of the smaller feature families it is made of (points with depth
-/// = depth-scaled image points + depths; PBVS = translation + theta-u; 2 1/2 D = the reference
+/// = depth-scaled image points + depths; stereo disparity = scaled cyclopean points + inverse
+/// disparities; PBVS = translation + theta-u; 2 1/2 D = the reference
 /// point's image coordinates + its log-depth + theta-u; stereo IBVS = the left camera's image
 /// points + the right camera's), and the members of those stacks. Each member computes its rows
 /// with the arithmetic of the family it is taken from, and the stack keeps the family's row
@@ -18,12 +19,12 @@
 namespace visualservo {
 
 /// The stack of a named scheme, the task that Servo(scheme) and simulate() run: the
-/// decomposed stack of ibvs_depth, pbvs, pbvs_object, 2.5d and stereo_ibvs (with their row
-/// order and closed-form inverse), and for every other scheme a stack of one member, the
-/// scheme's feature (make_scheme_feature), forwarded at no cost. Those are atomic (ibvs, polar,
-/// moments, lines, ellipses, partitioned, photometric, points3d: one family each) or not
-/// decomposed: pose_fp (L = L_p pVc mixes its translation and rotation rows through one 6x6
-/// product) and stereo_disparity (one linear family s_i = A p_i; see docs/feature_stacks.md).
+/// decomposed stack of ibvs_depth, stereo_disparity, pbvs, pbvs_object, 2.5d and stereo_ibvs
+/// (with their row order and closed-form inverse), and for every other scheme a stack of one
+/// member, the scheme's feature (make_scheme_feature), forwarded at no cost. Those are atomic
+/// (ibvs, polar, moments, lines, ellipses, partitioned, photometric, points3d: one family each)
+/// or pose_fp, whose L = L_p pVc is one 6x6 product: its rows computed as two 3x6 products
+/// differ from it in the last bit (docs/feature_stacks.md).
 /// Arguments as make_scheme_feature.
 std::unique_ptr<FeatureStack> make_scheme_stack(Scheme scheme, InteractionChoice interaction,
                                                 const Camera& camera,
@@ -38,6 +39,14 @@ std::unique_ptr<TaskFeature> scaled_image_point_task_feature(const Camera& camer
 /// The depths Z_i of the points (row 3 of each point of eq. 4: L_i = (0, 0, -1, -Y_i, X_i, 0)),
 /// from one camera's pixels and depths.
 std::unique_ptr<TaskFeature> point_depth_task_feature(const Camera& camera);
+
+/// Stereo disparity features (eq. 14), the first two rows of each point: the cyclopean image
+/// point scaled by the inverse disparity, ((u_l + u_r) / d, (v_l + v_r) / d) with d = u_l - u_r,
+/// L from eq. (15); from the rig's left and right pixels.
+std::unique_ptr<TaskFeature> scaled_cyclopean_point_task_feature(const StereoRig& rig);
+
+/// Stereo disparity features (eq. 14), the third row of each point: the inverse disparity 1 / d.
+std::unique_ptr<TaskFeature> inverse_disparity_task_feature(const StereoRig& rig);
 
 /// Classic PBVS, its translation: s = the translation of the current camera in the desired
 /// camera frame, d_t_c (s* = 0), L = [dRc, 0], from the measured cTo (dTo: the desired one).

@@ -21,6 +21,7 @@
 #include "visualservo/features/points_3d_features.hpp"
 #include "visualservo/features/points_with_depth_features.hpp"
 #include "visualservo/features/polar_point_features.hpp"
+#include "visualservo/servo/scheme_stack.hpp"
 #include "vs_doc.hpp"
 
 namespace visualservo::bindings {
@@ -41,7 +42,11 @@ struct TaskFeatureRecipe {
 bool is_recipe_factory(const std::string& name) {
   return name == "image_point_task_feature" || name == "points_with_depth_task_feature" ||
          name == "points_3d_task_feature" || name == "centroid_depth_task_feature" ||
-         name == "target_line_task_feature";
+         name == "target_line_task_feature" || name == "scaled_image_point_task_feature" ||
+         name == "point_depth_task_feature" || name == "camera_translation_task_feature" ||
+         name == "camera_thetau_task_feature" || name == "object_translation_task_feature" ||
+         name == "object_thetau_task_feature" || name == "reference_point_task_feature" ||
+         name == "reference_log_depth_task_feature";
 }
 
 bool is_python_subclass(const py::handle& item) {
@@ -132,6 +137,116 @@ std::unique_ptr<TaskFeature> family_member(const py::handle& item, const Camera&
                   "through the camera it controls");
   }
   return std::make_unique<PixelDepthMember<Features>>(name, f);
+}
+
+}  // namespace
+
+namespace {
+
+// The members of the decomposed named schemes (servo/scheme_stack.hpp) that see through one
+// camera or read the pose: the recipes a user stacks by hand to rebuild a named scheme.
+template <typename Make>
+TaskFeatureRecipe member_recipe(const char* name, const char* factory, Make make,
+                                py::tuple args = py::tuple()) {
+  return TaskFeatureRecipe{name, [make](const Camera& camera, bool) { return make(camera); },
+                           factory, std::move(args)};
+}
+
+const char* const kMemberReturns = R"doc(
+Returns
+-------
+TaskFeature
+)doc";
+
+void bind_scheme_members(py::module_& m) {
+  m.def(
+      "scaled_image_point_task_feature",
+      []() {
+        return member_recipe("scaled_image_points", "scaled_image_point_task_feature",
+                             [](const Camera& c) { return scaled_image_point_task_feature(c); });
+      },
+      vs_doc(doc::scaled_image_point_task_feature, kMemberReturns));
+  m.def(
+      "point_depth_task_feature",
+      []() {
+        return member_recipe("point_depths", "point_depth_task_feature",
+                             [](const Camera& c) { return point_depth_task_feature(c); });
+      },
+      vs_doc(doc::point_depth_task_feature, kMemberReturns));
+  m.def(
+      "camera_translation_task_feature",
+      []() {
+        return member_recipe("camera_translation", "camera_translation_task_feature",
+                             [](const Camera&) { return camera_translation_task_feature(); });
+      },
+      vs_doc(doc::camera_translation_task_feature, kMemberReturns));
+  m.def(
+      "camera_thetau_task_feature",
+      [](bool two_and_half_d) {
+        return member_recipe(
+            "camera_thetau", "camera_thetau_task_feature",
+            [two_and_half_d](const Camera&) { return camera_thetau_task_feature(two_and_half_d); },
+            py::make_tuple(two_and_half_d));
+      },
+      py::arg("two_and_half_d") = false, named_errors,
+      vs_doc(doc::camera_thetau_task_feature, R"doc(
+Parameters
+----------
+two_and_half_d : bool, default False
+    Form dRc as the 2 1/2 D family does (dRo cRo^t) rather than as classic PBVS (the rotation of
+    dTo cTo^-1); the two differ in the last bit.
+
+Returns
+-------
+TaskFeature
+)doc"));
+  m.def(
+      "object_translation_task_feature",
+      []() {
+        return member_recipe("object_translation", "object_translation_task_feature",
+                             [](const Camera&) { return object_translation_task_feature(); });
+      },
+      vs_doc(doc::object_translation_task_feature, kMemberReturns));
+  m.def(
+      "object_thetau_task_feature",
+      []() {
+        return member_recipe("object_thetau", "object_thetau_task_feature",
+                             [](const Camera&) { return object_thetau_task_feature(); });
+      },
+      vs_doc(doc::object_thetau_task_feature, kMemberReturns));
+  const char* const reference_doc = R"doc(
+Parameters
+----------
+reference_o : array_like (3,)
+    The reference point in the object frame (metres; the named scheme takes the centroid of
+    the target model).
+
+Returns
+-------
+TaskFeature
+)doc";
+  m.def(
+      "reference_point_task_feature",
+      [](const Eigen::Vector3d& reference_o) {
+        require_finite(reference_o, "reference_o");
+        return member_recipe(
+            "reference_point", "reference_point_task_feature",
+            [reference_o](const Camera&) { return reference_point_task_feature(reference_o); },
+            py::make_tuple(reference_o));
+      },
+      py::arg("reference_o"), named_errors,
+      vs_doc(doc::reference_point_task_feature, reference_doc));
+  m.def(
+      "reference_log_depth_task_feature",
+      [](const Eigen::Vector3d& reference_o) {
+        require_finite(reference_o, "reference_o");
+        return member_recipe(
+            "reference_log_depth", "reference_log_depth_task_feature",
+            [reference_o](const Camera&) { return reference_log_depth_task_feature(reference_o); },
+            py::make_tuple(reference_o));
+      },
+      py::arg("reference_o"), named_errors,
+      vs_doc(doc::reference_log_depth_task_feature, reference_doc));
 }
 
 }  // namespace
@@ -423,6 +538,7 @@ Returns
 -------
 TaskFeature
 )doc"));
+  bind_scheme_members(m);
 }
 
 }  // namespace visualservo::bindings

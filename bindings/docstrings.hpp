@@ -1784,6 +1784,15 @@ inline constexpr char damped_inverse[] = R"doc(The damped least-squares inversio
 }  // namespace
 
 // cpp/include/visualservo/servo/feature_stack.hpp
+namespace StackLaw {
+inline constexpr char doc[] = R"doc(The law's own matrices of a stack of several members, computed from the members' states
+after each update: a named scheme decomposed into members (make_scheme_stack) keeps the
+arithmetic of its law (the closed-form inverse of the pose schemes, eq. 72).)doc";
+inline constexpr char update[] = R"doc(After every member's update: the law's matrices from the members (no heap allocation).
+Throws as the family the stack decomposes would (ValueError naming "cTo" for an
+inverse that overflows).)doc";
+inline constexpr char interaction_matrix_inverse[] = R"doc(The closed-form inverse of the stacked L (6x6), else nullptr.)doc";
+}  // namespace
 namespace FeatureStack {
 inline constexpr char doc[] = R"doc(The stacked features of a task; itself a TaskFeature, so that Servo runs it like a named
 scheme. No heap allocation per update once set_desired has sized the workspaces (the
@@ -1793,16 +1802,25 @@ in [0, its dimension), checked at set_desired; empty: all). `desired`: its desir
 value s* (its whole dimension), replacing the one set_desired measures (empty: measured).
 ValueError naming the member for a null feature or a negative index. The
 stack then has no desired value until the next set_desired.)doc";
+inline constexpr char interleave[] = R"doc(Members interleaved per point instead of one after the other (the row order of a family
+that stacks per point, such as (u Z, v Z, Z) of points with depth): member k gives
+`rows_per_point[k]` rows per point, every member the same number of points (checked at
+set_desired), and the stack's rows of point i are member 0's rows of point i, then member
+1's, ... ValueError naming "rows_per_point" for a size other than the number of
+members, a count < 1, or a member with a selection.)doc";
+inline constexpr char set_law[] = R"doc(The law's own matrices of this stack (see StackLaw), replacing the members'.)doc";
 inline constexpr char size[] = R"doc(Number of members.)doc";
 inline constexpr char member[] = R"doc(The member `k` (0-based).)doc";
-inline constexpr char first_row[] = R"doc(The rows of the stacked task that member `k` fills, [first, first + count).)doc";
+inline constexpr char first_row[] = R"doc(The rows of the stacked task that member `k` fills, [first, first + count) (without
+interleave(): with it, its rows of each point, see interleave).)doc";
 inline constexpr char set_desired[] = R"doc(Every member's s* (from `desired`, or its given value), then the stacked s*; throws
 ValueError naming the member for a selection index out of range or a given
 desired value of the wrong size.)doc";
 inline constexpr char update[] = R"doc(Every member's update, then the stacked s, e and L; ValueError naming the
 member if its dimension changed.)doc";
-inline constexpr char interaction_matrix_inverse[] = R"doc(A single member without selection or given desired value: its own law's matrices (the
-stack is then that member exactly), else nullptr.)doc";
+inline constexpr char interaction_matrix_inverse[] = R"doc(A single member without selection or given desired value is forwarded: its own features
+and law's matrices (the stack is then that member exactly, at no extra cost per update).
+Otherwise the StackLaw's matrices (set_law), else nullptr.)doc";
 }  // namespace
 
 // cpp/include/visualservo/servo/matched_points.hpp
@@ -1899,6 +1917,36 @@ inline constexpr char is_stereo[] = R"doc(True for the schemes that need a stere
 inline constexpr char is_pose_scheme[] = R"doc(True for the schemes whose feature is a pose (the registry's `pose`).)doc";
 inline constexpr char is_monocular_image_scheme[] = R"doc(True for the schemes measured by one camera's pixels (and depths) only: they need a camera
 (points3d, lines and ellipses run with a rig as well; the pose schemes need only a pose).)doc";
+
+// cpp/include/visualservo/servo/scheme_stack.hpp
+inline constexpr char make_scheme_stack[] = R"doc(The stack of a named scheme, the task that Servo(scheme) and simulate() run: the
+decomposed stack of ibvs_depth, stereo_disparity, pbvs, pbvs_object, 2.5d and stereo_ibvs
+(with their row order and closed-form inverse), and for every other scheme a stack of one
+member, the scheme's feature (make_scheme_feature), forwarded at no cost. Those are atomic
+(ibvs, polar, moments, lines, ellipses, partitioned, photometric, points3d: one family each)
+or pose_fp, whose L = L_p pVc is one 6x6 product: its rows computed as two 3x6 products
+differ from it in the last bit (docs/feature_stacks.md).
+Arguments as make_scheme_feature.)doc";
+inline constexpr char scaled_image_point_task_feature[] = R"doc(The depth-scaled image points (u_i Z_i, v_i Z_i) of points with depth (rows 1 and 2 of each
+point of eq. 4, L from eq. 5), from one camera's pixels and depths.)doc";
+inline constexpr char point_depth_task_feature[] = R"doc(The depths Z_i of the points (row 3 of each point of eq. 4: L_i = (0, 0, -1, -Y_i, X_i, 0)),
+from one camera's pixels and depths.)doc";
+inline constexpr char scaled_cyclopean_point_task_feature[] = R"doc(Stereo disparity features (eq. 14), the first two rows of each point: the cyclopean image
+point scaled by the inverse disparity, ((u_l + u_r) / d, (v_l + v_r) / d) with d = u_l - u_r,
+L from eq. (15); from the rig's left and right pixels.)doc";
+inline constexpr char inverse_disparity_task_feature[] = R"doc(Stereo disparity features (eq. 14), the third row of each point: the inverse disparity 1 / d.)doc";
+inline constexpr char camera_translation_task_feature[] = R"doc(Classic PBVS, its translation: s = the translation of the current camera in the desired
+camera frame, d_t_c (s* = 0), L = [dRc, 0], from the measured cTo (dTo: the desired one).)doc";
+inline constexpr char camera_thetau_task_feature[] = R"doc(The rotation from the current to the desired camera as theta-u of dRc = dRo cRo^t (s* = 0),
+L = [0, L_omega^t]: the rotation rows of classic PBVS (`two_and_half_d` false) and of 2 1/2 D
+(true; the two families form dRc in different orders of operations).)doc";
+inline constexpr char object_translation_task_feature[] = R"doc(PBVS on the object pose, its translation: s = c_t_o (s* = d_t_o), L = [-I, [c_t_o]x].)doc";
+inline constexpr char object_thetau_task_feature[] = R"doc(PBVS on the object pose, its rotation: s = theta-u of cRo (s* that of dRo), L = [0, -L_omega].)doc";
+inline constexpr char reference_point_task_feature[] = R"doc(2 1/2 D, the reference point's normalized image coordinates (x, y) (eq. 2 rows), the point
+`reference_o` of the object frame (metres) seen at the measured cTo.)doc";
+inline constexpr char reference_log_depth_task_feature[] = R"doc(2 1/2 D, the reference point's log-depth ln Z (L = (0, 0, -1, -y Z, x Z, 0) / Z).)doc";
+inline constexpr char stereo_camera_point_task_feature[] = R"doc(Stereo image points of one camera of the rig (`right` false: left), pixels (u, v) of each
+point with L = L_pixel(u, v, Z) xVc (Z from the disparity), as StereoImagePointFeatures.)doc";
 
 // cpp/include/visualservo/servo/servo.hpp
 namespace ServoOutput {
@@ -2005,7 +2053,8 @@ independent rows as controlled DoF (or joints, if fewer). ValueError naming
 inline constexpr char add_feature[] = R"doc(Appends a member to the stack (stacked() only; FeatureStack.add): the desired state is
 cleared, set it again (set_desired_*).)doc";
 inline constexpr char stacked[] = R"doc(True for a task built from a stack of features (no scheme).)doc";
-inline constexpr char feature_stack[] = R"doc(The task's feature stack (stacked() only; ValueError otherwise).)doc";
+inline constexpr char feature_stack[] = R"doc(The task's feature stack: the given one, or the named scheme's (make_scheme_stack: e.g.
+ibvs_depth = scaled_image_points + point_depths).)doc";
 inline constexpr char state[] = R"doc(The state of this servo now (see ServoState; allocates).)doc";
 inline constexpr char restore[] = R"doc(Takes `state` (from state() of a servo built from the same model, options and task):
 replays its desired measurement into the task, then sets the rest.

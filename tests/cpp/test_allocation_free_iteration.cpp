@@ -195,7 +195,8 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-// Servo::update of every scheme (3D data given, and POSIT from the pixels).
+// Servo::update of every scheme (3D data given, and POSIT from the pixels), the schemes
+// decomposed into stacks of members too.
 TEST_F(AllocationFreeIteration, ServoUpdate) {
   const vs::Camera camera(500, 500, 320, 240, 0, 640, 480);
   const vs::StereoRig rig(vs::Camera(300, 450, 100, 100, 0, 200, 200), 0.118);
@@ -224,6 +225,10 @@ TEST_F(AllocationFreeIteration, ServoUpdate) {
       options.max_linear_speed = 0.05;
       options.interaction = vs::InteractionChoice::kMean;
       vs::Servo servo(model, options);
+      // The decomposed schemes run a stack of several members (make_scheme_stack).
+      const bool one_family = scheme == vs::Scheme::kIbvs || scheme == vs::Scheme::kPoints3d ||
+                              scheme == vs::Scheme::kPoseFp;
+      EXPECT_EQ(servo.feature_stack().size() == 1, one_family) << vs::scheme_name(scheme);
       servo.set_desired_pose(cdTo);
       const long n = allocations_of(
           [&](int i) { EXPECT_EQ(servo.update(m, 0.04 * i).status, vs::ServoStatus::kOk); });

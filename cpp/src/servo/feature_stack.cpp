@@ -121,11 +121,11 @@ void FeatureStack::set_desired(const Measurement& desired) {
     const Eigen::Index points = members_[0].dimension / rows_per_point_[0];
     for (std::size_t k = 0; k < members_.size(); ++k) {
       if (members_[k].dimension != points * rows_per_point_[k]) {
-        fail_argument("rows_per_point",
-                      "member '" + members_[k].feature->name() + "' has " +
-                          std::to_string(members_[k].dimension) + " rows, not " +
-                          std::to_string(rows_per_point_[k]) + " for each of the " +
-                          std::to_string(points) + " points");
+        fail_argument("rows_per_point", "member '" + members_[k].feature->name() + "' has " +
+                                            std::to_string(members_[k].dimension) + " rows, not " +
+                                            std::to_string(rows_per_point_[k]) +
+                                            " for each of the " + std::to_string(points) +
+                                            " points");
       }
     }
   }

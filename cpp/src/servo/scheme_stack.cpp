@@ -196,8 +196,7 @@ class CameraTranslation final : public PoseMember {
 
 class CameraThetaU final : public PoseMember {
  public:
-  explicit CameraThetaU(bool two_and_half_d)
-      : PoseMember("camera_thetau") {
+  explicit CameraThetaU(bool two_and_half_d) : PoseMember("camera_thetau") {
     two_and_half_d_ = two_and_half_d;
   }
   const Eigen::Vector3d& thetau() const { return w_; }
@@ -377,7 +376,8 @@ class StereoCameraPoints final : public TaskFeature {
       const double Z = fb / (left(i, 0) - right(i, 0));
       s.segment<2>(2 * i) << own(i, 0), own(i, 1);
       if (L == nullptr) continue;
-      L->middleRows<2>(2 * i).noalias() = pixel_point_interaction(cam, own(i, 0), own(i, 1), Z) * V_xc_;
+      L->middleRows<2>(2 * i).noalias() =
+          pixel_point_interaction(cam, own(i, 0), own(i, 1), Z) * V_xc_;
     }
   }
   StereoRig rig_;

@@ -64,6 +64,8 @@ __all__: list[str] = [
     "TaskFeature",
     "TexturedPlane",
     "TwoAndHalfDFeatures",
+    "camera_thetau_task_feature",
+    "camera_translation_task_feature",
     "centroid_depth_task_feature",
     "centroid_velocity",
     "compose",
@@ -79,8 +81,11 @@ __all__: list[str] = [
     "l_omega_inverse",
     "linear_point_interaction",
     "normalized_point_interaction",
+    "object_thetau_task_feature",
+    "object_translation_task_feature",
     "pixel_point_interaction",
     "plane_inverse_depth",
+    "point_depth_task_feature",
     "point_depths",
     "points_3d_pseudo_inverse",
     "points_3d_task_feature",
@@ -103,9 +108,12 @@ __all__: list[str] = [
     "project_lines",
     "pseudo_inverse",
     "quantize",
+    "reference_log_depth_task_feature",
+    "reference_point_task_feature",
     "refine_pose",
     "reprojection_rms",
     "rotation",
+    "scaled_image_point_task_feature",
     "scheme",
     "schemes",
     "simulate",
@@ -5169,6 +5177,33 @@ def _checked_pose(T: typing.Any, name: str) -> numpy.typing.NDArray[numpy.float6
     """
 
 def _task_feature(arg0: typing.Any, arg1: typing.Any) -> typing.Any: ...
+def camera_thetau_task_feature(two_and_half_d: bool = False) -> TaskFeature:
+    """
+    The rotation from the current to the desired camera as theta-u of dRc = dRo cRo^t (s* = 0),
+    L = [0, L_omega^t]: the rotation rows of classic PBVS (`two_and_half_d` false) and of 2 1/2 D
+    (true; the two families form dRc in different orders of operations).
+
+    Parameters
+    ----------
+    two_and_half_d : bool, default False
+        Form dRc as the 2 1/2 D family does (dRo cRo^t) rather than as classic PBVS (the rotation of
+        dTo cTo^-1); the two differ in the last bit.
+
+    Returns
+    -------
+    TaskFeature
+    """
+
+def camera_translation_task_feature() -> TaskFeature:
+    """
+    Classic PBVS, its translation: s = the translation of the current camera in the desired
+    camera frame, d_t_c (s* = 0), L = [dRc, 0], from the measured cTo (dTo: the desired one).
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def centroid_depth_task_feature() -> TaskFeature:
     """
     s = ln Z_g, the log-depth of the centroid P_g of the measured points (back-projected from
@@ -5423,6 +5458,24 @@ def normalized_point_interaction(
         Depth of the point in the camera frame, metres (> 0).
     """
 
+def object_thetau_task_feature() -> TaskFeature:
+    """
+    PBVS on the object pose, its rotation: s = theta-u of cRo (s* that of dRo), L = [0, -L_omega].
+
+    Returns
+    -------
+    TaskFeature
+    """
+
+def object_translation_task_feature() -> TaskFeature:
+    """
+    PBVS on the object pose, its translation: s = c_t_o (s* = d_t_o), L = [-I, [c_t_o]x].
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def pixel_point_interaction(
     camera: Camera,
     u: typing.SupportsFloat | typing.SupportsIndex,
@@ -5461,6 +5514,16 @@ def plane_inverse_depth(
     ------
     ValueError
         A zero normal or a plane through the camera centre.
+    """
+
+def point_depth_task_feature() -> TaskFeature:
+    """
+    The depths Z_i of the points (row 3 of each point of eq. 4: L_i = (0, 0, -1, -Y_i, X_i, 0)),
+    from one camera's pixels and depths.
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def point_depths(
@@ -5918,6 +5981,37 @@ def quantize(
         Quantisation step, pixels (finite, > 0).
     """
 
+def reference_log_depth_task_feature(reference_o: numpy.typing.ArrayLike) -> TaskFeature:
+    """
+    2 1/2 D, the reference point's log-depth ln Z (L = (0, 0, -1, -y Z, x Z, 0) / Z).
+
+    Parameters
+    ----------
+    reference_o : array_like (3,)
+        The reference point in the object frame (metres; the named scheme takes the centroid of
+        the target model).
+
+    Returns
+    -------
+    TaskFeature
+    """
+
+def reference_point_task_feature(reference_o: numpy.typing.ArrayLike) -> TaskFeature:
+    """
+    2 1/2 D, the reference point's normalized image coordinates (x, y) (eq. 2 rows), the point
+    `reference_o` of the object frame (metres) seen at the measured cTo.
+
+    Parameters
+    ----------
+    reference_o : array_like (3,)
+        The reference point in the object frame (metres; the named scheme takes the centroid of
+        the target model).
+
+    Returns
+    -------
+    TaskFeature
+    """
+
 def refine_pose(
     object_points: numpy.typing.ArrayLike,
     image_points: numpy.typing.ArrayLike,
@@ -5996,6 +6090,16 @@ def rotation(thetau: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float
     Returns
     -------
     numpy.ndarray, shape (3, 3)
+    """
+
+def scaled_image_point_task_feature() -> TaskFeature:
+    """
+    The depth-scaled image points (u_i Z_i, v_i Z_i) of points with depth (rows 1 and 2 of each
+    point of eq. 4, L from eq. 5), from one camera's pixels and depths.
+
+    Returns
+    -------
+    TaskFeature
     """
 
 def scheme(scheme: str) -> SchemeTraits:

@@ -96,7 +96,7 @@ class FeatureStack final : public TaskFeature {
   std::vector<Eigen::Index> rows_per_point_;  // interleave(): rows per point of each member
   Eigen::Index stride_ = 0;                   // interleave(): rows of each point in the stack
   std::unique_ptr<StackLaw> law_;
-  TaskFeature* forward_ = nullptr;        // the single member, once the desired state is set
+  TaskFeature* forward_ = nullptr;  // the single member, once the desired state is set
 };
 
 }  // namespace visualservo

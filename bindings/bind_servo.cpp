@@ -965,15 +965,21 @@ ValueError
                                for (int i = 0; i < 6; ++i) t[i] = py::bool_(s.controlled_dof()[i]);
                                return t;
                              })
-      .def_property_readonly("feature_names",
-                             [](const BoundServo& s) {
-                               py::list names;
-                               const FeatureStack& st = s.feature_stack();
-                               for (std::size_t k = 0; k < st.size(); ++k) {
-                                 names.append(st.member(k).name());
-                               }
-                               return names;
-                             })
+      .def_property_readonly(
+          "feature_names",
+          [](const BoundServo& s) {
+            py::list names;
+            const FeatureStack& st = s.feature_stack();
+            for (std::size_t k = 0; k < st.size(); ++k) {
+              names.append(st.member(k).name());
+            }
+            return names;
+          },
+          R"doc(
+The names of the members of the task's stack, list of str: the given features, or those a named
+scheme is built from (``Servo('ibvs_depth', ...)``: ``['scaled_image_points',
+'point_depths']``; an atomic scheme such as 'ibvs' is one member of its own name).
+)doc")
       .def("set_desired_pose", &Servo::set_desired_pose, py::arg("cdTo"), named_errors,
            vs_doc(doc::Servo::set_desired_pose, R"doc(
 Parameters

@@ -2185,10 +2185,11 @@ polar, moment points, points with depth, 3D points): the family's update(pixels,
 and set_desired(pixels, depths) on the measurement's fields. Built from the family's
 constructor arguments, or from a copy of a family object (its camera and options).)doc";
 }  // namespace
-inline constexpr char make_scheme_feature[] = R"doc(The features of a named scheme: the single member whose law simulate() and Servo(scheme)
-run. `uses_rig`: the controlled frame is the rig's cyclopean frame (points3d, lines and
-ellipses then read the measured 3D points); `target`: the model (2.5d's reference point is
-its centroid); `plane`: photometric's textured plane (may be empty).)doc";
+inline constexpr char make_scheme_feature[] = R"doc(The features of a named scheme as one member, the whole family (make_scheme_stack runs it as
+a stack of one, or builds the scheme from smaller members). `uses_rig`: the controlled frame is
+the rig's cyclopean frame (points3d, lines and ellipses then read the measured 3D points);
+`target`: the model (2.5d's reference point is its centroid); `plane`: photometric's textured
+plane (may be empty).)doc";
 inline constexpr char image_point_task_feature[] = R"doc(Image points (eq. 2) of one camera, from the measured pixels and depths.)doc";
 inline constexpr char points_with_depth_task_feature[] = R"doc(Points with depth (eq. 4) of one camera, from the measured pixels and depths.)doc";
 inline constexpr char points_3d_task_feature[] = R"doc(3D points (eq. 16) back-projected from one camera's pixels and depths.)doc";

@@ -174,11 +174,7 @@ void FeatureStack::copy_rows(const Member& m, const FeatureBase& f) {
   }
 }
 
-void FeatureStack::update(const Measurement& measurement) {
-  if (forward_) {
-    forward_->update(measurement);
-    return;
-  }
+void FeatureStack::update_stacked(const Measurement& measurement) {
   if (!stacked_->has_desired()) fail_argument("update", "set the desired features first");
   try {
     for (Member& m : members_) {
@@ -199,8 +195,7 @@ void FeatureStack::update(const Measurement& measurement) {
   stacked_->finish("measurement");
 }
 
-const FeatureBase* FeatureStack::features() const {
-  if (forward_) return forward_->features();
+const FeatureBase* FeatureStack::stacked_features() const {
   return stacked_->has_desired() ? stacked_.get() : nullptr;
 }
 
@@ -210,25 +205,8 @@ const TaskFeature* FeatureStack::single() const {
   return m.select.empty() && m.desired.size() == 0 ? m.feature.get() : nullptr;
 }
 
-const Matrix6d* FeatureStack::interaction_matrix_inverse() const {
-  if (law_) return law_->interaction_matrix_inverse();
-  const TaskFeature* f = single();
-  return f ? f->interaction_matrix_inverse() : nullptr;
-}
-
-const InteractionMatrix* FeatureStack::control_matrix() const {
-  const TaskFeature* f = single();
-  return f ? f->control_matrix() : nullptr;
-}
-
-const Eigen::VectorXd* FeatureStack::control_error() const {
-  const TaskFeature* f = single();
-  return f ? f->control_error() : nullptr;
-}
-
-bool FeatureStack::partitioned_law() const {
-  const TaskFeature* f = single();
-  return f != nullptr && f->partitioned_law();
+const Matrix6d* FeatureStack::stacked_inverse() const {
+  return law_ ? law_->interaction_matrix_inverse() : nullptr;
 }
 
 }  // namespace visualservo

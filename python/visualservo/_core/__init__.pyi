@@ -4402,7 +4402,12 @@ class Servo:
         Number of feature coordinates m (0 before a desired state).
         """
     @property
-    def feature_names(self) -> list: ...
+    def feature_names(self) -> list:
+        """
+        The names of the members of the task's stack, list of str: the given features, or those a named
+        scheme is built from (``Servo('ibvs_depth', ...)``: ``['scaled_image_points',
+        'point_depths']``; an atomic scheme such as 'ibvs' is one member of its own name).
+        """
     @property
     def has_desired(self) -> bool: ...
     @property

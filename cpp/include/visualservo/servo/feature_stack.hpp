@@ -70,15 +70,29 @@ class FeatureStack final : public TaskFeature {
   void set_desired(const Measurement& desired) override;
   /// Every member's update, then the stacked s, e and L; std::invalid_argument naming the
   /// member if its dimension changed.
-  void update(const Measurement& measurement) override;
-  const FeatureBase* features() const override;
+  void update(const Measurement& measurement) override {
+    if (forward_) {
+      forward_->update(measurement);
+      return;
+    }
+    update_stacked(measurement);
+  }
+  const FeatureBase* features() const override {
+    return forward_ ? forward_->features() : stacked_features();
+  }
   /// A single member without selection or given desired value is forwarded: its own features
   /// and law's matrices (the stack is then that member exactly, at no extra cost per update).
   /// Otherwise the StackLaw's matrices (set_law), else nullptr.
-  const Matrix6d* interaction_matrix_inverse() const override;
-  const InteractionMatrix* control_matrix() const override;
-  const Eigen::VectorXd* control_error() const override;
-  bool partitioned_law() const override;
+  const Matrix6d* interaction_matrix_inverse() const override {
+    return forward_ ? forward_->interaction_matrix_inverse() : stacked_inverse();
+  }
+  const InteractionMatrix* control_matrix() const override {
+    return forward_ ? forward_->control_matrix() : nullptr;
+  }
+  const Eigen::VectorXd* control_error() const override {
+    return forward_ ? forward_->control_error() : nullptr;
+  }
+  bool partitioned_law() const override { return forward_ && forward_->partitioned_law(); }
 
  private:
   struct Member {
@@ -90,6 +104,9 @@ class FeatureStack final : public TaskFeature {
   };
   class Stacked;
   const TaskFeature* single() const;
+  void update_stacked(const Measurement& measurement);
+  const FeatureBase* stacked_features() const;
+  const Matrix6d* stacked_inverse() const;
   void copy_rows(const Member& m, const FeatureBase& f);
   std::vector<Member> members_;
   std::unique_ptr<Stacked> stacked_;

@@ -1,8 +1,8 @@
 #pragma once
 /// One member of a servo task's stack of features (ViSP users: what vpServo::addFeature takes):
 /// it reads what it needs of a Measurement and gives its value s, desired value s*, error
-/// e = s - s* and interaction matrix L (a FeatureBase). A named scheme is one such member
-/// (make_scheme_feature); Servo stacks several into one task (FeatureStack).
+/// e = s - s* and interaction matrix L (a FeatureBase). Servo stacks several into one task
+/// (FeatureStack); a named scheme is the stack of its families' members (make_scheme_stack).
 
 #include <Eigen/Core>
 #include <memory>
@@ -64,10 +64,11 @@ class PixelDepthMember final : public TaskFeature {
   Features f_;
 };
 
-/// The features of a named scheme: the single member whose law simulate() and Servo(scheme)
-/// run. `uses_rig`: the controlled frame is the rig's cyclopean frame (points3d, lines and
-/// ellipses then read the measured 3D points); `target`: the model (2.5d's reference point is
-/// its centroid); `plane`: photometric's textured plane (may be empty).
+/// The features of a named scheme as one member, the whole family (make_scheme_stack runs it as
+/// a stack of one, or builds the scheme from smaller members). `uses_rig`: the controlled frame is
+/// the rig's cyclopean frame (points3d, lines and ellipses then read the measured 3D points);
+/// `target`: the model (2.5d's reference point is its centroid); `plane`: photometric's textured
+/// plane (may be empty).
 std::unique_ptr<TaskFeature> make_scheme_feature(Scheme scheme, InteractionChoice interaction,
                                                  const Camera& camera,
                                                  const std::optional<StereoRig>& rig, bool uses_rig,

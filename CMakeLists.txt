@@ -44,6 +44,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# GCC collects its garbage from a heap of 128 MB on (its default for a machine of 1 GB or more):
+# a template-heavy unit here allocates about 1 GB and spent about 7 % of its time collecting.
+# From 1 GB on it collects almost never (about 1.0-1.5 GB per compiler process, two at a time);
+# -pipe passes the assembly through a pipe instead of a temporary file.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-pipe --param=ggc-min-heapsize=1048576)
+  add_link_options(--param=ggc-min-heapsize=1048576)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Eigen: from the cmeel-eigen Python package (pip's build requirement) when it is there, else a

@@ -36,6 +36,11 @@ option(VISUALSERVO_PRECOMPILE_HEADERS "Precompile Eigen, pybind11 and standard h
 set(_vs_default_unity OFF)
 option(VISUALSERVO_UNITY_BUILD "Compile the core library as unity batches"
        ${_vs_default_unity})
+# Unity groups for the core's cold areas only (one per area: core, estimation, robots, the
+# photometric and options part of simulation); the units of the simulated loop (camera,
+# control, features, geometry, servo, the servo simulation) stay one per file, so the loop's
+# code is compiled as before (grouping camera and geometry as well made it 3-6 % slower).
+option(VISUALSERVO_UNITY_COLD "Compile the core's cold areas as one unity group each" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -103,6 +108,17 @@ if(VISUALSERVO_UNITY_BUILD)
   # Batches of about 8 sources: few enough to share the instantiations, enough to keep both
   # cores busy.
   set_target_properties(visualservo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+elseif(VISUALSERVO_UNITY_COLD)
+  set_target_properties(visualservo PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  foreach(_vs_source IN LISTS VISUALSERVO_SOURCES)
+    file(RELATIVE_PATH _vs_rel "${PROJECT_SOURCE_DIR}/cpp/src" "${_vs_source}")
+    if(_vs_rel MATCHES "^(core|estimation|robots)/")
+      string(REGEX REPLACE "/.*" "" _vs_area "${_vs_rel}")
+      set_source_files_properties("${_vs_source}" PROPERTIES UNITY_GROUP "core_${_vs_area}")
+    elseif(_vs_rel MATCHES "^simulation/(photometric_simulation|simulation_options|simulation_status)")
+      set_source_files_properties("${_vs_source}" PROPERTIES UNITY_GROUP core_simulation)
+    endif()
+  endforeach()
 endif()
 if(VISUALSERVO_SANITIZE)
   set(_vs_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -13,7 +13,11 @@ project(visualservo_pip LANGUAGES NONE)
 # in build-pip/<tag>/progress.log (cmake/pip/progress.sh), ahead of any launcher given.
 get_filename_component(_vs_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 file(GLOB_RECURSE _vs_units "${_vs_root}/cpp/src/*.cpp")
+# The core's cold areas compile as one unity group each (VISUALSERVO_UNITY_COLD).
+list(FILTER _vs_units EXCLUDE REGEX
+     "/cpp/src/(core|estimation|robots)/|/cpp/src/simulation/(photometric_simulation|simulation_options|simulation_status)")
 list(LENGTH _vs_units _vs_total)
+math(EXPR _vs_total "${_vs_total} + 4")
 if(DEFINED VISUALSERVO_UNITY_BINDINGS AND NOT VISUALSERVO_UNITY_BINDINGS)
   file(GLOB _vs_bindings "${_vs_root}/bindings/*.cpp")
   list(LENGTH _vs_bindings _vs_binding_units)

@@ -39,8 +39,8 @@ option(VISUALSERVO_UNITY_BUILD "Compile the core library as unity batches"
 # Unity groups for the core's cold areas only (one per area: core, estimation, robots, the
 # photometric and options part of simulation); the units of the simulated loop (camera,
 # control, features, geometry, servo, the servo simulation) stay one per file, so the loop's
-# code is compiled as before (with camera and geometry grouped as well, and the bindings at
-# -O1, the simulated loop ran 3-6 % slower).
+# code is compiled as before (camera and geometry grouped as well saved about 9 CPU-s but ran
+# some rows of the simulated loop 3-5 % slower).
 option(VISUALSERVO_UNITY_COLD "Compile the core's cold areas as one unity group each" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

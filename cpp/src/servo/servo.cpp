@@ -325,6 +325,23 @@ void Servo::size_output() {
   zero_ = Eigen::VectorXd::Zero(m);
 }
 
+// The law on the matched points estimated into work_.points (triangulated, or from POSIT's
+// pose): their depths must be positive, and what the features refuse is the estimate's fault
+// (the ids and pixels were checked before), so both end the update kEstimationFailed.
+const ServoOutput& Servo::update_on_estimated_points(double t) {
+  work_.depths = work_.points.col(2);
+  if (!(work_.depths.minCoeff() > 0.0)) {
+    fail(ServoStatus::kEstimationFailed, t);
+    return output_;
+  }
+  try {
+    return update_with_3d(work_, t);
+  } catch (const std::invalid_argument&) {
+    fail(ServoStatus::kEstimationFailed, t);
+    return output_;
+  }
+}
+
 const ServoOutput& Servo::update(const Measurement& m, double t) {
   if (options_.three_d == ThreeDSource::kTrue) return update_with_3d(m, t);
   if (!has_desired()) fail_argument("update", "set the desired state (set_desired_*) first");
@@ -351,17 +368,7 @@ const ServoOutput& Servo::update(const Measurement& m, double t) {
         fail(ServoStatus::kEstimationFailed, t);  // e.g. a non-positive disparity
         return output_;
       }
-      work_.depths = work_.points.col(2);
-      if (!(work_.depths.minCoeff() > 0.0)) {
-        fail(ServoStatus::kEstimationFailed, t);
-        return output_;
-      }
-      try {
-        return update_with_3d(work_, t);
-      } catch (const std::invalid_argument&) {
-        fail(ServoStatus::kEstimationFailed, t);
-        return output_;
-      }
+      return update_on_estimated_points(t);
     }
     matched_->expand(m);  // checks the ids, pixels and depths first: bad input throws
     const Eigen::Index k = m.ids.size();
@@ -397,18 +404,7 @@ const ServoOutput& Servo::update(const Measurement& m, double t) {
       fail(ServoStatus::kEstimationFailed, t);  // e.g. a degenerate subset
       return output_;
     }
-    work_.depths = work_.points.col(2);
-    if (!(work_.depths.minCoeff() > 0.0)) {
-      fail(ServoStatus::kEstimationFailed, t);
-      return output_;
-    }
-    try {
-      return update_with_3d(work_, t);
-    } catch (const std::invalid_argument&) {
-      // The pixels and ids passed: what the features refuse is the estimator's output.
-      fail(ServoStatus::kEstimationFailed, t);
-      return output_;
-    }
+    return update_on_estimated_points(t);
   }
   work_.ids.resize(0);
   work_.pixels = m.pixels;

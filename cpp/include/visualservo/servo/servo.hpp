@@ -235,6 +235,7 @@ class Servo {
   class MatchedPoints;
 
  private:
+  const ServoOutput& update_on_estimated_points(double t);
   void finish_construction();
   void masked_law(const FeatureBase& f, double t);
   void size_output();

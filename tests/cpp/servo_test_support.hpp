@@ -1,10 +1,14 @@
 #pragma once
-// Shared helpers of the feature and control tests: random poses in front of the camera and
-// the central finite-difference check of an interaction matrix.
+// Shared helpers of the feature, control and servo tests: random poses in front of the camera,
+// the central finite-difference check of an interaction matrix, a spiral target and the
+// message of a refused argument.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <stdexcept>
+#include <string>
 
 #include "visualservo/core/random.hpp"
 #include "visualservo/core/types.hpp"
@@ -12,6 +16,25 @@
 #include "visualservo/geometry/pose.hpp"
 
 namespace visualservo::testing {
+
+/// n points (object frame, metres) on a spiral, at three depth levels.
+inline Points3 spiral(int n) {
+  Points3 model(n, 3);
+  for (int i = 0; i < n; ++i) {
+    model.row(i) << 0.1 * std::cos(2.4 * i), 0.08 * std::sin(2.4 * i), 0.02 * (i % 3);
+  }
+  return model;
+}
+
+/// The message of the std::invalid_argument that `f` throws ("" if it throws none).
+inline std::string invalid_argument_message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
 
 inline Eigen::Vector3d random_vector(Random& r, double half_width) {
   return Eigen::Vector3d(r.uniform_symmetric(half_width), r.uniform_symmetric(half_width),

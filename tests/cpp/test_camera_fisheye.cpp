@@ -11,11 +11,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "servo_test_support.hpp"
 #include "visualservo/camera/camera.hpp"
 
 namespace vs = visualservo;
 
 namespace {
+
+using visualservo::testing::invalid_argument_message;
 
 constexpr double kPi = 3.141592653589793;
 
@@ -23,15 +26,6 @@ vs::Camera fisheye_camera(double skew = 0.0) {
   Eigen::VectorXd k(4);
   k << -0.013, 0.0021, -0.0034, 0.0007;
   return vs::Camera(285.0, 286.5, 321.0, 238.5, skew, 640, 480, k, vs::LensModel::kFisheye);
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -135,7 +129,8 @@ TEST(CameraFisheye, PointsAtOrBeyondNinetyDegreesAreRefusedNeverNaN) {
   side << 1.0, 0.0, 0.0;  // exactly 90 deg off axis
   vs::Points2 pixels;
   EXPECT_FALSE(camera.try_project(side, pixels));
-  EXPECT_NE(error_of([&] { camera.project(side); }).find("90 deg"), std::string::npos);
+  EXPECT_NE(invalid_argument_message([&] { camera.project(side); }).find("90 deg"),
+            std::string::npos);
   side << 1.0, 0.0, -0.5;  // behind
   EXPECT_FALSE(camera.try_project(side, pixels));
   EXPECT_FALSE(camera.sees(side)(0));
@@ -151,7 +146,8 @@ TEST(CameraFisheye, PointsAtOrBeyondNinetyDegreesAreRefusedNeverNaN) {
   // A pixel whose radius exceeds theta_d(90 deg) has no ray: normalize refuses it.
   vs::Points2 far(1, 2);
   far << 321.0 + 285.0 * 1.7, 238.5;
-  EXPECT_NE(error_of([&] { camera.normalize(far); }).find("pixels"), std::string::npos);
+  EXPECT_NE(invalid_argument_message([&] { camera.normalize(far); }).find("pixels"),
+            std::string::npos);
   vs::Points2 out(1, 2);
   EXPECT_FALSE(camera.try_undistort(far, out));
 }
@@ -175,18 +171,18 @@ TEST(CameraFisheye, RaysBeyondTheTurnOfTheModelProjectNowhere) {
 TEST(CameraFisheye, ModelFoldingInsideTheImageIsRefused) {
   Eigen::VectorXd k(4);
   k << -0.25, 0.0, 0.0, 0.0;  // turns back at 66 deg, theta_d = 0.77: inside a wide image
-  const std::string what = error_of(
+  const std::string what = invalid_argument_message(
       [&] { vs::Camera(200.0, 200.0, 320.0, 240.0, 0.0, 640, 480, k, vs::LensModel::kFisheye); });
   EXPECT_EQ(what.rfind("distortion", 0), 0u) << what;
   EXPECT_NE(what.find("monotonic"), std::string::npos) << what;
   Eigen::VectorXd five(5);
   five.setZero();
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(invalid_argument_message([&] {
               vs::Camera(200.0, 200.0, 320.0, 240.0, 0.0, 640, 480, five, vs::LensModel::kFisheye);
             }).rfind("distortion", 0),
             0u);
   k << std::nan(""), 0.0, 0.0, 0.0;
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(invalid_argument_message([&] {
               vs::Camera(200.0, 200.0, 320.0, 240.0, 0.0, 640, 480, k, vs::LensModel::kFisheye);
             }).rfind("distortion", 0),
             0u);

@@ -8,12 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "servo_test_support.hpp"
 #include "visualservo/camera/camera.hpp"
 #include "visualservo/core/checks.hpp"
 
 namespace vs = visualservo;
 
 namespace {
+
+using visualservo::testing::invalid_argument_message;
 
 Eigen::Matrix3d matrix(double fx, double fy, double cx, double cy, double skew = 0.0) {
   Eigen::Matrix3d K;
@@ -22,15 +25,6 @@ Eigen::Matrix3d matrix(double fx, double fy, double cx, double cy, double skew =
 }
 
 // The message of what `f` throws, or "" if it does not throw.
-template <typename F>
-std::string thrown(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
-}
 
 }  // namespace
 
@@ -61,9 +55,9 @@ TEST(Checks, CameraMatrixAcceptedExactlyWhenTheLargestCameraIs) {
   };
   int refused = 0;
   for (const Eigen::Matrix3d& K : cases) {
-    const std::string camera =
-        thrown([&] { vs::Camera(K(0, 0), K(1, 1), K(0, 2), K(1, 2), K(0, 1), side, side); });
-    const std::string check = thrown([&] { vs::require_camera_matrix(K, "K"); });
+    const std::string camera = invalid_argument_message(
+        [&] { vs::Camera(K(0, 0), K(1, 1), K(0, 2), K(1, 2), K(0, 1), side, side); });
+    const std::string check = invalid_argument_message([&] { vs::require_camera_matrix(K, "K"); });
     EXPECT_EQ(check.empty(), camera.empty()) << K << "\n" << check << " | " << camera;
     if (!check.empty()) {
       ++refused;
@@ -77,7 +71,7 @@ TEST(Checks, CameraMatrixAcceptedExactlyWhenTheLargestCameraIs) {
   Eigen::Matrix3d scaled = matrix(500.0, 500.0, 320.0, 240.0);
   scaled(2, 2) = 2.0;
   for (const Eigen::Matrix3d& K : {lower, scaled}) {
-    EXPECT_EQ(thrown([&] { vs::require_camera_matrix(K, "A"); }),
+    EXPECT_EQ(invalid_argument_message([&] { vs::require_camera_matrix(K, "A"); }),
               "A: must be upper triangular with K[2, 2] = 1 ([[fx, s, cx], [0, fy, cy], [0, 0, "
               "1]])");
   }
@@ -91,7 +85,8 @@ TEST(Checks, PrincipalPointWithinTenImageSizes) {
     }
     for (const double c : {std::nextafter(-reach, -1e300), std::nextafter(size + reach, 1e300),
                            std::numeric_limits<double>::infinity()}) {
-      const std::string what = thrown([&] { vs::require_principal_point(c, size, "cx", "width"); });
+      const std::string what =
+          invalid_argument_message([&] { vs::require_principal_point(c, size, "cx", "width"); });
       EXPECT_EQ(what.rfind("cx: must lie within 10 image widths", 0), 0u) << what;
     }
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "limit_malloc.hpp"
+#include "servo_test_support.hpp"
 #include "visualservo/control/control_law.hpp"
 #include "visualservo/control/robust_weights.hpp"
 #include "visualservo/geometry/pose.hpp"
@@ -20,14 +21,7 @@ namespace vs = visualservo;
 
 namespace {
 
-// n points on a spiral (object frame), three depth levels.
-vs::Points3 spiral(int n) {
-  vs::Points3 model(n, 3);
-  for (int i = 0; i < n; ++i) {
-    model.row(i) << 0.1 * std::cos(2.4 * i), 0.08 * std::sin(2.4 * i), 0.02 * (i % 3);
-  }
-  return model;
-}
+using visualservo::testing::spiral;
 
 const vs::Pose& start_cTo() {
   static const vs::Pose cTo =

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "servo_test_support.hpp"
 #include "visualservo/camera/stereo_rig.hpp"
 #include "visualservo/geometry/pose.hpp"
 #include "visualservo/geometry/targets.hpp"
@@ -21,14 +22,9 @@ namespace vs = visualservo;
 
 namespace {
 
-// n points (object frame) on a spiral, three depth levels.
-vs::Points3 spiral(int n) {
-  vs::Points3 model(n, 3);
-  for (int i = 0; i < n; ++i) {
-    model.row(i) << 0.1 * std::cos(2.4 * i), 0.08 * std::sin(2.4 * i), 0.02 * (i % 3);
-  }
-  return model;
-}
+using visualservo::testing::invalid_argument_message;
+
+using visualservo::testing::spiral;
 
 vs::Pose start_cTo() {
   return vs::pose(Eigen::Vector3d(0.02, -0.01, 0.55), Eigen::Vector3d(0.1, -0.15, 0.3));
@@ -99,16 +95,6 @@ vs::Measurement matched(const vs::Points3& target, const std::vector<int>& ids,
   vs::Measurement m = measure(rows_of(target, ids), cTo);
   m.ids = Eigen::Map<const Eigen::VectorXi>(ids.data(), static_cast<Eigen::Index>(ids.size()));
   return m;
-}
-
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -198,29 +184,35 @@ TEST(StereoMatchedPoints, BadIdsAndPixelsAreRefusedByName) {
     vs::Measurement m = matched(target, {0, 2, 4}, start_cTo());
     vs::Measurement twice = m;
     twice.ids << 0, 2, 2;
-    EXPECT_NE(message_of([&] { servo.update(twice); }).find("ids"), std::string::npos);
+    EXPECT_NE(invalid_argument_message([&] { servo.update(twice); }).find("ids"),
+              std::string::npos);
     vs::Measurement outside = m;
     outside.ids << 0, 2, 6;
-    EXPECT_NE(message_of([&] { servo.update(outside); }).find("ids"), std::string::npos);
+    EXPECT_NE(invalid_argument_message([&] { servo.update(outside); }).find("ids"),
+              std::string::npos);
     vs::Measurement negative = m;
     negative.ids << -1, 2, 4;
-    EXPECT_NE(message_of([&] { servo.update(negative); }).find("ids"), std::string::npos);
+    EXPECT_NE(invalid_argument_message([&] { servo.update(negative); }).find("ids"),
+              std::string::npos);
     vs::Measurement many = measure(spiral(7), start_cTo());
     many.ids = Eigen::VectorXi::LinSpaced(7, 0, 6);
-    EXPECT_NE(message_of([&] { servo.update(many); }).find("ids"), std::string::npos);
+    EXPECT_NE(invalid_argument_message([&] { servo.update(many); }).find("ids"), std::string::npos);
     if (points) {
       vs::Measurement short_points = m;
       short_points.points.conservativeResize(2, 3);
-      EXPECT_NE(message_of([&] { servo.update(short_points); }).find("points"), std::string::npos)
+      EXPECT_NE(invalid_argument_message([&] { servo.update(short_points); }).find("points"),
+                std::string::npos)
           << label(c);
     } else {
       vs::Measurement short_left = m;
       short_left.pixels.conservativeResize(2, 2);
-      EXPECT_NE(message_of([&] { servo.update(short_left); }).find("pixels"), std::string::npos)
+      EXPECT_NE(invalid_argument_message([&] { servo.update(short_left); }).find("pixels"),
+                std::string::npos)
           << label(c);
       vs::Measurement short_right = m;
       short_right.right.conservativeResize(2, 2);
-      EXPECT_NE(message_of([&] { servo.update(short_right); }).find("right"), std::string::npos)
+      EXPECT_NE(invalid_argument_message([&] { servo.update(short_right); }).find("right"),
+                std::string::npos)
           << label(c);
     }
     // The servo still runs after refusing bad input.
